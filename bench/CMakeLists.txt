@@ -1,0 +1,2 @@
+add_executable(core_bench core_bench.cpp)
+target_link_libraries(core_bench PRIVATE facsrig_core facsrig_app benchmark::benchmark)

@@ -1,0 +1,82 @@
+// Core throughput: datagrams parsed and applied per second, engine ticks per
+// second with idle motion on. Run: build/bench/core_bench
+#include <benchmark/benchmark.h>
+
+#include "api.hpp"
+#include "rig_profile.hpp"
+#include "rig_runtime.hpp"
+
+using namespace facsrig;
+
+namespace {
+const char* kSurprise =
+    R"({"AU1": 3, "AU2": 3, "AU4": 0, "AU5": 3, "AU6": 0, "AU7": 0, "AU9": 0, "AU10": 0, "AU12": 0, "AU14": 0, )"
+    R"("AU15": 0, "AU17": 0, "AU20": 0, "AU23": 0, "AU25": 0, "AU26": 3, "AU28": 0, "AU45": 0, "Speed": 0.05})";
+}
+
+static void BM_ApiOpenFacsDatagram(benchmark::State& state) {
+  AuController c;
+  Api api(c);
+  for (auto _ : state) benchmark::DoNotOptimize(api.handle(kSurprise));
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("datagrams parsed+applied");
+}
+BENCHMARK(BM_ApiOpenFacsDatagram);
+
+static void BM_ApiSetCommandWithReply(benchmark::State& state) {
+  AuController c;
+  Api api(c);
+  const std::string d = R"({"cmd":"set","aus":{"AU12":3,"AU6L":"B"},"speed":0.2,"merge":true,"id":17})";
+  for (auto _ : state) benchmark::DoNotOptimize(api.handle(d));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ApiSetCommandWithReply);
+
+static void BM_ApiRejectGarbage(benchmark::State& state) {
+  setLogSink([](LogLevel, std::string_view) {});
+  AuController c;
+  Api api(c);
+  for (auto _ : state) benchmark::DoNotOptimize(api.handle("{\"AU1\": 3, \"AU99\": 1}"));
+  state.SetItemsProcessed(state.iterations());
+  setLogSink(nullptr);
+}
+BENCHMARK(BM_ApiRejectGarbage);
+
+static void BM_EngineTickIdleOn(benchmark::State& state) {
+  AuController c(ControllerConfig{60, 1, 0.1});
+  Api api(c);
+  api.handle(kSurprise);
+  for (auto _ : state) c.tick();
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("ticks (all channels, idle on)");
+}
+BENCHMARK(BM_EngineTickIdleOn);
+
+static void BM_EngineTickSnapshotEvaluate(benchmark::State& state) {
+  // A tick plus what the renderer does with it: snapshot and profile evaluation.
+  std::string text = R"({"format":"facsrig-profile/1","channels":{)";
+  bool first = true;
+  for (const Channel& ch : channels()) {
+    if (!first) text += ",";
+    first = false;
+    text += "\"" + ch.name + "\":{\"targets\":{\"" + ch.name + "_a\":1,\"" + ch.name + "_b\":0.3}}";
+  }
+  text += R"(},"idle":{"mouth_L":{"targets":{"m":1}},"neck_twist":{"rotate":[{"node":"head","axis":[0,1,0],"degrees":5}]}}})";
+  auto parsed = RigProfile::parse(text, "bench");
+  const RigProfile& p = std::get<RigProfile>(parsed);
+  AuController c(ControllerConfig{60, 1, 0.1});
+  Api api(c);
+  api.handle(kSurprise);
+  FaceState s;
+  RigPose pose;
+  for (auto _ : state) {
+    c.tick();
+    c.snapshot(s);
+    p.evaluate(s, pose);
+    benchmark::DoNotOptimize(pose.weights.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EngineTickSnapshotEvaluate);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,14 @@
+# The facsrig command: wires sources (API, devices, timelines) and sinks
+# (renderer, recorder) around the core.
+add_library(facsrig_app STATIC
+  assets.cpp
+  run_options.cpp
+  rig_runtime.cpp
+  cmd_run.cpp
+)
+target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)
+target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}")
+
+add_executable(facsrig main.cpp)
+target_link_libraries(facsrig PRIVATE facsrig_app)

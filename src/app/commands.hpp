@@ -1,0 +1,21 @@
+// The facsrig command's jobs. Each lives in its own cmd_*.cpp: a function
+// that adds its options (or subcommand) to the CLI and returns what runs it.
+// main.cpp only dispatches, so a new subcommand is a new file and one line.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace facsrig {
+
+using CommandRunner = std::function<int()>;
+
+struct CommandEntry {
+  CLI::App* sub;  // the subcommand (parsed when *sub is true)
+  CommandRunner run;
+};
+
+// The default job, with no subcommand: the live rig (engine + API).
+CommandRunner addRunCommand(CLI::App& app);
+
+}  // namespace facsrig

@@ -1,0 +1,30 @@
+// facsrig: FACS-based face animation rig. Dispatches to the job asked for.
+#include <malloc.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <vector>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  // glibc heap trimming halves llvmpipe throughput (page faults from brk).
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
+
+  CLI::App app{"facsrig " FACSRIG_VERSION ": FACS Action Unit face rig with an OpenFACS-compatible UDP API", "facsrig"};
+  app.set_version_flag("--version", "facsrig " FACSRIG_VERSION);
+  app.require_subcommand(0, 1);
+  const facsrig::CommandRunner runRig = facsrig::addRunCommand(app);
+  std::vector<facsrig::CommandEntry> subcommands;
+  // Subcommands register here (render, inspect, devices, play, ...).
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  for (auto& c : subcommands)
+    if (*c.sub) return c.run();
+  return runRig();
+}

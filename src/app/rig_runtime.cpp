@@ -1,0 +1,115 @@
+#include "rig_runtime.hpp"
+
+#include <chrono>
+
+#include "log.hpp"
+
+namespace facsrig {
+
+using Clock = std::chrono::steady_clock;
+
+RigRuntime::RigRuntime(RuntimeOptions options, RigProfile profile)
+    : options_(std::move(options)),
+      profile_(std::move(profile)),
+      controller_(options_.controller),
+      api_(controller_) {
+  controller_.setSupported(profile_.supportedChannels());
+  if (!options_.idle)
+    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) controller_.idle().setEnabled(IdleBehaviour(b), false);
+  controller_.snapshot(published_);
+}
+
+RigRuntime::~RigRuntime() { stop(); }
+
+bool RigRuntime::open(std::string* error) {
+  if (!options_.udp) return true;
+  if (!server_.open(options_.listen, error)) return false;
+  if (isLoopback(options_.listen.host))
+    logInfo("api: listening on udp " + options_.listen.host + ":" + std::to_string(server_.port()) + " (loopback)");
+  else
+    logWarn("api: listening on udp " + options_.listen.host + ":" + std::to_string(server_.port()) +
+            " - NOT loopback: any host that can reach this address can drive the face");
+  return true;
+}
+
+void RigRuntime::start() {
+  if (running_) return;
+  running_ = true;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void RigRuntime::stop() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void RigRuntime::post(std::function<void(AuController&)> action) {
+  std::lock_guard lock(postMutex_);
+  posted_.push_back(std::move(action));
+}
+
+void RigRuntime::addTickHook(std::function<void(AuController&)> hook) { hooks_.push_back(std::move(hook)); }
+
+FaceState RigRuntime::latest() const {
+  std::lock_guard lock(stateMutex_);
+  return published_;
+}
+
+FaceState RigRuntime::waitForTickAfter(std::uint64_t tick, int timeoutMs) const {
+  std::unique_lock lock(stateMutex_);
+  stateCv_.wait_for(lock, std::chrono::milliseconds(timeoutMs), [&] { return published_.tick > tick; });
+  return published_;
+}
+
+ApiStats RigRuntime::apiStats() const {
+  std::lock_guard lock(stateMutex_);
+  return publishedStats_;
+}
+
+void RigRuntime::publish() {
+  std::lock_guard lock(stateMutex_);
+  controller_.snapshot(published_);
+  publishedStats_ = api_.stats();
+  stateCv_.notify_all();
+}
+
+void RigRuntime::loop() {
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / options_.controller.tickHz));
+  const auto handler = [this](std::string_view d) { return api_.handle(d); };
+  auto next = Clock::now() + period;
+  std::uint64_t lateTicks = 0;
+  while (running_) {
+    // Serve the API until the next tick is due; each poll is bounded so a
+    // flood of datagrams cannot hold the tick back.
+    for (;;) {
+      const auto now = Clock::now();
+      if (now >= next) break;
+      const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(next - now).count();
+      if (options_.udp && server_.isOpen()) {
+        if (server_.wait(int(std::max<long>(ms, 0)))) server_.poll(handler, 1024);
+      } else {
+        std::this_thread::sleep_until(next);
+      }
+    }
+    {
+      std::vector<std::function<void(AuController&)>> actions;
+      {
+        std::lock_guard lock(postMutex_);
+        actions.swap(posted_);
+      }
+      for (auto& a : actions) a(controller_);
+    }
+    for (auto& h : hooks_) h(controller_);
+    controller_.tick();
+    publish();
+    next += period;
+    // Fell far behind (suspended, debugger): resynchronise rather than race.
+    if (Clock::now() - next > std::chrono::milliseconds(250)) {
+      next = Clock::now() + period;
+      if (++lateTicks <= 3) logWarn("engine: tick loop fell behind; resynchronised");
+    }
+  }
+}
+
+}  // namespace facsrig

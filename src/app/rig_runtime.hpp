@@ -1,0 +1,80 @@
+// The running rig: controller, API and UDP server on a fixed-rate simulation
+// thread. Other threads (the window, the main thread) read published
+// FaceState snapshots and post actions; they never block the tick loop.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "api.hpp"
+#include "au_controller.hpp"
+#include "rig_profile.hpp"
+#include "udp_server.hpp"
+
+namespace facsrig {
+
+struct RuntimeOptions {
+  ControllerConfig controller;
+  Endpoint listen;
+  bool udp = true;
+  bool idle = true;
+};
+
+class RigRuntime {
+ public:
+  RigRuntime(RuntimeOptions options, RigProfile profile);
+  ~RigRuntime();
+
+  // Binds the API socket; false with a message on failure.
+  bool open(std::string* error);
+  // Starts and stops the simulation thread.
+  void start();
+  void stop();
+  bool running() const { return running_; }
+
+  // Runs `action` on the simulation thread before the next tick.
+  void post(std::function<void(AuController&)> action);
+  // Called on the simulation thread before every tick (device polling, timelines).
+  void addTickHook(std::function<void(AuController&)> hook);
+
+  // The latest published state (copy); blocks only for the copy.
+  FaceState latest() const;
+  // Waits until a tick after `tick` has been published, or timeout.
+  FaceState waitForTickAfter(std::uint64_t tick, int timeoutMs) const;
+
+  const RigProfile& profile() const { return profile_; }
+  std::uint16_t port() const { return server_.port(); }
+  ApiStats apiStats() const;
+  Api& api() { return api_; }  // add commands before start()
+
+ private:
+  void loop();
+  void publish();
+
+  RuntimeOptions options_;
+  RigProfile profile_;
+  AuController controller_;
+  Api api_;
+  UdpServer server_;
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+
+  std::mutex postMutex_;
+  std::vector<std::function<void(AuController&)>> posted_;
+  std::vector<std::function<void(AuController&)>> hooks_;
+
+  mutable std::mutex stateMutex_;
+  mutable std::condition_variable stateCv_;
+  FaceState published_;
+  ApiStats publishedStats_;
+};
+
+}  // namespace facsrig

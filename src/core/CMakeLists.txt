@@ -1,0 +1,17 @@
+# The core: AU catalog, controller, dynamics, idle motion, rig profile, API.
+# Links no platform library (no SDL, GL, sockets) so it is deterministic and
+# testable alone.
+add_library(facsrig_core STATIC
+  au_catalog.cpp
+  intensity.cpp
+  idle_motion.cpp
+  envelope.cpp
+  au_controller.cpp
+  json_error.cpp
+  rig_profile.cpp
+  log.cpp
+  api.cpp
+)
+target_include_directories(facsrig_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facsrig_core PUBLIC nlohmann_json::nlohmann_json glm::glm)
+target_compile_definitions(facsrig_core PUBLIC FACSRIG_VERSION="${PROJECT_VERSION}")

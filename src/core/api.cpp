@@ -1,0 +1,236 @@
+#include "api.hpp"
+
+#include <cmath>
+
+#include "intensity.hpp"
+#include "json_error.hpp"
+
+namespace facsrig {
+
+using nlohmann::json;
+
+namespace {
+
+bool isSpeedKey(std::string_view k) { return k == "Speed" || k == "speed"; }
+
+double roundForWire(double v) { return std::round(v * 10000.0) / 10000.0; }
+
+std::string clip(std::string s, std::size_t n = 200) {
+  if (s.size() > n) s = s.substr(0, n) + "...";
+  return s;
+}
+
+}  // namespace
+
+Api::Api(AuController& controller) : controller_(controller) { registerCoreCommands(); }
+
+void Api::addCommand(const std::string& name, std::vector<std::string> keys, Handler handler) {
+  commands_[name] = Command{std::move(keys), std::move(handler)};
+}
+
+std::vector<AuValue> Api::parseAus(const json& aus, const std::string& path) {
+  if (!aus.is_object()) throw ApiError(path + ": must be an object of AU intensities");
+  std::vector<AuValue> out;
+  for (const auto& [key, value] : aus.items()) {
+    const std::string p = jsonPath(path, key);
+    auto ids = resolveAuKey(key);
+    if (!ids) throw ApiError(p + ": unknown AU \"" + clip(key, 24) + "\"");
+    auto v = parseIntensity(value);
+    if (auto* err = std::get_if<std::string>(&v)) throw ApiError(p + ": " + *err);
+    for (ChannelId c : *ids) out.push_back({c, std::get<double>(v)});
+  }
+  return out;
+}
+
+double Api::parseSpeed(const json& v, const std::string& path) {
+  if (!v.is_number() || v.is_boolean()) throw ApiError(path + ": speed must be a number in [0, 1]");
+  const double s = v.get<double>();
+  if (!std::isfinite(s) || s < 0.0 || s > 1.0) throw ApiError(path + ": speed must be a number in [0, 1], got " + clip(v.dump(), 24));
+  return s;
+}
+
+bool Api::parseBool(const json& v, const std::string& path) {
+  if (!v.is_boolean()) throw ApiError(path + ": must be true or false");
+  return v.get<bool>();
+}
+
+json Api::channelValues(const std::vector<double>& values, bool all) {
+  json out = json::object();
+  for (ChannelId c = 0; c < values.size(); ++c)
+    if (all || values[c] != 0.0) out[channel(c).name] = roundForWire(values[c]);
+  return out;
+}
+
+std::string Api::reply(json body, const json* id) {
+  if (id) body["id"] = *id;
+  std::string text = body.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (text.size() > kMaxReply) {
+    json small = {{"ok", false}, {"error", "reply too large"}};
+    if (id) small["id"] = *id;
+    text = small.dump();
+  }
+  return text;
+}
+
+std::optional<std::string> Api::handle(std::string_view datagram) {
+  ++stats_.datagrams;
+  json msg;
+  std::string problem;
+  if (datagram.size() > kMaxDatagram) {
+    problem = "datagram larger than 64 KiB";
+  } else {
+    std::string error;
+    if (!parseJson(datagram, msg, &error)) problem = "not valid JSON: " + error;
+    else if (!msg.is_object()) problem = std::string("message must be a JSON object, got ") + msg.type_name();
+  }
+  const json* cmd = problem.empty() ? &msg : nullptr;
+  if (cmd) {
+    auto it = msg.find("cmd");
+    cmd = it == msg.end() ? nullptr : &*it;
+  }
+  if (!problem.empty() || !cmd) {
+    // Undecodable input cannot name a reply address protocol, so treat it as legacy: count, log, no reply.
+    if (problem.empty()) return handleLegacy(msg);
+    ++stats_.legacyRejected;
+    if (legacyLog_.allow())
+      logWarn("api: rejected datagram (" + std::to_string(legacyLog_.count()) + " so far): " + clip(problem));
+    return std::nullopt;
+  }
+
+  // Extended command: always exactly one reply.
+  const json* id = nullptr;
+  if (auto it = msg.find("id"); it != msg.end()) {
+    if (!(it->is_string() || it->is_number()) || it->dump().size() > 64) {
+      ++stats_.commandsFailed;
+      return reply({{"ok", false}, {"error", "/id: must be a string or number of at most 64 characters"}}, nullptr);
+    }
+    id = &*it;
+  }
+  try {
+    if (!cmd->is_string()) throw ApiError("/cmd: must be a string");
+    const auto& name = cmd->get_ref<const std::string&>();
+    auto c = commands_.find(name);
+    if (c == commands_.end()) throw ApiError("/cmd: unknown command \"" + clip(name, 32) + "\"");
+    for (const auto& [key, _] : msg.items()) {
+      if (key == "cmd" || key == "id") continue;
+      if (std::find(c->second.keys.begin(), c->second.keys.end(), key) == c->second.keys.end())
+        throw ApiError(jsonPath("", clip(key, 32)) + ": unknown key for \"" + name + "\"");
+    }
+    json body = c->second.handler(msg);
+    body["ok"] = true;
+    ++stats_.commandsOk;
+    return reply(std::move(body), id);
+  } catch (const ApiError& e) {
+    ++stats_.commandsFailed;
+    return reply({{"ok", false}, {"error", clip(e.what())}}, id);
+  }
+}
+
+std::optional<std::string> Api::handleLegacy(const json& msg) {
+  try {
+    TargetRequest r;
+    r.merge = false;  // OpenFACS: an AU not named is 0
+    json aus = json::object();
+    for (const auto& [key, value] : msg.items()) {
+      if (isSpeedKey(key)) r.speed = parseSpeed(value, jsonPath("", key));
+      else aus[key] = value;
+    }
+    r.values = parseAus(aus, "");
+    if (auto err = controller_.check(r); !err.empty()) throw ApiError(err);
+    controller_.apply(r);
+    ++stats_.legacyApplied;
+  } catch (const ApiError& e) {
+    ++stats_.legacyRejected;
+    if (legacyLog_.allow())
+      logWarn("api: rejected OpenFACS message (" + std::to_string(legacyLog_.count()) + " so far): " + clip(e.what()));
+  }
+  return std::nullopt;
+}
+
+void Api::registerCoreCommands() {
+  addCommand("set", {"aus", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
+    TargetRequest r;
+    if (!m.contains("aus")) throw ApiError("/aus: missing");
+    r.values = parseAus(m["aus"], "/aus");
+    if (m.contains("speed")) r.speed = parseSpeed(m["speed"], "/speed");
+    if (m.contains("merge")) r.merge = parseBool(m["merge"], "/merge");
+    const bool timed = m.contains("onset") || m.contains("apex") || m.contains("offset") || m.contains("easing");
+    if (timed) {
+      TargetRequest::Timing t;
+      auto seconds = [&](const char* key, double& out) {
+        if (!m.contains(key)) return;
+        const json& v = m[key];
+        if (!v.is_number() || v.is_boolean() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0 || v.get<double>() > 3600.0)
+          throw ApiError(std::string("/") + key + ": must be seconds in [0, 3600]");
+        out = v.get<double>();
+      };
+      seconds("onset", t.onset);
+      seconds("apex", t.apex);
+      seconds("offset", t.offset);
+      if (m.contains("easing")) {
+        const json& e = m["easing"];
+        auto easing = e.is_string() ? easingByName(e.get<std::string>()) : std::nullopt;
+        if (!easing) throw ApiError("/easing: must be one of linear, ease-in, ease-out, ease-in-out");
+        t.easing = *easing;
+      }
+      if (r.speed) throw ApiError("/speed: a timed envelope (onset/apex/offset) has no speed");
+      r.envelope = t;
+      r.merge = m.contains("merge") ? r.merge : true;  // an envelope touches only its AUs unless told
+    }
+    if (auto err = controller_.check(r); !err.empty()) throw ApiError(err);
+    controller_.apply(r);
+    return json{{"tick", controller_.tickCount()}};
+  });
+
+  addCommand("get", {"all"}, [this](const json& m) {
+    const bool all = m.contains("all") && parseBool(m["all"], "/all");
+    FaceState s = controller_.snapshot();
+    json idle = json::object();
+    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b)
+      idle[std::string(idleBehaviourName(IdleBehaviour(b)))] = s.idleEnabled[b];
+    return json{{"tick", s.tick},
+                {"target", channelValues(s.target, all)},
+                {"current", channelValues(s.current, all)},
+                {"idle", idle},
+                {"frozen", controller_.frozen()}};
+  });
+
+  addCommand("idle", {"blink", "mouth", "eyelids", "neck", "all"}, [this](const json& m) {
+    // Validate everything first, then apply.
+    std::vector<std::pair<IdleBehaviour, bool>> changes;
+    if (m.contains("all")) {
+      const bool on = parseBool(m["all"], "/all");
+      for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) changes.emplace_back(IdleBehaviour(b), on);
+    }
+    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) {
+      const std::string key(idleBehaviourName(IdleBehaviour(b)));
+      if (m.contains(key)) changes.emplace_back(IdleBehaviour(b), parseBool(m[key], "/" + key));
+    }
+    for (auto [b, on] : changes) controller_.idle().setEnabled(b, on);
+    json idle = json::object();
+    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b)
+      idle[std::string(idleBehaviourName(IdleBehaviour(b)))] = controller_.idle().enabled(IdleBehaviour(b));
+    return json{{"idle", idle}};
+  });
+
+  addCommand("reset", {"speed"}, [this](const json& m) {
+    std::optional<double> speed;
+    if (m.contains("speed")) speed = parseSpeed(m["speed"], "/speed");
+    controller_.reset(speed);
+    return json{{"tick", controller_.tickCount()}};
+  });
+
+  addCommand("freeze", {"on"}, [this](const json& m) {
+    const bool on = m.contains("on") ? parseBool(m["on"], "/on") : true;
+    controller_.setFrozen(on);
+    return json{{"frozen", on}};
+  });
+
+  addCommand("help", {}, [this](const json&) {
+    json names = json::array();
+    for (const auto& [name, _] : commands_) names.push_back(name);
+    return json{{"commands", names}, {"version", FACSRIG_VERSION}};
+  });
+}
+
+}  // namespace facsrig

@@ -1,0 +1,81 @@
+// The JSON API: one JSON object per datagram (UDP), OpenFACS-compatible.
+//
+// Legacy OpenFACS messages (no "cmd": {"AU1": 3, ..., "Speed": 0.05}) replace
+// the whole expression and get no reply. Extended commands carry "cmd" and get
+// exactly one small JSON reply; an "id" is echoed. Every request is validated
+// completely before anything is applied: bad input changes nothing.
+// Transport-free: the UDP server (src/net) feeds it bytes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "au_controller.hpp"
+#include "log.hpp"
+
+namespace facsrig {
+
+inline constexpr std::size_t kMaxDatagram = 65536;
+inline constexpr std::size_t kMaxReply = 4096;  // replies never amplify traffic
+
+// Thrown by command handlers for a request that cannot be applied.
+struct ApiError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ApiStats {
+  std::uint64_t datagrams = 0;
+  std::uint64_t legacyApplied = 0;
+  std::uint64_t legacyRejected = 0;
+  std::uint64_t commandsOk = 0;
+  std::uint64_t commandsFailed = 0;
+};
+
+class Api {
+ public:
+  // A handler validates the whole request, applies it, and returns the reply
+  // fields ("ok":true is added). It throws ApiError to refuse.
+  using Handler = std::function<nlohmann::json(const nlohmann::json& request)>;
+
+  explicit Api(AuController& controller);
+
+  // Registers a command; `keys` are the request keys it accepts besides cmd and id.
+  void addCommand(const std::string& name, std::vector<std::string> keys, Handler handler);
+
+  // Handles one datagram; returns the reply to send, if any (never more than kMaxReply bytes).
+  std::optional<std::string> handle(std::string_view datagram);
+
+  const ApiStats& stats() const { return stats_; }
+  AuController& controller() { return controller_; }
+
+  // Helpers for command handlers (throw ApiError with the JSON path).
+  // {"AU12": 3, "AU6L": "B"} -> channel values.
+  static std::vector<AuValue> parseAus(const nlohmann::json& aus, const std::string& path);
+  static double parseSpeed(const nlohmann::json& v, const std::string& path);
+  static bool parseBool(const nlohmann::json& v, const std::string& path);
+  // Every channel (or only non-zero ones) with values rounded for the wire.
+  static nlohmann::json channelValues(const std::vector<double>& values, bool all);
+
+ private:
+  struct Command {
+    std::vector<std::string> keys;
+    Handler handler;
+  };
+  std::optional<std::string> handleLegacy(const nlohmann::json& msg);
+  std::string reply(nlohmann::json body, const nlohmann::json* id);
+  void registerCoreCommands();
+
+  AuController& controller_;
+  std::map<std::string, Command, std::less<>> commands_;
+  ApiStats stats_;
+  LogLimiter legacyLog_;
+};
+
+}  // namespace facsrig

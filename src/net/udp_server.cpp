@@ -1,0 +1,136 @@
+#include "udp_server.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+
+namespace facsrig {
+
+std::optional<Endpoint> parseEndpoint(std::string_view text, std::string* error) {
+  Endpoint e;
+  std::string_view host, port;
+  if (!text.empty() && text.front() == '[') {
+    auto close = text.find(']');
+    if (close == std::string_view::npos || close + 1 >= text.size() || text[close + 1] != ':') {
+      if (error) *error = "expected [IPv6]:PORT";
+      return std::nullopt;
+    }
+    host = text.substr(1, close - 1);
+    port = text.substr(close + 2);
+  } else {
+    auto colon = text.rfind(':');
+    if (colon == std::string_view::npos) {
+      if (error) *error = "expected HOST:PORT (e.g. 127.0.0.1:5000)";
+      return std::nullopt;
+    }
+    host = text.substr(0, colon);
+    port = text.substr(colon + 1);
+  }
+  unsigned value = 0;
+  auto [ptr, ec] = std::from_chars(port.data(), port.data() + port.size(), value);
+  if (port.empty() || ec != std::errc{} || ptr != port.data() + port.size() || value > 65535) {
+    if (error) *error = "port must be a number 0-65535, got \"" + std::string(port) + "\"";
+    return std::nullopt;
+  }
+  e.host = host.empty() ? "127.0.0.1" : std::string(host);
+  e.port = std::uint16_t(value);
+  return e;
+}
+
+bool isLoopback(const std::string& host) {
+  if (host == "localhost" || host == "::1") return true;
+  in_addr a{};
+  if (inet_pton(AF_INET, host.c_str(), &a) == 1) return (ntohl(a.s_addr) >> 24) == 127;
+  return false;
+}
+
+UdpServer::~UdpServer() { close(); }
+
+void UdpServer::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+bool UdpServer::open(const Endpoint& at, std::string* error) {
+  close();
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_DGRAM;
+  hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
+  addrinfo* res = nullptr;
+  const std::string port = std::to_string(at.port);
+  if (int rc = getaddrinfo(at.host.c_str(), port.c_str(), &hints, &res); rc != 0) {
+    if (error) *error = "cannot resolve " + at.host + ": " + gai_strerror(rc);
+    return false;
+  }
+  std::string lastError = "no address";
+  for (addrinfo* ai = res; ai; ai = ai->ai_next) {
+    int fd = ::socket(ai->ai_family, ai->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, ai->ai_protocol);
+    if (fd < 0) { lastError = std::strerror(errno); continue; }
+    // A large receive buffer so a burst is queued rather than dropped.
+    int rcvbuf = 8 << 20;
+    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
+    if (::bind(fd, ai->ai_addr, ai->ai_addrlen) != 0) {
+      lastError = std::strerror(errno);
+      ::close(fd);
+      continue;
+    }
+    sockaddr_storage bound{};
+    socklen_t len = sizeof bound;
+    getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &len);
+    port_ = bound.ss_family == AF_INET6 ? ntohs(reinterpret_cast<sockaddr_in6*>(&bound)->sin6_port)
+                                        : ntohs(reinterpret_cast<sockaddr_in*>(&bound)->sin_port);
+    fd_ = fd;
+    break;
+  }
+  freeaddrinfo(res);
+  if (fd_ < 0 && error) *error = "cannot bind " + at.host + ":" + port + ": " + lastError;
+  buffer_.resize(65536 + 1);
+  return fd_ >= 0;
+}
+
+std::size_t UdpServer::poll(const Handler& handler, std::size_t budget) {
+  std::size_t handled = 0;
+  while (fd_ >= 0 && handled < budget) {
+    sockaddr_storage from{};
+    socklen_t fromLen = sizeof from;
+    // One byte more than the API accepts, so oversize datagrams are detected
+    // (MSG_TRUNC returns the real length).
+    const ssize_t n = ::recvfrom(fd_, buffer_.data(), buffer_.size(), MSG_TRUNC,
+                                 reinterpret_cast<sockaddr*>(&from), &fromLen);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;  // EAGAIN: nothing more waiting
+    }
+    ++handled;
+    ++received_;
+    std::string_view datagram(buffer_.data(), std::min<std::size_t>(std::size_t(n), buffer_.size()));
+    if (std::size_t(n) > buffer_.size()) ++truncated_;
+    // An oversize datagram is passed whole-length-marked so the API refuses it.
+    std::optional<std::string> reply =
+        std::size_t(n) >= buffer_.size() ? handler(std::string_view(buffer_.data(), buffer_.size()))
+                                         : handler(datagram);
+    if (reply) {
+      if (::sendto(fd_, reply->data(), reply->size(), MSG_DONTWAIT,
+                   reinterpret_cast<sockaddr*>(&from), fromLen) < 0)
+        ++replyDrops_;
+    }
+  }
+  return handled;
+}
+
+bool UdpServer::wait(int timeoutMs) const {
+  if (fd_ < 0) return false;
+  pollfd p{fd_, POLLIN, 0};
+  return ::poll(&p, 1, timeoutMs) > 0;
+}
+
+}  // namespace facsrig

@@ -1,0 +1,89 @@
+// The facsrig command as a user runs it.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+}  // namespace
+
+TEST(Cli, HelpListsTheOptions) {
+  Result r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* opt : {"--listen", "--seed", "--tick-hz", "--no-idle", "--log-level", "--headless", "--version"})
+    EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
+}
+
+TEST(Cli, Version) {
+  Result r = run("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("facsrig " FACSRIG_VERSION), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadOptionsFailClearly) {
+  Result unknown = run("--frobnicate");
+  EXPECT_NE(unknown.status, 0);
+  EXPECT_NE(unknown.output.find("--frobnicate"), std::string::npos) << unknown.output;
+  Result hz = run("--tick-hz 0");
+  EXPECT_NE(hz.status, 0);
+  EXPECT_NE(hz.output.find("--tick-hz"), std::string::npos) << hz.output;
+  Result listen = run("--listen nowhere --duration 0.1");
+  EXPECT_NE(listen.status, 0);
+  EXPECT_NE(listen.output.find("--listen nowhere"), std::string::npos) << listen.output;
+  Result level = run("--log-level loud");
+  EXPECT_NE(level.status, 0);
+  Result seed = run("--seed banana");
+  EXPECT_NE(seed.status, 0);
+  Result profile = run("--profile /nonexistent.json --duration 0.1");
+  EXPECT_EQ(profile.status, 1);
+  EXPECT_NE(profile.output.find("/nonexistent.json: cannot open file"), std::string::npos) << profile.output;
+}
+
+TEST(Cli, RunsAndStopsAfterDuration) {
+  Result r = run("--listen 127.0.0.1:0 --duration 0.3 --seed 1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("(loopback)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopped after"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NonLoopbackListenIsLoggedAsSuch) {
+  Result r = run("--listen 0.0.0.0:0 --duration 0.2");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("NOT loopback"), std::string::npos) << r.output;
+}
+
+TEST(Cli, InterruptStopsCleanly) {
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(FACSRIG_BINARY, FACSRIG_BINARY, "--listen", "127.0.0.1:0", "--log-level", "error", nullptr);
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGINT);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 0);
+}
