@@ -5,6 +5,7 @@ add_library(facsrig_app STATIC
   run_options.cpp
   rig_runtime.cpp
   cmd_run.cpp
+  run_extensions.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)

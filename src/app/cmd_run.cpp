@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "log.hpp"
 #include "rig_runtime.hpp"
+#include "run_extension.hpp"
 #include "run_options.hpp"
 
 namespace facsrig {
@@ -17,9 +18,10 @@ struct RunSettings {
   bool noIdle = false;
   bool headless = false;
   double duration = 0.0;  // s; 0 = until interrupted
+  std::vector<std::unique_ptr<RunExtension>> extensions;
 };
 
-int runRig(const RunSettings& s) {
+int runRig(RunSettings& s) {
   if (!s.engine.applyLogLevel()) return 2;
   std::string error;
   auto endpoint = parseEndpoint(s.listen, &error);
@@ -52,6 +54,12 @@ int runRig(const RunSettings& s) {
     std::cerr << "facsrig: " << error << "\n";
     return 1;
   }
+  for (auto& e : s.extensions) {
+    if (!e->attach(rig, &error)) {
+      std::cerr << "facsrig: " << error << "\n";
+      return 1;
+    }
+  }
   logInfo("engine: " + std::to_string(o.controller.tickHz) + " Hz, seed " + std::to_string(o.controller.seed) +
           ", profile " + rig.profile().source() + (s.noIdle ? ", idle motion off" : ""));
   rig.start();
@@ -64,6 +72,7 @@ int runRig(const RunSettings& s) {
     sigwait(&signals, &sig);
   }
   rig.stop();
+  for (auto& e : s.extensions) e->detach();
   const ApiStats st = rig.apiStats();
   logInfo("stopped after " + std::to_string(rig.latest().tick) + " ticks; datagrams " + std::to_string(st.datagrams) +
           " (OpenFACS applied " + std::to_string(st.legacyApplied) + ", rejected " + std::to_string(st.legacyRejected) +
@@ -82,6 +91,8 @@ CommandRunner addRunCommand(CLI::App& app) {
   app.add_flag("--headless", s->headless, "No window (until the renderer exists every run is headless)");
   app.add_option("--duration", s->duration, "Stop after this many seconds (0: run until interrupted)")
       ->check(CLI::NonNegativeNumber);
+  s->extensions = makeRunExtensions();
+  for (auto& e : s->extensions) e->addOptions(app);
   return [s] { return runRig(*s); };
 }
 

@@ -54,6 +54,9 @@ class RigRuntime {
   std::uint16_t port() const { return server_.port(); }
   ApiStats apiStats() const;
   Api& api() { return api_; }  // add commands before start()
+  // Direct access for setup (observers, supported channels) before start();
+  // afterwards use post() or a tick hook, which run on the simulation thread.
+  AuController& controllerForSetup() { return controller_; }
 
  private:
   void loop();

@@ -80,7 +80,7 @@ void AuController::setTarget(ChannelId c, double value, double speed, SourceId s
     s.envelope.reset();  // a plain set replaces a running envelope
   }
   s.target = value;
-  if (changed && observer_) observer_({tick_, c, value, speed, source});
+  if (changed) notify({tick_, c, value, speed, source});
 }
 
 void AuController::reset(std::optional<double> speed, SourceId source) {
@@ -104,7 +104,7 @@ void AuController::setFrozen(bool frozen) {
       s.envelope.reset();
       if (s.target != s.current) {
         s.target = s.current;
-        if (observer_) observer_({tick_, c, s.target, s.speed, s.owner});
+        notify({tick_, c, s.target, s.speed, s.owner});
       }
     }
   }
@@ -123,7 +123,7 @@ void AuController::tick() {
       if (done) {
         s.target = s.envelope->rest;
         s.envelope.reset();
-        if (observer_) observer_({tick_, c, s.target, s.speed, s.owner});
+        notify({tick_, c, s.target, s.speed, s.owner});
       }
       continue;
     }

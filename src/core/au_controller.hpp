@@ -108,9 +108,9 @@ class AuController {
   FaceState snapshot() const;
   void snapshot(FaceState& out) const;
 
-  // Called for every target change, whatever its source.
-  void setObserver(std::function<void(const TargetChange&)> observer) {
-    observer_ = std::move(observer);
+  // Called for every target change, whatever its source (the recorder uses it).
+  void addObserver(std::function<void(const TargetChange&)> observer) {
+    observers_.push_back(std::move(observer));
   }
 
  private:
@@ -131,7 +131,10 @@ class AuController {
   IdleMotion idle_;
   std::uint64_t tick_ = 0;
   bool frozen_ = false;
-  std::function<void(const TargetChange&)> observer_;
+  std::vector<std::function<void(const TargetChange&)>> observers_;
+  void notify(const TargetChange& change) const {
+    for (const auto& o : observers_) o(change);
+  }
   ChannelId au45_;
 };
 

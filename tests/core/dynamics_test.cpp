@@ -136,7 +136,7 @@ TEST(Dynamics, FreezeHoldsTheShownExpression) {
 TEST(Dynamics, ObserverSeesEveryTargetChange) {
   AuController c = quiet(60);
   std::vector<TargetChange> seen;
-  c.setObserver([&](const TargetChange& t) { seen.push_back(t); });
+  c.addObserver([&](const TargetChange& t) { seen.push_back(t); });
   c.apply(set("AU9L", 2.0, 0.2));
   c.apply(set("AU9L", 2.0, 0.2));  // no change: no event
   ASSERT_EQ(seen.size(), 1u);

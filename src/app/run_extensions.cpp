@@ -1,0 +1,12 @@
+#include "run_extension.hpp"
+
+namespace facsrig {
+
+std::vector<std::unique_ptr<RunExtension>> makeRunExtensions() {
+  std::vector<std::unique_ptr<RunExtension>> list;
+  // list.push_back(makeDeviceExtension());   (input issue)
+  // list.push_back(makeRecorderExtension()); (sessions issue)
+  return list;
+}
+
+}  // namespace facsrig
