@@ -66,6 +66,21 @@ ApiStats RigRuntime::apiStats() const {
   return publishedStats_;
 }
 
+void RigRuntime::setStatus(const std::string& key, const std::string& value) {
+  std::lock_guard lock(stateMutex_);
+  for (auto& [k, v] : status_)
+    if (k == key) {
+      v = value;
+      return;
+    }
+  status_.emplace_back(key, value);
+}
+
+std::vector<std::pair<std::string, std::string>> RigRuntime::status() const {
+  std::lock_guard lock(stateMutex_);
+  return status_;
+}
+
 void RigRuntime::publish() {
   std::lock_guard lock(stateMutex_);
   controller_.snapshot(published_);

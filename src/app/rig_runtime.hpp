@@ -50,6 +50,10 @@ class RigRuntime {
   // Waits until a tick after `tick` has been published, or timeout.
   FaceState waitForTickAfter(std::uint64_t tick, int timeoutMs) const;
 
+  // Short named status lines for displays (the window overlay): "bank", "mode", ...
+  void setStatus(const std::string& key, const std::string& value);
+  std::vector<std::pair<std::string, std::string>> status() const;
+
   const RigProfile& profile() const { return profile_; }
   std::uint16_t port() const { return server_.port(); }
   ApiStats apiStats() const;
@@ -77,6 +81,7 @@ class RigRuntime {
   mutable std::mutex stateMutex_;
   mutable std::condition_variable stateCv_;
   FaceState published_;
+  std::vector<std::pair<std::string, std::string>> status_;
   ApiStats publishedStats_;
 };
 

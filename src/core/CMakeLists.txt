@@ -10,6 +10,7 @@ add_library(facsrig_core STATIC
   json_error.cpp
   rig_profile.cpp
   log.cpp
+  presets.cpp
   api.cpp
 )
 target_include_directories(facsrig_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 
 #include "intensity.hpp"
 #include "json_error.hpp"
+#include "presets.hpp"
 
 namespace facsrig {
 
@@ -224,6 +225,34 @@ void Api::registerCoreCommands() {
     const bool on = m.contains("on") ? parseBool(m["on"], "/on") : true;
     controller_.setFrozen(on);
     return json{{"frozen", on}};
+  });
+
+  addCommand("preset", {"name", "intensity", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
+    if (!m.contains("name") || !m["name"].is_string()) throw ApiError("/name: missing preset name (see {\"cmd\":\"presets\"})");
+    const Preset* p = findPreset(m["name"].get<std::string>());
+    if (!p) throw ApiError("/name: unknown preset \"" + clip(m["name"].get<std::string>(), 32) + "\"");
+    double intensity = 5.0;
+    if (m.contains("intensity")) {
+      auto v = parseIntensity(m["intensity"]);
+      if (auto* err = std::get_if<std::string>(&v)) throw ApiError("/intensity: " + *err);
+      intensity = std::get<double>(v);
+    }
+    json set = m;
+    set.erase("name");
+    set.erase("intensity");
+    set["aus"] = json::object();
+    for (const AuValue& v : presetValues(*p, intensity)) set["aus"][channel(v.channel).name] = v.value;
+    if (!m.contains("speed") && p->speed && !m.contains("onset") && !m.contains("apex") && !m.contains("offset"))
+      set["speed"] = *p->speed;
+    json r = commands_.at("set").handler(set);
+    r["preset"] = p->name;
+    return r;
+  });
+
+  addCommand("presets", {}, [](const json&) {
+    json list = json::array();
+    for (const Preset& p : presets()) list.push_back({{"name", p.name}, {"aus", p.description}});
+    return json{{"presets", list}};
   });
 
   addCommand("help", {}, [this](const json&) {

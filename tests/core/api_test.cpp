@@ -193,3 +193,22 @@ TEST_F(ApiFixture, LaterIssuesCanAddCommands) {
   EXPECT_EQ(call(R"({"cmd":"echo","text":"hi"})")["text"], "hi");
   EXPECT_EQ(call(R"({"cmd":"echo","nope":1})")["ok"], false);
 }
+
+TEST_F(ApiFixture, PresetsScaleByIntensity) {
+  json r = call(R"({"cmd":"preset","name":"surprise","intensity":3,"id":"p"})");
+  ASSERT_EQ(r["ok"], true) << r;
+  EXPECT_EQ(r["preset"], "surprise");
+  EXPECT_DOUBLE_EQ(target("AU1L"), 3.0);
+  EXPECT_DOUBLE_EQ(target("AU5R"), 2.0 * 3.0 / 5.0);  // 5B scaled
+  EXPECT_DOUBLE_EQ(target("AU26"), 3.0);
+  call(R"({"cmd":"preset","name":"contempt"})");
+  EXPECT_DOUBLE_EQ(target("AU12R"), 1.0);
+  EXPECT_DOUBLE_EQ(target("AU12L"), 0.0);
+  EXPECT_DOUBLE_EQ(target("AU1L"), 0.0);  // a preset replaces unless merge
+  call(R"({"cmd":"preset","name":"openfacs-happiness","merge":true})");
+  EXPECT_DOUBLE_EQ(target("AU12R"), 3.0);
+  EXPECT_DOUBLE_EQ(target("AU25"), 5.0);
+  EXPECT_EQ(call(R"({"cmd":"preset","name":"glee"})")["error"], "/name: unknown preset \"glee\"");
+  EXPECT_EQ(call(R"({"cmd":"preset","name":"fear","intensity":9})")["ok"], false);
+  EXPECT_GE(call(R"({"cmd":"presets"})")["presets"].size(), 10u);
+}
