@@ -2,9 +2,19 @@
 // second with idle motion on. Run: build/bench/core_bench
 #include <benchmark/benchmark.h>
 
+#include <cstring>
+
 #include "api.hpp"
 #include "rig_profile.hpp"
 #include "rig_runtime.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 using namespace facsrig;
 
@@ -78,5 +88,48 @@ static void BM_EngineTickSnapshotEvaluate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_EngineTickSnapshotEvaluate);
+
+// End to end over a real loopback socket: datagrams received and applied per
+// second by the running rig (the sender runs flat out; drops are reported).
+static void BM_UdpLoopbackOpenFacs(benchmark::State& state) {
+  setLogSink([](LogLevel, std::string_view) {});
+  RuntimeOptions o;
+  o.listen = Endpoint{"127.0.0.1", 0};
+  RigRuntime rig(o, RigProfile::permissive());
+  std::string error;
+  if (!rig.open(&error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  rig.start();
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(rig.port());
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const std::size_t len = std::strlen(kSurprise);
+  std::uint64_t sent = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    ::sendto(fd, kSurprise, len, 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+    ++sent;
+  }
+  // Let the rig drain what was queued.
+  std::uint64_t seen = 0;
+  for (int i = 0; i < 100; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const std::uint64_t now = rig.apiStats().datagrams;
+    if (now == seen) break;
+    seen = now;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rig.stop();
+  ::close(fd);
+  const ApiStats s = rig.apiStats();
+  state.counters["applied_per_s"] = double(s.legacyApplied) / seconds;
+  state.counters["dropped_pct"] = 100.0 * double(sent - s.datagrams) / double(sent);
+  setLogSink(nullptr);
+}
+BENCHMARK(BM_UdpLoopbackOpenFacs)->Iterations(200000)->UseRealTime();
 
 BENCHMARK_MAIN();
