@@ -14,6 +14,11 @@ option(FACSRIG_BENCH "Build benchmarks" ON)
 option(FACSRIG_TESTS "Build tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(FACSRIG_FUZZ)
+  # Instrument everything for libFuzzer (clang only); targets link -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(FACSRIG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
