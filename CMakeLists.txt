@@ -33,6 +33,7 @@ find_package(CLI11 REQUIRED)
 # Where the bundled assets live, so binaries find them from the build tree and when installed.
 set(FACSRIG_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+add_subdirectory(src/image)
 add_subdirectory(src/core)
 add_subdirectory(src/net)
 add_subdirectory(src/app)

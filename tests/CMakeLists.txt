@@ -26,3 +26,6 @@ facsrig_test(net_tests
 )
 target_link_libraries(net_tests PRIVATE facsrig_app)
 add_dependencies(net_tests facsrig)
+
+facsrig_test(image_tests image/image_test.cpp)
+target_link_libraries(image_tests PRIVATE facsrig_image)

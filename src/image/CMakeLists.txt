@@ -1,0 +1,12 @@
+# Pure-CPU imaging: RGBA8 images, a built-in bitmap font, PNG files via stb (libstb-dev
+# provides the stb implementation, so nothing here defines STB_*_IMPLEMENTATION).
+if(NOT TARGET PkgConfig::STB)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
+
+add_library(facsrig_image STATIC
+  bitmap_font.cpp
+  image.cpp
+)
+target_include_directories(facsrig_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facsrig_image PRIVATE PkgConfig::STB)

@@ -1,0 +1,29 @@
+// A plain RGBA8 image in memory, with PNG file output and input; no GPU involved.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bitmap_font.hpp"
+
+namespace facsrig {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // row 0 = top, 4 bytes per pixel, tightly packed
+};
+
+// Alpha-blends `color` over the w x h rectangle at (x, y), clipped to the image.
+void fillRect(Image& image, int x, int y, int w, int h, Rgba8 color);
+
+// Writes an 8-bit RGBA PNG. Identical images give byte-identical files. On failure returns
+// false and sets *error (if given) to "<path>: cannot write: <reason>".
+bool writePng(const Image& image, const std::string& path, std::string* error);
+
+// Reads a PNG as RGBA8 (any PNG colour type is converted). On failure returns nullopt and
+// sets *error (if given) to "<path>: <reason>".
+std::optional<Image> readPng(const std::string& path, std::string* error);
+
+}  // namespace facsrig
