@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "api.hpp"
+#include "support/openfacs_messages.hpp"
 #include "rig_profile.hpp"
 #include "rig_runtime.hpp"
 
@@ -18,16 +19,10 @@
 
 using namespace facsrig;
 
-namespace {
-const char* kSurprise =
-    R"({"AU1": 3, "AU2": 3, "AU4": 0, "AU5": 3, "AU6": 0, "AU7": 0, "AU9": 0, "AU10": 0, "AU12": 0, "AU14": 0, )"
-    R"("AU15": 0, "AU17": 0, "AU20": 0, "AU23": 0, "AU25": 0, "AU26": 3, "AU28": 0, "AU45": 0, "Speed": 0.05})";
-}
-
 static void BM_ApiOpenFacsDatagram(benchmark::State& state) {
   AuController c;
   Api api(c);
-  for (auto _ : state) benchmark::DoNotOptimize(api.handle(kSurprise));
+  for (auto _ : state) benchmark::DoNotOptimize(api.handle(test::kOpenFacsSurprise));
   state.SetItemsProcessed(state.iterations());
   state.SetLabel("datagrams parsed+applied");
 }
@@ -55,7 +50,7 @@ BENCHMARK(BM_ApiRejectGarbage);
 static void BM_EngineTickIdleOn(benchmark::State& state) {
   AuController c(ControllerConfig{60, 1, 0.1});
   Api api(c);
-  api.handle(kSurprise);
+  api.handle(test::kOpenFacsSurprise);
   for (auto _ : state) c.tick();
   state.SetItemsProcessed(state.iterations());
   state.SetLabel("ticks (all channels, idle on)");
@@ -76,7 +71,7 @@ static void BM_EngineTickSnapshotEvaluate(benchmark::State& state) {
   const RigProfile& p = std::get<RigProfile>(parsed);
   AuController c(ControllerConfig{60, 1, 0.1});
   Api api(c);
-  api.handle(kSurprise);
+  api.handle(test::kOpenFacsSurprise);
   FaceState s;
   RigPose pose;
   for (auto _ : state) {
@@ -107,11 +102,11 @@ static void BM_UdpLoopbackOpenFacs(benchmark::State& state) {
   to.sin_family = AF_INET;
   to.sin_port = htons(rig.port());
   to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const std::size_t len = std::strlen(kSurprise);
+  const std::size_t len = std::strlen(test::kOpenFacsSurprise);
   std::uint64_t sent = 0;
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
-    ::sendto(fd, kSurprise, len, 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+    ::sendto(fd, test::kOpenFacsSurprise, len, 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
     ++sent;
   }
   // Let the rig drain what was queued.

@@ -4,6 +4,7 @@ include(GoogleTest)
 function(facsrig_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE FACSRIG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}"
                                              FACSRIG_BINARY="$<TARGET_FILE:facsrig>")

@@ -108,6 +108,29 @@ class ProfileParser {
     }
   }
 
+  // Walks an array of {"node": ..., ...} objects, checking keys and the node name.
+  template <class Fn>
+  void forEachNodeEntry(const json& val, const std::string& p, std::initializer_list<const char*> keys, Fn fn) {
+    if (!val.is_array()) throw ProfileError{p, "must be an array"};
+    for (std::size_t k = 0; k < val.size(); ++k) {
+      const std::string q = p + "/" + std::to_string(k);
+      const json& r = requireObject(val[k], q);
+      for (const auto& [rk, _] : r.items()) {
+        if (std::find_if(keys.begin(), keys.end(), [&](const char* key) { return rk == key; }) == keys.end()) {
+          std::string expected;
+          for (const char* key : keys) expected += std::string(expected.empty() ? "" : ", ") + key;
+          throw ProfileError{jsonPath(q, rk), "unknown key (expected " + expected + ")"};
+        }
+      }
+      if (!r.contains("node")) throw ProfileError{q, "missing \"node\""};
+      if (!r["node"].is_string() || r["node"].get_ref<const std::string&>().empty())
+        throw ProfileError{q + "/node", "must be a node name"};
+      const std::string name = r["node"].get<std::string>();
+      node(name, q + "/node");
+      fn(r, q, name);
+    }
+  }
+
   ChannelMapping mapping(const json& v, const std::string& path, bool idle) {
     requireObject(v, path);
     ChannelMapping m;
@@ -123,49 +146,24 @@ class ProfileParser {
       } else if (key == "curve" && !idle) {
         m.curve = parseCurve(val, p);
       } else if (key == "rotate") {
-        if (!val.is_array()) throw ProfileError{p, "must be an array"};
-        for (std::size_t k = 0; k < val.size(); ++k) {
-          const std::string q = p + "/" + std::to_string(k);
-          const json& r = requireObject(val[k], q);
+        forEachNodeEntry(val, p, {"node", "axis", "degrees"}, [&](const json& r, const std::string& q, const std::string& node) {
           NodeRotation rot;
-          for (const auto& [rk, rv] : r.items()) {
-            if (rk == "node") {
-              if (!rv.is_string() || rv.get_ref<const std::string&>().empty()) throw ProfileError{q + "/node", "must be a node name"};
-              rot.node = rv.get<std::string>();
-            } else if (rk == "axis") {
-              rot.axis = vec3(rv, q + "/axis");
-              if (glm::length(rot.axis) < 1e-6f) throw ProfileError{q + "/axis", "must not be zero"};
-              rot.axis = glm::normalize(rot.axis);
-            } else if (rk == "degrees") {
-              rot.degrees = finiteNumber(rv, q + "/degrees");
-            } else {
-              throw ProfileError{jsonPath(q, rk), "unknown key (expected node, axis, degrees)"};
-            }
+          rot.node = node;
+          if (r.contains("axis")) {
+            rot.axis = vec3(r["axis"], q + "/axis");
+            if (glm::length(rot.axis) < 1e-6f) throw ProfileError{q + "/axis", "must not be zero"};
+            rot.axis = glm::normalize(rot.axis);
           }
-          if (rot.node.empty()) throw ProfileError{q, "missing \"node\""};
-          node(rot.node, q + "/node");
+          if (r.contains("degrees")) rot.degrees = finiteNumber(r["degrees"], q + "/degrees");
           m.rotate.push_back(rot);
-        }
+        });
       } else if (key == "translate") {
-        if (!val.is_array()) throw ProfileError{p, "must be an array"};
-        for (std::size_t k = 0; k < val.size(); ++k) {
-          const std::string q = p + "/" + std::to_string(k);
-          const json& r = requireObject(val[k], q);
+        forEachNodeEntry(val, p, {"node", "offset"}, [&](const json& r, const std::string& q, const std::string& node) {
           NodeTranslation tr;
-          for (const auto& [rk, rv] : r.items()) {
-            if (rk == "node") {
-              if (!rv.is_string() || rv.get_ref<const std::string&>().empty()) throw ProfileError{q + "/node", "must be a node name"};
-              tr.node = rv.get<std::string>();
-            } else if (rk == "offset") {
-              tr.offset = vec3(rv, q + "/offset");
-            } else {
-              throw ProfileError{jsonPath(q, rk), "unknown key (expected node, offset)"};
-            }
-          }
-          if (tr.node.empty()) throw ProfileError{q, "missing \"node\""};
-          node(tr.node, q + "/node");
+          tr.node = node;
+          if (r.contains("offset")) tr.offset = vec3(r["offset"], q + "/offset");
           m.translate.push_back(tr);
-        }
+        });
       } else {
         throw ProfileError{p, idle ? "unknown key (expected targets, negative, center, rotate, translate)"
                                    : "unknown key (expected targets, rotate, translate, curve)"};

@@ -112,12 +112,11 @@ std::size_t UdpServer::poll(const Handler& handler, std::size_t budget) {
     }
     ++handled;
     ++received_;
-    std::string_view datagram(buffer_.data(), std::min<std::size_t>(std::size_t(n), buffer_.size()));
+    // MSG_TRUNC reports the real length: a datagram larger than the buffer is
+    // passed as a full buffer (one byte over the API's limit) so it is refused.
     if (std::size_t(n) > buffer_.size()) ++truncated_;
-    // An oversize datagram is passed whole-length-marked so the API refuses it.
-    std::optional<std::string> reply =
-        std::size_t(n) >= buffer_.size() ? handler(std::string_view(buffer_.data(), buffer_.size()))
-                                         : handler(datagram);
+    const std::size_t len = std::min<std::size_t>(std::size_t(n), buffer_.size());
+    std::optional<std::string> reply = handler(std::string_view(buffer_.data(), len));
     if (reply) {
       if (::sendto(fd_, reply->data(), reply->size(), MSG_DONTWAIT,
                    reinterpret_cast<sockaddr*>(&from), fromLen) < 0)

@@ -1,4 +1,5 @@
 #include "api.hpp"
+#include "support/openfacs_messages.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,11 +7,6 @@ using namespace facsrig;
 using nlohmann::json;
 
 namespace {
-
-// The datagram OpenFACS's Python client sends for surprise (json.dumps spacing).
-const char* kSurprise =
-    R"({"AU1": 3, "AU2": 3, "AU4": 0, "AU5": 3, "AU6": 0, "AU7": 0, "AU9": 0, "AU10": 0, "AU12": 0, "AU14": 0, )"
-    R"("AU15": 0, "AU17": 0, "AU20": 0, "AU23": 0, "AU25": 0, "AU26": 3, "AU28": 0, "AU45": 0, "Speed": 0.05})";
 
 struct ApiFixture : ::testing::Test {
   AuController controller{ControllerConfig{60, 1, 0.1}};
@@ -38,7 +34,7 @@ struct ApiFixture : ::testing::Test {
 
 TEST_F(ApiFixture, OpenFacsDatagramReplacesTheExpressionWithoutReply) {
   api.handle(R"({"cmd":"set","aus":{"AU12":4,"AU45":2},"speed":1})");
-  EXPECT_FALSE(api.handle(kSurprise));
+  EXPECT_FALSE(api.handle(test::kOpenFacsSurprise));
   for (const char* au : {"AU1L", "AU1R", "AU2L", "AU2R", "AU5L", "AU5R", "AU26"}) EXPECT_EQ(target(au), 3.0) << au;
   EXPECT_EQ(target("AU12L"), 0.0);
   EXPECT_EQ(target("AU45"), 0.0);

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "rig_runtime.hpp"
+#include "support/openfacs_messages.hpp"
 #include "udp_client.hpp"
 
 using namespace facsrig;
@@ -13,9 +14,6 @@ using nlohmann::json;
 
 namespace {
 
-const char* kSurprise =
-    R"({"AU1": 3, "AU2": 3, "AU4": 0, "AU5": 3, "AU6": 0, "AU7": 0, "AU9": 0, "AU10": 0, "AU12": 0, "AU14": 0, )"
-    R"("AU15": 0, "AU17": 0, "AU20": 0, "AU23": 0, "AU25": 0, "AU26": 3, "AU28": 0, "AU45": 0, "Speed": 0.05})";
 
 struct UdpFixture : ::testing::Test {
   std::unique_ptr<RigRuntime> rig;
@@ -60,7 +58,7 @@ struct UdpFixture : ::testing::Test {
 TEST_F(UdpFixture, OpenFacsSurpriseSetsTargetsAndFollowsDynamics) {
   ASSERT_EQ(request(R"({"cmd":"set","aus":{"AU12":4,"AU45":2},"speed":1})")["ok"], true);
   ASSERT_EQ(waitFor([](const json& r) { return r["current"].contains("AU12L"); })["current"]["AU12L"], 4.0);
-  ASSERT_TRUE(client->send(kSurprise));
+  ASSERT_TRUE(client->send(test::kOpenFacsSurprise));
   EXPECT_FALSE(client->receive(200)) << "OpenFACS messages get no reply";
 
   // The message is applied between two ticks; each later tick covers 5 % of
