@@ -29,10 +29,12 @@ void Api::addCommand(const std::string& name, std::vector<std::string> keys, Han
   commands_[name] = Command{std::move(keys), std::move(handler)};
 }
 
-std::vector<AuValue> Api::parseAus(const json& aus, const std::string& path) {
+std::vector<AuValue> Api::parseAus(const json& aus, const std::string& path, bool (*skip)(std::string_view)) {
   if (!aus.is_object()) throw ApiError(path + ": must be an object of AU intensities");
   std::vector<AuValue> out;
+  out.reserve(aus.size() + 8);
   for (const auto& [key, value] : aus.items()) {
+    if (skip && skip(key)) continue;
     const std::string p = jsonPath(path, key);
     auto ids = resolveAuKey(key);
     if (!ids) throw ApiError(p + ": unknown AU \"" + clip(key, 24) + "\"");
@@ -131,12 +133,9 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
   try {
     TargetRequest r;
     r.merge = false;  // OpenFACS: an AU not named is 0
-    json aus = json::object();
-    for (const auto& [key, value] : msg.items()) {
+    for (const auto& [key, value] : msg.items())
       if (isSpeedKey(key)) r.speed = parseSpeed(value, jsonPath("", key));
-      else aus[key] = value;
-    }
-    r.values = parseAus(aus, "");
+    r.values = parseAus(msg, "", [](std::string_view k) { return isSpeedKey(k); });
     if (auto err = controller_.check(r); !err.empty()) throw ApiError(err);
     controller_.apply(r);
     ++stats_.legacyApplied;

@@ -57,7 +57,9 @@ class Api {
 
   // Helpers for command handlers (throw ApiError with the JSON path).
   // {"AU12": 3, "AU6L": "B"} -> channel values.
-  static std::vector<AuValue> parseAus(const nlohmann::json& aus, const std::string& path);
+  // `skip` names keys that are not AUs (OpenFACS's "Speed").
+  static std::vector<AuValue> parseAus(const nlohmann::json& aus, const std::string& path,
+                                       bool (*skip)(std::string_view key) = nullptr);
   static double parseSpeed(const nlohmann::json& v, const std::string& path);
   static bool parseBool(const nlohmann::json& v, const std::string& path);
   // Every channel (or only non-zero ones) with values rounded for the wire.

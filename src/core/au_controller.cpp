@@ -46,7 +46,8 @@ bool AuController::apply(const TargetRequest& r) {
   if (!check(r).empty()) return false;
   if (frozen_) return true;  // accepted, but the face holds
   const double speed = r.speed.value_or(config_.defaultSpeed);
-  std::vector<bool> named(channelCount(), false);
+  std::vector<bool>& named = namedScratch_;
+  named.assign(channelCount(), false);
   for (const AuValue& v : r.values) {
     named[v.channel] = true;
     setTarget(v.channel, v.value, speed, r.source, r.envelope);

@@ -128,6 +128,7 @@ class AuController {
   ControllerConfig config_;
   std::vector<ChannelState> state_;
   std::vector<bool> supported_;
+  std::vector<bool> namedScratch_;  // reused by apply() to avoid an allocation per request
   IdleMotion idle_;
   std::uint64_t tick_ = 0;
   bool frozen_ = false;
