@@ -1,6 +1,7 @@
 #include "head.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <set>
@@ -96,6 +97,42 @@ void addProxy(Surf& s, const HeadInput& in, const Proxy& p, const std::string& f
     }
     s.lowerTeeth.push_back(lower);
   }
+  if (lowerGroup) {
+    // Lower or upper teeth per connected piece (each tooth), by its centre against the
+    // midpoint of MakeHuman's upper and lower teeth helpers.
+    std::vector<int> comp(pos.size());
+    for (std::size_t i = 0; i < comp.size(); ++i) comp[i] = static_cast<int>(i);
+    std::function<int(int)> root = [&](int x) { return comp[x] == x ? x : comp[x] = root(comp[x]); };
+    for (const Quad& q : p.faces)
+      for (int c = 1; c < 4; ++c) comp[root(q.v[c])] = root(q.v[0]);
+    // Score: share of a vertex's reference vertices on MakeHuman's lower-teeth helper;
+    // each tooth by its mean, the gums (one large piece) per vertex.
+    std::vector<float> score(pos.size());
+    for (std::size_t i = 0; i < pos.size(); ++i)
+      for (int k = 0; k < 3; ++k) score[i] += lowerGroup->count(p.ref[i][k]) ? 1.0f / 3.0f : 0.0f;
+    // Each tooth is one piece, the gums one large piece. Teeth split into the lower and
+    // upper halves of their centres (sorted by height); gum vertices by that height.
+    std::map<int, std::pair<float, int>> piece;
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+      auto& c = piece[root(static_cast<int>(i))];
+      c.first += pos[i].y;
+      c.second += 1;
+    }
+    std::vector<float> centres;
+    for (auto& [r, c] : piece)
+      if (c.second <= 400) centres.push_back(c.first / float(c.second));
+    if (centres.size() < 2) throw InputError(file + ": /faces: expected separate teeth");
+    std::sort(centres.begin(), centres.end());
+    const std::size_t half = centres.size() / 2;
+    const float split = 0.5f * (centres[half - 1] + centres[half]);
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+      auto& c = piece[root(static_cast<int>(i))];
+      const float y = c.second > 400 ? pos[i].y : c.first / float(c.second);
+      const int lower = y < split ? 1 : 0;
+      s.lowerTeeth[v0 + i] = lower;
+      s.W[v0 + i] = Weights{{lower ? jawBone : headBone, 1.0f}};
+    }
+  }
   for (const glm::vec2& u : p.uv) s.UV.push_back(u);
   for (const Quad& q : p.faces) {
     Surf::Face f;
@@ -182,7 +219,7 @@ Head buildHead(const HeadInput& in) {
   // Eyelashes: MakeHuman's helper strips, their own copies of the vertices.
   {
     std::fill(map.begin(), map.end(), -1);
-    for (const char* g : {"helper-l-eyelashes-1", "helper-l-eyelashes-2", "helper-r-eyelashes-1", "helper-r-eyelashes-2"}) {
+    for (const char* g : {"helper-l-eyelashes-2", "helper-r-eyelashes-2"}) {  // upper lashes
       const int gi = groupIndex(m, g);
       for (const Quad& q : m.faces) {
         if (q.material != gi) continue;
@@ -194,6 +231,22 @@ Head buildHead(const HeadInput& in) {
         f.part = kLashes;
         s.F.push_back(f);
       }
+    }
+  }
+  // The helper strips are solid cards: shorten them to 45 % toward the nearest lid vertex.
+  {
+    std::vector<int> lidSkin;
+    for (std::size_t v = 0; v < s.P.size(); ++v)
+      if (s.vpart[v] == kSkin && std::abs(s.P[v].y - 7.28f) < 0.35f && s.P[v].z > 1.2f) lidSkin.push_back(static_cast<int>(v));
+    for (std::size_t v = 0; v < s.P.size(); ++v) {
+      if (s.vpart[v] != kLashes) continue;
+      int best = -1;
+      float bd = 1e9f;
+      for (int u : lidSkin) {
+        float d = glm::length(s.P[u] - s.P[v]);
+        if (d < bd) { bd = d; best = u; }
+      }
+      if (best >= 0) s.P[v] = s.P[best] + 0.45f * (s.P[v] - s.P[best]);
     }
   }
   const std::set<int> lowerGroup = groupVerts(m, "helper-lower-teeth");

@@ -1,6 +1,7 @@
 #include "rig.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -206,7 +207,9 @@ Field lids(Ctx& c, float fu, float fl, float meetFrac = 0.22f) {
     float up = c.margin[si].at(c.margin[si].up, az), lo = c.margin[si].at(c.margin[si].lo, az);
     float meet = lo + meetFrac * (up - lo);
     float gu = smoothstep(0.02f, 0.75f, wu[v]), gl = smoothstep(0.02f, 0.75f, wl[v]);
-    float del = -gu * fu * (up - meet) + gl * fl * (meet - lo);
+    // A small overlap (0.06 rad, under 1 mm) where the lids meet, so no sliver stays open.
+    const float ov = 0.03f;
+    float del = -gu * fu * (up - meet + ov) + gl * fl * (meet - lo + ov);
     if (del != 0.0f) d[v] = closeOnSphere(p, eye, del) - p;
   }
   return d;
@@ -422,7 +425,7 @@ Field au11(Ctx& c) {
 }
 
 Field au12(Ctx& c) {  // lip corner puller: up, out and back
-  Field d = corner(c, glm::vec3(3.2f, 4.5f, -2.2f), 0.18f, 0.16f, 0.4f);
+  Field d = corner(c, glm::vec3(3.8f, 6.0f, -2.6f), 0.2f, 0.17f, 0.4f);
   add(d, blob(c, c.m(c.L.cheek + glm::vec3(0.0f, -0.15f, 0.0f)), glm::vec3(0.22f, 0.2f, 0.4f), glm::vec3(0.0f, 1.5f, 0.0f)));
   add(d, bulge(c, c.m(c.L.cheek + glm::vec3(-0.05f, -0.18f, 0.0f)), glm::vec3(0.16f, 0.12f, 0.3f), 0.9f));
   return d;
@@ -615,6 +618,33 @@ std::vector<std::string> targetNames() {
   return out;
 }
 
+std::vector<int> mirrorMap(const std::vector<glm::vec3>& P, float tol) {
+  // Grid of cells `tol` wide; a vertex's twin is the nearest vertex to (-x, y, z) within tol.
+  std::map<std::array<long, 3>, std::vector<int>> grid;
+  auto cell = [&](const glm::vec3& p) {
+    return std::array<long, 3>{std::lround(std::floor(p.x / tol)), std::lround(std::floor(p.y / tol)),
+                               std::lround(std::floor(p.z / tol))};
+  };
+  for (std::size_t i = 0; i < P.size(); ++i) grid[cell(P[i])].push_back(static_cast<int>(i));
+  std::vector<int> out(P.size(), -1);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    glm::vec3 q(-P[i].x, P[i].y, P[i].z);
+    auto c = cell(q);
+    float best = tol;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (int j : it->second) {
+            float d = glm::length(P[j] - q);
+            if (d < best) { best = d; out[i] = j; }
+          }
+        }
+  }
+  return out;
+}
+
 std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& heads) {
   Ctx c;
   c.h = &h;
@@ -623,6 +653,13 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& he
   c.heads = heads;
   c.L = findLandmarks(h);
   computeMargins(c);
+  const std::vector<int> mir = mirrorMap(h.surf.P, 0.003f);
+  auto symmetrise = [&](Field& f) {
+    Field g = f;
+    for (std::size_t v = 0; v < f.size(); ++v)
+      if (mir[v] >= 0) g[v] = 0.5f * (f[v] + glm::vec3(-f[mir[v]].x, f[mir[v]].y, f[mir[v]].z));
+    f = g;
+  };
   std::vector<Target> out;
   for (const Def& d : defs()) {
     if (d.lateral) {
@@ -631,6 +668,11 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& he
         out.push_back({std::string(d.name) + (s > 0 ? "_L" : "_R"), d.fn(c)});
       }
       c.side = 1;
+      // Exact mirror twins: R takes the mirrored L delta wherever a vertex has a twin.
+      Field& L = out[out.size() - 2].d;
+      Field& R = out.back().d;
+      for (std::size_t v = 0; v < L.size(); ++v)
+        if (mir[v] >= 0) R[mir[v]] = glm::vec3(-L[v].x, L[v].y, L[v].z);
     } else if (std::string(d.name) == "AU45") {
       Field f = zero(c);
       for (int s : {1, -1}) {
@@ -650,6 +692,7 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& he
     } else {
       out.push_back({d.name, d.fn(c)});
     }
+    if (!d.lateral) symmetrise(out.back().d);
   }
   return out;
 }

@@ -41,6 +41,8 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& jo
 std::vector<std::string> targetNames();
 
 // Helpers, exposed for tests.
+// Index of each vertex's mirror twin (x -> -x) within tol, or -1.
+std::vector<int> mirrorMap(const std::vector<glm::vec3>& P, float tol);
 float smoothstep(float e0, float e1, float x);
 glm::vec3 closeOnSphere(const glm::vec3& p, const glm::vec3& centre, float dElevation);
 
