@@ -252,14 +252,20 @@ bool rayTri(const glm::vec3& o, const glm::vec3& dir, const glm::vec3& a, const 
 }
 
 // Count rays from the front that reach an eyeball before the lids, over each eye's opening.
-int visibleEyeRays(const Face& f, const std::vector<glm::vec3>& p) {
+int visibleEyeRays(const Face& f, const std::vector<glm::vec3>& p, std::string* where = nullptr) {
   int visible = 0;
   for (const char* eye : {"eye_L", "eye_R"}) {
     const glm::vec3 c = f.nodeT(eye);
     float r = 0;
-    for (const auto& mesh : f.m.meshes)
-      if (mesh.name == eye)
-        for (const glm::vec3& q : f.readVec3(mesh.primitives[0].attributes.at("POSITION"))) r = std::max(r, glm::length(q));
+    std::vector<glm::vec3> eyeTri;  // the eyeball's own triangles (ball and cornea), head frame
+    for (const auto& mesh : f.m.meshes) {
+      if (mesh.name != eye) continue;
+      for (const auto& prim : mesh.primitives) {
+        auto ep = f.readVec3(prim.attributes.at("POSITION"));
+        for (const glm::vec3& q : ep) r = std::max(r, glm::length(q));
+        for (unsigned i : f.readIndices(prim.indices)) eyeTri.push_back(c + ep[i]);
+      }
+    }
     std::vector<unsigned> tri;
     for (const char* mat : {"skin", "lashes", "brows"}) {
       auto it = f.prim.find(mat);
@@ -272,17 +278,21 @@ int visibleEyeRays(const Face& f, const std::vector<glm::vec3>& p) {
     for (float dx = -0.9f * r; dx <= 0.9f * r; dx += 0.04f * r)
       for (float dy = -0.7f * r; dy <= 0.7f * r; dy += 0.03f * r) {
         glm::vec3 o(c.x + dx, c.y + dy, c.z + 1.0f), dir(0, 0, -1);
-        // Sphere hit.
-        glm::vec3 oc = o - c;
-        float b = glm::dot(oc, dir), cc = glm::dot(oc, oc) - r * r * 0.97f * 0.97f, disc = b * b - cc;
-        if (disc < 0) continue;
-        float tEye = -b - std::sqrt(disc);
+        float tEye = 1e9f;
+        for (std::size_t i = 0; i + 2 < eyeTri.size(); i += 3) {
+          float t;
+          if (rayTri(o, dir, eyeTri[i], eyeTri[i + 1], eyeTri[i + 2], t)) tEye = std::min(tEye, t);
+        }
+        if (tEye > 1e8f) continue;
         bool blocked = false;
         for (std::size_t i = 0; i + 2 < near.size() && !blocked; i += 3) {
           float t;
           if (rayTri(o, dir, p[near[i]], p[near[i + 1]], p[near[i + 2]], t) && t < tEye) blocked = true;
         }
-        if (!blocked) ++visible;
+        if (!blocked) {
+          ++visible;
+          if (where) *where += std::string(eye) + " at (" + std::to_string(dx * 1000) + ", " + std::to_string(dy * 1000) + ") mm; ";
+        }
       }
   }
   return visible;
@@ -292,7 +302,8 @@ int visibleEyeRays(const Face& f, const std::vector<glm::vec3>& p) {
 TEST(FaceAsset, BlinkClosesTheLidsWithoutAGap) {
   const Face& f = face();
   EXPECT_GT(visibleEyeRays(f, f.pos), 100) << "neutral eyes should be open";
-  EXPECT_EQ(visibleEyeRays(f, f.posed({{"AU45", 1.0f}})), 0);
+  std::string where;
+  EXPECT_EQ(visibleEyeRays(f, f.posed({{"AU45", 1.0f}}), &where), 0) << where;
   EXPECT_EQ(visibleEyeRays(f, f.posed({{"AU43_L", 1.0f}, {"AU43_R", 1.0f}})), 0);
   // Half a blink leaves part of the eye visible.
   EXPECT_GT(visibleEyeRays(f, f.posed({{"AU45", 0.4f}})), 0);

@@ -135,6 +135,11 @@ void addProxy(Surf& s, const HeadInput& in, const Proxy& p, const std::string& f
   }
   for (const glm::vec2& u : p.uv) s.UV.push_back(u);
   for (const Quad& q : p.faces) {
+    // Gum faces joining the upper and the lower jaw would stretch open with the jaw.
+    if (lowerGroup && (s.lowerTeeth[v0 + q.v[0]] != s.lowerTeeth[v0 + q.v[1]] ||
+                       s.lowerTeeth[v0 + q.v[0]] != s.lowerTeeth[v0 + q.v[2]] ||
+                       s.lowerTeeth[v0 + q.v[0]] != s.lowerTeeth[v0 + q.v[3]]))
+      continue;
     Surf::Face f;
     for (int c = 0; c < 4; ++c) {
       f.v[c] = v0 + q.v[c];
@@ -142,6 +147,91 @@ void addProxy(Surf& s, const HeadInput& in, const Proxy& p, const std::string& f
     }
     f.part = part;
     s.F.push_back(f);
+  }
+}
+
+void addLashes(Head& h, const BaseMesh& m) {
+  Surf& s = h.surf;
+  const glm::vec3 eye = jointPos(m, "eye.L____head");
+  const int lid = h.bones.find("orbicularis03.L");
+  auto wOf = [&](int v) {
+    float w = 0;
+    for (auto& [b, x] : s.W[v])
+      if (b == lid) w += x;
+    return w;
+  };
+  const float kPiF = 3.14159265f;
+  // Margin: per 3-degree azimuth bin the upper-lid vertex of lowest elevation.
+  std::vector<int> roots;
+  for (int a = -48; a <= 54; a += 3) {
+    const float az = a * kPiF / 180.0f;
+    int best = -1;
+    float bestEl = 1e9f;
+    for (std::size_t v = 0; v < s.P.size(); ++v) {
+      if (s.vpart[v] != kSkin || wOf(static_cast<int>(v)) < 0.5f) continue;
+      glm::vec3 d = s.P[v] - eye;
+      float r = glm::length(d);
+      if (d.z <= 0 || r > 0.22f) continue;
+      float vaz = std::atan2(d.x, d.z), el = std::asin(d.y / r);
+      if (std::abs(vaz - az) > 2.0f * kPiF / 180.0f) continue;
+      if (el < bestEl) { bestEl = el; best = static_cast<int>(v); }
+    }
+    if (best >= 0 && (roots.empty() || roots.back() != best)) roots.push_back(best);
+  }
+  if (roots.size() < 4) throw InputError("base mesh: could not find the upper eyelid margin for the lashes");
+  struct Strand { glm::vec3 p[4]; glm::vec3 side; Weights w; };
+  std::vector<Strand> strands;
+  for (std::size_t i = 0; i + 1 < roots.size(); ++i)
+    for (int k = 0; k < 4; ++k) {
+      const float f = k / 4.0f;
+      glm::vec3 p0 = glm::mix(s.P[roots[i]], s.P[roots[i + 1]], f);
+      glm::vec3 radial = glm::normalize(p0 - eye);
+      glm::vec3 along = glm::normalize(s.P[roots[i + 1]] - s.P[roots[i]]);
+      const float t = float(i + f) / float(roots.size() - 1);  // 0 nasal ... 1 temporal
+      const float len = 0.035f + 0.03f * std::sin(kPiF * std::min(1.0f, t * 1.15f));
+      glm::vec3 dir = glm::normalize(radial * 0.7f + glm::vec3(0.0f, 0.35f, 0.6f) + glm::vec3(0.3f * (t - 0.4f), 0.0f, 0.0f));
+      const float jitter = (static_cast<int>((i * 7 + static_cast<std::size_t>(k) * 3) % 5) - 2) * 0.004f;
+      Strand st;
+      for (int j = 0; j < 4; ++j) {
+        float u = j / 3.0f;
+        st.p[j] = p0 + radial * 0.003f + len * (u * dir + u * u * glm::vec3(0.0f, 0.45f + jitter * 10.0f, -0.2f));
+      }
+      st.side = along;
+      st.w = mix({{&s.W[roots[i]], 1.0f - f}, {&s.W[roots[i + 1]], f}});
+      strands.push_back(st);
+    }
+  const int uv = static_cast<int>(s.UV.size());
+  s.UV.push_back(glm::vec2(0.0f));
+  for (int side : {1, -1}) {
+    for (const Strand& st : strands) {
+      const int v0 = static_cast<int>(s.P.size());
+      for (int j = 0; j < 4; ++j) {
+        const float half = 0.0017f * (1.0f - 0.8f * j / 3.0f);
+        for (int e : {-1, 1}) {
+          glm::vec3 p = st.p[j] + st.side * (half * e);
+          p.x *= side;
+          s.P.push_back(p);
+          Weights w = st.w;
+          if (side < 0)  // the right lid's bones
+            for (auto& [b, x] : w) {
+              std::string n = h.bones.names[b];
+              if (n.size() > 2 && n.compare(n.size() - 2, 2, ".L") == 0) b = h.bones.find(n.substr(0, n.size() - 2) + ".R");
+            }
+          std::sort(w.begin(), w.end());
+          s.W.push_back(w);
+          s.vpart.push_back(kLashes);
+          s.lowerTeeth.push_back(0);
+        }
+      }
+      for (int j = 0; j < 3; ++j) {
+        Surf::Face f;
+        int a = v0 + 2 * j, b = a + 1, c = a + 3, d = a + 2;
+        f.v = side > 0 ? std::array<int, 4>{a, b, c, d} : std::array<int, 4>{b, a, d, c};
+        f.uv = {uv, uv, uv, uv};
+        f.part = kLashes;
+        s.F.push_back(f);
+      }
+    }
   }
 }
 
@@ -216,39 +306,9 @@ Head buildHead(const HeadInput& in) {
     h.neckCutY = ymin;
   }
 
-  // Eyelashes: MakeHuman's helper strips, their own copies of the vertices.
-  {
-    std::fill(map.begin(), map.end(), -1);
-    for (const char* g : {"helper-l-eyelashes-2", "helper-r-eyelashes-2"}) {  // upper lashes
-      const int gi = groupIndex(m, g);
-      for (const Quad& q : m.faces) {
-        if (q.material != gi) continue;
-        Surf::Face f;
-        for (int c = 0; c < 4; ++c) {
-          f.v[c] = addVert(q.v[c], kLashes);
-          f.uv[c] = addUv(q.uv[c]);
-        }
-        f.part = kLashes;
-        s.F.push_back(f);
-      }
-    }
-  }
-  // The helper strips are solid cards: shorten them to 45 % toward the nearest lid vertex.
-  {
-    std::vector<int> lidSkin;
-    for (std::size_t v = 0; v < s.P.size(); ++v)
-      if (s.vpart[v] == kSkin && std::abs(s.P[v].y - 7.28f) < 0.35f && s.P[v].z > 1.2f) lidSkin.push_back(static_cast<int>(v));
-    for (std::size_t v = 0; v < s.P.size(); ++v) {
-      if (s.vpart[v] != kLashes) continue;
-      int best = -1;
-      float bd = 1e9f;
-      for (int u : lidSkin) {
-        float d = glm::length(s.P[u] - s.P[v]);
-        if (d < bd) { bd = d; best = u; }
-      }
-      if (best >= 0) s.P[v] = s.P[best] + 0.45f * (s.P[v] - s.P[best]);
-    }
-  }
+  // Eyelashes: strands grown from the upper lid margin (the package has no eyelash proxy;
+  // MakeHuman's eyelash helpers are solid strips). Built for the left eye, mirrored.
+  addLashes(h, m);
   const std::set<int> lowerGroup = groupVerts(m, "helper-lower-teeth");
   addProxy(s, in, in.teeth, in.teethFile, kTeeth, &lowerGroup, jawBone, headBone);
   addProxy(s, in, in.tongue, in.tongueFile, kTongue, nullptr, jawBone, headBone);
@@ -278,10 +338,11 @@ Head buildHead(const HeadInput& in) {
         for (int c = 0; c < 4; ++c) {
           if (remap[q.v[c]] < 0) throw InputError(in.eyesFile + ": /faces: a face spans both eyes");
           v[c] = static_cast<unsigned>(remap[q.v[c]]);
-          outer = outer && rad[v[c]] > 0.5f * rmax;
+          outer = outer && rad[v[c]] > 0.865f * rmax;
         }
-        (void)outer;
-        std::vector<unsigned>& dst = e->ball;
+        // HighPolyEyes has two layers: the ball (sclera, iris) and a slightly larger outer
+        // shell bulging over the iris: the cornea.
+        std::vector<unsigned>& dst = outer ? e->cornea : e->ball;
         dst.insert(dst.end(), {v[0], v[1], v[2]});
         if (q.v[2] != q.v[3]) dst.insert(dst.end(), {v[0], v[2], v[3]});
       }

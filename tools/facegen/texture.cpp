@@ -68,10 +68,36 @@ float browMask(const glm::vec3& p) {
   if (x < 0.08f || x > 0.68f || p.z < 0.9f) return 0.0f;
   float t = (x - 0.10f) / 0.55f;
   float centre = 7.50f + 0.07f * std::sin(std::clamp(t, 0.0f, 1.0f) * kPi * 0.9f) - 0.09f * std::max(0.0f, t - 0.6f);
-  float half = 0.065f * (1.0f - 0.55f * std::clamp(t, 0.0f, 1.0f)) + 0.012f;
+  float half = 0.046f * (1.0f - 0.65f * std::clamp(t, 0.0f, 1.0f)) + 0.01f;
   float dy = std::abs(p.y - centre) / half;
-  float ends = smoothstep(0.08f, 0.14f, x) * (1.0f - smoothstep(0.6f, 0.68f, x));
-  return (1.0f - smoothstep(0.7f, 1.0f, dy)) * ends;
+  float ends = smoothstep(0.09f, 0.15f, x) * (1.0f - smoothstep(0.56f, 0.67f, x));
+  return (1.0f - smoothstep(0.45f, 1.0f, dy)) * ends;
+}
+
+float browHair(const glm::vec3& p) {
+  // Hairs as short strokes: medial hairs point up, lateral ones outward (the brow's
+  // natural growth pattern). Two staggered layers of cells, one hair per cell or none.
+  const float ax = std::abs(p.x);
+  const float t = std::clamp((ax - 0.10f) / 0.55f, 0.0f, 1.0f);
+  const float ang = (75.0f - 62.0f * smoothstep(0.0f, 0.45f, t)) * kPi / 180.0f;
+  const glm::vec2 dir(std::cos(ang), std::sin(ang)), nrm(-dir.y, dir.x);
+  const glm::vec2 q(ax, p.y);
+  float best = 0;
+  for (int layer = 0; layer < 3; ++layer) {
+    const float len = 0.055f, gap = 0.0055f;
+    float u = glm::dot(q, dir), v = glm::dot(q, nrm) + layer * gap / 3.0f;
+    int iv = int(std::floor(v / gap));
+    float off = (hash3(iv, layer, 11) & 0xffff) / 65535.0f * len;
+    int iu = int(std::floor((u + off) / len));
+    float fu = (u + off) / len - iu, fv = v / gap - iv;
+    std::uint32_t hh = hash3(iu, iv, 31 + layer);
+    if ((hh & 0xff) > 200) continue;
+    float centre = 0.5f + 0.3f * (((hh >> 8) & 0xff) / 255.0f - 0.5f);
+    float w = 1.0f - smoothstep(0.12f, 0.32f, std::abs(fv - centre));
+    float taper = std::sin(kPi * std::clamp(fu, 0.0f, 1.0f));
+    best = std::max(best, w * std::sqrt(taper) * (0.75f + 0.25f * ((hh >> 16) & 0xff) / 255.0f));
+  }
+  return best;
 }
 
 float lipMask(const Head& h, int v) {
@@ -111,7 +137,7 @@ Image eyeImage(float eyeRadius) {
       float th = std::min(kPi, (rho / 0.5f) * (rho / 0.5f) * kPi);
       float ph = std::atan2(v, u);
       glm::vec3 c;
-      glm::vec3 sclera(0.93f, 0.90f, 0.86f);
+      glm::vec3 sclera(0.80f, 0.76f, 0.72f);
       sclera = mixc(sclera, glm::vec3(0.90f, 0.72f, 0.68f), smoothstep(0.9f, 1.6f, th));
       if (th < pupilTh) {
         c = glm::vec3(0.02f);
@@ -119,7 +145,7 @@ Image eyeImage(float eyeRadius) {
         float r = (th - pupilTh) / (irisTh - pupilTh);
         float fib = valueNoise(glm::vec3(std::cos(ph) * 9.0f, std::sin(ph) * 9.0f, r * 3.0f)) * 0.6f +
                     valueNoise(glm::vec3(ph * 20.0f, r * 2.0f, 0.5f)) * 0.4f;
-        glm::vec3 inner(0.52f, 0.36f, 0.16f), outer(0.28f, 0.38f, 0.42f);
+        glm::vec3 inner(0.42f, 0.28f, 0.11f), outer(0.20f, 0.25f, 0.21f);
         c = mixc(inner, outer, smoothstep(0.15f, 0.6f, r));
         c *= 0.7f + 0.6f * fib;
         c = mixc(c, glm::vec3(0.08f, 0.07f, 0.06f), smoothstep(0.82f, 1.0f, r));  // limbal ring
@@ -201,7 +227,7 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
   };
   // Skin colour (linear), with lips and brows.
   {
-    Image img{1024, 1024, 3, std::vector<unsigned char>(1024 * 1024 * 3, 0)};
+    Image img{2048, 2048, 3, std::vector<unsigned char>(2048 * 2048 * 3, 0)};
     bake(img, fl, [&](int part, const unsigned* t, glm::vec3 b) {
       glm::vec3 p = P(t, b);
       if (part == kCavity) return srgb(glm::vec3(0.12f, 0.035f, 0.035f));
@@ -224,10 +250,9 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
       // Eyebrows: short strokes along the brow direction.
       float bm = browMask(p);
       if (bm > 0) {
-        float ax = std::abs(p.x);
-        float stroke = valueNoise(glm::vec3(ax * 40.0f, p.y * 260.0f + ax * 80.0f, 1.0f));
-        float hair = smoothstep(0.35f, 0.75f, stroke) * (0.6f + 0.4f * valueNoise(p * 60.0f));
-        base = mixc(base, glm::vec3(0.06f, 0.04f, 0.03f), bm * (0.45f + 0.5f * hair));
+        float hair = browHair(p);
+        base = mixc(base, glm::vec3(0.36f, 0.25f, 0.19f), 0.3f * bm);
+        base = mixc(base, glm::vec3(0.05f, 0.033f, 0.024f), smoothstep(0.05f, 0.7f, bm) * hair);
       }
       return srgb(base);
     });

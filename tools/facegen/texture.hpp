@@ -35,6 +35,8 @@ float valueNoise(const glm::vec3& p);
 // Masks shared by the texture and the face classification (positions in decimetres).
 float browMask(const glm::vec3& p);
 float lipMask(const Head& h, int v);
+// Eyebrow hair coverage in [0, 1] (strokes), to be multiplied by browMask.
+float browHair(const glm::vec3& p);
 
 }  // namespace facegen
 
