@@ -35,6 +35,8 @@ set(FACSRIG_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(src/image)
 add_subdirectory(src/core)
+add_subdirectory(src/model)
+add_subdirectory(src/render)
 add_subdirectory(src/net)
 add_subdirectory(src/app)
 

@@ -6,9 +6,14 @@ add_library(facsrig_app STATIC
   rig_runtime.cpp
   cmd_run.cpp
   run_extensions.cpp
+  au_list.cpp
+  render_setup.cpp
+  cmd_render.cpp
+  cmd_inspect.cpp
+  cmd_bench.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)
+target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image CLI11::CLI11 Threads::Threads)
 target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}")
 
 add_executable(facsrig main.cpp)

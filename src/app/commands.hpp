@@ -18,4 +18,9 @@ struct CommandEntry {
 // The default job, with no subcommand: the live rig (engine + API).
 CommandRunner addRunCommand(CLI::App& app);
 
+// Subcommands (cmd_render.cpp, cmd_inspect.cpp, cmd_bench.cpp).
+CommandEntry addRenderCommand(CLI::App& app);
+CommandEntry addInspectCommand(CLI::App& app);
+CommandEntry addBenchCommand(CLI::App& app);
+
 }  // namespace facsrig

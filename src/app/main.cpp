@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   const facsrig::CommandRunner runRig = facsrig::addRunCommand(app);
   std::vector<facsrig::CommandEntry> subcommands;
   // Subcommands register here (render, inspect, devices, play, ...).
+  subcommands.push_back(facsrig::addRenderCommand(app));
+  subcommands.push_back(facsrig::addInspectCommand(app));
+  subcommands.push_back(facsrig::addBenchCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,139 @@
+// `facsrig bench`: headless frame rate of a model, so facsrig can be compared
+// with other renderers on the same file. Every frame reads the pixels back;
+// "morph" changes every morph target's weight every frame, "static" keeps
+// them all at 0. One line per configuration.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "au_list.hpp"
+#include "commands.hpp"
+#include "offscreen_renderer.hpp"
+#include "render_setup.hpp"
+#include "run_options.hpp"
+
+namespace facsrig {
+namespace {
+
+struct BenchSettings {
+  std::string model;
+  std::string profile;
+  std::vector<std::string> sizes;
+  std::vector<std::string> aa;
+  int frames = 300;
+  std::string camera = "front";
+};
+
+struct Result {
+  double fps = 0, blendMs = 0, uploadMs = 0;
+};
+
+Result run(render::OffscreenRenderer& r, bool morph, int frames) {
+  render::ModelPose pose = render::restPose(r.model());
+  Image image;
+  // Warm-up frames: shader variants, framebuffer creation, caches.
+  for (int f = 0; f < 5; ++f) r.renderPose(pose, image);
+  double blend = 0, upload = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int f = 0; f < frames; ++f) {
+    if (morph) {
+      for (std::size_t m = 0; m < pose.weights.size(); ++m)
+        for (std::size_t t = 0; t < pose.weights[m].size(); ++t)
+          pose.weights[m][t] = 0.5f + 0.45f * float(std::sin(0.07 * f + 0.9 * double(t)));
+    }
+    r.renderPose(pose, image);
+    blend += r.renderer().stats().blendMs;
+    upload += r.renderer().stats().uploadMs;
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {frames / s, blend / frames, upload / frames};
+}
+
+int runBench(BenchSettings& s) {
+  if (s.sizes.empty()) s.sizes = {"1280x720", "512x512"};
+  if (s.aa.empty()) s.aa = {"none", "fxaa"};
+  auto view = render::cameraViewByName(s.camera);
+  if (!view) {
+    std::cerr << "facsrig bench: --camera '" << s.camera << "': expected front, three-quarter or profile\n";
+    return 2;
+  }
+  std::vector<render::Antialiasing> modes;
+  for (const auto& a : s.aa) {
+    auto m = render::antialiasingByName(a);
+    if (!m) {
+      std::cerr << "facsrig bench: --aa '" << a << "': expected none, fxaa or msaa\n";
+      return 2;
+    }
+    modes.push_back(*m);
+  }
+  std::vector<std::pair<int, int>> sizes;
+  for (const auto& sz : s.sizes) {
+    int w = 0, h = 0;
+    std::string error;
+    if (!parseSize(sz, w, h, &error)) {
+      std::cerr << "facsrig bench: --size " << error << "\n";
+      return 2;
+    }
+    sizes.emplace_back(w, h);
+  }
+  auto loaded = loadCharacter(s.model, s.profile);
+  if (auto* e = std::get_if<std::string>(&loaded)) {
+    std::cerr << "facsrig bench: " << *e << "\n";
+    return 1;
+  }
+  auto& ch = std::get<LoadedCharacter>(loaded);
+  const std::string name = s.model.empty() ? defaultModelPath() : s.model;
+  std::size_t targets = 0;
+  for (const auto& m : ch.model.meshes) targets += m.targetNames.size();
+  const std::size_t verts = ch.model.vertexCount(), tris = ch.model.triangleCount();
+  render::OffscreenOptions o;
+  o.width = sizes[0].first;
+  o.height = sizes[0].second;
+  o.camera = *view;
+  o.allowMissing = true;  // the benchmark drives the model's own targets
+  auto created = render::OffscreenRenderer::create(std::move(ch.model), std::move(ch.profile), o);
+  if (auto* e = std::get_if<std::string>(&created)) {
+    std::cerr << "facsrig bench: " << *e << "\n";
+    return 1;
+  }
+  auto& r = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
+  std::cout << "facsrig bench: " << name << ": " << verts << " vertices, " << tris << " triangles, " << targets
+            << " morph targets; " << r.glVersion() << "; " << s.frames << " frames each, glReadPixels every frame\n";
+  for (const auto& [w, h] : sizes) {
+    std::string error;
+    if (!r.resize(w, h, &error)) {
+      std::cerr << "facsrig bench: " << error << "\n";
+      return 1;
+    }
+    for (render::Antialiasing aa : modes) {
+      r.setAntialiasing(aa);
+      const Result st = run(r, false, s.frames);
+      const Result mo = run(r, true, s.frames);
+      char line[256];
+      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %7.1f fps   morph %7.1f fps (blend %.2f ms, upload %.2f ms; %+.1f %% frame time)\n",
+                    w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, mo.fps, mo.blendMs, mo.uploadMs,
+                    (st.fps / mo.fps - 1.0) * 100.0);
+      std::cout << line << std::flush;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandEntry addBenchCommand(CLI::App& app) {
+  auto s = std::make_shared<BenchSettings>();
+  CLI::App* sub = app.add_subcommand("bench", "Measure headless rendering speed (with and without morphing and antialiasing)");
+  sub->add_option("--model", s->model, "glTF 2.0 model (default: the bundled head)");
+  sub->add_option("--profile", s->profile, "Rig profile (only loaded and checked; the bench drives every morph target)");
+  sub->add_option("--size", s->sizes, "Frame size(s) WIDTHxHEIGHT (default: 1280x720 and 512x512)");
+  sub->add_option("--aa", s->aa, "Antialiasing mode(s): none, fxaa, msaa (default: none and fxaa)");
+  sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
+  sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
+  return {sub, [s] { return runBench(*s); }};
+}
+
+}  // namespace facsrig

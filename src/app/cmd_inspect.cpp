@@ -1,0 +1,169 @@
+// `facsrig inspect MODEL`: what a glTF character contains (meshes, morph
+// targets, nodes, materials, wrinkle maps) and which AUs a profile can drive
+// on it - the first thing to run on a new character.
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "commands.hpp"
+#include "gltf_loader.hpp"
+#include "pose_binding.hpp"
+#include "render_setup.hpp"
+#include "run_options.hpp"
+
+namespace facsrig {
+namespace {
+
+struct InspectSettings {
+  std::string model;
+  std::string profile;
+};
+
+const char* alphaName(model::AlphaMode a) {
+  return a == model::AlphaMode::Blend ? "blend" : a == model::AlphaMode::Mask ? "mask" : "opaque";
+}
+
+void printNode(const model::Model& m, int n, int depth, std::ostream& out) {
+  const model::Node& node = m.nodes[std::size_t(n)];
+  out << "  " << std::string(std::size_t(depth) * 2, ' ') << (node.name.empty() ? "(unnamed)" : node.name);
+  if (node.mesh >= 0) out << "  [mesh " << m.meshes[std::size_t(node.mesh)].name << "]";
+  out << "\n";
+  if (depth > 64) return;
+  for (int c : node.children) printNode(m, c, depth + 1, out);
+}
+
+int runInspect(const InspectSettings& s) {
+  auto loaded = model::loadModel(s.model);
+  if (auto* e = std::get_if<std::string>(&loaded)) {
+    std::cerr << "facsrig inspect: " << *e << "\n";
+    return 1;
+  }
+  const model::Model& m = std::get<model::Model>(loaded);
+  std::ostream& out = std::cout;
+  out << "model " << s.model << ": " << m.meshes.size() << " meshes, " << m.vertexCount() << " vertices, "
+      << m.triangleCount() << " triangles, " << m.nodes.size() << " nodes, " << m.materials.size() << " materials, "
+      << m.textures.size() << " textures\n";
+  const model::Bounds b = m.restBounds();
+  out << "bounds (rest pose): min " << b.min.x << " " << b.min.y << " " << b.min.z << ", max " << b.max.x << " "
+      << b.max.y << " " << b.max.z << "\n";
+  out << "\nmeshes\n";
+  for (const auto& mesh : m.meshes) {
+    std::size_t verts = 0, tris = 0;
+    for (const auto& st : mesh.streams) verts += st.positions.size();
+    for (const auto& p : mesh.primitives) tris += p.indices.size() / 3;
+    out << "  " << mesh.name << ": " << mesh.primitives.size() << " primitives, " << verts << " vertices, " << tris
+        << " triangles, " << mesh.targetNames.size() << " morph targets";
+    std::set<std::string> mats;
+    for (const auto& p : mesh.primitives)
+      mats.insert(p.material >= 0 ? m.materials[std::size_t(p.material)].name : "(default)");
+    out << "; materials:";
+    for (const auto& n : mats) out << " " << n;
+    out << "\n";
+  }
+  out << "\nmorph targets (vertices moved)\n";
+  for (const auto& mesh : m.meshes) {
+    if (mesh.targetNames.empty()) continue;
+    out << "  " << mesh.name << ":";
+    for (std::size_t t = 0; t < mesh.targetNames.size(); ++t) {
+      std::size_t moved = 0;
+      for (const auto& st : mesh.streams) moved += st.targets[t].vertex.size();
+      out << (t % 6 == 0 ? "\n    " : "  ") << mesh.targetNames[t] << " (" << moved << ")";
+    }
+    out << "\n";
+    if (!mesh.wrinkles.empty()) {
+      out << "    wrinkle maps:";
+      for (const auto& w : mesh.wrinkles) out << " " << mesh.targetNames[w.target] << "->texture " << w.texture;
+      out << "\n";
+    }
+  }
+  out << "\nnodes\n";
+  for (int r : m.roots) printNode(m, r, 0, out);
+  out << "\nmaterials\n";
+  for (const auto& mat : m.materials)
+    out << "  " << (mat.name.empty() ? "(unnamed)" : mat.name) << ": " << alphaName(mat.alphaMode)
+        << (mat.baseColorTexture >= 0 ? ", base colour texture" : "") << (mat.normalTexture >= 0 ? ", normal map" : "")
+        << ", roughness " << mat.roughness << (mat.doubleSided ? ", double-sided" : "") << "\n";
+
+  auto profile = loadProfile(s.profile);
+  if (auto* e = std::get_if<std::string>(&profile)) {
+    std::cerr << "facsrig inspect: " << *e << "\n";
+    return 1;
+  }
+  const RigProfile& p = std::get<RigProfile>(profile);
+  const render::PoseBinding binding(m, p);
+  out << "\nprofile " << p.source() << (p.name().empty() ? "" : " (" + p.name() + ")") << "\n";
+  std::vector<std::string> can, partly, cannot, absent;
+  for (ChannelId c = 0; c < channelCount(); ++c) {
+    const std::string& name = channel(c).name;
+    const auto& mapping = p.mapping(c);
+    if (!mapping) {
+      absent.push_back(name);
+      continue;
+    }
+    std::size_t total = 0, bound = 0;
+    std::vector<std::string> missing;
+    const auto& targets = p.targetNames();
+    const auto& nodes = p.nodeNames();
+    for (const auto& [t, w] : mapping->targets) {
+      ++total;
+      if (binding.targetBound(t)) ++bound;
+      else missing.push_back(targets[t]);
+    }
+    auto node = [&](const std::string& n) {
+      ++total;
+      const auto idx = std::size_t(std::find(nodes.begin(), nodes.end(), n) - nodes.begin());
+      if (idx < nodes.size() && binding.nodeBound(idx)) ++bound;
+      else missing.push_back("node " + n);
+    };
+    for (const auto& r : mapping->rotate) node(r.node);
+    for (const auto& t : mapping->translate) node(t.node);
+    if (total > 0 && bound == total) can.push_back(name);
+    else if (bound > 0) {
+      std::string m2 = name + " (missing";
+      for (const auto& x : missing) m2 += " " + x;
+      partly.push_back(m2 + ")");
+    } else {
+      std::string m2 = name + " (missing";
+      for (const auto& x : missing) m2 += " " + x;
+      cannot.push_back(m2 + ")");
+    }
+  }
+  auto list = [&](const char* title, const std::vector<std::string>& v, bool wrap) {
+    out << "  " << title << " (" << v.size() << "):";
+    for (std::size_t i = 0; i < v.size(); ++i) out << ((wrap || i % 12 == 0) ? "\n    " : " ") << v[i];
+    out << "\n";
+  };
+  list("can drive", can, false);
+  if (!partly.empty()) list("can partly drive", partly, true);
+  if (!cannot.empty()) list("cannot drive (targets or nodes missing)", cannot, true);
+  list("not in the profile", absent, false);
+  if (!binding.problems().empty()) {
+    out << "  profile problems with this model:\n";
+    for (const auto& pr : binding.problems()) out << "    " << pr << "\n";
+  }
+  // Spellings resolved by the ARKit rule, so users see what matched what.
+  bool header = false;
+  for (std::size_t t = 0; t < p.targetNames().size(); ++t) {
+    const std::string mt = binding.modelTargetName(t);
+    if (!mt.empty() && mt != p.targetNames()[t]) {
+      if (!header) out << "  target names matched by spelling:\n";
+      header = true;
+      out << "    " << p.targetNames()[t] << " = " << mt << "\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandEntry addInspectCommand(CLI::App& app) {
+  auto s = std::make_shared<InspectSettings>();
+  CLI::App* sub = app.add_subcommand("inspect", "List a glTF model's meshes, morph targets and nodes, and the AUs a profile drives on it");
+  sub->add_option("model", s->model, "glTF 2.0 model (.glb or .gltf)")->required();
+  sub->add_option("--profile", s->profile, "Rig profile file or built-in name (arkit, openfacs; default: the bundled head's)");
+  return {sub, [s] { return runInspect(*s); }};
+}
+
+}  // namespace facsrig

@@ -1,0 +1,190 @@
+// `facsrig render`: headless stills and frame sequences of an expression.
+// A still shows the AUs exactly at their targets (no approach dynamics, idle
+// off unless --idle): the same command always writes the same PNG bytes.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "au_list.hpp"
+#include "commands.hpp"
+#include "log.hpp"
+#include "offscreen_renderer.hpp"
+#include "render_setup.hpp"
+#include "run_options.hpp"
+
+namespace facsrig {
+namespace {
+
+struct RenderSettings {
+  EngineOptions engine;
+  std::string aus;
+  std::string out;
+  std::string size = "1024x1024";
+  std::string camera = "front";
+  std::string model;
+  std::string aa = "fxaa";
+  bool idle = false, noIdle = false;
+  bool allowMissing = false;
+  int frames = 0;
+  double fps = 30.0;
+  std::optional<double> speed;
+};
+
+// A face state with the given AUs exactly at target and idle motion off.
+FaceState stillState(const std::vector<AuValue>& values) {
+  FaceState f;
+  const std::size_t n = channelCount();
+  f.target.assign(n, 0.0);
+  f.current.assign(n, 0.0);
+  f.output.assign(n, 0.0);
+  for (const AuValue& v : values) f.target[v.channel] = f.current[v.channel] = f.output[v.channel] = v.value;
+  return f;
+}
+
+std::string frameName(int frame, int frames) {
+  const int digits = std::max(5, int(std::to_string(std::max(frames - 1, 0)).size()));
+  std::string s = std::to_string(frame);
+  return "frame_" + std::string(std::size_t(std::max(0, digits - int(s.size()))), '0') + s + ".png";
+}
+
+int runRender(RenderSettings& s) {
+  if (!s.engine.applyLogLevel()) return 2;
+  render::OffscreenOptions o;
+  std::string error;
+  if (!parseSize(s.size, o.width, o.height, &error)) {
+    std::cerr << "facsrig render: --size " << error << "\n";
+    return 2;
+  }
+  auto view = render::cameraViewByName(s.camera);
+  if (!view) {
+    std::cerr << "facsrig render: --camera '" << s.camera << "': expected front, three-quarter or profile\n";
+    return 2;
+  }
+  o.camera = *view;
+  auto aa = render::antialiasingByName(s.aa);
+  if (!aa) {
+    std::cerr << "facsrig render: --aa '" << s.aa << "': expected none, fxaa or msaa\n";
+    return 2;
+  }
+  o.antialiasing = *aa;
+  o.allowMissing = s.allowMissing;
+  auto values = parseAuList(s.aus);
+  if (auto* e = std::get_if<std::string>(&values)) {
+    std::cerr << "facsrig render: --aus " << *e << "\n";
+    return 2;
+  }
+  if (s.out.empty()) {
+    std::cerr << "facsrig render: --out is required (a .png file, or a directory with --frames)\n";
+    return 2;
+  }
+  auto loaded = loadCharacter(s.model, s.engine.profile);
+  if (auto* e = std::get_if<std::string>(&loaded)) {
+    std::cerr << "facsrig render: " << *e << "\n";
+    return 1;
+  }
+  auto& character = std::get<LoadedCharacter>(loaded);
+  const auto& aus = std::get<std::vector<AuValue>>(values);
+  for (const AuValue& v : aus)
+    if (!character.profile.supports(v.channel)) {
+      std::cerr << "facsrig render: --aus: " << channel(v.channel).name << " is not driven by the profile "
+                << character.profile.source() << "\n";
+      return 1;
+    }
+  RigProfile profile = character.profile;
+  auto created = render::OffscreenRenderer::create(std::move(character.model), std::move(character.profile), o);
+  if (auto* e = std::get_if<std::string>(&created)) {
+    std::cerr << "facsrig render: " << *e << "\n";
+    return 1;
+  }
+  auto& renderer = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
+  for (const auto& p : renderer.binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
+
+  Image image;
+  if (s.frames <= 0) {
+    FaceState state = stillState(aus);
+    if (s.idle) {
+      // Idle shown as it looks one second into a run with this seed.
+      ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), 1.0};
+      AuController c(cc);
+      c.setSupported(profile.supportedChannels());
+      c.apply(TargetRequest{aus, 1.0, false, kApiSource, std::nullopt});
+      for (int t = 0; t < s.engine.tickHz; ++t) c.tick();
+      state = c.snapshot();
+    }
+    if (!renderer.render(state, image, &error)) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+    if (!writePng(image, s.out, &error)) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+    logInfo("render: wrote " + s.out + " (" + s.size + ", " + std::string(render::cameraViewName(o.camera)) + ")");
+    return 0;
+  }
+
+  // A sequence: the engine runs at its tick rate; frames sample it at --fps.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(s.out, ec);
+  if (ec || !fs::is_directory(s.out)) {
+    std::cerr << "facsrig render: --out " << s.out << ": cannot create directory\n";
+    return 1;
+  }
+  const std::uint64_t seed = s.engine.seedOrRandom();
+  ControllerConfig cc{s.engine.tickHz, seed, s.engine.defaultSpeed};
+  AuController c(cc);
+  c.setSupported(profile.supportedChannels());
+  const bool idle = !s.noIdle;
+  if (!idle)
+    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) c.idle().setEnabled(IdleBehaviour(b), false);
+  // Start at the expression (or approach it from neutral at --speed); a
+  // 1 s pre-roll settles idle motion first, so frame 0 is already "alive".
+  if (!s.speed) c.apply(TargetRequest{aus, 1.0, false, kApiSource, std::nullopt});
+  for (int t = 0; t < s.engine.tickHz; ++t) c.tick();
+  if (s.speed) c.apply(TargetRequest{aus, *s.speed, false, kApiSource, std::nullopt});
+  const std::uint64_t start = c.tickCount();
+  for (int f = 0; f < s.frames; ++f) {
+    const auto due = start + std::uint64_t(std::llround(double(f) * double(s.engine.tickHz) / s.fps));
+    while (c.tickCount() < due) c.tick();
+    if (!renderer.render(c.snapshot(), image, &error)) {
+      std::cerr << "facsrig render: frame " << f << ": " << error << "\n";
+      return 1;
+    }
+    const std::string path = (fs::path(s.out) / frameName(f, s.frames)).string();
+    if (!writePng(image, path, &error)) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+  }
+  logInfo("render: wrote " + std::to_string(s.frames) + " frames to " + s.out + " at " + std::to_string(s.fps) +
+          " fps, seed " + std::to_string(seed) + (idle ? "" : ", idle off"));
+  return 0;
+}
+
+}  // namespace
+
+CommandEntry addRenderCommand(CLI::App& app) {
+  auto s = std::make_shared<RenderSettings>();
+  CLI::App* sub = app.add_subcommand("render", "Render an expression headless to a PNG (or a PNG sequence)");
+  s->engine.add(*sub);
+  sub->add_option("--aus", s->aus, "AU intensities, e.g. AU1=3,AU2=3,AU5=3,AU26=3 (0-5 or A-E; AU12L for one side)");
+  sub->add_option("--out", s->out, "Output PNG file; with --frames, a directory for frame_00000.png, ...");
+  sub->add_option("--size", s->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
+  sub->add_option("--model", s->model, "glTF 2.0 model (.glb or .gltf; default: the bundled head)");
+  sub->add_option("--aa", s->aa, "Antialiasing: none, fxaa or msaa (4x)")->capture_default_str();
+  sub->add_flag("--idle", s->idle, "Stills: show idle motion (as one second into a run with --seed)");
+  sub->add_flag("--no-idle", s->noIdle, "Sequences: idle motion off (it runs by default)");
+  sub->add_flag("--allow-missing", s->allowMissing, "Profile targets or nodes absent from the model drive nothing (warned) instead of failing");
+  sub->add_option("--frames", s->frames, "Render a sequence of N frames with dynamics and idle motion")
+      ->check(CLI::Range(0, 1000000));
+  sub->add_option("--fps", s->fps, "Sequence frame rate")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  sub->add_option("--speed", s->speed,
+                  "Sequences: start neutral and approach --aus at this speed (fraction per 1/60 s) instead of starting at it")
+      ->check(CLI::Range(0.0, 1.0));
+  return {sub, [s] { return runRender(*s); }};
+}
+
+}  // namespace facsrig

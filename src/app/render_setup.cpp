@@ -1,0 +1,19 @@
+#include "render_setup.hpp"
+
+#include "assets.hpp"
+#include "gltf_loader.hpp"
+#include "run_options.hpp"
+
+namespace facsrig {
+
+std::string defaultModelPath() { return assetPath("face/face.glb"); }
+
+std::variant<LoadedCharacter, std::string> loadCharacter(const std::string& modelPath, const std::string& profileSpec) {
+  auto model = model::loadModel(modelPath.empty() ? defaultModelPath() : modelPath);
+  if (auto* e = std::get_if<std::string>(&model)) return *e;
+  auto profile = loadProfile(profileSpec);
+  if (auto* e = std::get_if<std::string>(&profile)) return *e;
+  return LoadedCharacter{std::move(std::get<model::Model>(model)), std::move(std::get<RigProfile>(profile))};
+}
+
+}  // namespace facsrig

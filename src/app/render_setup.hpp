@@ -1,0 +1,27 @@
+// What `facsrig render`, `bench` and the window share: loading the model and
+// profile named on the command line and checking them against each other.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "model.hpp"
+#include "rig_profile.hpp"
+
+namespace facsrig {
+
+// --model FILE (default: the bundled head).
+std::string defaultModelPath();
+
+struct LoadedCharacter {
+  model::Model model;
+  RigProfile profile;
+};
+
+// Loads the model and the profile (--profile spec; empty: the bundled
+// head's). Errors name the file and the place.
+std::variant<LoadedCharacter, std::string> loadCharacter(const std::string& modelPath, const std::string& profileSpec);
+
+}  // namespace facsrig

@@ -1,0 +1,12 @@
+# glTF 2.0 characters loaded into a CPU-side model (tinygltf; its
+# implementation lives in the TinyGLTF shared library).
+find_package(TinyGLTF REQUIRED)
+if(NOT TARGET PkgConfig::STB)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
+add_library(facsrig_model STATIC
+  model.cpp
+  gltf_loader.cpp
+)
+target_include_directories(facsrig_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)

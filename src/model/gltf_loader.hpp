@@ -1,0 +1,30 @@
+// Loads a glTF 2.0 file (.glb or .gltf) into a Model, checking every index,
+// size and count so bad input gives an error naming the file and the place
+// ("face.glb: /accessors/4: reads past the end of bufferView 2") - never a crash.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "model.hpp"
+
+namespace facsrig::model {
+
+struct LoadLimits {
+  std::size_t maxVertices = 4u << 20;   // per accessor
+  std::size_t maxIndices = 24u << 20;   // per primitive
+  std::size_t maxTargets = 1024;        // per mesh
+  std::size_t maxNodes = 1u << 16;
+  std::size_t maxMeshes = 4096;
+  int maxTextureSize = 8192;            // pixels per side
+  std::size_t maxFileBytes = std::size_t(1) << 31;
+};
+
+std::variant<Model, std::string> loadModel(const std::string& path, const LoadLimits& limits = {});
+// `name` is used in messages and to tell .glb from .gltf (by the bytes, not the name).
+std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                                                     const std::string& baseDir, const LoadLimits& limits = {});
+
+}  // namespace facsrig::model

@@ -1,0 +1,72 @@
+#include "model.hpp"
+
+#include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace facsrig::model {
+
+glm::mat4 Node::localMatrix() const {
+  if (hasMatrix) return matrix;
+  return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
+}
+
+void Bounds::add(const glm::vec3& p) {
+  if (empty) {
+    min = max = p;
+    empty = false;
+  } else {
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+  }
+}
+
+std::vector<glm::mat4> Model::restWorldMatrices() const {
+  std::vector<glm::mat4> world(nodes.size(), glm::mat4(1.0f));
+  // Parents before children: walk from the roots (the loader rejects cycles).
+  std::vector<int> stack(roots.rbegin(), roots.rend());
+  std::vector<bool> seen(nodes.size(), false);
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    if (seen[std::size_t(n)]) continue;
+    seen[std::size_t(n)] = true;
+    const Node& node = nodes[std::size_t(n)];
+    const glm::mat4 parent = node.parent >= 0 ? world[std::size_t(node.parent)] : glm::mat4(1.0f);
+    world[std::size_t(n)] = parent * node.localMatrix();
+    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
+  }
+  return world;
+}
+
+Bounds Model::restBounds() const {
+  Bounds b;
+  const auto world = restWorldMatrices();
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (nodes[n].mesh < 0) continue;
+    for (const VertexStream& s : meshes[std::size_t(nodes[n].mesh)].streams)
+      for (const glm::vec3& p : s.positions) b.add(glm::vec3(world[n] * glm::vec4(p, 1.0f)));
+  }
+  return b;
+}
+
+std::size_t Model::vertexCount() const {
+  std::size_t n = 0;
+  for (const Mesh& m : meshes)
+    for (const VertexStream& s : m.streams) n += s.positions.size();
+  return n;
+}
+
+std::size_t Model::triangleCount() const {
+  std::size_t n = 0;
+  for (const Mesh& m : meshes)
+    for (const Primitive& p : m.primitives) n += p.indices.size() / 3;
+  return n;
+}
+
+int Model::findNode(const std::string& name) const {
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].name == name) return int(i);
+  return -1;
+}
+
+}  // namespace facsrig::model

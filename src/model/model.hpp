@@ -1,0 +1,118 @@
+// A glTF 2.0 character as the renderer needs it, on the CPU: vertex streams
+// with sparse morph deltas, primitives, materials, decoded textures and the
+// node hierarchy. Loading (gltf_loader.hpp) validates everything, so the
+// renderer can trust every index in here.
+#pragma once
+
+#include <cstdint>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <string>
+#include <vector>
+
+namespace facsrig::model {
+
+struct Texture {
+  std::string name;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // width * height * 4, first row at the top
+  bool clampS = false, clampT = false;
+  bool nearest = false;  // sampler asks for NEAREST magnification
+};
+
+enum class AlphaMode : std::uint8_t { Opaque, Mask, Blend };
+
+struct Material {
+  std::string name;
+  glm::vec4 baseColor{1, 1, 1, 1};
+  int baseColorTexture = -1;  // index into Model::textures
+  int normalTexture = -1;
+  float normalScale = 1.0f;
+  float roughness = 1.0f, metallic = 1.0f;
+  glm::vec3 emissive{0, 0, 0};
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;
+  bool doubleSided = false;
+};
+
+// One morph target of a vertex stream, stored sparsely: only vertices that
+// move (dense accessors are thinned to their non-zero deltas on load).
+struct MorphDelta {
+  std::vector<std::uint32_t> vertex;
+  std::vector<glm::vec3> position;
+  std::vector<glm::vec3> normal;  // empty when the target has no NORMAL deltas
+};
+
+// Vertices shared by one or more primitives (glTF primitives that point at
+// the same accessors share one stream, so they are blended once).
+struct VertexStream {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;   // generated (flat-averaged) when absent
+  std::vector<glm::vec2> uvs;       // zeros when absent
+  std::vector<glm::vec4> tangents;  // empty when absent
+  std::vector<MorphDelta> targets;  // one per Mesh::targetNames entry
+};
+
+struct Primitive {
+  std::size_t stream = 0;
+  std::vector<std::uint32_t> indices;  // triangle list
+  int material = -1;                   // -1: the default material
+};
+
+// facsrig extension: a tangent-space normal map faded in by a target's weight.
+struct Wrinkle {
+  std::size_t target = 0;
+  int texture = -1;
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<std::string> targetNames;  // mesh.extras.targetNames, else "target0".. 
+  std::vector<float> defaultWeights;
+  std::vector<VertexStream> streams;
+  std::vector<Primitive> primitives;
+  std::vector<Wrinkle> wrinkles;
+};
+
+struct Node {
+  std::string name;
+  int parent = -1;
+  std::vector<int> children;
+  int mesh = -1;
+  glm::vec3 translation{0, 0, 0};
+  glm::quat rotation{1, 0, 0, 0};
+  glm::vec3 scale{1, 1, 1};
+  bool hasMatrix = false;
+  glm::mat4 matrix{1.0f};
+  glm::mat4 localMatrix() const;  // rest pose
+};
+
+struct Bounds {
+  glm::vec3 min{0}, max{0};
+  bool empty = true;
+  void add(const glm::vec3& p);
+  glm::vec3 center() const { return (min + max) * 0.5f; }
+  glm::vec3 size() const { return max - min; }
+};
+
+struct Model {
+  std::string source;  // file name, for messages
+  std::vector<Mesh> meshes;
+  std::vector<Node> nodes;
+  std::vector<int> roots;  // scene root nodes
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+
+  // World matrices of every node in the rest pose.
+  std::vector<glm::mat4> restWorldMatrices() const;
+  // Bounds of all mesh vertices in the rest pose, world space.
+  Bounds restBounds() const;
+  std::size_t vertexCount() const;
+  std::size_t triangleCount() const;
+  int findNode(const std::string& name) const;  // -1 when absent
+};
+
+}  // namespace facsrig::model

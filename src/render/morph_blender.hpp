@@ -1,0 +1,37 @@
+// CPU morph blending of one vertex stream: base + sum of weight x sparse
+// delta, positions and normals. Only targets with a non-zero weight cost
+// anything, and nothing is recomputed while the weights stay the same.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "model.hpp"
+
+namespace facsrig::render {
+
+class MorphBlender {
+ public:
+  explicit MorphBlender(const model::VertexStream& stream);
+
+  // Blends for `weights` (one per target; missing entries count as 0).
+  // Returns true when positions/normals changed since the last call.
+  bool blend(const std::vector<float>& weights);
+
+  const std::vector<glm::vec3>& positions() const { return positions_; }
+  const std::vector<glm::vec3>& normals() const { return normals_; }
+  // The vertex range touched by any morph target, for partial uploads.
+  std::uint32_t firstMoved() const { return first_; }
+  std::uint32_t endMoved() const { return end_; }
+
+ private:
+  const model::VertexStream& stream_;
+  std::vector<glm::vec3> positions_, normals_;
+  std::vector<float> last_;
+  std::vector<std::uint32_t> moved_;  // union of every target's vertices
+  std::uint32_t first_ = 0, end_ = 0;
+  bool dirty_ = false;  // current arrays differ from the base
+};
+
+}  // namespace facsrig::render

@@ -1,0 +1,97 @@
+#include "offscreen_renderer.hpp"
+
+namespace facsrig::render {
+
+std::variant<std::unique_ptr<OffscreenRenderer>, std::string> OffscreenRenderer::create(
+    model::Model model, RigProfile profile, const OffscreenOptions& options) {
+  if (options.width <= 0 || options.height <= 0 || options.width > 8192 || options.height > 8192)
+    return "image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+           " is out of range (1-8192 per side)";
+  std::unique_ptr<OffscreenRenderer> r(new OffscreenRenderer(std::move(profile)));
+  r->options_ = options;
+  r->model_ = std::make_unique<model::Model>(std::move(model));
+  r->binding_ = std::make_unique<PoseBinding>(*r->model_, r->profile_);
+  if (!options.allowMissing && !r->binding_->problems().empty()) {
+    std::string all;
+    for (const auto& p : r->binding_->problems()) all += (all.empty() ? "" : "\n") + p;
+    return all;
+  }
+  std::string error;
+  r->context_ = OsMesaContext::create(&error);
+  if (!r->context_) return error;
+  auto created = Renderer::create(r->context_->gl(), *r->model_);
+  if (auto* e = std::get_if<std::string>(&created)) return *e;
+  r->renderer_ = std::move(std::get<std::unique_ptr<Renderer>>(created));
+  if (!r->makeOutput(&error)) return error;
+  r->setCamera(options.camera);
+  r->modelPose_ = restPose(*r->model_);
+  return r;
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  renderer_.reset();  // GL objects go while the context is alive
+  if (context_) freeOutput();
+}
+
+void OffscreenRenderer::freeOutput() {
+  const GlApi& gl = context_->gl();
+  if (fbo_) gl.DeleteFramebuffers(1, &fbo_);
+  if (color_) gl.DeleteRenderbuffers(1, &color_);
+  if (depth_) gl.DeleteRenderbuffers(1, &depth_);
+  fbo_ = color_ = depth_ = 0;
+}
+
+bool OffscreenRenderer::makeOutput(std::string* error) {
+  const GlApi& gl = context_->gl();
+  freeOutput();
+  gl.GenRenderbuffers(1, &color_);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, color_);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options_.width, options_.height);
+  gl.GenRenderbuffers(1, &depth_);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, depth_);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, options_.width, options_.height);
+  gl.GenFramebuffers(1, &fbo_);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    if (error)
+      *error = "OSMesa: cannot create a " + std::to_string(options_.width) + "x" + std::to_string(options_.height) +
+               " framebuffer";
+    return false;
+  }
+  return true;
+}
+
+bool OffscreenRenderer::resize(int width, int height, std::string* error) {
+  if (width <= 0 || height <= 0 || width > 8192 || height > 8192) {
+    if (error) *error = "image size out of range";
+    return false;
+  }
+  options_.width = width;
+  options_.height = height;
+  setCamera(options_.camera);
+  return makeOutput(error);
+}
+
+void OffscreenRenderer::setCamera(CameraView view) {
+  options_.camera = view;
+  camera_ = frameBounds(model_->restBounds(), view, float(options_.width) / float(options_.height));
+}
+
+bool OffscreenRenderer::render(const FaceState& state, Image& out, std::string* error) {
+  profile_.evaluate(state, rigPose_);
+  binding_->apply(rigPose_, modelPose_);
+  return renderPose(modelPose_, out, error);
+}
+
+bool OffscreenRenderer::renderPose(const ModelPose& pose, Image& out, std::string* error) {
+  renderer_->setPose(pose);
+  if (!renderer_->draw(camera_, options_.width, options_.height, fbo_, options_.antialiasing, error)) return false;
+  out.width = options_.width;
+  out.height = options_.height;
+  renderer_->readPixels(fbo_, options_.width, options_.height, out.rgba);
+  return true;
+}
+
+}  // namespace facsrig::render

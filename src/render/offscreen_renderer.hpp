@@ -1,0 +1,71 @@
+// Headless rendering of a character: model + rig profile + size + camera ->
+// render(FaceState) -> RGBA image. Used by `facsrig render`, `facsrig bench`
+// and anything that renders a timeline offline. Owns an OSMesa context, so
+// use one instance per thread.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "au_controller.hpp"
+#include "camera.hpp"
+#include "image.hpp"
+#include "model.hpp"
+#include "osmesa_context.hpp"
+#include "pose_binding.hpp"
+#include "renderer.hpp"
+#include "rig_profile.hpp"
+
+namespace facsrig::render {
+
+struct OffscreenOptions {
+  int width = 1024, height = 1024;
+  CameraView camera = CameraView::Front;
+  Antialiasing antialiasing = Antialiasing::Fxaa;
+  // Profile targets or nodes the model lacks: an error unless allowed (then
+  // they drive nothing and problems() lists them).
+  bool allowMissing = false;
+};
+
+class OffscreenRenderer {
+ public:
+  static std::variant<std::unique_ptr<OffscreenRenderer>, std::string> create(model::Model model, RigProfile profile,
+                                                                             const OffscreenOptions& options);
+  ~OffscreenRenderer();
+
+  // The face in `state` (AU outputs and idle values, through the profile).
+  bool render(const FaceState& state, Image& out, std::string* error = nullptr);
+  // A pose given directly (bypassing the profile).
+  bool renderPose(const ModelPose& pose, Image& out, std::string* error = nullptr);
+
+  void setCamera(CameraView view);
+  void setAntialiasing(Antialiasing aa) { options_.antialiasing = aa; }
+  // A different output size (framebuffers are remade on the next frame).
+  bool resize(int width, int height, std::string* error);
+
+  const model::Model& model() const { return *model_; }
+  const RigProfile& profile() const { return profile_; }
+  const PoseBinding& binding() const { return *binding_; }
+  const OffscreenOptions& options() const { return options_; }
+  Renderer& renderer() { return *renderer_; }
+  std::string glVersion() const { return context_->version(); }
+
+ private:
+  OffscreenRenderer(RigProfile profile) : profile_(std::move(profile)) {}
+  bool makeOutput(std::string* error);
+  void freeOutput();
+
+  std::unique_ptr<model::Model> model_;
+  RigProfile profile_;
+  OffscreenOptions options_;
+  std::unique_ptr<OsMesaContext> context_;
+  std::unique_ptr<PoseBinding> binding_;
+  std::unique_ptr<Renderer> renderer_;
+  Camera camera_;
+  RigPose rigPose_;
+  ModelPose modelPose_;
+  unsigned fbo_ = 0, color_ = 0, depth_ = 0;
+};
+
+}  // namespace facsrig::render

@@ -1,0 +1,75 @@
+#include "pose_binding.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+
+namespace facsrig::render {
+
+ModelPose restPose(const model::Model& m) {
+  ModelPose p;
+  for (const auto& mesh : m.meshes) p.weights.push_back(mesh.defaultWeights);
+  p.rotation.assign(m.nodes.size(), glm::quat(1, 0, 0, 0));
+  p.translation.assign(m.nodes.size(), glm::vec3(0.0f));
+  return p;
+}
+
+std::string canonicalTargetName(std::string_view name) {
+  std::string s;
+  for (char c : name) s += char(std::tolower(static_cast<unsigned char>(c)));
+  auto ends = [&](std::string_view suffix) {
+    return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends("_l")) s.replace(s.size() - 2, 2, "left");
+  else if (ends("_r")) s.replace(s.size() - 2, 2, "right");
+  return s;
+}
+
+PoseBinding::PoseBinding(const model::Model& model, const RigProfile& profile) : model_(model) {
+  std::map<std::string, std::vector<Slot>> exact, canonical;
+  for (std::size_t m = 0; m < model.meshes.size(); ++m)
+    for (std::size_t t = 0; t < model.meshes[m].targetNames.size(); ++t) {
+      exact[model.meshes[m].targetNames[t]].push_back({m, t});
+      canonical[canonicalTargetName(model.meshes[m].targetNames[t])].push_back({m, t});
+    }
+  std::set<std::string> found;
+  for (const std::string& name : profile.targetNames()) {
+    std::vector<Slot> slots;
+    if (auto it = exact.find(name); it != exact.end()) slots = it->second;
+    else if (auto jt = canonical.find(canonicalTargetName(name)); jt != canonical.end()) slots = jt->second;
+    if (!slots.empty()) found.insert(name);
+    targets_.push_back(std::move(slots));
+  }
+  std::set<std::string> foundNodes;
+  for (const std::string& name : profile.nodeNames()) {
+    const int n = model.findNode(name);
+    if (n >= 0) foundNodes.insert(name);
+    nodes_.push_back(n);
+  }
+  // The core words the errors, with the profile's JSON paths.
+  const std::string modelName = model.source.substr(model.source.find_last_of('/') + 1);
+  problems_ = profile.checkModel(found, foundNodes, modelName);
+}
+
+std::string PoseBinding::modelTargetName(std::size_t profileTarget) const {
+  if (targets_[profileTarget].empty()) return {};
+  const Slot& s = targets_[profileTarget].front();
+  return model_.meshes[s.mesh].targetNames[s.target];
+}
+
+void PoseBinding::apply(const RigPose& pose, ModelPose& out) const {
+  if (out.weights.size() != model_.meshes.size()) out = restPose(model_);
+  for (std::size_t m = 0; m < model_.meshes.size(); ++m) out.weights[m] = model_.meshes[m].defaultWeights;
+  for (std::size_t t = 0; t < targets_.size() && t < pose.weights.size(); ++t)
+    for (const Slot& s : targets_[t]) out.weights[s.mesh][s.target] += pose.weights[t];
+  std::fill(out.rotation.begin(), out.rotation.end(), glm::quat(1, 0, 0, 0));
+  std::fill(out.translation.begin(), out.translation.end(), glm::vec3(0.0f));
+  for (std::size_t n = 0; n < nodes_.size() && n < pose.nodes.size(); ++n) {
+    if (nodes_[n] < 0) continue;
+    out.rotation[std::size_t(nodes_[n])] = pose.nodes[n].rotation;
+    out.translation[std::size_t(nodes_[n])] = pose.nodes[n].translation;
+  }
+}
+
+}  // namespace facsrig::render

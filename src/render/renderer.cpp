@@ -1,0 +1,576 @@
+#include "renderer.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstring>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shaders.hpp"
+
+namespace facsrig::render {
+
+namespace {
+
+enum Loc {
+  kModel, kNormalMatrix, kViewProjection, kKind, kBaseColor, kHasBase, kBaseTex, kHasNormal, kNormalTex,
+  kNormalScale, kWrinkleCount, kWrinkle0, kWrinkle1, kWrinkle2, kWrinkle3, kWrinkleWeight, kRoughness, kOcclusion,
+  kEmissive, kAlphaMask, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kLocCount
+};
+const char* const kLocNames[kLocCount] = {
+    "uModel", "uNormalMatrix", "uViewProjection", "uKind", "uBaseColor", "uHasBaseTexture", "uBaseTexture",
+    "uHasNormalTexture", "uNormalTexture", "uNormalScale", "uWrinkleCount", "uWrinkle0", "uWrinkle1", "uWrinkle2",
+    "uWrinkle3", "uWrinkleWeight", "uRoughness", "uOcclusion", "uEmissive", "uAlphaMask", "uAlphaCutoff",
+    "uCameraPosition", "uLightDirection", "uLightColor", "uSky", "uGround"};
+static_assert(kLocCount <= 40);
+
+constexpr int kMaxWrinkles = 4;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+bool has(const std::string& s, const char* w) { return s.find(w) != std::string::npos; }
+
+// Shading kind from the material name: glTF has no notion of skin or eyes,
+// so facsrig reads the names (default head: skin, lips, brows, eye, cornea,
+// teeth, tongue, mouth_cavity, lashes); anything else is shaded generically.
+void classify(const model::Material* m, int& kind, float& occlusion) {
+  kind = 1;
+  occlusion = 1.0f;
+  if (!m) return;
+  const std::string n = lower(m->name);
+  if (has(n, "cornea")) kind = 3;
+  else if (has(n, "lash") || has(n, "hair") || has(n, "beard")) kind = 5;
+  else if (has(n, "teeth") || has(n, "tooth")) kind = 4, occlusion = 0.7f;
+  else if (has(n, "tongue")) kind = 4, occlusion = 0.55f;
+  else if (has(n, "cavity") || has(n, "mouth") || has(n, "gum")) kind = 4, occlusion = 0.4f;
+  else if (has(n, "eye") || has(n, "iris") || has(n, "sclera") || has(n, "pupil")) kind = 2;
+  else if (has(n, "skin") || has(n, "lip") || has(n, "brow") || has(n, "face") || has(n, "head") || has(n, "body"))
+    kind = 0;
+}
+
+double msSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+std::optional<Antialiasing> antialiasingByName(std::string_view name) {
+  if (name == "none" || name == "off") return Antialiasing::None;
+  if (name == "fxaa") return Antialiasing::Fxaa;
+  if (name == "msaa" || name == "msaa4") return Antialiasing::Msaa4;
+  return std::nullopt;
+}
+
+std::string_view antialiasingName(Antialiasing a) {
+  switch (a) {
+    case Antialiasing::None: return "none";
+    case Antialiasing::Fxaa: return "fxaa";
+    case Antialiasing::Msaa4: return "msaa";
+  }
+  return "none";
+}
+
+std::variant<std::unique_ptr<Renderer>, std::string> Renderer::create(const GlApi& gl, const model::Model& model) {
+  std::unique_ptr<Renderer> r(new Renderer(gl, model));
+  std::string error;
+  if (!r->init(&error)) return "renderer: " + error;
+  return r;
+}
+
+unsigned Renderer::compile(const char* vs, const char* fs, const char* name, std::string* error) {
+  auto stage = [&](GLenum type, const char* src) -> unsigned {
+    const unsigned s = gl_.CreateShader(type);
+    gl_.ShaderSource(s, 1, &src, nullptr);
+    gl_.CompileShader(s);
+    GLint ok = 0;
+    gl_.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {};
+      gl_.GetShaderInfoLog(s, sizeof log, nullptr, log);
+      *error = std::string(name) + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader: " + log;
+      gl_.DeleteShader(s);
+      return 0;
+    }
+    return s;
+  };
+  const unsigned v = stage(GL_VERTEX_SHADER, vs);
+  if (!v) return 0;
+  const unsigned f = stage(GL_FRAGMENT_SHADER, fs);
+  if (!f) {
+    gl_.DeleteShader(v);
+    return 0;
+  }
+  const unsigned p = gl_.CreateProgram();
+  gl_.AttachShader(p, v);
+  gl_.AttachShader(p, f);
+  gl_.LinkProgram(p);
+  gl_.DeleteShader(v);
+  gl_.DeleteShader(f);
+  GLint ok = 0;
+  gl_.GetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    gl_.GetProgramInfoLog(p, sizeof log, nullptr, log);
+    *error = std::string(name) + " program: " + log;
+    gl_.DeleteProgram(p);
+    return 0;
+  }
+  return p;
+}
+
+bool Renderer::init(std::string* error) {
+  surface_ = compile(shaders::kSurfaceVertex, shaders::kSurfaceFragment, "surface", error);
+  if (!surface_) return false;
+  background_ = compile(shaders::kFullscreenVertex, shaders::kBackgroundFragment, "background", error);
+  if (!background_) return false;
+  fxaa_ = compile(shaders::kFullscreenVertex, shaders::kFxaaFragment, "fxaa", error);
+  if (!fxaa_) return false;
+  overlay_ = compile(shaders::kFullscreenVertex, shaders::kOverlayFragment, "overlay", error);
+  if (!overlay_) return false;
+  for (int i = 0; i < kLocCount; ++i) loc_[i] = uniform(surface_, kLocNames[i]);
+  gl_.UseProgram(surface_);
+  gl_.Uniform1i(loc_[kBaseTex], 0);
+  gl_.Uniform1i(loc_[kNormalTex], 1);
+  for (int k = 0; k < kMaxWrinkles; ++k) gl_.Uniform1i(loc_[kWrinkle0 + k], 2 + k);
+  gl_.GenVertexArrays(1, &emptyVao_);
+
+  // Textures: base colours are sRGB, normal and wrinkle maps linear.
+  std::vector<bool> srgb(model_.textures.size(), false);
+  for (const auto& m : model_.materials)
+    if (m.baseColorTexture >= 0) srgb[std::size_t(m.baseColorTexture)] = true;
+  textures_.resize(model_.textures.size());
+  gl_.GenTextures(GLsizei(textures_.size()), textures_.data());
+  for (std::size_t i = 0; i < model_.textures.size(); ++i) {
+    const auto& t = model_.textures[i];
+    gl_.BindTexture(GL_TEXTURE_2D, textures_[i]);
+    gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Rows are stored top first; glTF UV (0,0) is the top-left, so upload as is.
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, srgb[i] ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, t.rgba.data());
+    gl_.GenerateMipmap(GL_TEXTURE_2D);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, t.nearest ? GL_NEAREST : GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, t.clampS ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, t.clampT ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+  }
+  gl_.GenTextures(1, &whiteTexture_);
+  const std::uint8_t white[4] = {255, 255, 255, 255};
+  gl_.BindTexture(GL_TEXTURE_2D, whiteTexture_);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+
+  // Vertex streams: dynamic positions and normals, static UVs and tangents.
+  meshStreams_.resize(model_.meshes.size());
+  for (std::size_t mi = 0; mi < model_.meshes.size(); ++mi) {
+    const auto& mesh = model_.meshes[mi];
+    for (const auto& s : mesh.streams) {
+      GpuStream g;
+      g.mesh = mi;
+      g.blender = std::make_unique<MorphBlender>(s);
+      const bool dynamic = !s.targets.empty();
+      gl_.GenBuffers(1, &g.positions);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.positions.size() * sizeof(glm::vec3)), s.positions.data(),
+                     dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+      gl_.GenBuffers(1, &g.normals);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.normals.size() * sizeof(glm::vec3)), s.normals.data(),
+                     dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+      std::vector<float> statics;
+      statics.reserve(s.positions.size() * 6);
+      for (std::size_t v = 0; v < s.positions.size(); ++v) {
+        statics.push_back(s.uvs[v].x);
+        statics.push_back(s.uvs[v].y);
+        const glm::vec4 t = s.tangents.empty() ? glm::vec4(0.0f) : s.tangents[v];
+        statics.insert(statics.end(), {t.x, t.y, t.z, t.w});
+      }
+      gl_.GenBuffers(1, &g.statics);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(statics.size() * sizeof(float)), statics.data(), GL_STATIC_DRAW);
+      meshStreams_[mi].push_back(streams_.size());
+      streams_.push_back(std::move(g));
+    }
+    for (const auto& p : mesh.primitives) {
+      GpuPrimitive gp;
+      gp.mesh = mi;
+      gp.stream = meshStreams_[mi][p.stream];
+      gp.material = p.material;
+      gp.count = int(p.indices.size());
+      classify(p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr, gp.kind, gp.occlusion);
+      const auto& s = mesh.streams[p.stream];
+      glm::vec3 c(0.0f);
+      for (std::uint32_t i : p.indices) c += s.positions[i];
+      if (!p.indices.empty()) gp.center = c / float(p.indices.size());
+      const GpuStream& g = streams_[gp.stream];
+      gl_.GenVertexArrays(1, &gp.vao);
+      gl_.BindVertexArray(gp.vao);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
+      gl_.EnableVertexAttribArray(0);
+      gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
+      gl_.EnableVertexAttribArray(1);
+      gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
+      gl_.EnableVertexAttribArray(2);
+      gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 24, nullptr);
+      gl_.EnableVertexAttribArray(3);
+      gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(std::uintptr_t(8)));
+      gl_.GenBuffers(1, &gp.indices);
+      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, gp.indices);
+      gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(p.indices.size() * 4), p.indices.data(), GL_STATIC_DRAW);
+      gl_.BindVertexArray(0);
+      primitives_.push_back(gp);
+    }
+  }
+  pose_ = restPose(model_);
+  setPose(pose_);
+  if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
+    *error = "OpenGL error " + std::to_string(e) + " while uploading the model";
+    return false;
+  }
+  return true;
+}
+
+Renderer::~Renderer() {
+  for (auto& p : primitives_) {
+    gl_.DeleteVertexArrays(1, &p.vao);
+    gl_.DeleteBuffers(1, &p.indices);
+  }
+  for (auto& s : streams_) {
+    unsigned b[3] = {s.positions, s.normals, s.statics};
+    gl_.DeleteBuffers(3, b);
+  }
+  if (!textures_.empty()) gl_.DeleteTextures(GLsizei(textures_.size()), textures_.data());
+  gl_.DeleteTextures(1, &whiteTexture_);
+  if (overlayTexture_) gl_.DeleteTextures(1, &overlayTexture_);
+  gl_.DeleteVertexArrays(1, &emptyVao_);
+  for (unsigned p : {surface_, background_, fxaa_, overlay_})
+    if (p) gl_.DeleteProgram(p);
+  Targets& t = targets_;
+  if (t.sceneFbo) gl_.DeleteFramebuffers(1, &t.sceneFbo);
+  if (t.sceneColor) gl_.DeleteTextures(1, &t.sceneColor);
+  if (t.sceneDepth) gl_.DeleteRenderbuffers(1, &t.sceneDepth);
+  if (t.msaaFbo) gl_.DeleteFramebuffers(1, &t.msaaFbo);
+  if (t.msaaColor) gl_.DeleteRenderbuffers(1, &t.msaaColor);
+  if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
+}
+
+void Renderer::setPose(const ModelPose& pose) {
+  pose_ = pose;
+  stats_ = {};
+  for (std::size_t si = 0; si < streams_.size(); ++si) {
+    GpuStream& g = streams_[si];
+    static const std::vector<float> none;
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool changed = g.blender->blend(g.mesh < pose.weights.size() ? pose.weights[g.mesh] : none);
+    stats_.blendMs += msSince(t0);
+    if (!changed) continue;
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::uint32_t first = g.blender->firstMoved(), end = g.blender->endMoved();
+    if (end > first) {
+      const GLintptr offset = GLintptr(first) * 12;
+      const GLsizeiptr size = GLsizeiptr(end - first) * 12;
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, offset, size, g.blender->positions().data() + first);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, offset, size, g.blender->normals().data() + first);
+    }
+    stats_.uploadMs += msSince(t1);
+  }
+  computeWorld();
+}
+
+void Renderer::computeWorld() {
+  const auto& nodes = model_.nodes;
+  world_.assign(nodes.size(), glm::mat4(1.0f));
+  std::vector<int> stack(model_.roots.rbegin(), model_.roots.rend());
+  std::vector<bool> seen(nodes.size(), false);
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    if (seen[std::size_t(n)]) continue;
+    seen[std::size_t(n)] = true;
+    const model::Node& node = nodes[std::size_t(n)];
+    const glm::quat r = std::size_t(n) < pose_.rotation.size() ? pose_.rotation[std::size_t(n)] : glm::quat(1, 0, 0, 0);
+    const glm::vec3 t = std::size_t(n) < pose_.translation.size() ? pose_.translation[std::size_t(n)] : glm::vec3(0);
+    // The profile's node pose is relative to rest: translation adds, rotation follows the rest rotation.
+    glm::mat4 local;
+    if (node.hasMatrix) local = glm::translate(glm::mat4(1.0f), t) * node.matrix * glm::mat4_cast(r);
+    else
+      local = glm::translate(glm::mat4(1.0f), node.translation + t) * glm::mat4_cast(node.rotation * r) *
+              glm::scale(glm::mat4(1.0f), node.scale);
+    world_[std::size_t(n)] = (node.parent >= 0 ? world_[std::size_t(node.parent)] : glm::mat4(1.0f)) * local;
+    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
+  }
+}
+
+bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) {
+  Targets& t = targets_;
+  if (t.width != w || t.height != h) {
+    if (t.sceneFbo) gl_.DeleteFramebuffers(1, &t.sceneFbo);
+    if (t.sceneColor) gl_.DeleteTextures(1, &t.sceneColor);
+    if (t.sceneDepth) gl_.DeleteRenderbuffers(1, &t.sceneDepth);
+    if (t.msaaFbo) gl_.DeleteFramebuffers(1, &t.msaaFbo);
+    if (t.msaaColor) gl_.DeleteRenderbuffers(1, &t.msaaColor);
+    if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
+    t = Targets{};
+    t.width = w;
+    t.height = h;
+  }
+  if (aa == Antialiasing::Fxaa && !t.sceneFbo) {
+    gl_.GenTextures(1, &t.sceneColor);
+    gl_.BindTexture(GL_TEXTURE_2D, t.sceneColor);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl_.GenRenderbuffers(1, &t.sceneDepth);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, t.sceneDepth);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    gl_.GenFramebuffers(1, &t.sceneFbo);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t.sceneFbo);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.sceneColor, 0);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.sceneDepth);
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer";
+      return false;
+    }
+  }
+  if (aa == Antialiasing::Msaa4 && !t.msaaFbo) {
+    gl_.GenRenderbuffers(1, &t.msaaColor);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, t.msaaColor);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
+    gl_.GenRenderbuffers(1, &t.msaaDepth);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, t.msaaDepth);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, w, h);
+    gl_.GenFramebuffers(1, &t.msaaFbo);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t.msaaFbo);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaaColor);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaaDepth);
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " multisampled framebuffer";
+      return false;
+    }
+  }
+  return true;
+}
+
+void Renderer::drawScene(const Camera& cam, int w, int h) {
+  gl_.Viewport(0, 0, w, h);
+  gl_.DepthMask(GL_TRUE);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  // Backdrop first (it covers every pixel, so no colour clear is needed).
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_BLEND);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.UseProgram(background_);
+  gl_.Uniform3f(uniform(background_, "uTop"), 0.66f, 0.675f, 0.69f);
+  gl_.Uniform3f(uniform(background_, "uBottom"), 0.45f, 0.46f, 0.475f);
+  gl_.BindVertexArray(emptyVao_);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LEQUAL);
+  gl_.UseProgram(surface_);
+  const glm::mat4 vp = cam.projection * cam.view;
+  gl_.UniformMatrix4fv(loc_[kViewProjection], 1, GL_FALSE, glm::value_ptr(vp));
+  gl_.Uniform3fv(loc_[kCameraPos], 1, glm::value_ptr(cam.position));
+  // Soft three-point lighting placed relative to the camera, so every view
+  // is lit like a portrait: warm key above left, cool fill right, rim behind.
+  const glm::vec3 back = -cam.forward;
+  const glm::vec3 dirs[3] = {glm::normalize(-0.55f * cam.right + 0.5f * cam.up + 0.7f * back),
+                             glm::normalize(0.8f * cam.right + 0.05f * cam.up + 0.6f * back),
+                             glm::normalize(0.45f * cam.right + 0.55f * cam.up - 0.7f * back)};
+  const glm::vec3 colors[3] = {glm::vec3(1.0f, 0.95f, 0.88f) * 2.3f, glm::vec3(0.78f, 0.84f, 0.95f) * 0.55f,
+                               glm::vec3(1.0f, 0.98f, 0.95f) * 1.1f};
+  gl_.Uniform3fv(loc_[kLightDir], 3, glm::value_ptr(dirs[0]));
+  gl_.Uniform3fv(loc_[kLightColor], 3, glm::value_ptr(colors[0]));
+  gl_.Uniform3f(loc_[kSky], 0.20f, 0.21f, 0.24f);
+  gl_.Uniform3f(loc_[kGround], 0.10f, 0.085f, 0.075f);
+
+  // Opaque and masked parts first, then blended ones back to front.
+  std::vector<std::pair<float, std::size_t>> order;
+  for (std::size_t i = 0; i < primitives_.size(); ++i) {
+    const GpuPrimitive& p = primitives_[i];
+    const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
+    const bool blended = (m && m->alphaMode == model::AlphaMode::Blend) || p.kind == 3;
+    float key = -1e30f;
+    if (blended) {
+      int node = -1;
+      for (std::size_t n = 0; n < model_.nodes.size(); ++n)
+        if (model_.nodes[n].mesh == int(p.mesh)) node = int(n);
+      const glm::vec3 wc = node >= 0 ? glm::vec3(world_[std::size_t(node)] * glm::vec4(p.center, 1.0f)) : p.center;
+      key = -glm::dot(wc - cam.position, cam.forward);  // farther first
+    }
+    order.emplace_back(key, i);
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  for (const auto& [key, pi] : order) {
+    const GpuPrimitive& p = primitives_[pi];
+    const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
+    const bool blended = key > -1e30f;
+    gl_.BindVertexArray(p.vao);
+    gl_.Uniform1i(loc_[kKind], p.kind);
+    gl_.Uniform4fv(loc_[kBaseColor], 1, glm::value_ptr(m ? m->baseColor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)));
+    gl_.ActiveTexture(GL_TEXTURE0);
+    const bool hasBase = m && m->baseColorTexture >= 0;
+    gl_.BindTexture(GL_TEXTURE_2D, hasBase ? textures_[std::size_t(m->baseColorTexture)] : whiteTexture_);
+    gl_.Uniform1i(loc_[kHasBase], hasBase ? 1 : 0);
+    const bool hasNormal = m && m->normalTexture >= 0;
+    gl_.ActiveTexture(GL_TEXTURE1);
+    gl_.BindTexture(GL_TEXTURE_2D, hasNormal ? textures_[std::size_t(m->normalTexture)] : whiteTexture_);
+    gl_.Uniform1i(loc_[kHasNormal], hasNormal ? 1 : 0);
+    gl_.Uniform1f(loc_[kNormalScale], m ? m->normalScale : 1.0f);
+    // Wrinkle maps: the strongest few with non-zero weight, on skin only.
+    int wrinkles = 0;
+    float weights[kMaxWrinkles] = {};
+    if (p.kind == 0 && p.mesh < pose_.weights.size()) {
+      std::vector<std::pair<float, int>> active;
+      for (const auto& wr : model_.meshes[p.mesh].wrinkles) {
+        const float wgt = wr.target < pose_.weights[p.mesh].size() ? pose_.weights[p.mesh][wr.target] : 0.0f;
+        if (wgt > 0.01f) active.emplace_back(std::min(wgt, 1.0f), wr.texture);
+      }
+      std::stable_sort(active.begin(), active.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      for (const auto& [wgt, tex] : active) {
+        if (wrinkles == kMaxWrinkles) break;
+        gl_.ActiveTexture(GLenum(GL_TEXTURE2 + wrinkles));
+        gl_.BindTexture(GL_TEXTURE_2D, textures_[std::size_t(tex)]);
+        weights[wrinkles++] = wgt;
+      }
+    }
+    gl_.Uniform1i(loc_[kWrinkleCount], wrinkles);
+    gl_.Uniform1fv(loc_[kWrinkleWeight], kMaxWrinkles, weights);
+    gl_.Uniform1f(loc_[kRoughness], m ? m->roughness : 0.6f);
+    gl_.Uniform1f(loc_[kOcclusion], p.occlusion);
+    gl_.Uniform3fv(loc_[kEmissive], 1, glm::value_ptr(m ? m->emissive : glm::vec3(0.0f)));
+    gl_.Uniform1i(loc_[kAlphaMask], m && m->alphaMode == model::AlphaMode::Mask ? 1 : 0);
+    gl_.Uniform1f(loc_[kAlphaCutoff], m ? m->alphaCutoff : 0.5f);
+    if (m && m->doubleSided) gl_.Disable(GL_CULL_FACE);
+    else gl_.Enable(GL_CULL_FACE);
+    if (blended) {
+      gl_.Enable(GL_BLEND);
+      gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      gl_.DepthMask(GL_FALSE);
+    } else {
+      gl_.Disable(GL_BLEND);
+      gl_.DepthMask(GL_TRUE);
+    }
+    // Every node showing this mesh draws it with its own transform.
+    for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
+      if (model_.nodes[n].mesh != int(p.mesh)) continue;
+      const glm::mat4& world = world_[n];
+      const glm::mat3 normal = glm::inverseTranspose(glm::mat3(world));
+      gl_.FrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
+      gl_.UniformMatrix4fv(loc_[kModel], 1, GL_FALSE, glm::value_ptr(world));
+      gl_.UniformMatrix3fv(loc_[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
+      gl_.DrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+  gl_.DepthMask(GL_TRUE);
+  gl_.Disable(GL_BLEND);
+  gl_.FrontFace(GL_CCW);
+  gl_.BindVertexArray(0);
+}
+
+bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
+  if (w <= 0 || h <= 0) {
+    if (error) *error = "framebuffer size must be positive";
+    return false;
+  }
+  std::string err;
+  if (!ensureTargets(w, h, aa, &err)) {
+    if (error) *error = err;
+    return false;
+  }
+  switch (aa) {
+    case Antialiasing::None:
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+      drawScene(camera, w, h);
+      break;
+    case Antialiasing::Msaa4:
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, targets_.msaaFbo);
+      drawScene(camera, w, h);
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.msaaFbo);
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+      gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+      break;
+    case Antialiasing::Fxaa:
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, targets_.sceneFbo);
+      drawScene(camera, w, h);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+      gl_.Viewport(0, 0, w, h);
+      gl_.Disable(GL_DEPTH_TEST);
+      gl_.Disable(GL_CULL_FACE);
+      gl_.UseProgram(fxaa_);
+      gl_.Uniform1i(uniform(fxaa_, "uImage"), 0);
+      gl_.Uniform2f(uniform(fxaa_, "uTexel"), 1.0f / float(w), 1.0f / float(h));
+      gl_.ActiveTexture(GL_TEXTURE0);
+      gl_.BindTexture(GL_TEXTURE_2D, targets_.sceneColor);
+      gl_.BindVertexArray(emptyVao_);
+      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+      gl_.BindVertexArray(0);
+      break;
+  }
+  if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
+    if (error) *error = "OpenGL error " + std::to_string(e) + " while drawing";
+    return false;
+  }
+  return true;
+}
+
+void Renderer::drawOverlay(const std::uint8_t* rgba, int w, int h, int x, int y, int tw, int th, unsigned target) {
+  if (w <= 0 || h <= 0) return;
+  if (!overlayTexture_) {
+    gl_.GenTextures(1, &overlayTexture_);
+    gl_.BindTexture(GL_TEXTURE_2D, overlayTexture_);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, overlayTexture_);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+  gl_.Viewport(x, th - y - h, w, h);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  gl_.UseProgram(overlay_);
+  gl_.Uniform1i(uniform(overlay_, "uImage"), 0);
+  gl_.BindVertexArray(emptyVao_);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl_.BindVertexArray(0);
+  gl_.Disable(GL_BLEND);
+  gl_.Viewport(0, 0, tw, th);
+}
+
+void Renderer::readPixels(unsigned target, int w, int h, std::vector<std::uint8_t>& rgba) {
+  rgba.resize(std::size_t(w) * std::size_t(h) * 4);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  // GL's first row is the bottom; images start at the top.
+  const std::size_t row = std::size_t(w) * 4;
+  std::vector<std::uint8_t> tmp(row);
+  for (int y = 0; y < h / 2; ++y) {
+    std::uint8_t* a = rgba.data() + std::size_t(y) * row;
+    std::uint8_t* b = rgba.data() + std::size_t(h - 1 - y) * row;
+    std::memcpy(tmp.data(), a, row);
+    std::memcpy(a, b, row);
+    std::memcpy(b, tmp.data(), row);
+  }
+}
+
+}  // namespace facsrig::render

@@ -1,0 +1,105 @@
+// The OpenGL 3.3 core renderer: one code path for the window and offscreen.
+// Owns the model's GPU buffers and textures, blends morphs on the CPU,
+// poses nodes, shades (skin, eyes, cornea, mouth interior, hair), draws a
+// neutral backdrop and antialiases (FXAA post filter or 4x MSAA resolve).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "camera.hpp"
+#include "gl_api.hpp"
+#include "model.hpp"
+#include "morph_blender.hpp"
+#include "pose_binding.hpp"
+
+namespace facsrig::render {
+
+enum class Antialiasing { None, Fxaa, Msaa4 };
+std::optional<Antialiasing> antialiasingByName(std::string_view name);  // none, fxaa, msaa
+std::string_view antialiasingName(Antialiasing a);
+
+struct FrameStats {
+  double blendMs = 0.0;   // CPU morph blending of the last setPose
+  double uploadMs = 0.0;  // buffer uploads of the last setPose
+};
+
+class Renderer {
+ public:
+  // Uploads `model` (which must outlive the renderer) with the current context.
+  static std::variant<std::unique_ptr<Renderer>, std::string> create(const GlApi& gl, const model::Model& model);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Morph weights and node transforms for the next draws.
+  void setPose(const ModelPose& pose);
+  const FrameStats& stats() const { return stats_; }
+
+  // Draws the frame into framebuffer `target` (0: the window's) of w x h
+  // pixels. False with a message when a framebuffer cannot be made.
+  bool draw(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
+
+  // Composites an RGBA image (top row first, straight alpha) at pixel (x, y)
+  // from the top-left of `target`.
+  void drawOverlay(const std::uint8_t* rgba, int w, int h, int x, int y, int targetWidth, int targetHeight,
+                   unsigned target);
+
+  // Reads `target` back as RGBA, top row first.
+  void readPixels(unsigned target, int width, int height, std::vector<std::uint8_t>& rgba);
+
+  const model::Model& model() const { return model_; }
+
+ private:
+  struct Program {
+    unsigned id = 0;
+  };
+  struct GpuStream {
+    unsigned positions = 0, normals = 0, statics = 0;
+    std::unique_ptr<MorphBlender> blender;
+    std::size_t mesh = 0;
+  };
+  struct GpuPrimitive {
+    unsigned vao = 0, indices = 0;
+    int count = 0;
+    std::size_t mesh = 0, stream = 0;
+    int material = -1;
+    int kind = 1;
+    float occlusion = 1.0f;
+    glm::vec3 center{0};  // model space, for sorting blended parts
+  };
+  struct Targets {
+    int width = 0, height = 0;
+    unsigned sceneFbo = 0, sceneColor = 0, sceneDepth = 0;  // FXAA input
+    unsigned msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
+  };
+
+  Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model) {}
+  bool init(std::string* error);
+  unsigned compile(const char* vs, const char* fs, const char* name, std::string* error);
+  bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
+  void drawScene(const Camera& camera, int w, int h);
+  void computeWorld();
+  int uniform(unsigned program, const char* name) const { return gl_.GetUniformLocation(program, name); }
+
+  const GlApi& gl_;
+  const model::Model& model_;
+  unsigned surface_ = 0, background_ = 0, fxaa_ = 0, overlay_ = 0;
+  unsigned emptyVao_ = 0, overlayTexture_ = 0, whiteTexture_ = 0;
+  std::vector<unsigned> textures_;
+  std::vector<GpuStream> streams_;                    // flattened over meshes
+  std::vector<std::vector<std::size_t>> meshStreams_;  // mesh -> indices into streams_
+  std::vector<GpuPrimitive> primitives_;
+  std::vector<glm::mat4> world_;
+  ModelPose pose_;
+  Targets targets_;
+  int loc_[40] = {};  // surface program uniform locations (see renderer.cpp)
+  FrameStats stats_;
+};
+
+}  // namespace facsrig::render

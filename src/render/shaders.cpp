@@ -1,0 +1,211 @@
+#include "shaders.hpp"
+
+namespace facsrig::render::shaders {
+
+const char* const kSurfaceVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+layout(location = 3) in vec4 aTangent;
+uniform mat4 uModel;
+uniform mat3 uNormalMatrix;
+uniform mat4 uViewProjection;
+out vec3 vWorld;
+out vec3 vNormal;
+out vec2 vUv;
+out vec4 vTangent;
+void main() {
+  vec4 world = uModel * vec4(aPosition, 1.0);
+  vWorld = world.xyz;
+  vNormal = uNormalMatrix * aNormal;
+  vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
+  vUv = aUv;
+  gl_Position = uViewProjection * world;
+}
+)";
+
+// Kinds: 0 skin, 1 generic, 2 eye, 3 cornea, 4 mouth interior, 5 hair.
+// Lighting is in linear space with three lights (key, fill, rim) and a sky /
+// ground ambient; skin uses per-channel wrap diffuse (red light travels
+// further under the skin) and a Schlick-weighted Blinn-Phong lobe.
+const char* const kSurfaceFragment = R"(#version 330 core
+in vec3 vWorld;
+in vec3 vNormal;
+in vec2 vUv;
+in vec4 vTangent;
+out vec4 fragColor;
+uniform int uKind;
+uniform vec4 uBaseColor;
+uniform int uHasBaseTexture;
+uniform sampler2D uBaseTexture;
+uniform int uHasNormalTexture;
+uniform sampler2D uNormalTexture;
+uniform float uNormalScale;
+uniform int uWrinkleCount;
+uniform sampler2D uWrinkle0;
+uniform sampler2D uWrinkle1;
+uniform sampler2D uWrinkle2;
+uniform sampler2D uWrinkle3;
+uniform float uWrinkleWeight[4];
+uniform float uRoughness;
+uniform float uOcclusion;
+uniform vec3 uEmissive;
+uniform int uAlphaMask;
+uniform float uAlphaCutoff;
+uniform vec3 uCameraPosition;
+uniform vec3 uLightDirection[3];
+uniform vec3 uLightColor[3];
+uniform vec3 uSky;
+uniform vec3 uGround;
+
+vec3 wrinkled(vec3 n) {
+  if (uHasNormalTexture == 0 && uWrinkleCount == 0) return n;
+  vec3 t = vTangent.xyz;
+  if (dot(t, t) < 1e-8) return n;
+  t = normalize(t - n * dot(n, t));
+  vec3 b = cross(n, t) * (vTangent.w < 0.0 ? -1.0 : 1.0);
+  vec3 m = vec3(0.0, 0.0, 1.0);
+  if (uHasNormalTexture != 0) {
+    m = texture(uNormalTexture, vUv).xyz * 2.0 - 1.0;
+    m.xy *= uNormalScale;
+  }
+  // Each wrinkle map is a tangent-space normal faded in by its target's weight.
+  if (uWrinkleCount > 0) m.xy += (texture(uWrinkle0, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[0];
+  if (uWrinkleCount > 1) m.xy += (texture(uWrinkle1, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[1];
+  if (uWrinkleCount > 2) m.xy += (texture(uWrinkle2, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[2];
+  if (uWrinkleCount > 3) m.xy += (texture(uWrinkle3, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[3];
+  return normalize(t * m.x + b * m.y + n * max(m.z, 0.05));
+}
+
+void main() {
+  vec4 base = uBaseColor;
+  if (uHasBaseTexture != 0) base *= texture(uBaseTexture, vUv);
+  if (uAlphaMask != 0 && base.a < uAlphaCutoff) discard;
+  vec3 albedo = base.rgb;
+  vec3 n = normalize(vNormal);
+  vec3 v = normalize(uCameraPosition - vWorld);
+  if (dot(n, v) < 0.0 && uKind != 3) n = -n;  // back faces of double-sided parts
+  n = wrinkled(n);
+  float nv = max(dot(n, v), 0.0);
+  float rough = clamp(uRoughness, 0.04, 1.0);
+  float shininess = 2.0 / (rough * rough * rough * rough) - 2.0;
+  float f0 = uKind == 2 || uKind == 3 ? 0.04 : 0.028;
+  float fresnel = f0 + (1.0 - f0) * pow(1.0 - nv, 5.0);
+  vec3 diffuse = vec3(0.0);
+  vec3 specular = vec3(0.0);
+  for (int i = 0; i < 3; ++i) {
+    vec3 l = uLightDirection[i];
+    float nl = dot(n, l);
+    vec3 d;
+    if (uKind == 0) {
+      // Wrap lighting per channel: a soft terminator that warms toward red.
+      vec3 w = vec3(0.55, 0.32, 0.25);
+      d = clamp((vec3(nl) + w) / ((1.0 + w) * (1.0 + w)), 0.0, 1.0);
+    } else if (uKind == 5) {
+      d = vec3(clamp((nl + 0.5) / 2.25, 0.0, 1.0));
+    } else {
+      d = vec3(max(nl, 0.0));
+    }
+    diffuse += d * uLightColor[i];
+    if (nl > 0.0) {
+      vec3 h = normalize(l + v);
+      float s = pow(max(dot(n, h), 0.0), shininess) * (shininess + 8.0) / 25.13;
+      specular += uLightColor[i] * s * nl;
+      if (uKind == 2 || uKind == 3) {
+        // The wet highlight: a tight reflection of the key light on the cornea.
+        specular += uLightColor[i] * pow(max(dot(n, h), 0.0), 900.0) * 6.0;
+      }
+    }
+  }
+  vec3 ambient = mix(uGround, uSky, n.y * 0.5 + 0.5);
+  vec3 color;
+  float alpha = base.a;
+  if (uKind == 3) {
+    // Cornea: clear, only reflections; alpha follows the Fresnel term.
+    vec3 refl = mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5);
+    color = specular * fresnel * 4.0 + refl * fresnel;
+    alpha = clamp(base.a + fresnel + dot(specular, vec3(0.3)) * 0.5, 0.0, 1.0);
+    fragColor = vec4(color / max(alpha, 1e-3), alpha);
+  } else {
+    float occlusion = uOcclusion;
+    float specScale = uKind == 5 ? 0.15 : (uKind == 4 ? 0.4 : 1.0);
+    color = albedo * (diffuse + ambient) * occlusion + specular * fresnel * specScale * occlusion;
+    if (uKind == 0) color += albedo * vec3(0.9, 0.3, 0.2) * 0.04 * occlusion;  // light bleeding through
+    color += uEmissive;
+    fragColor = vec4(color, alpha);
+  }
+  // Filmic tone curve (Narkowicz ACES fit), then display gamma.
+  vec3 c = fragColor.rgb * 0.9;
+  c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+  fragColor.rgb = pow(c, vec3(1.0 / 2.2));
+}
+)";
+
+const char* const kFullscreenVertex = R"(#version 330 core
+out vec2 vUv;
+void main() {
+  // One triangle covering the screen, no vertex buffer needed.
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  vUv = p;
+  gl_Position = vec4(p * 2.0 - 1.0, 1.0, 1.0);
+}
+)";
+
+// A calm, neutral studio backdrop: a soft vertical gradient with a light vignette.
+const char* const kBackgroundFragment = R"(#version 330 core
+in vec2 vUv;
+out vec4 fragColor;
+uniform vec3 uTop;
+uniform vec3 uBottom;
+void main() {
+  vec3 c = mix(uBottom, uTop, smoothstep(0.0, 1.0, vUv.y));
+  vec2 d = vUv - vec2(0.5, 0.55);
+  c *= 1.0 - 0.25 * dot(d, d);
+  fragColor = vec4(c, 1.0);
+}
+)";
+
+// FXAA-style edge filter (after Lottes' FXAA 3.11 console variant): five
+// luma taps find the edge, two or four taps along it blend it.
+const char* const kFxaaFragment = R"(#version 330 core
+in vec2 vUv;
+out vec4 fragColor;
+uniform sampler2D uImage;
+uniform vec2 uTexel;
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+void main() {
+  vec3 cM = texture(uImage, vUv).rgb;
+  float lNW = luma(texture(uImage, vUv + vec2(-0.5, -0.5) * uTexel).rgb);
+  float lNE = luma(texture(uImage, vUv + vec2(0.5, -0.5) * uTexel).rgb);
+  float lSW = luma(texture(uImage, vUv + vec2(-0.5, 0.5) * uTexel).rgb);
+  float lSE = luma(texture(uImage, vUv + vec2(0.5, 0.5) * uTexel).rgb);
+  float lM = luma(cM);
+  float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
+  float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
+  if (lMax - lMin < max(0.0312, lMax * 0.125)) {
+    fragColor = vec4(cM, 1.0);
+    return;
+  }
+  vec2 dir = vec2(-((lNW + lNE) - (lSW + lSE)), (lNW + lSW) - (lNE + lSE));
+  float reduce = max((lNW + lNE + lSW + lSE) * 0.03125, 1.0 / 128.0);
+  float scale = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * scale, vec2(-8.0), vec2(8.0)) * uTexel;
+  vec3 a = 0.5 * (texture(uImage, vUv + dir * (1.0 / 3.0 - 0.5)).rgb + texture(uImage, vUv + dir * (2.0 / 3.0 - 0.5)).rgb);
+  vec3 b = a * 0.5 + 0.25 * (texture(uImage, vUv - dir * 0.5).rgb + texture(uImage, vUv + dir * 0.5).rgb);
+  float lB = luma(b);
+  fragColor = vec4((lB < lMin || lB > lMax) ? a : b, 1.0);
+}
+)";
+
+// The overlay: a CPU-drawn RGBA image composited over the frame.
+const char* const kOverlayFragment = R"(#version 330 core
+in vec2 vUv;
+out vec4 fragColor;
+uniform sampler2D uImage;
+void main() {
+  // Drawn into a viewport the size of the image; its first row is the top.
+  fragColor = texture(uImage, vec2(vUv.x, 1.0 - vUv.y));
+}
+)";
+
+}  // namespace facsrig::render::shaders
