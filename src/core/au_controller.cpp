@@ -80,7 +80,7 @@ void AuController::setTarget(ChannelId c, double value, double speed, SourceId s
     s.envelope.reset();  // a plain set replaces a running envelope
   }
   s.target = value;
-  if (changed) notify({tick_, c, value, speed, source});
+  if (changed) notify({tick_, c, value, speed, source, timing});
 }
 
 void AuController::reset(std::optional<double> speed, SourceId source) {
@@ -104,7 +104,7 @@ void AuController::setFrozen(bool frozen) {
       s.envelope.reset();
       if (s.target != s.current) {
         s.target = s.current;
-        notify({tick_, c, s.target, s.speed, s.owner});
+        notify({tick_, c, s.target, s.speed, s.owner, std::nullopt});
       }
     }
   }
@@ -118,12 +118,12 @@ void AuController::tick() {
     ChannelState& s = state_[c];
     if (s.envelope) {
       bool done = false;
-      const double v = s.envelope->valueAt(double(tick_ - s.envelope->startTick) / config_.tickHz, &done);
+      const double v = s.envelope->valueAtTick(tick_ - s.envelope->startTick, config_.tickHz, &done);
       s.current = v;
       if (done) {
         s.target = s.envelope->rest;
         s.envelope.reset();
-        notify({tick_, c, s.target, s.speed, s.owner});
+        notify({tick_, c, s.target, s.speed, s.owner, std::nullopt});
       }
       continue;
     }

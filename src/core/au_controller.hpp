@@ -53,9 +53,11 @@ struct TargetRequest {
 struct TargetChange {
   std::uint64_t tick;
   ChannelId channel;
-  double target;
+  double target;  // the envelope's peak when `envelope` is set
   double speed;
   SourceId source;
+  // Set when the change started a timed envelope, so a recording can replay it.
+  std::optional<TargetRequest::Timing> envelope = std::nullopt;
 };
 
 // Everything a renderer or client needs, copied out once per tick.

@@ -1,6 +1,7 @@
 #include "envelope.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace facsrig {
 
@@ -23,13 +24,19 @@ double ease(Easing e, double x) {
   return x;
 }
 
-double Envelope::valueAt(double s, bool* done) const {
+namespace {
+std::uint64_t toTicks(double seconds, int tickHz) { return std::uint64_t(std::llround(seconds * tickHz)); }
+}  // namespace
+
+double Envelope::valueAtTick(std::uint64_t t, int tickHz, bool* done) const {
   if (done) *done = false;
-  if (s < onset) return start + (peak - start) * ease(easing, s / onset);
-  s -= onset;
-  if (apex < 0.0 || s < apex) return peak;
-  s -= apex;
-  if (s < offset) return peak + (rest - peak) * ease(easing, s / offset);
+  const std::uint64_t rise = toTicks(onset, tickHz);
+  if (t < rise) return start + (peak - start) * ease(easing, double(t) / double(rise));
+  if (apex < 0.0) return peak;
+  const std::uint64_t fall = rise + toTicks(apex, tickHz);
+  if (t < fall) return peak;
+  const std::uint64_t end = fall + toTicks(offset, tickHz);
+  if (t < end) return peak + (rest - peak) * ease(easing, double(t - fall) / double(end - fall));
   if (done) *done = true;
   return rest;
 }

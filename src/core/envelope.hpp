@@ -1,6 +1,11 @@
 // Timed envelopes (onset, apex, offset): the target rises from where the
 // channel is to a peak over `onset` seconds, holds for `apex` seconds (for
 // ever when apex < 0) and returns to rest over `offset` seconds.
+//
+// Phase boundaries fall on ticks: each duration is rounded to the nearest
+// whole tick (round(seconds * tickHz)), the same rule timelines use, so the
+// apex is reached exactly at tick round(onset * tickHz) after the start and
+// accumulated floating-point error never shifts a phase by a tick.
 #pragma once
 
 #include <cstdint>
@@ -23,8 +28,9 @@ struct Envelope {
   Easing easing = Easing::Linear;
   std::uint64_t startTick = 0;
 
-  // The value `seconds` after the start; `done` once the offset has finished.
-  double valueAt(double seconds, bool* done) const;
+  // The value `elapsed` ticks after the start at `tickHz`; `done` once the
+  // offset has finished.
+  double valueAtTick(std::uint64_t elapsed, int tickHz, bool* done) const;
 };
 
 }  // namespace facsrig
