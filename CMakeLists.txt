@@ -36,6 +36,7 @@ set(FACSRIG_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 add_subdirectory(src/image)
 add_subdirectory(src/core)
 add_subdirectory(src/net)
+add_subdirectory(src/session)
 add_subdirectory(src/app)
 
 if(FACSRIG_TESTS)

@@ -6,9 +6,12 @@ add_library(facsrig_app STATIC
   rig_runtime.cpp
   cmd_run.cpp
   run_extensions.cpp
+  record_extension.cpp
+  cmd_play.cpp
+  cmd_heatmap.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)
+target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_session CLI11::CLI11 Threads::Threads)
 target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}")
 
 add_executable(facsrig main.cpp)

@@ -18,4 +18,8 @@ struct CommandEntry {
 // The default job, with no subcommand: the live rig (engine + API).
 CommandRunner addRunCommand(CLI::App& app);
 
+// Scripted sessions (src/session): `facsrig play`, `facsrig heatmap`.
+CommandEntry addPlayCommand(CLI::App& app);
+CommandEntry addHeatmapCommand(CLI::App& app);
+
 }  // namespace facsrig

@@ -1,0 +1,92 @@
+#include "activation_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "frame_stepper.hpp"
+
+namespace facsrig {
+
+std::vector<int> defaultMapAus(const std::vector<const Timeline*>& timelines) {
+  std::set<int> codes{1, 2, 4, 5, 6, 7, 9, 10, 12, 14, 15, 17, 20, 23, 25, 26, 28, 45};
+  for (const Timeline* t : timelines)
+    for (const TimelineRow& r : t->rows)
+      for (const AuValue& v : r.values)
+        if (v.value > 0.0) codes.insert(channel(v.channel).code);
+  std::vector<int> out;
+  for (const AuInfo& au : auCatalog())
+    if (codes.count(au.code)) out.push_back(au.code);
+  return out;
+}
+
+ActivationMap buildActivationMap(const Timeline& t, ControllerConfig config, double columnsPerSecond,
+                                 const std::vector<int>& aus) {
+  AuController face(config);
+  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) face.idle().setEnabled(IdleBehaviour(b), false);
+  TimelinePlayer player(t, config.tickHz);
+  FrameStepper frames(face, player, columnsPerSecond);
+
+  std::vector<std::vector<ChannelId>> rowChannels;
+  for (int code : aus) rowChannels.push_back(resolveAuKey("AU" + std::to_string(code)).value_or(std::vector<ChannelId>{}));
+
+  ActivationMap m;
+  m.aus = aus;
+  m.columns = frames.frames();
+  m.duration = double(m.columns) / columnsPerSecond;
+  m.values.assign(aus.size() * m.columns, 0.0);
+  FaceState s;
+  for (std::size_t col = 0; frames.next(s); ++col) {
+    for (std::size_t r = 0; r < aus.size(); ++r) {
+      double sum = 0.0;
+      for (ChannelId c : rowChannels[r]) sum += s.current[c];
+      m.values[r * m.columns + col] = rowChannels[r].empty() ? 0.0 : sum / double(rowChannels[r].size());
+    }
+  }
+  return m;
+}
+
+ActivationMap resampleColumns(const ActivationMap& m, std::size_t columns) {
+  if (columns == m.columns || m.columns == 0) return m;
+  ActivationMap out;
+  out.aus = m.aus;
+  out.columns = columns;
+  out.duration = m.duration;
+  out.values.resize(m.aus.size() * columns);
+  const double scale = double(m.columns) / double(columns);
+  for (std::size_t j = 0; j < columns; ++j) {
+    // Centre of output column j in input column coordinates.
+    const double x = std::clamp((double(j) + 0.5) * scale - 0.5, 0.0, double(m.columns - 1));
+    const std::size_t i0 = std::size_t(std::floor(x));
+    const std::size_t i1 = std::min(i0 + 1, m.columns - 1);
+    const double f = x - double(i0);
+    for (std::size_t r = 0; r < m.aus.size(); ++r)
+      out.values[r * columns + j] = m.at(r, i0) * (1.0 - f) + m.at(r, i1) * f;
+  }
+  return out;
+}
+
+std::optional<double> correlation2d(const ActivationMap& a0, const ActivationMap& b0) {
+  if (a0.aus != b0.aus || a0.values.empty() || b0.values.empty()) return std::nullopt;
+  const std::size_t columns = std::max(a0.columns, b0.columns);
+  const ActivationMap a = resampleColumns(a0, columns), b = resampleColumns(b0, columns);
+  const double n = double(a.values.size());
+  double ma = 0.0, mb = 0.0;
+  for (std::size_t i = 0; i < a.values.size(); ++i) {
+    ma += a.values[i];
+    mb += b.values[i];
+  }
+  ma /= n;
+  mb /= n;
+  double sab = 0.0, saa = 0.0, sbb = 0.0;
+  for (std::size_t i = 0; i < a.values.size(); ++i) {
+    const double da = a.values[i] - ma, db = b.values[i] - mb;
+    sab += da * db;
+    saa += da * da;
+    sbb += db * db;
+  }
+  if (saa <= 0.0 || sbb <= 0.0) return std::nullopt;
+  return std::clamp(sab / std::sqrt(saa * sbb), -1.0, 1.0);
+}
+
+}  // namespace facsrig

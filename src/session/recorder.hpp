@@ -1,0 +1,68 @@
+// The recorder: writes every change of AU targets, from any source (UDP API,
+// gamepad, HID, timeline replay), as a CSV timeline that `facsrig play`
+// reproduces tick for tick.
+//
+// Registered as an AuController observer; all calls come from the simulation
+// thread. Changes are grouped into rows (same tick, source, speed, envelope;
+// a channel at most once per row, so order is kept) and written at the next
+// flush(), which the runtime calls every tick: each tick with changes is
+// written and flushed to the kernel, and fdatasync'd at most once a second,
+// so a crash or kill loses at most the last second. The file starts with
+// kRecordingMarker so a reader treats an unterminated last line as a cut row.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "au_controller.hpp"
+
+namespace facsrig {
+
+class Recorder {
+ public:
+  // Creates `path` (refusing to overwrite an existing file: recordings are
+  // never lost by a repeated command). Times are ticks since `startTick`.
+  static std::unique_ptr<Recorder> create(const std::string& path, int tickHz, std::uint64_t startTick,
+                                          std::string* error);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  void observe(const TargetChange& change);
+  // Writes pending rows; `controllerTick` paces the once-a-second fdatasync.
+  bool flush(std::uint64_t controllerTick);
+  // Writes pending rows and a blank end row at `endTick` (the session's length), then closes.
+  bool close(std::uint64_t endTick);
+
+  std::uint64_t rowsWritten() const { return rows_; }
+  const std::string& path() const { return path_; }
+  const std::string& error() const { return error_; }  // the first write error, if any
+
+ private:
+  Recorder(std::FILE* f, std::string path, int tickHz, std::uint64_t startTick);
+  struct Row {
+    std::uint64_t tick;
+    SourceId source;
+    double speed;
+    std::optional<TargetRequest::Timing> envelope;
+    std::vector<std::optional<double>> values;  // per channel
+  };
+  bool fits(const Row& row, const TargetChange& c) const;
+  void writeRow(const Row& row);
+  bool check(bool ok);
+
+  std::FILE* file_;
+  std::string path_;
+  int tickHz_;
+  std::uint64_t startTick_, lastSync_;
+  std::vector<Row> pending_;
+  std::uint64_t rows_ = 0;
+  bool dirty_ = false;
+  std::string error_;
+};
+
+}  // namespace facsrig

@@ -1,0 +1,285 @@
+#include "timeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "api.hpp"
+#include "intensity.hpp"
+#include "json_error.hpp"
+#include "text_table.hpp"
+
+namespace facsrig {
+
+using nlohmann::json;
+
+TargetRequest TimelineRow::request(SourceId source) const {
+  TargetRequest r;
+  r.values = values;
+  r.speed = speed;
+  r.merge = true;
+  r.source = source;
+  r.envelope = envelope;
+  return r;
+}
+
+std::uint64_t tickOf(double seconds, int tickHz) {
+  return std::uint64_t(std::llround(std::max(0.0, seconds) * tickHz));
+}
+
+namespace {
+
+constexpr double kMaxTime = 86400.0 * 7;  // a week: anything longer is a unit mistake
+
+enum class Column { Time, Au, Speed, Onset, Apex, Offset, Easing, Source };
+
+struct ColumnSpec {
+  Column kind;
+  std::string name;
+  std::vector<ChannelId> channels;  // for AU columns
+};
+
+std::string quoted(std::string_view s) {
+  std::string out = "\"";
+  out.append(s.substr(0, 40));
+  if (s.size() > 40) out += "...";
+  return out + "\"";
+}
+
+std::optional<Column> knownColumn(std::string_view n) {
+  std::string lower(n);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (lower == "time") return Column::Time;
+  if (lower == "speed") return Column::Speed;
+  if (lower == "onset") return Column::Onset;
+  if (lower == "apex") return Column::Apex;
+  if (lower == "offset") return Column::Offset;
+  if (lower == "easing") return Column::Easing;
+  if (lower == "source") return Column::Source;
+  return std::nullopt;
+}
+
+// Parses one CSV data row; the reason (with its column) on failure.
+std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& cols, const std::vector<TextCell>& cells,
+                                                const TextLine& line, const std::string& name) {
+  TimelineRow row;
+  row.line = line.number;
+  bool timed = false;
+  TargetRequest::Timing timing;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    const ColumnSpec& col = cols[i];
+    const TextCell& cell = cells[i];
+    const std::string at = placeOf(name, line.number, cell.column) + "field " + col.name + ": ";
+    if (cell.text.empty()) {
+      if (col.kind == Column::Time) return at + "time is missing";
+      continue;
+    }
+    if (col.kind == Column::Source) continue;  // informative: who made the change when recorded
+    if (col.kind == Column::Easing) {
+      auto e = easingByName(cell.text);
+      if (!e) return at + "unknown easing " + quoted(cell.text) + " (linear, ease-in, ease-out, ease-in-out)";
+      timing.easing = *e;
+      timed = true;
+      continue;
+    }
+    if (col.kind == Column::Au) {
+      // Numbers 0-5 or the FACS letters A-E, exactly as the API takes them.
+      json j;
+      if (auto n = parseNumber(cell.text)) j = *n;
+      else j = std::string(cell.text);
+      auto v = parseIntensity(j);
+      if (auto* err = std::get_if<std::string>(&v)) return at + *err;
+      for (ChannelId c : col.channels) row.values.push_back({c, std::get<double>(v)});
+      continue;
+    }
+    auto n = parseNumber(cell.text);
+    if (!n) return at + "not a number: " + quoted(cell.text);
+    switch (col.kind) {
+      case Column::Time:
+        if (*n < 0.0 || *n > kMaxTime) return at + "time must be 0 to 604800 seconds, got " + quoted(cell.text);
+        row.time = *n;
+        break;
+      case Column::Speed:
+        if (*n < 0.0 || *n > 1.0) return at + "speed must be in [0, 1], got " + quoted(cell.text);
+        row.speed = *n;
+        break;
+      case Column::Onset:
+      case Column::Apex:
+      case Column::Offset:
+        if (*n < 0.0 || *n > 3600.0) return at + "must be seconds in [0, 3600], got " + quoted(cell.text);
+        (col.kind == Column::Onset ? timing.onset : col.kind == Column::Apex ? timing.apex : timing.offset) = *n;
+        timed = true;
+        break;
+      default:
+        break;
+    }
+  }
+  if (timed) {
+    if (row.speed) return placeOf(name, line.number) + "a row with onset/apex/offset/easing (a timed envelope) has no speed";
+    row.envelope = timing;
+  }
+  return row;
+}
+
+}  // namespace
+
+TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
+  Timeline t;
+  t.name = name;
+  const std::vector<TextLine> lines = splitLines(text);
+  bool recording = false;
+  std::vector<ColumnSpec> cols;
+  std::size_t headerLine = 0;
+  for (const TextLine& line : lines) {
+    const std::string_view content = trim(line.text);
+    if (content.empty()) continue;
+    if (content.front() == '#') {
+      if (content.substr(0, kRecordingMarker.size()) == kRecordingMarker) recording = true;
+      continue;
+    }
+    const std::vector<TextCell> cells = splitCells(line.text);
+    const bool last = &line == &lines.back();
+    if (cols.empty()) {
+      // The header.
+      headerLine = line.number;
+      std::set<ChannelId> covered;
+      bool hasTime = false;
+      for (const TextCell& c : cells) {
+        const std::string at = placeOf(name, line.number, c.column);
+        if (c.text.empty()) return at + "empty column name in the header";
+        for (const ColumnSpec& prev : cols)
+          if (prev.name == c.text) return at + "column " + quoted(c.text) + " appears twice";
+        ColumnSpec spec{Column::Au, std::string(c.text), {}};
+        if (auto k = knownColumn(c.text)) {
+          spec.kind = *k;
+          if (*k == Column::Time) hasTime = true;
+        } else if (auto ids = resolveAuKey(c.text)) {
+          for (ChannelId id : *ids)
+            if (!covered.insert(id).second)
+              return at + "column " + quoted(c.text) + " sets " + channel(id).name + ", which another column already sets";
+          spec.channels = *ids;
+        } else {
+          return at + "unknown column " + quoted(c.text) +
+                 " (expected time, speed, onset, apex, offset, easing, source or an AU such as AU12, AU12L)";
+        }
+        cols.push_back(std::move(spec));
+      }
+      if (!hasTime) return placeOf(name, line.number) + "the header has no \"time\" column";
+      continue;
+    }
+    // A row cut short by a crash or kill: only ever the last line, and only
+    // when it was not terminated (a recording) or does not have every field.
+    const bool cut = last && !line.terminated && (recording || cells.size() != cols.size());
+    if (cut) {
+      if (warnings)
+        warnings->push_back(placeOf(name, line.number) + "damaged last line (cut short, " + std::to_string(cells.size()) +
+                            " of " + std::to_string(cols.size()) + " fields); skipped");
+      break;
+    }
+    if (cells.size() != cols.size())
+      return placeOf(name, line.number) + std::to_string(cells.size()) + " fields, but the header (line " +
+             std::to_string(headerLine) + ") has " + std::to_string(cols.size());
+    auto row = parseRow(cols, cells, line, name);
+    if (auto* err = std::get_if<std::string>(&row)) return *err;
+    TimelineRow& r = std::get<TimelineRow>(row);
+    if (!t.rows.empty() && r.time < t.rows.back().time)
+      return placeOf(name, line.number) + "time goes backwards (" + std::string(trim(cells[0].text)) + " s after " +
+             std::to_string(t.rows.back().time) + " s on line " + std::to_string(t.rows.back().line) + ")";
+    t.rows.push_back(std::move(r));
+  }
+  if (cols.empty()) return name + ": no header line (expected e.g. \"time,AU12,speed\")";
+  return t;
+}
+
+TimelineResult parseTimelineJson(std::string_view text, const std::string& name) {
+  json doc;
+  std::string error;
+  if (!parseJson(text, doc, &error)) return name + ": " + error;
+  if (!doc.is_object()) return name + ": the top level must be an object with \"rows\"";
+  for (const auto& [key, _] : doc.items())
+    if (key != "rows" && key != "description" && key != "format")
+      return name + ": " + jsonPath("", key) + ": unknown key (rows, description, format)";
+  if (!doc.contains("rows") || !doc["rows"].is_array()) return name + ": /rows: missing or not an array";
+  Timeline t;
+  t.name = name;
+  t.json = true;
+  const json& rows = doc["rows"];
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string path = jsonPath("/rows", std::to_string(i));
+    const json& r = rows[i];
+    try {
+      if (!r.is_object()) throw ApiError(path + ": must be an object");
+      for (const auto& [key, _] : r.items())
+        if (key != "time" && key != "aus" && key != "speed" && key != "onset" && key != "apex" && key != "offset" &&
+            key != "easing" && key != "source")
+          throw ApiError(jsonPath(path, key) + ": unknown key (time, aus, speed, onset, apex, offset, easing, source)");
+      TimelineRow row;
+      row.line = i + 1;
+      if (!r.contains("time") || !r["time"].is_number() || r["time"].is_boolean() || !(r["time"].get<double>() >= 0.0) ||
+          r["time"].get<double>() > kMaxTime)
+        throw ApiError(path + "/time: missing or not seconds in [0, 604800]");
+      row.time = r["time"].get<double>();
+      if (r.contains("aus")) row.values = Api::parseAus(r["aus"], path + "/aus");
+      if (r.contains("speed")) row.speed = Api::parseSpeed(r["speed"], path + "/speed");
+      if (r.contains("onset") || r.contains("apex") || r.contains("offset") || r.contains("easing")) {
+        if (row.speed) throw ApiError(path + "/speed: a timed envelope (onset/apex/offset) has no speed");
+        TargetRequest::Timing timing;
+        for (const char* key : {"onset", "apex", "offset"}) {
+          if (!r.contains(key)) continue;
+          const json& v = r[key];
+          if (!v.is_number() || v.is_boolean() || !(v.get<double>() >= 0.0) || v.get<double>() > 3600.0)
+            throw ApiError(path + "/" + key + ": must be seconds in [0, 3600]");
+          (key[0] == 'o' ? (key[1] == 'n' ? timing.onset : timing.offset) : timing.apex) = v.get<double>();
+        }
+        if (r.contains("easing")) {
+          auto e = r["easing"].is_string() ? easingByName(r["easing"].get<std::string>()) : std::nullopt;
+          if (!e) throw ApiError(path + "/easing: must be one of linear, ease-in, ease-out, ease-in-out");
+          timing.easing = *e;
+        }
+        row.envelope = timing;
+      }
+      if (!t.rows.empty() && row.time < t.rows.back().time) throw ApiError(path + "/time: time goes backwards");
+      t.rows.push_back(std::move(row));
+    } catch (const ApiError& e) {
+      return name + ": " + e.what();
+    }
+  }
+  return t;
+}
+
+TimelineResult readTimelineFile(const std::string& path, std::vector<std::string>* warnings) {
+  std::string error;
+  auto text = readTextFile(path, &error);
+  if (!text) return error;
+  const auto first = text->find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && (*text)[first] == '{') return parseTimelineJson(*text, path);
+  return parseTimelineCsv(*text, path, warnings);
+}
+
+std::string placeOfRow(const Timeline& t, const TimelineRow& row) {
+  if (t.json) return t.name + ": /rows/" + std::to_string(row.line - 1) + ": ";
+  return placeOf(t.name, row.line);
+}
+
+std::string checkTimeline(const Timeline& t, const AuController& face) {
+  for (const TimelineRow& row : t.rows) {
+    std::string err = face.check(row.request(kApiSource));
+    if (!err.empty()) return placeOfRow(t, row) + err;
+  }
+  return {};
+}
+
+std::vector<std::string> dropUnsupported(Timeline& t, const AuController& face) {
+  std::set<ChannelId> dropped;
+  for (TimelineRow& row : t.rows)
+    std::erase_if(row.values, [&](const AuValue& v) {
+      if (face.supported(v.channel)) return false;
+      dropped.insert(v.channel);
+      return true;
+    });
+  std::vector<std::string> names;
+  for (ChannelId c : dropped) names.push_back(channel(c).name);
+  return names;
+}
+
+}  // namespace facsrig

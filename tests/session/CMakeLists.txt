@@ -1,0 +1,16 @@
+# Scripted sessions: timelines, player, recorder, OpenFace replay, heat maps,
+# frame stepping and sinks; the Python client against the real binary.
+facsrig_test(session_tests
+  timeline_test.cpp
+  player_test.cpp
+  recorder_test.cpp
+  openface_test.cpp
+  activation_map_test.cpp
+  frame_output_test.cpp
+  cli_session_test.cpp
+)
+target_link_libraries(session_tests PRIVATE facsrig_session facsrig_app)
+target_include_directories(session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(session_tests PRIVATE FACSRIG_SESSION_DATA="${PROJECT_SOURCE_DIR}/tests/data/session"
+                                                 FACSRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(session_tests facsrig)
