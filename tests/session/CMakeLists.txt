@@ -14,3 +14,12 @@ target_include_directories(session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(session_tests PRIVATE FACSRIG_SESSION_DATA="${PROJECT_SOURCE_DIR}/tests/data/session"
                                                  FACSRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(session_tests facsrig)
+
+# The Python client and the shell example against the real binary (python3 only).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME python_client
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
+                   $<TARGET_FILE:facsrig> ${PROJECT_SOURCE_DIR}/clients)
+  set_tests_properties(python_client PROPERTIES TIMEOUT 60)
+endif()

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# facsrig from the shell: bash's /dev/udp plus coreutils (timeout, dd), all in
+# a default Debian install; no netcat or socat needed. See docs/api.md.
+#
+#   clients/facsrig.sh '{"cmd":"set","aus":{"AU12":3},"speed":0.1}'
+#   clients/facsrig.sh '{"cmd":"get"}'
+#   clients/facsrig.sh '{"AU1": 3, "AU2": 3, "AU26": 3, "Speed": 0.05}'   # OpenFACS: no reply
+#
+# Environment: FACSRIG_HOST (127.0.0.1), FACSRIG_PORT (5000), FACSRIG_TIMEOUT (1 s).
+# Exit status: 0 with the reply on stdout; 1 when the reply says "ok":false;
+# 2 when no reply came (an OpenFACS message never gets one: that is not an error
+# for messages without "cmd").
+set -u
+host=${FACSRIG_HOST:-127.0.0.1}
+port=${FACSRIG_PORT:-5000}
+wait=${FACSRIG_TIMEOUT:-1}
+
+if [ $# -ne 1 ]; then
+  echo "usage: $0 'JSON'   (one message per call; see docs/api.md)" >&2
+  exit 64
+fi
+message=$1
+
+# A connected UDP socket on fd 3: writes go to facsrig, reads return its replies.
+exec 3<>"/dev/udp/$host/$port" || exit 2
+printf '%s' "$message" >&3
+
+case $message in
+  *'"cmd"'*) ;;
+  *) exit 0 ;;  # an OpenFACS message: no reply is sent
+esac
+
+# One read() takes one whole datagram (bash's read builtin would take one byte of it).
+reply=$(timeout "$wait" dd bs=65536 count=1 status=none <&3)
+if [ -z "$reply" ]; then
+  echo "facsrig.sh: no reply from $host:$port within $wait s" >&2
+  exit 2
+fi
+printf '%s\n' "$reply"
+case $reply in
+  *'"ok":false'*) exit 1 ;;
+esac
+exit 0
