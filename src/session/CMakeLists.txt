@@ -7,6 +7,7 @@ add_library(facsrig_session STATIC
   timeline.cpp
   timeline_player.cpp
   frame_stepper.cpp
+  timeline_render.cpp
   recorder.cpp
   openface.cpp
   activation_map.cpp

@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "frame_sink.hpp"
 #include "progress_bar.hpp"
+#include "timeline_render.hpp"
 
 using namespace facsrig;
 namespace fs = std::filesystem;
@@ -54,4 +56,43 @@ TEST(ProgressBar, ShowsFractionCountRateAndEta) {
   ProgressBar live(tty, 4, "frames", true);
   live.update(1);
   EXPECT_EQ(tty.str().substr(0, 1), "\r");
+}
+
+// The offline pipeline without a GPU renderer: each frame's image encodes the
+// state it was given, so the files prove which state went into which frame.
+// (The same pipeline with the OSMesa renderer is `facsrig render --timeline`.)
+TEST(TimelineRender, TwoSecondsAtThirtyFpsWriteSixtyNumberedFrames) {
+  auto parsed = parseTimelineCsv("time,AU12,speed\n0,0,1\n1.0,5,1\n2.0,,\n", "t.csv", nullptr);
+  ASSERT_TRUE(std::holds_alternative<Timeline>(parsed));
+  AuController face(ControllerConfig{60, 1, 0.1});
+  TimelinePlayer player(std::get<Timeline>(parsed), 60);
+  FrameStepper frames(face, player, 30.0);
+  const ChannelId au12 = *channelByName("AU12L");
+  FrameRenderer paint = [&](const FaceState& s, Image& out, std::string*) {
+    out = Image{8, 8, std::vector<std::uint8_t>(256, 255)};
+    out.rgba[0] = std::uint8_t(s.tick);                       // which tick
+    out.rgba[1] = std::uint8_t(std::lround(s.current[au12] * 50));  // what the face showed
+    return true;
+  };
+  const fs::path dir = fs::path(testing::TempDir()) / ("timeline_frames_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::string error;
+  auto sink = makePngDirectorySink(dir.string(), frames.frames(), &error);
+  ASSERT_TRUE(sink) << error;
+  std::ostringstream progressOut;
+  ProgressBar progress(progressOut, frames.frames(), "frames", false);
+  TimelineRenderStats stats;
+  ASSERT_TRUE(renderTimeline(frames, paint, *sink, &progress, &stats, &error)) << error;
+  EXPECT_EQ(stats.frames, 60u);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path().extension() == ".png";
+  EXPECT_EQ(files, 60u);
+  for (std::uint64_t k : {0u, 29u, 30u, 31u, 59u}) {
+    auto img = readPng((dir / pngFrameName(k, 60)).string(), &error);
+    ASSERT_TRUE(img) << error;
+    EXPECT_EQ(img->rgba[0], 2 * k);
+    EXPECT_EQ(img->rgba[1], k >= 31 ? 250 : 0) << k;
+  }
+  EXPECT_NE(progressOut.str().find("60/60 frames"), std::string::npos);
+  fs::remove_all(dir);
 }

@@ -1,0 +1,28 @@
+// Offline rendering of a timeline, renderer-agnostic: steps the face frame by
+// frame (FrameStepper), hands each FaceState to a renderer callback (the
+// OSMesa OffscreenRenderer in `facsrig render --timeline`) and writes the
+// images to a FrameSink, with a progress bar.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "frame_sink.hpp"
+#include "frame_stepper.hpp"
+#include "progress_bar.hpp"
+
+namespace facsrig {
+
+using FrameRenderer = std::function<bool(const FaceState& state, Image& out, std::string* error)>;
+
+struct TimelineRenderStats {
+  std::uint64_t frames = 0;
+  double seconds = 0.0;  // wall time
+};
+
+// Renders every frame of the stepper into `sink` (and finishes it). Stops at
+// the first failure with *error naming the frame.
+bool renderTimeline(FrameStepper& frames, const FrameRenderer& render, FrameSink& sink, ProgressBar* progress,
+                    TimelineRenderStats* stats, std::string* error);
+
+}  // namespace facsrig
