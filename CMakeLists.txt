@@ -38,6 +38,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/model)
 add_subdirectory(src/render)
 add_subdirectory(src/net)
+add_subdirectory(src/session)
 add_subdirectory(src/app)
 add_subdirectory(tools/facegen)
 

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   subcommands.push_back(facsrig::addRenderCommand(app));
   subcommands.push_back(facsrig::addInspectCommand(app));
   subcommands.push_back(facsrig::addBenchCommand(app));
+  subcommands.push_back(facsrig::addPlayCommand(app));
+  subcommands.push_back(facsrig::addHeatmapCommand(app));
 
   try {
     app.parse(argc, argv);
