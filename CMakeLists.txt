@@ -30,6 +30,8 @@ set(FACSRIG_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(src/core)
 add_subdirectory(src/net)
+add_subdirectory(src/input)
+add_subdirectory(src/devices)
 add_subdirectory(src/app)
 
 if(FACSRIG_TESTS)

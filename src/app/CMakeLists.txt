@@ -6,10 +6,15 @@ add_library(facsrig_app STATIC
   rig_runtime.cpp
   cmd_run.cpp
   run_extensions.cpp
+  mapping_files.cpp
+  device_extension.cpp
+  cmd_devices.cpp
+  cmd_hid_learn.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)
-target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}")
+target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_devices CLI11::CLI11 Threads::Threads)
+target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}"
+                                            FACSRIG_SOURCE_MAPPINGS="${PROJECT_SOURCE_DIR}/mappings")
 
 add_executable(facsrig main.cpp)
 target_link_libraries(facsrig PRIVATE facsrig_app)

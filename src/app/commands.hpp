@@ -17,5 +17,8 @@ struct CommandEntry {
 
 // The default job, with no subcommand: the live rig (engine + API).
 CommandRunner addRunCommand(CLI::App& app);
+// `facsrig devices` and `facsrig hid-learn VID:PID` (input issue).
+CommandEntry addDevicesCommand(CLI::App& app);
+CommandEntry addHidLearnCommand(CLI::App& app);
 
 }  // namespace facsrig

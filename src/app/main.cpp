@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   const facsrig::CommandRunner runRig = facsrig::addRunCommand(app);
   std::vector<facsrig::CommandEntry> subcommands;
   // Subcommands register here (render, inspect, devices, play, ...).
+  subcommands.push_back(facsrig::addDevicesCommand(app));
+  subcommands.push_back(facsrig::addHidLearnCommand(app));
 
   try {
     app.parse(argc, argv);

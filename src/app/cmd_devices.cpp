@@ -1,0 +1,99 @@
+// `facsrig devices`: what is plugged in and which mapping each device gets.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "hidapi_backend.hpp"
+#include "mapping_files.hpp"
+#include "replay_source.hpp"
+#include "sdl_gamepad_source.hpp"
+
+namespace facsrig {
+namespace {
+
+struct DevicesSettings {
+  std::vector<std::string> mappings;
+  std::string gcdb, replay;
+};
+
+std::string hex4(unsigned v) {
+  char b[8];
+  std::snprintf(b, sizeof b, "0x%04x", v);
+  return b;
+}
+
+void print(const DeviceInfo& d, const std::vector<Mapping>& ms) {
+  std::cout << "  " << vidPidString(d.vendorId, d.productId) << "  \"" << d.name << "\"";
+  if (!d.manufacturer.empty()) std::cout << " by \"" << d.manufacturer << "\"";
+  std::cout << "\n";
+  if (d.kind == DeviceKind::Hid)
+    std::cout << "      usage page " << hex4(d.usagePage) << " usage " << hex4(d.usage) << ", interface " << d.interfaceNumber << "\n";
+  if (!d.guid.empty()) std::cout << "      SDL GUID " << d.guid << "\n";
+  if (!d.serial.empty()) std::cout << "      serial " << d.serial << "\n";
+  if (!d.path.empty()) std::cout << "      path " << d.path << "\n";
+  const Mapping* m = findMapping(ms, d);
+  std::cout << "      mapping: " << (m ? "\"" + m->name + "\" (" + m->file + ")" : std::string("none matches")) << "\n";
+}
+
+int runDevices(const DevicesSettings& s) {
+  std::vector<Mapping> ms;
+  std::string error;
+  if (!loadMappingSet(s.mappings, true, ms, &error)) {
+    std::cerr << "facsrig devices: " << error << "\n";
+    return 1;
+  }
+  std::cout << "Gamepads (SDL game controllers):\n";
+  std::vector<DeviceEvent> events;
+  auto pads = SdlGamepadSource::open(s.gcdb, &error);
+  if (!pads) {
+    std::cout << "  unavailable: " << error << "\n";
+  } else {
+    pads->poll(0.0, events);
+    int n = 0;
+    for (const DeviceEvent& e : events)
+      if (e.type == DeviceEvent::Type::Added) {
+        print(e.info, ms);
+        ++n;
+      }
+    for (const std::string& j : pads->unmappedJoysticks()) {
+      std::cout << "  joystick \"" << j << "\": no SDL game controller mapping (add one with --gamecontrollerdb)\n";
+      ++n;
+    }
+    if (!n) std::cout << "  none found\n";
+  }
+  std::cout << "HID devices (hidapi):\n";
+  HidapiBackend hid;
+  const auto list = hid.enumerate();
+  if (!hid.ok()) std::cout << "  unavailable: hid_init failed\n";
+  else if (list.empty()) std::cout << "  none found (no /dev/hidraw* readable by this user?)\n";
+  for (const DeviceInfo& d : list) print(d, ms);
+  if (!s.replay.empty()) {
+    auto r = ReplaySource::load(s.replay);
+    if (auto* e = std::get_if<std::string>(&r)) {
+      std::cerr << "facsrig devices: --device-replay " << *e << "\n";
+      return 1;
+    }
+    std::cout << "Devices in " << s.replay << ":\n";
+    events.clear();
+    std::get<std::unique_ptr<ReplaySource>>(r)->poll(1e12, events);
+    for (const DeviceEvent& e : events)
+      if (e.type == DeviceEvent::Type::Added) print(e.info, ms);
+  }
+  std::cout << "Mappings loaded:\n";
+  for (const Mapping& m : ms) std::cout << "  \"" << m.name << "\" (" << deviceKindName(m.kind) << ") " << m.file << "\n";
+  return 0;
+}
+
+}  // namespace
+
+CommandEntry addDevicesCommand(CLI::App& app) {
+  auto s = std::make_shared<DevicesSettings>();
+  CLI::App* sub = app.add_subcommand("devices", "List gamepads and HID devices and the mapping each would get");
+  sub->add_option("--mapping", s->mappings, "Also consider this mapping file (repeatable)")->type_name("FILE");
+  sub->add_option("--gamecontrollerdb", s->gcdb, "Extra SDL game controller mappings (gamecontrollerdb.txt)")->type_name("FILE");
+  sub->add_option("--device-replay", s->replay, "Also list the devices a replay file plugs in")->type_name("FILE");
+  return {sub, [s] { return runDevices(*s); }};
+}
+
+}  // namespace facsrig

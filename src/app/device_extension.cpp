@@ -1,0 +1,90 @@
+#include "device_extension.hpp"
+
+#include <algorithm>
+
+#include "device_hub.hpp"
+#include "hid_source.hpp"
+#include "hidapi_backend.hpp"
+#include "libusb_hotplug.hpp"
+#include "log.hpp"
+#include "mapping_files.hpp"
+#include "replay_source.hpp"
+#include "rig_runtime.hpp"
+#include "sdl_gamepad_source.hpp"
+
+namespace facsrig {
+namespace {
+
+class DeviceExtension : public RunExtension {
+ public:
+  void addOptions(CLI::App& app) override {
+    app.add_option("--mapping", files_, "Device mapping file (JSON; repeatable). The shipped Alfred gamepad map is always last")
+        ->type_name("FILE");
+    app.add_option("--device-replay", replay_, "Play a recorded device stream (JSON lines) into the rig")->type_name("FILE");
+    app.add_flag("--no-devices", noDevices_, "Do not open gamepads or HID devices (a --device-replay still plays)");
+    app.add_option("--gamecontrollerdb", gcdb_, "Extra SDL game controller mappings (gamecontrollerdb.txt)")->type_name("FILE");
+  }
+
+  bool attach(RigRuntime& rig, std::string* error) override {
+    std::vector<Mapping> mappings;
+    if (!loadMappingSet(files_, true, mappings, error)) return false;
+    const bool anyHid = std::any_of(mappings.begin(), mappings.end(), [](const Mapping& m) { return m.kind == DeviceKind::Hid; });
+    hub_ = std::make_unique<DeviceHub>(std::move(mappings), rig.controllerForSetup().config().tickHz);
+    if (!replay_.empty()) {
+      auto r = ReplaySource::load(replay_);
+      if (auto* e = std::get_if<std::string>(&r)) {
+        *error = "--device-replay " + *e;
+        return false;
+      }
+      hub_->addSource(std::move(std::get<std::unique_ptr<ReplaySource>>(r)));
+    }
+    if (!noDevices_) {
+      std::string why;
+      if (auto pads = SdlGamepadSource::open(gcdb_, &why)) {
+        hub_->addSource(std::move(pads));
+      } else if (!gcdb_.empty()) {
+        *error = why;  // the user asked for these mappings: refuse rather than ignore them
+        return false;
+      } else {
+        logWarn("devices: gamepads unavailable: " + why);
+      }
+      if (anyHid) {
+        auto hotplug = LibusbHotplug::open(&why);
+        if (!hotplug) logInfo("devices: no USB hot-plug notices (" + why + "); HID devices are rescanned every 2 s");
+        const std::vector<Mapping>* ms = &hub_->mappings();
+        hub_->addSource(std::make_unique<HidSource>(
+            std::make_shared<HidapiBackend>(), std::move(hotplug), [ms](const DeviceInfo& d) {
+              return std::any_of(ms->begin(), ms->end(), [&](const Mapping& m) { return m.kind == DeviceKind::Hid && m.matches(d); });
+            }));
+      }
+    }
+    rig.setStatus("bank", "-");
+    rig.setStatus("mode", "-");
+    hub_->setStatusSink([&rig](const std::string& k, const std::string& v) { rig.setStatus(k, v); });
+    DeviceHub* hub = hub_.get();
+    rig.addTickHook([hub](AuController& c) { hub->tick(c); });
+    logInfo("devices: " + std::to_string(hub_->mappings().size()) + " mapping(s) loaded" +
+            (noDevices_ ? "; device hardware off (--no-devices)" : "") + (replay_.empty() ? "" : "; replaying " + replay_));
+    return true;
+  }
+
+  void detach() override {
+    if (!hub_) return;
+    const HubStats& s = hub_->stats();
+    logInfo("devices: " + std::to_string(s.plugged) + " plugged, " + std::to_string(s.unplugged) + " unplugged, " +
+            std::to_string(s.unmatched) + " without a mapping");
+    hub_.reset();  // closes devices and SDL on the thread that opened them
+  }
+
+ private:
+  std::vector<std::string> files_;
+  std::string replay_, gcdb_;
+  bool noDevices_ = false;
+  std::unique_ptr<DeviceHub> hub_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunExtension> makeDeviceExtension() { return std::make_unique<DeviceExtension>(); }
+
+}  // namespace facsrig

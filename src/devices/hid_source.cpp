@@ -1,0 +1,96 @@
+#include "hid_source.hpp"
+
+#include <cstdio>
+
+#include "log.hpp"
+
+namespace facsrig {
+
+bool parseVidPid(const std::string& s, std::uint16_t* vid, std::uint16_t* pid) {
+  unsigned v = 0, p = 0;
+  char tail = 0;
+  if (s.size() < 3 || s.size() > 9 || std::sscanf(s.c_str(), "%4x:%4x%c", &v, &p, &tail) != 2) return false;
+  *vid = std::uint16_t(v);
+  *pid = std::uint16_t(p);
+  return true;
+}
+
+HidSource::HidSource(std::shared_ptr<HidBackend> backend, std::unique_ptr<HotplugMonitor> hotplug,
+                     std::function<bool(const DeviceInfo&)> wanted, double rescanSeconds)
+    : backend_(std::move(backend)), hotplug_(std::move(hotplug)), wanted_(std::move(wanted)), rescanSeconds_(rescanSeconds) {}
+
+std::string HidSource::keyOf(const DeviceInfo& d) {
+  // The serial survives a replug; the path does not, so it is the fallback only.
+  return "hid:" + vidPidString(d.vendorId, d.productId) + ":" + std::to_string(d.interfaceNumber) + ":" +
+         std::to_string(d.usagePage) + ":" + std::to_string(d.usage) + ":" + (d.serial.empty() ? d.path : d.serial);
+}
+
+void HidSource::rescan(std::vector<DeviceEvent>& out) {
+  const std::vector<DeviceInfo> present = backend_->enumerate();
+  std::set<std::string> seen;
+  for (DeviceInfo d : present) {
+    d.kind = DeviceKind::Hid;
+    d.key = keyOf(d);
+    seen.insert(d.key);
+    if (open_.count(d.key) || !wanted_(d)) continue;
+    std::string error;
+    auto h = backend_->open(d, &error);
+    if (!h) {
+      if (warned_.insert(d.key).second) logWarn("devices: " + vidPidString(d.vendorId, d.productId) + ": " + error);
+      continue;
+    }
+    warned_.erase(d.key);
+    DeviceEvent e;
+    e.type = DeviceEvent::Type::Added;
+    e.device = d.key;
+    e.info = d;
+    out.push_back(std::move(e));
+    open_[d.key] = Open{std::move(d), std::move(h)};
+  }
+  for (auto it = open_.begin(); it != open_.end();) {
+    if (seen.count(it->first)) {
+      ++it;
+      continue;
+    }
+    DeviceEvent e;
+    e.type = DeviceEvent::Type::Removed;
+    e.device = it->first;
+    out.push_back(std::move(e));
+    it = open_.erase(it);
+  }
+}
+
+void HidSource::poll(double time, std::vector<DeviceEvent>& out) {
+  const bool notice = hotplug_ && hotplug_->changed();
+  if (notice || lastScan_ < 0.0 || time - lastScan_ >= rescanSeconds_) {
+    lastScan_ = time;
+    rescan(out);
+  }
+  for (auto it = open_.begin(); it != open_.end();) {
+    bool gone = false;
+    for (int i = 0; i < kMaxReportsPerPoll; ++i) {
+      const int n = it->second.handle->read(buf_);
+      if (n == 0) break;
+      if (n < 0) {
+        gone = true;
+        break;
+      }
+      DeviceEvent e;
+      e.type = DeviceEvent::Type::Report;
+      e.device = it->first;
+      e.report.assign(buf_.begin(), buf_.begin() + n);
+      out.push_back(std::move(e));
+    }
+    if (!gone) {
+      ++it;
+      continue;
+    }
+    DeviceEvent e;
+    e.type = DeviceEvent::Type::Removed;
+    e.device = it->first;
+    out.push_back(std::move(e));
+    it = open_.erase(it);
+  }
+}
+
+}  // namespace facsrig

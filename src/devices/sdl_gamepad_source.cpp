@@ -1,0 +1,140 @@
+#include "sdl_gamepad_source.hpp"
+
+#include <SDL.h>
+
+#include <algorithm>
+#include <set>
+
+#include "log.hpp"
+
+namespace facsrig {
+
+std::unique_ptr<SdlGamepadSource> SdlGamepadSource::open(const std::string& db, std::string* error) {
+  // A rig is played while another window (the face) has focus.
+  SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
+  if (SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) != 0) {
+    *error = std::string("SDL game controller init failed: ") + SDL_GetError();
+    return nullptr;
+  }
+  std::unique_ptr<SdlGamepadSource> s(new SdlGamepadSource());
+  if (!db.empty()) {
+    const int n = SDL_GameControllerAddMappingsFromFile(db.c_str());
+    if (n < 0) {
+      *error = "--gamecontrollerdb " + db + ": " + SDL_GetError();
+      return nullptr;  // the destructor quits the subsystem
+    }
+    logInfo("devices: " + std::to_string(n) + " SDL controller mappings added from " + db);
+  }
+  return s;
+}
+
+SdlGamepadSource::~SdlGamepadSource() {
+  for (auto& [_, o] : open_) SDL_GameControllerClose(o.pad);
+  SDL_QuitSubSystem(SDL_INIT_GAMECONTROLLER);
+}
+
+static double axisValue(SDL_GameController* pad, int axis) {
+  const double v = SDL_GameControllerGetAxis(pad, SDL_GameControllerAxis(axis));
+  return std::clamp(v / 32767.0, -1.0, 1.0);  // triggers are 0..32767, so 0..1
+}
+
+void SdlGamepadSource::poll(double, std::vector<DeviceEvent>& out) {
+  SDL_GameControllerUpdate();
+  // Headless nobody drains SDL's queue; drop joystick events so it cannot fill up.
+  if (!SDL_WasInit(SDL_INIT_VIDEO)) SDL_FlushEvents(SDL_JOYAXISMOTION, SDL_CONTROLLERSENSORUPDATE);
+
+  // Gone: closed handles report detached.
+  for (auto it = open_.begin(); it != open_.end();) {
+    if (SDL_GameControllerGetAttached(it->second.pad)) {
+      ++it;
+      continue;
+    }
+    DeviceEvent e;
+    e.type = DeviceEvent::Type::Removed;
+    e.device = it->second.key;
+    out.push_back(std::move(e));
+    SDL_GameControllerClose(it->second.pad);
+    it = open_.erase(it);
+  }
+  // New: any joystick index whose instance we have not opened.
+  const int n = SDL_NumJoysticks();
+  for (int i = 0; i < n; ++i) {
+    const SDL_JoystickID id = SDL_JoystickGetDeviceInstanceID(i);
+    if (id < 0 || open_.count(id)) continue;
+    if (!SDL_IsGameController(i)) {
+      if (!warnedUnmapped_[id]) {
+        warnedUnmapped_[id] = true;
+        const char* nm = SDL_JoystickNameForIndex(i);
+        logWarn(std::string("devices: joystick \"") + (nm ? nm : "?") +
+                "\" has no SDL game controller mapping; add one with --gamecontrollerdb FILE");
+      }
+      continue;
+    }
+    SDL_GameController* pad = SDL_GameControllerOpen(i);
+    if (!pad) {
+      logWarn(std::string("devices: cannot open game controller ") + std::to_string(i) + ": " + SDL_GetError());
+      continue;
+    }
+    DeviceInfo info;
+    info.kind = DeviceKind::Gamepad;
+    const char* nm = SDL_GameControllerName(pad);
+    info.name = nm ? nm : "";
+    info.vendorId = SDL_GameControllerGetVendor(pad);
+    info.productId = SDL_GameControllerGetProduct(pad);
+    if (const char* s = SDL_GameControllerGetSerial(pad)) info.serial = s;
+    if (const char* p = SDL_GameControllerPath(pad)) info.path = p;
+    char guid[33];
+    SDL_JoystickGetGUIDString(SDL_JoystickGetGUID(SDL_GameControllerGetJoystick(pad)), guid, sizeof guid);
+    info.guid = guid;
+    // Stable across replug: the GUID and serial, plus which of identical pads this is.
+    std::string base = "sdl:" + info.guid + (info.serial.empty() ? "" : ":" + info.serial);
+    std::set<std::string> taken;
+    for (auto& [_, o] : open_) taken.insert(o.key);
+    std::string key = base;
+    for (int k = 2; taken.count(key); ++k) key = base + "#" + std::to_string(k);
+    info.key = key;
+    Open o{pad, key, std::vector<double>(std::size_t(SDL_CONTROLLER_AXIS_MAX) + std::size_t(SDL_CONTROLLER_BUTTON_MAX), 0.0)};
+    DeviceEvent e;
+    e.type = DeviceEvent::Type::Added;
+    e.device = key;
+    e.info = std::move(info);
+    out.push_back(std::move(e));
+    open_.emplace(id, std::move(o));
+  }
+  // Changed controls.
+  for (auto& [_, o] : open_) {
+    for (int a = 0; a < SDL_CONTROLLER_AXIS_MAX; ++a) {
+      const double v = axisValue(o.pad, a);
+      if (v == o.values[std::size_t(a)]) continue;
+      o.values[std::size_t(a)] = v;
+      DeviceEvent e;
+      e.device = o.key;
+      e.control = SDL_GameControllerGetStringForAxis(SDL_GameControllerAxis(a));
+      e.value = v;
+      out.push_back(std::move(e));
+    }
+    for (int b = 0; b < SDL_CONTROLLER_BUTTON_MAX; ++b) {
+      const double v = SDL_GameControllerGetButton(o.pad, SDL_GameControllerButton(b)) ? 1.0 : 0.0;
+      auto& last = o.values[std::size_t(SDL_CONTROLLER_AXIS_MAX + b)];
+      if (v == last) continue;
+      last = v;
+      DeviceEvent e;
+      e.device = o.key;
+      e.control = SDL_GameControllerGetStringForButton(SDL_GameControllerButton(b));
+      e.value = v;
+      out.push_back(std::move(e));
+    }
+  }
+}
+
+std::vector<std::string> SdlGamepadSource::unmappedJoysticks() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < SDL_NumJoysticks(); ++i)
+    if (!SDL_IsGameController(i)) {
+      const char* nm = SDL_JoystickNameForIndex(i);
+      out.push_back(nm ? nm : "?");
+    }
+  return out;
+}
+
+}  // namespace facsrig

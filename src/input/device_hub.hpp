@@ -1,0 +1,64 @@
+// Devices meet their mappings: polls every source once per tick, attaches a
+// MappingEngine to each device a mapping matches, gives each device its own
+// SourceId (kept across unplug/replug), releases a device's AUs when it goes
+// away and reattaches it when it comes back.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "device_event.hpp"
+#include "mapping.hpp"
+#include "mapping_engine.hpp"
+
+namespace facsrig {
+
+inline constexpr SourceId kFirstDeviceSource = 100;
+
+struct HubStats {
+  std::uint64_t plugged = 0, unplugged = 0, unmatched = 0;
+  std::uint64_t strayEvents = 0;  // for devices not attached (no mapping, or before "added")
+};
+
+class DeviceHub {
+ public:
+  DeviceHub(std::vector<Mapping> mappings, int tickHz);
+
+  void addSource(std::unique_ptr<DeviceSource> source);
+  // On the simulation thread, before the controller ticks.
+  void tick(AuController& c);
+  // Feeds one event as if a source had produced it (sources, tests, benchmarks).
+  void handle(const DeviceEvent& e, AuController& c);
+  // Releases every attached device (the rig is stopping).
+  void releaseAll(AuController& c);
+
+  const std::vector<Mapping>& mappings() const { return mappings_; }
+  const MappingEngine* engine(const std::string& deviceKey) const;
+  std::size_t attachedCount() const { return attached_.size(); }
+  const HubStats& stats() const { return stats_; }
+
+  // Called when the active bank or mode shown to the user changes ("bank", "mode").
+  void setStatusSink(std::function<void(const std::string&, const std::string&)> sink) { status_ = std::move(sink); }
+
+ private:
+  struct Attached {
+    DeviceInfo info;
+    std::unique_ptr<MappingEngine> engine;
+  };
+  void publishStatus(const Attached* a);
+
+  std::vector<Mapping> mappings_;
+  int tickHz_;
+  std::vector<std::unique_ptr<DeviceSource>> sources_;
+  std::map<std::string, Attached> attached_;
+  std::map<std::string, SourceId> sourceIds_;  // by device key, stable for the session
+  std::vector<DeviceEvent> events_;
+  HubStats stats_;
+  std::function<void(const std::string&, const std::string&)> status_;
+  std::string lastBank_, lastMode_, statusDevice_;
+};
+
+}  // namespace facsrig

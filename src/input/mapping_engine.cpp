@@ -1,0 +1,279 @@
+#include "mapping_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "gamepad_controls.hpp"
+#include "intensity.hpp"
+#include "presets.hpp"
+
+namespace facsrig {
+namespace {
+constexpr double kPickup = 0.05;     // intensity units: close enough to take a channel over
+constexpr double kPressed = 0.5;     // drive at which a control counts as pressed
+}  // namespace
+
+MappingEngine::MappingEngine(const Mapping& mapping, SourceId source, int tickHz)
+    : mapping_(mapping), source_(source), tickHz_(tickHz), bank_(mapping.initialBank),
+      out_(channelCount(), 0.0), lastSent_(channelCount(), 0.0), engaged_(channelCount(), false),
+      prevSign_(channelCount(), 0) {
+  auto addControl = [&](std::string name, bool bipolar) {
+    controlIndex_.emplace(std::move(name), value_.size());
+    value_.push_back(0.0);
+    bipolar_.push_back(bipolar);
+  };
+  if (mapping.kind == DeviceKind::Gamepad) {
+    for (auto n : gamepadAxes()) addControl(std::string(n), gamepadControlShape(n) == ControlShape::Bipolar);
+    for (auto n : gamepadButtons()) addControl(std::string(n), false);
+  } else {
+    for (const HidField& f : mapping.fields) addControl(f.name, f.bipolar);
+    for (const HidReportLayout& r : mapping.reports) {
+      auto& list = reportFields_.emplace_back();
+      for (const HidField& f : mapping.fields)
+        if (f.report == r.id) list.emplace_back(&f, controlIndex_.at(f.name));
+    }
+  }
+  const std::size_t n = value_.size();
+  pressed_.assign(n, false);
+  latched_.assign(n, false);
+  globalActions_.resize(n);
+  for (const Action& a : mapping.actions) globalActions_[controlIndex_.at(a.control)].push_back(&a);
+
+  for (const Bank& b : mapping.banks) {
+    BankState& s = banks_.emplace_back();
+    std::vector<ChannelId> ch;
+    for (const Binding& x : b.bindings) {
+      s.bindingControl.push_back(controlIndex_.at(x.control));
+      for (const AuDrive& d : x.drives) ch.push_back(d.channel);
+    }
+    s.binding.resize(b.bindings.size());
+    for (const Wheel& w : b.wheels) {
+      s.wheelControls.emplace_back(controlIndex_.at(w.x), controlIndex_.at(w.y));
+      for (const WheelPoint& p : w.points)
+        for (const AuValue& v : p.levels) ch.push_back(v.channel);
+    }
+    s.wheel.resize(b.wheels.size());
+    if (b.modify) {
+      if (b.modify->intensity) s.intensityControl = controlIndex_.at(b.modify->intensity->control);
+      for (const std::string& e : b.modify->emotions)
+        for (const AuValue& v : presetValues(*findPreset(e), 5.0)) ch.push_back(v.channel);
+    }
+    std::sort(ch.begin(), ch.end());
+    ch.erase(std::unique(ch.begin(), ch.end()), ch.end());
+    s.channels = std::move(ch);
+    s.actions.resize(n);
+    for (const Action& a : b.actions) s.actions[controlIndex_.at(a.control)].push_back(&a);
+  }
+  if (bank().modify) emotion_ = bank().modify->emotion;
+  request_.merge = true;
+  request_.source = source_;
+}
+
+void MappingEngine::setControl(std::string_view control, double value) {
+  auto it = controlIndex_.find(std::string(control));
+  if (it == controlIndex_.end()) {
+    ++stats_.unknownControls;
+    return;
+  }
+  ++stats_.events;
+  setControlIndex(it->second, value);
+}
+
+void MappingEngine::setControlIndex(std::size_t i, double value) {
+  if (!std::isfinite(value)) return;
+  value_[i] = value;
+  // Presses are caught here, not at the tick, so a tap shorter than a tick still counts.
+  const double drive = bipolar_[i] ? std::abs(value) : value;
+  const bool down = pressed_[i] ? drive >= kPressed * 0.8 : drive >= kPressed;  // hysteresis against chatter
+  if (down == pressed_[i]) return;
+  pressed_[i] = down;
+  if (down) latched_[i] = !latched_[i];
+  for (const Action* a : globalActions_[i])
+    if (down || (a->kind == Action::Kind::Freeze && a->whileHeld)) pending_.push_back({a, down});
+  for (const Action* a : banks_[bank_].actions[i])
+    if (down || (a->kind == Action::Kind::Freeze && a->whileHeld)) pending_.push_back({a, down});
+}
+
+MappingEngine::ReportResult MappingEngine::onReport(std::span<const std::uint8_t> report) {
+  std::size_t layout = mapping_.reports.size();
+  if (!mapping_.reports.empty() && mapping_.reports.front().id == 0) {
+    layout = 0;
+  } else if (!report.empty()) {
+    for (std::size_t i = 0; i < mapping_.reports.size(); ++i)
+      if (mapping_.reports[i].id == report[0]) layout = i;
+  } else {
+    ++stats_.shortReports;
+    return ReportResult::Short;
+  }
+  if (layout == mapping_.reports.size()) {
+    ++stats_.unknownReports;
+    return ReportResult::UnknownId;
+  }
+  if (report.size() < std::size_t(mapping_.reports[layout].size)) {
+    ++stats_.shortReports;
+    return ReportResult::Short;
+  }
+  ++stats_.reports;
+  ++stats_.events;
+  for (const auto& [f, idx] : reportFields_[layout])
+    if (auto raw = extractRaw(*f, report)) setControlIndex(idx, normaliseField(*f, *raw));
+  return ReportResult::Ok;
+}
+
+double MappingEngine::controlValue(const Binding& b, std::size_t control) const {
+  if (b.shaping.latch) return shapeValue(b.shaping, latched_[control] ? 1.0 : 0.0, false);
+  return shapeValue(b.shaping, value_[control], bipolar_[control]);
+}
+
+void MappingEngine::forgetWrites() {
+  std::fill(engaged_.begin(), engaged_.end(), false);
+  std::fill(prevSign_.begin(), prevSign_.end(), std::int8_t(0));
+}
+
+void MappingEngine::switchBank(std::size_t to, AuController& c) {
+  if (to == bank_) return;
+  if (bank().releaseOnLeave) {
+    TargetRequest r{{}, mapping_.releaseSpeed, true, source_, std::nullopt};
+    for (ChannelId ch : banks_[bank_].channels)
+      if (c.owner(ch) == source_ && c.target(ch) != 0.0) r.values.push_back({ch, 0.0});
+    if (!r.values.empty() && c.apply(r)) ++stats_.requests;
+    for (ChannelId ch : banks_[bank_].channels) lastSent_[ch] = 0.0;
+  }
+  // Kept channels stay where they are until the new bank's controls reach them.
+  forgetWrites();
+  for (auto& s : banks_[to].binding) s.clear();
+  for (auto& s : banks_[to].wheel) s.clear();
+  banks_[to].intensity.clear();
+  bank_ = to;
+  if (bank().modify && emotion_.empty()) emotion_ = bank().modify->emotion;
+  if (bank().modify && std::find(bank().modify->emotions.begin(), bank().modify->emotions.end(), emotion_) == bank().modify->emotions.end())
+    emotion_ = bank().modify->emotion;
+}
+
+void MappingEngine::execute(const Action& a, bool pressed, AuController& c) {
+  ++stats_.actions;
+  switch (a.kind) {
+    case Action::Kind::Neutral:
+      c.reset(mapping_.speed, source_);
+      std::fill(lastSent_.begin(), lastSent_.end(), 0.0);
+      forgetWrites();
+      std::fill(latched_.begin(), latched_.end(), false);
+      for (auto& b : banks_) {
+        for (auto& s : b.binding) s.clear();
+        for (auto& s : b.wheel) s.clear();
+        b.intensity.clear();
+      }
+      break;
+    case Action::Kind::Preset: {
+      const Preset* p = findPreset(a.preset);
+      TargetRequest r{presetValues(*p, a.intensity), p->speed.value_or(mapping_.speed), false, source_, std::nullopt};
+      // A face that lacks some preset AUs still shows the rest.
+      std::erase_if(r.values, [&](const AuValue& v) { return !c.supported(v.channel); });
+      if (c.apply(r)) ++stats_.requests;
+      forgetWrites();
+      break;
+    }
+    case Action::Kind::Freeze:
+      c.setFrozen(a.whileHeld ? pressed : !c.frozen());
+      forgetWrites();
+      break;
+    case Action::Kind::Idle: {
+      const bool anyOn = std::any_of(a.idle.begin(), a.idle.end(), [&](IdleBehaviour b) { return c.idle().enabled(b); });
+      for (IdleBehaviour b : a.idle) c.idle().setEnabled(b, !anyOn);
+      break;
+    }
+    case Action::Kind::Bank: switchBank(a.bank, c); break;
+    case Action::Kind::NextBank: switchBank((bank_ + 1) % mapping_.banks.size(), c); break;
+    case Action::Kind::PreviousBank:
+      switchBank((bank_ + mapping_.banks.size() - 1) % mapping_.banks.size(), c);
+      break;
+    case Action::Kind::Emotion: emotion_ = a.emotion; break;
+  }
+}
+
+void MappingEngine::tick(AuController& c) {
+  // Actions of a bank left in this tick still run: they were pressed in it.
+  for (std::size_t i = 0; i < pending_.size(); ++i) execute(*pending_[i].action, pending_[i].pressed, c);
+  pending_.clear();
+
+  const Bank& b = bank();
+  BankState& s = banks_[bank_];
+  for (ChannelId ch : s.channels) out_[ch] = 0.0;
+  for (std::size_t i = 0; i < b.bindings.size(); ++i) {
+    const Binding& x = b.bindings[i];
+    const double m = shapeTick(x.shaping, s.binding[i], controlValue(x, s.bindingControl[i]), tickHz_);
+    for (const AuDrive& d : x.drives) out_[d.channel] += d.atRest + (d.atFull - d.atRest) * m;
+  }
+  for (std::size_t i = 0; i < b.wheels.size(); ++i) {
+    const Wheel& w = b.wheels[i];
+    const double x = value_[s.wheelControls[i].first];
+    const double y = value_[s.wheelControls[i].second] * (w.yDown ? -1.0 : 1.0);
+    const double r = std::min(1.0, std::hypot(x, y));
+    const double m = shapeTick(w.shaping, s.wheel[i], shapeValue(w.shaping, r, false), tickHz_);
+    if (m <= 0.0) continue;
+    double angle = std::atan2(y, x) * 180.0 / std::numbers::pi;
+    if (angle < 0.0) angle += 360.0;
+    // The two points either side of the angle, wrapping around 360.
+    const auto& pts = w.points;
+    std::size_t hi = 0;
+    while (hi < pts.size() && pts[hi].angle <= angle) ++hi;
+    const WheelPoint& a = pts[(hi + pts.size() - 1) % pts.size()];
+    const WheelPoint& bpt = pts[hi % pts.size()];
+    double span = bpt.angle - a.angle, off = angle - a.angle;
+    if (span <= 0.0) span += 360.0;
+    if (off < 0.0) off += 360.0;
+    const double t = std::clamp(off / span, 0.0, 1.0);
+    const double scale = m * w.intensity / kMaxIntensity;
+    for (const AuValue& v : a.levels) out_[v.channel] += scale * (1.0 - t) * v.value;
+    for (const AuValue& v : bpt.levels) out_[v.channel] += scale * t * v.value;
+  }
+  if (b.modify) {
+    double factor = 1.0;
+    if (b.modify->intensity) {
+      const Binding& ib = *b.modify->intensity;
+      factor = shapeTick(ib.shaping, s.intensity, controlValue(ib, s.intensityControl), tickHz_);
+    }
+    for (const AuValue& v : presetValues(*findPreset(emotion_), 5.0)) out_[v.channel] += factor * v.value;
+  }
+
+  // Frozen: the face holds; the device picks channels up again afterwards.
+  if (c.frozen()) {
+    forgetWrites();
+    return;
+  }
+  request_.values.clear();
+  for (ChannelId ch : s.channels) {
+    if (!c.supported(ch)) continue;
+    const double v = std::clamp(out_[ch], 0.0, kMaxIntensity);
+    if (engaged_[ch] && (c.owner(ch) != source_ || std::abs(c.target(ch) - lastSent_[ch]) > 1e-9)) {
+      engaged_[ch] = false;  // someone else wrote it since
+      prevSign_[ch] = 0;
+    }
+    if (!engaged_[ch]) {
+      const double d = v - c.target(ch);
+      const std::int8_t sign = d > 0 ? 1 : (d < 0 ? -1 : 0);
+      if (std::abs(d) < kPickup || (prevSign_[ch] != 0 && sign != prevSign_[ch])) {
+        engaged_[ch] = true;
+        lastSent_[ch] = c.target(ch);
+      } else {
+        prevSign_[ch] = sign;
+        continue;
+      }
+    }
+    if (v != lastSent_[ch]) {
+      request_.values.push_back({ch, v});
+      lastSent_[ch] = v;
+    }
+  }
+  if (request_.values.empty()) return;
+  request_.speed = mapping_.speed;
+  if (c.apply(request_)) ++stats_.requests;
+}
+
+void MappingEngine::release(AuController& c) {
+  c.release(source_, mapping_.releaseSpeed);
+  forgetWrites();
+}
+
+}  // namespace facsrig
