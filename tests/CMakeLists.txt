@@ -26,3 +26,6 @@ facsrig_test(net_tests
 )
 target_link_libraries(net_tests PRIVATE facsrig_app)
 add_dependencies(net_tests facsrig)
+
+add_subdirectory(input)
+add_subdirectory(devices)

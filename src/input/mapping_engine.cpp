@@ -17,7 +17,7 @@ constexpr double kPressed = 0.5;     // drive at which a control counts as press
 MappingEngine::MappingEngine(const Mapping& mapping, SourceId source, int tickHz)
     : mapping_(mapping), source_(source), tickHz_(tickHz), bank_(mapping.initialBank),
       out_(channelCount(), 0.0), lastSent_(channelCount(), 0.0), engaged_(channelCount(), false),
-      prevSign_(channelCount(), 0) {
+      prevValue_(channelCount(), 0.0), fresh_(channelCount(), false) {
   auto addControl = [&](std::string name, bool bipolar) {
     controlIndex_.emplace(std::move(name), value_.size());
     value_.push_back(0.0);
@@ -128,7 +128,7 @@ double MappingEngine::controlValue(const Binding& b, std::size_t control) const 
 
 void MappingEngine::forgetWrites() {
   std::fill(engaged_.begin(), engaged_.end(), false);
-  std::fill(prevSign_.begin(), prevSign_.end(), std::int8_t(0));
+  std::fill(fresh_.begin(), fresh_.end(), true);
 }
 
 void MappingEngine::switchBank(std::size_t to, AuController& c) {
@@ -246,20 +246,17 @@ void MappingEngine::tick(AuController& c) {
   for (ChannelId ch : s.channels) {
     if (!c.supported(ch)) continue;
     const double v = std::clamp(out_[ch], 0.0, kMaxIntensity);
-    if (engaged_[ch] && (c.owner(ch) != source_ || std::abs(c.target(ch) - lastSent_[ch]) > 1e-9)) {
+    const double prev = fresh_[ch] ? v : prevValue_[ch];
+    fresh_[ch] = false;
+    prevValue_[ch] = v;
+    if (engaged_[ch] && (c.owner(ch) != source_ || std::abs(c.target(ch) - lastSent_[ch]) > 1e-9))
       engaged_[ch] = false;  // someone else wrote it since
-      prevSign_[ch] = 0;
-    }
     if (!engaged_[ch]) {
-      const double d = v - c.target(ch);
-      const std::int8_t sign = d > 0 ? 1 : (d < 0 ? -1 : 0);
-      if (std::abs(d) < kPickup || (prevSign_[ch] != 0 && sign != prevSign_[ch])) {
-        engaged_[ch] = true;
-        lastSent_[ch] = c.target(ch);
-      } else {
-        prevSign_[ch] = sign;
-        continue;
-      }
+      // Soft takeover: the controls take the channel once they reach or cross its target.
+      const double t = c.target(ch);
+      if (!(t >= std::min(prev, v) - kPickup && t <= std::max(prev, v) + kPickup)) continue;
+      engaged_[ch] = true;
+      lastSent_[ch] = t;
     }
     if (v != lastSent_[ch]) {
       request_.values.push_back({ch, v});

@@ -94,7 +94,8 @@ class MappingEngine {
   std::vector<double> out_;       // per channel, this tick
   std::vector<double> lastSent_;  // per channel
   std::vector<bool> engaged_;
-  std::vector<std::int8_t> prevSign_;
+  std::vector<double> prevValue_;  // what the controls gave last tick
+  std::vector<bool> fresh_;        // no previous value to compare with yet (after a bank switch, freeze, neutral)
   TargetRequest request_;
   EngineStats stats_;
 };

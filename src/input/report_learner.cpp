@@ -37,6 +37,7 @@ std::vector<ByteChange> ReportLearner::feed(std::span<const std::uint8_t> report
   if (fresh) {
     p.first = p.last = now;
     p.changed.assign(now.size(), 0);
+    p.together.assign(now.size(), 0);
     p.size = now.size();
     return {};
   }
@@ -44,6 +45,9 @@ std::vector<ByteChange> ReportLearner::feed(std::span<const std::uint8_t> report
   p.size = std::max(p.size, now.size());
   p.changed.resize(p.size, 0);
   p.first.resize(p.size, 0);
+  p.together.resize(p.size, 0);
+  for (std::size_t k = 0; k + 1 < d.size(); ++k)
+    if (d[k + 1].byte == d[k].byte + 1) ++p.together[std::size_t(d[k].byte)];
   for (std::size_t i = numbered_ ? 1 : 0; i < now.size(); ++i) p.changed[i] |= std::uint8_t(p.first[i] ^ now[i]);
   p.last = std::move(now);
   return d;
@@ -59,7 +63,7 @@ std::vector<HidField> ReportLearner::fields() const {
       HidField f;
       f.report = id;
       f.byte = int(i);
-      if (std::popcount(c) == 1 && (i + 1 >= p.changed.size() || !p.changed[i + 1])) {
+      if (std::popcount(c) == 1 && p.together[i] == 0) {
         // A lone bit: a button. Other lone bits of the same byte become their own buttons.
         f.bit = std::countr_zero(c);
         f.bits = 1;
@@ -69,7 +73,7 @@ std::vector<HidField> ReportLearner::fields() const {
         out.push_back(f);
         continue;
       }
-      const bool wide = i + 1 < p.changed.size() && p.changed[i + 1] && std::popcount(c) > 1;
+      const bool wide = i + 1 < p.changed.size() && p.together[i] > 0 && std::popcount(p.changed[i + 1]) > 1;
       f.bits = wide ? 16 : 8;
       f.logicalMin = 0;
       f.logicalMax = wide ? 65535 : 255;

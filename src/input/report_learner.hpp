@@ -46,6 +46,7 @@ class ReportLearner {
  private:
   struct PerId {
     std::vector<std::uint8_t> first, last, changed;  // changed: OR of every bit that moved
+    std::vector<int> together;  // reports in which byte i and i+1 moved at once (a wide field)
     std::size_t size = 0;
   };
   bool numbered_;
