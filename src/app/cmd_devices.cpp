@@ -76,7 +76,9 @@ int runDevices(const DevicesSettings& s) {
     }
     std::cout << "Devices in " << s.replay << ":\n";
     events.clear();
-    std::get<std::unique_ptr<ReplaySource>>(r)->poll(1e12, events);
+    auto& replay = *std::get<std::unique_ptr<ReplaySource>>(r);
+    replay.poll(0.0, events);  // the replay's clock starts at its first poll
+    replay.poll(1e12, events);
     for (const DeviceEvent& e : events)
       if (e.type == DeviceEvent::Type::Added) print(e.info, ms);
   }

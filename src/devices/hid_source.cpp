@@ -45,7 +45,8 @@ void HidSource::rescan(std::vector<DeviceEvent>& out) {
     e.device = d.key;
     e.info = d;
     out.push_back(std::move(e));
-    open_[d.key] = Open{std::move(d), std::move(h)};
+    const std::string key = d.key;  // d is moved from below
+    open_[key] = Open{std::move(d), std::move(h)};
   }
   for (auto it = open_.begin(); it != open_.end();) {
     if (seen.count(it->first)) {
