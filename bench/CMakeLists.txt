@@ -1,2 +1,6 @@
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE facsrig_core facsrig_app benchmark::benchmark)
+
+add_executable(input_bench input_bench.cpp)
+target_link_libraries(input_bench PRIVATE facsrig_app facsrig_devices benchmark::benchmark)
+target_compile_definitions(input_bench PRIVATE FACSRIG_MAPPINGS_DIR="${PROJECT_SOURCE_DIR}/mappings")
