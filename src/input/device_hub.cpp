@@ -46,6 +46,11 @@ void DeviceHub::handle(const DeviceEvent& e, AuController& c) {
     Attached a{e.info, std::make_unique<MappingEngine>(*m, idIt->second, tickHz_)};
     logInfo("devices: " + describe(e.info) + (fresh ? " plugged in" : " plugged in again") + "; mapping \"" + m->name + "\" (" +
             m->file + "), bank " + a.engine->bank().name);
+    if (fresh) {
+      std::string missing;
+      for (ChannelId ch : a.engine->unsupported(c)) missing += (missing.empty() ? "" : " ") + channel(ch).name;
+      if (!missing.empty()) logWarn("devices: this face cannot show " + missing + " (mapping \"" + m->name + "\"); those are skipped");
+    }
     statusDevice_ = e.device;
     attached_[e.device] = std::move(a);
     return;

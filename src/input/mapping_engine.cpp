@@ -268,6 +268,15 @@ void MappingEngine::tick(AuController& c) {
   if (c.apply(request_)) ++stats_.requests;
 }
 
+std::vector<ChannelId> MappingEngine::unsupported(const AuController& c) const {
+  std::vector<ChannelId> out;
+  for (const BankState& b : banks_)
+    for (ChannelId ch : b.channels)
+      if (!c.supported(ch) && std::find(out.begin(), out.end(), ch) == out.end()) out.push_back(ch);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 void MappingEngine::release(AuController& c) {
   c.release(source_, mapping_.releaseSpeed);
   forgetWrites();

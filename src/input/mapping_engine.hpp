@@ -48,6 +48,9 @@ class MappingEngine {
   // The device went away: its channels return to rest at the release speed.
   void release(AuController& c);
 
+  // Channels some bank drives that this face cannot show (they are skipped).
+  std::vector<ChannelId> unsupported(const AuController& c) const;
+
   SourceId source() const { return source_; }
   const Mapping& mapping() const { return mapping_; }
   const Bank& bank() const { return mapping_.banks[bank_]; }

@@ -88,6 +88,9 @@ TEST(DevicesCli, BadInputsAreRefusedWithTheirPlace) {
   Result rp = run("--listen 127.0.0.1:0 --duration 0.2 --device-replay " + badReplay);
   EXPECT_EQ(rp.status, 1);
   EXPECT_NE(rp.output.find("--device-replay " + badReplay + ":1: /device:"), std::string::npos) << rp.output;
+  Result db = run("--listen 127.0.0.1:0 --duration 0.2 --gamecontrollerdb /nonexistent/gamecontrollerdb.txt");
+  EXPECT_EQ(db.status, 1);
+  EXPECT_NE(db.output.find("--gamecontrollerdb /nonexistent/gamecontrollerdb.txt: "), std::string::npos) << db.output;
   Result learn = run("hid-learn banana");
   EXPECT_EQ(learn.status, 2);
   EXPECT_NE(learn.output.find("\"banana\" is not VID:PID"), std::string::npos) << learn.output;

@@ -373,3 +373,17 @@ TEST(DeviceHub, DevicesWithoutAMappingAreIgnored) {
   EXPECT_EQ(hub.attachedCount(), 0u);
   EXPECT_EQ(hub.stats().unmatched, 1u);
 }
+
+TEST(MappingEngine, ChannelsTheFaceLacksAreSkippedNotFatal) {
+  Rig r(shippedMapping("alfred-gamepad.json"));
+  std::vector<bool> mask(channelCount(), true);
+  mask[ch("AU43L")] = mask[ch("AU43R")] = false;
+  r.c.setSupported(mask);
+  const auto missing = r.e.unsupported(r.c);
+  ASSERT_EQ(missing.size(), 2u);
+  r.e.setControl("righttrigger", 1.0);  // AU43 in the upper bank
+  r.e.setControl("lefttrigger", 1.0);   // AU6
+  r.tick();
+  EXPECT_DOUBLE_EQ(r.t("AU43L"), 0.0);
+  EXPECT_DOUBLE_EQ(r.t("AU6L"), 5.0);  // the rest of the request still applies
+}
