@@ -8,6 +8,7 @@ add_executable(devices_tests
   replay_test.cpp
   hid_learn_test.cpp
   cli_devices_test.cpp
+  device_extension_test.cpp
 )
 find_package(SDL2 REQUIRED)
 target_link_libraries(devices_tests PRIVATE facsrig_app facsrig_devices SDL2::SDL2 GTest::gtest_main GTest::gmock)

@@ -1,0 +1,56 @@
+// The run extension inside a real RigRuntime: options, attach, the tick
+// hook on the simulation thread, and the status lines for the window overlay.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "device_extension.hpp"
+#include "rig_runtime.hpp"
+
+using namespace facsrig;
+
+namespace {
+std::string statusOf(const RigRuntime& rig, const std::string& key) {
+  for (const auto& [k, v] : rig.status())
+    if (k == key) return v;
+  return "(none)";
+}
+}  // namespace
+
+TEST(DeviceExtension, ReplayDrivesTheRigAndPublishesBankAndMode) {
+  CLI::App app;
+  auto ext = makeDeviceExtension();
+  ext->addOptions(app);
+  app.parse("--no-devices --device-replay " FACSRIG_DEVICE_DATA "/alfred.replay.jsonl", false);
+  RuntimeOptions o;
+  o.udp = false;
+  o.idle = false;
+  RigRuntime rig(o, RigProfile::permissive());
+  std::string err;
+  ASSERT_TRUE(ext->attach(rig, &err)) << err;
+  EXPECT_EQ(statusOf(rig, "bank"), "-");
+  rig.start();
+  FaceState s = rig.latest();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (s.tick < 70 && std::chrono::steady_clock::now() < deadline) s = rig.waitForTickAfter(s.tick, 200);  // past 1 s of replay
+  rig.stop();
+  ext->detach();
+  ASSERT_GE(s.tick, 70u);
+  EXPECT_EQ(s.target[*channelByName("AU26")], 5.0);
+  // The box (a fader map is not loaded here) has no mapping; the pad shows its bank.
+  EXPECT_EQ(statusOf(rig, "bank"), "lower");
+  EXPECT_EQ(statusOf(rig, "mode"), "direct");
+}
+
+TEST(DeviceExtension, ABadMappingRefusesToStart) {
+  CLI::App app;
+  auto ext = makeDeviceExtension();
+  ext->addOptions(app);
+  app.parse("--no-devices --mapping /nonexistent/map.json", false);
+  RuntimeOptions o;
+  o.udp = false;
+  RigRuntime rig(o, RigProfile::permissive());
+  std::string err;
+  EXPECT_FALSE(ext->attach(rig, &err));
+  EXPECT_EQ(err, "/nonexistent/map.json: cannot open file");
+}
