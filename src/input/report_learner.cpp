@@ -38,6 +38,7 @@ std::vector<ByteChange> ReportLearner::feed(std::span<const std::uint8_t> report
     p.first = p.last = now;
     p.changed.assign(now.size(), 0);
     p.together.assign(now.size(), 0);
+    p.multi.assign(now.size(), false);
     p.size = now.size();
     return {};
   }
@@ -46,6 +47,9 @@ std::vector<ByteChange> ReportLearner::feed(std::span<const std::uint8_t> report
   p.changed.resize(p.size, 0);
   p.first.resize(p.size, 0);
   p.together.resize(p.size, 0);
+  p.multi.resize(p.size, false);
+  for (const ByteChange& c : d)
+    if (std::popcount(c.bits()) > 1) p.multi[std::size_t(c.byte)] = true;
   for (std::size_t k = 0; k + 1 < d.size(); ++k)
     if (d[k + 1].byte == d[k].byte + 1) ++p.together[std::size_t(d[k].byte)];
   for (std::size_t i = numbered_ ? 1 : 0; i < now.size(); ++i) p.changed[i] |= std::uint8_t(p.first[i] ^ now[i]);
@@ -63,14 +67,18 @@ std::vector<HidField> ReportLearner::fields() const {
       HidField f;
       f.report = id;
       f.byte = int(i);
-      if (std::popcount(c) == 1 && p.together[i] == 0) {
-        // A lone bit: a button. Other lone bits of the same byte become their own buttons.
-        f.bit = std::countr_zero(c);
-        f.bits = 1;
-        f.logicalMin = 0;
-        f.logicalMax = 1;
-        f.name = "button" + std::to_string(++n);
-        out.push_back(f);
+      if (!p.multi[i] && p.together[i] == 0) {
+        // Buttons: one 1-bit field per bit that moved.
+        for (int b = 0; b < 8; ++b) {
+          if (!(c & (1u << b))) continue;
+          HidField btn = f;
+          btn.bit = b;
+          btn.bits = 1;
+          btn.logicalMin = 0;
+          btn.logicalMax = 1;
+          btn.name = "button" + std::to_string(++n);
+          out.push_back(btn);
+        }
         continue;
       }
       const bool wide = i + 1 < p.changed.size() && p.together[i] > 0 && std::popcount(p.changed[i + 1]) > 1;

@@ -35,8 +35,9 @@ class ReportLearner {
   std::vector<ByteChange> feed(std::span<const std::uint8_t> report);
 
   // Candidate fields from every bit that has changed since the first report:
-  // single bits become buttons, runs within a byte 8-bit fields, runs over
-  // neighbouring bytes 16-bit fields.
+  // a byte whose changes only ever flipped one bit at a time holds buttons
+  // (one field per bit), other bytes are 8-bit fields, and bytes that moved
+  // together with their neighbour 16-bit fields.
   std::vector<HidField> fields() const;
   // A mapping file (format version 1) describing those fields, with one
   // bank binding each to a placeholder AU to edit.
@@ -47,6 +48,7 @@ class ReportLearner {
   struct PerId {
     std::vector<std::uint8_t> first, last, changed;  // changed: OR of every bit that moved
     std::vector<int> together;  // reports in which byte i and i+1 moved at once (a wide field)
+    std::vector<bool> multi;    // byte i once changed several bits at once (not a set of buttons)
     std::size_t size = 0;
   };
   bool numbered_;

@@ -35,3 +35,20 @@ TEST(ReportLearner, GuessesFieldsAndWritesALoadableSkeleton) {
   EXPECT_EQ(std::get<Mapping>(m).fields.size(), 3u);
   EXPECT_EQ(*std::get<Mapping>(m).match.vendorId, 0x16c0);
 }
+
+TEST(ReportLearner, AByteOfButtonsBecomesOneFieldPerButton) {
+  ReportLearner l(false);
+  l.feed(std::vector<std::uint8_t>{0x00, 0x80});
+  l.feed(std::vector<std::uint8_t>{0x01, 0x80});  // button at bit 0
+  l.feed(std::vector<std::uint8_t>{0x00, 0x80});
+  l.feed(std::vector<std::uint8_t>{0x04, 0x80});  // button at bit 2
+  l.feed(std::vector<std::uint8_t>{0x04, 0x7f});  // byte 1 moves several bits: a fader
+  const auto f = l.fields();
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[0].bits, 1);
+  EXPECT_EQ(f[0].bit, 0);
+  EXPECT_EQ(f[1].bits, 1);
+  EXPECT_EQ(f[1].bit, 2);
+  EXPECT_EQ(f[2].byte, 1);
+  EXPECT_EQ(f[2].bits, 8);
+}
