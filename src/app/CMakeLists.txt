@@ -14,10 +14,16 @@ add_library(facsrig_app STATIC
   record_extension.cpp
   cmd_play.cpp
   cmd_heatmap.cpp
+  mapping_files.cpp
+  device_extension.cpp
+  cmd_devices.cpp
+  cmd_hid_learn.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image facsrig_session CLI11::CLI11 Threads::Threads)
-target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}")
+target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image facsrig_session facsrig_devices
+                      CLI11::CLI11 Threads::Threads)
+target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}"
+                                            FACSRIG_SOURCE_MAPPINGS="${PROJECT_SOURCE_DIR}/mappings")
 
 add_executable(facsrig main.cpp)
 target_link_libraries(facsrig PRIVATE facsrig_app)

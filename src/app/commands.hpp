@@ -17,6 +17,9 @@ struct CommandEntry {
 
 // The default job, with no subcommand: the live rig (engine + API).
 CommandRunner addRunCommand(CLI::App& app);
+// `facsrig devices` and `facsrig hid-learn VID:PID` (input issue).
+CommandEntry addDevicesCommand(CLI::App& app);
+CommandEntry addHidLearnCommand(CLI::App& app);
 
 // Subcommands (cmd_render.cpp, cmd_inspect.cpp, cmd_bench.cpp).
 CommandEntry addRenderCommand(CLI::App& app);

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   subcommands.push_back(facsrig::addBenchCommand(app));
   subcommands.push_back(facsrig::addPlayCommand(app));
   subcommands.push_back(facsrig::addHeatmapCommand(app));
+  subcommands.push_back(facsrig::addDevicesCommand(app));
+  subcommands.push_back(facsrig::addHidLearnCommand(app));
 
   try {
     app.parse(argc, argv);
