@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < nv; ++i) {
         int v = fl.topo[i];
         glm::vec3 a = t.d[v] * k, b = n2[v] - tn[v];
-        if (glm::length(a) > 2e-6f || glm::length(b) > 2e-3f) {
+        if (glm::length(a) > 1e-5f || glm::length(b) > 4e-3f) {  // 0.01 mm, 0.2 degrees
           idx.push_back(static_cast<unsigned>(i));
           dp.push_back(a);
           dn.push_back(b);

@@ -270,9 +270,9 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
   for (int s : {1, -1}) {
     const std::string S = s > 0 ? "_L" : "_R";
     wr.push_back({"AU1" + S, [=](glm::vec3 p) {
-                    float m = std::exp(-std::pow((s * p.x - 0.1f) / 0.2f, 2.0f)) * smoothstep(bi.y + 0.08f, bi.y + 0.18f, p.y) *
-                              (1.0f - smoothstep(bi.y + 0.5f, bi.y + 0.75f, p.y)) * side(s, p);
-                    return m * 0.004f * std::sin(2.0f * kPi * (p.y - bi.y) / 0.1f);
+                    float m = std::exp(-std::pow((s * p.x - 0.08f) / 0.2f, 2.0f)) * smoothstep(bi.y + 0.06f, bi.y + 0.14f, p.y) *
+                              (1.0f - smoothstep(bi.y + 0.45f, bi.y + 0.7f, p.y)) * side(s, p);
+                    return m * 0.006f * std::sin(2.0f * kPi * (p.y - bi.y) / 0.1f);
                   }});
     wr.push_back({"AU2" + S, [=](glm::vec3 p) {
                     float x = s * p.x;
@@ -288,22 +288,23 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
                     return m * 0.005f * std::sin(2.0f * kPi * (x - 0.015f) / 0.055f);
                   }});
     wr.push_back({"AU6" + S, [=](glm::vec3 p) {
-                    glm::vec2 c(0.64f * s, L.eye.y - 0.01f);
+                    glm::vec2 c(0.55f * s, L.eye.y - 0.01f);
                     glm::vec2 d(p.x - c.x, p.y - c.y);
                     float r = glm::length(d);
-                    float m = smoothstep(0.04f, 0.09f, r) * (1.0f - smoothstep(0.22f, 0.32f, r)) * smoothstep(0.0f, 0.05f, s * d.x);
+                    float m = smoothstep(0.02f, 0.045f, r) * (1.0f - smoothstep(0.11f, 0.17f, r)) * smoothstep(0.0f, 0.03f, s * d.x);
                     float th = std::atan2(d.y, s * d.x);
                     return m * 0.003f * std::sin(th * 14.0f + r * 8.0f);
                   }});
     wr.push_back({"AU9" + S, [=](glm::vec3 p) {
+                    // "Bunny lines": oblique creases over the nasal root and the sides of the nose.
                     float x = s * p.x;
-                    float m = (1.0f - smoothstep(0.12f, 0.2f, x)) * smoothstep(-0.02f, 0.02f, x) *
-                              std::exp(-std::pow((p.y - 7.15f) / 0.1f, 2.0f)) * smoothstep(1.9f, 2.1f, p.z);
-                    return m * 0.0035f * std::sin(2.0f * kPi * (p.y - 7.1f + 0.3f * x * x) / 0.06f);
+                    float m = (1.0f - smoothstep(0.14f, 0.24f, x)) * smoothstep(-0.03f, 0.03f, x) *
+                              std::exp(-std::pow((p.y - (L.eye.y - 0.1f)) / 0.1f, 2.0f)) * smoothstep(1.25f, 1.4f, p.z);
+                    return m * 0.004f * std::sin(2.0f * kPi * (p.y - 0.6f * std::max(0.0f, x - 0.05f)) / 0.07f);
                   }});
   }
   for (const Wr& w : wr) {
-    Image img{512, 512, 3, std::vector<unsigned char>(512 * 512 * 3, 0)};
+    Image img{1024, 1024, 3, std::vector<unsigned char>(1024 * 1024 * 3, 0)};
     bake(img, fl, [&](int part, const unsigned* t, glm::vec3 b) {
       if (part == kCavity) return glm::vec3(0.5f, 0.5f, 1.0f);
       glm::vec3 p = P(t, b);
