@@ -475,3 +475,36 @@ TEST(FaceAsset, ProfileNamesOnlyWhatTheModelHas) {
     EXPECT_LT(tex, static_cast<int>(f.m.textures.size()));
   }
 }
+
+TEST(FaceAsset, LipsStayInFrontOfTheTeeth) {
+  const Face& f = face();
+  // A lip vertex in front of the teeth at rest must not end up behind a tooth at the same
+  // (x, y) (teeth posed by the same target), for every target at full weight.
+  const std::set<unsigned> lips = f.verts("lips"), teethSet = f.verts("teeth");
+  const std::vector<unsigned> teeth(teethSet.begin(), teethSet.end());
+  auto frontAt = [&](const std::vector<glm::vec3>& p, glm::vec3 q) {
+    float z = -1e9f;
+    for (unsigned t : teeth)
+      if (std::abs(p[t].x - q.x) < 0.0007f && std::abs(p[t].y - q.y) < 0.0007f) z = std::max(z, p[t].z);
+    return z;
+  };
+  std::vector<unsigned> candidates;
+  for (unsigned v : lips) {
+    float z = frontAt(f.pos, f.pos[v]);
+    if (z > -1e8f && f.pos[v].z > z) candidates.push_back(v);
+  }
+  ASSERT_GT(candidates.size(), 20u);
+  for (const std::string& t : f.targets) {
+    auto p = f.posed({{t, 1.0f}});
+    int crossed = 0;
+    std::string info;
+    for (unsigned v : candidates) {
+      float z = frontAt(p, p[v]);
+      if (z > -1e8f && p[v].z < z - 0.0002f) {
+        ++crossed;
+        info += std::to_string((z - p[v].z) * 1000) + " mm at y " + std::to_string(f.pos[v].y * 1000) + "; ";
+      }
+    }
+    EXPECT_EQ(crossed, 0) << t << ": " << info;
+  }
+}

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
 
     Head h = buildHead(in);
     h.surf = subdivide(h.surf);
+    sealLips(h, 6.617f);
     classifyFaces(h);
     std::vector<glm::vec3> heads(h.bones.names.size(), glm::vec3(0.0f));
     for (std::size_t b = 0; b < heads.size(); ++b) {

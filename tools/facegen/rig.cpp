@@ -87,7 +87,7 @@ Landmarks findLandmarks(const Head& h) {
   L.lowerLip = surfaceAt(0.0f, 6.52f);
   L.chin = surfaceAt(0.0f, 6.25f);
   // Mouth corner: the lateral-most vertex of the lips' contact region.
-  L.mouthCentre = glm::vec3(0.0f, 6.625f, 1.60f);
+  L.mouthCentre = glm::vec3(0.0f, 6.617f, 1.60f);
   L.mouthCorner = surfaceAt(0.23f, 6.63f);
   L.jawPivot = glm::vec3(0.0f, 6.885f, 0.641f);
   return L;
@@ -513,7 +513,7 @@ Field au22(Ctx& c) {  // lip funneler
 }
 
 Field au23(Ctx& c) {  // lip tightener: red narrowed, lips tight
-  Field d = pressLips(c, 0.45f, 1.0f, false, 1.2f);
+  Field d = pressLips(c, 0.55f, 1.0f, false, 1.2f);
   return d;
 }
 
@@ -551,7 +551,7 @@ Field au27(Ctx& c) {
 }
 
 Field au28(Ctx& c) {  // lip suck: both lips rolled in over the teeth
-  Field d = pressLips(c, 0.5f, 2.4f, false, 0.5f);
+  Field d = pressLips(c, 0.72f, 2.4f, false, 0.5f);
   return d;
 }
 
@@ -645,6 +645,47 @@ std::vector<int> mirrorMap(const std::vector<glm::vec3>& P, float tol) {
   return out;
 }
 
+// Skin that starts in front of the teeth stays in front of them (teeth posed by the same
+// target): a vertex pushed behind the front of the teeth at its (x, y) is held 0.4 mm in front.
+void keepInFrontOfTeeth(const Surf& s, std::vector<glm::vec3>& d) {
+  const float cellSize = 0.01f, reach = 0.007f, margin = 0.004f;  // 1 mm cells, 0.7 mm reach
+  auto key = [&](float x, float y) { return std::array<long, 2>{std::lround(std::floor(x / cellSize)), std::lround(std::floor(y / cellSize))}; };
+  auto pointsOf = [&](bool posed) {
+    std::map<std::array<long, 2>, std::vector<glm::vec3>> m;
+    for (std::size_t v = 0; v < s.P.size(); ++v) {
+      if (s.vpart[v] != kTeeth) continue;
+      glm::vec3 p = s.P[v] + (posed ? d[v] : glm::vec3(0.0f));
+      m[key(p.x, p.y)].push_back(p);
+    }
+    return m;
+  };
+  const auto rest = pointsOf(false), now = pointsOf(true);
+  // Front-most tooth surface within `reach` of (x, y), or -1e9.
+  auto front = [&](const std::map<std::array<long, 2>, std::vector<glm::vec3>>& m, glm::vec3 p) {
+    auto k = key(p.x, p.y);
+    float z = -1e9f;
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b) {
+        auto it = m.find({k[0] + a, k[1] + b});
+        if (it == m.end()) continue;
+        for (const glm::vec3& t : it->second)
+          if (std::abs(t.x - p.x) < reach && std::abs(t.y - p.y) < reach) z = std::max(z, t.z);
+      }
+    return z;
+  };
+  for (std::size_t v = 0; v < s.P.size(); ++v) {
+    if (s.vpart[v] != kSkin || d[v] == glm::vec3(0.0f)) continue;
+    const float zr = front(rest, s.P[v]);
+    if (zr > -1e8f && s.P[v].z < zr) continue;  // behind the teeth at rest
+    glm::vec3 q = s.P[v] + d[v];
+    float zf = front(now, q);
+    if (zf < -1e8f) continue;
+    const float floorZ = std::max(zf + 0.0005f, std::min(s.P[v].z, zf + margin));
+    // Pushes of more than 4 mm mean the vertex left the teeth's side of the face: leave it.
+    if (q.z < floorZ && floorZ - q.z < 0.04f) d[v].z = floorZ - s.P[v].z;
+  }
+}
+
 std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& heads) {
   Ctx c;
   c.h = &h;
@@ -671,8 +712,10 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& he
       // Exact mirror twins: R takes the mirrored L delta wherever a vertex has a twin.
       Field& L = out[out.size() - 2].d;
       Field& R = out.back().d;
+      keepInFrontOfTeeth(h.surf, L);
       for (std::size_t v = 0; v < L.size(); ++v)
         if (mir[v] >= 0) R[mir[v]] = glm::vec3(-L[v].x, L[v].y, L[v].z);
+      keepInFrontOfTeeth(h.surf, R);
     } else if (std::string(d.name) == "AU45") {
       Field f = zero(c);
       for (int s : {1, -1}) {
@@ -692,7 +735,13 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& he
     } else {
       out.push_back({d.name, d.fn(c)});
     }
-    if (!d.lateral) symmetrise(out.back().d);
+    if (!d.lateral) {
+      // The teeth are not exactly symmetric: hold, symmetrise, hold again (the last
+      // correction is far below the 0.5 mm mirror tolerance).
+      keepInFrontOfTeeth(h.surf, out.back().d);
+      symmetrise(out.back().d);
+      keepInFrontOfTeeth(h.surf, out.back().d);
+    }
   }
   return out;
 }

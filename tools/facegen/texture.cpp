@@ -354,3 +354,23 @@ void classifyFaces(Head& h) {
 }
 
 }  // namespace facegen
+
+namespace facegen {
+
+void sealLips(Head& h, float yc) {
+  // hm08's neutral mouth has a slit about 2 mm high that shows the teeth. Close it to
+  // about 0.4 mm: lip vertices near the contact line move 80 % of the way toward it.
+  Surf& s = h.surf;
+  for (std::size_t v = 0; v < s.P.size(); ++v) {
+    if (s.vpart[v] != kSkin) continue;
+    glm::vec3& p = s.P[v];
+    if (std::abs(p.x) > 0.3f || p.z < 1.3f) continue;
+    const float m = smoothstep(0.2f, 0.6f, lipMask(h, static_cast<int>(v)));
+    const float dy = p.y - yc;
+    const float band = 1.0f - smoothstep(0.012f, 0.05f, std::abs(dy));
+    const float along = 1.0f - smoothstep(0.15f, 0.26f, std::abs(p.x));
+    p.y -= dy * 0.8f * m * band * along;
+  }
+}
+
+}  // namespace facegen

@@ -44,3 +44,8 @@ namespace facegen {
 // Sort the refined skin faces into skin, lips, brows and mouth cavity.
 void classifyFaces(Head& h);
 }  // namespace facegen
+
+namespace facegen {
+// Close the small slit between the lips of the neutral mesh (contact height yc, dm).
+void sealLips(Head& h, float yc);
+}  // namespace facegen
