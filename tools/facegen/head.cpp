@@ -150,10 +150,11 @@ void addProxy(Surf& s, const HeadInput& in, const Proxy& p, const std::string& f
   }
 }
 
-void addLashes(Head& h, const BaseMesh& m) {
+// Lash strands along one lid margin of the left eye, mirrored to the right eye.
+void addLashRow(Head& h, const BaseMesh& m, bool upper) {
   Surf& s = h.surf;
   const glm::vec3 eye = jointPos(m, "eye.L____head");
-  const int lid = h.bones.find("orbicularis03.L");
+  const int lid = h.bones.find(upper ? "orbicularis03.L" : "orbicularis04.L");
   auto wOf = [&](int v) {
     float w = 0;
     for (auto& [b, x] : s.W[v])
@@ -161,7 +162,7 @@ void addLashes(Head& h, const BaseMesh& m) {
     return w;
   };
   const float kPiF = 3.14159265f;
-  // Margin: per 3-degree azimuth bin the upper-lid vertex of lowest elevation.
+  // Margin: per 3-degree azimuth bin the lid vertex nearest the eye opening.
   std::vector<int> roots;
   for (int a = -48; a <= 54; a += 3) {
     const float az = a * kPiF / 180.0f;
@@ -172,29 +173,32 @@ void addLashes(Head& h, const BaseMesh& m) {
       glm::vec3 d = s.P[v] - eye;
       float r = glm::length(d);
       if (d.z <= 0 || r > 0.22f) continue;
-      float vaz = std::atan2(d.x, d.z), el = std::asin(d.y / r);
+      float vaz = std::atan2(d.x, d.z), el = std::asin(d.y / r) * (upper ? 1.0f : -1.0f);
       if (std::abs(vaz - az) > 2.0f * kPiF / 180.0f) continue;
       if (el < bestEl) { bestEl = el; best = static_cast<int>(v); }
     }
     if (best >= 0 && (roots.empty() || roots.back() != best)) roots.push_back(best);
   }
-  if (roots.size() < 4) throw InputError("base mesh: could not find the upper eyelid margin for the lashes");
+  if (roots.size() < 4) throw InputError("base mesh: could not find the eyelid margin for the lashes");
   struct Strand { glm::vec3 p[4]; glm::vec3 side; Weights w; };
   std::vector<Strand> strands;
+  const int perGap = upper ? 4 : 2;
+  const float up = upper ? 1.0f : -1.0f;
   for (std::size_t i = 0; i + 1 < roots.size(); ++i)
-    for (int k = 0; k < 4; ++k) {
-      const float f = k / 4.0f;
+    for (int k = 0; k < perGap; ++k) {
+      const float f = float(k) / float(perGap);
       glm::vec3 p0 = glm::mix(s.P[roots[i]], s.P[roots[i + 1]], f);
       glm::vec3 radial = glm::normalize(p0 - eye);
       glm::vec3 along = glm::normalize(s.P[roots[i + 1]] - s.P[roots[i]]);
       const float t = float(i + f) / float(roots.size() - 1);  // 0 nasal ... 1 temporal
-      const float len = 0.035f + 0.03f * std::sin(kPiF * std::min(1.0f, t * 1.15f));
-      glm::vec3 dir = glm::normalize(radial * 0.7f + glm::vec3(0.0f, 0.35f, 0.6f) + glm::vec3(0.3f * (t - 0.4f), 0.0f, 0.0f));
+      const float len = upper ? 0.035f + 0.03f * std::sin(kPiF * std::min(1.0f, t * 1.15f))
+                              : 0.015f + 0.015f * std::sin(kPiF * std::min(1.0f, t * 1.1f));
+      glm::vec3 dir = glm::normalize(radial * 0.7f + glm::vec3(0.0f, 0.35f * up, 0.6f) + glm::vec3(0.3f * (t - 0.4f), 0.0f, 0.0f));
       const float jitter = (static_cast<int>((i * 7 + static_cast<std::size_t>(k) * 3) % 5) - 2) * 0.004f;
       Strand st;
       for (int j = 0; j < 4; ++j) {
         float u = j / 3.0f;
-        st.p[j] = p0 + radial * 0.003f + len * (u * dir + u * u * glm::vec3(0.0f, 0.45f + jitter * 10.0f, -0.2f));
+        st.p[j] = p0 + radial * 0.003f + len * (u * dir + u * u * glm::vec3(0.0f, (0.45f + jitter * 10.0f) * up, -0.2f));
       }
       st.side = along;
       st.w = mix({{&s.W[roots[i]], 1.0f - f}, {&s.W[roots[i + 1]], f}});
@@ -206,7 +210,7 @@ void addLashes(Head& h, const BaseMesh& m) {
     for (const Strand& st : strands) {
       const int v0 = static_cast<int>(s.P.size());
       for (int j = 0; j < 4; ++j) {
-        const float half = 0.0017f * (1.0f - 0.8f * j / 3.0f);
+        const float half = (upper ? 0.0017f : 0.0012f) * (1.0f - 0.8f * j / 3.0f);
         for (int e : {-1, 1}) {
           glm::vec3 p = st.p[j] + st.side * (half * e);
           p.x *= side;
@@ -233,6 +237,12 @@ void addLashes(Head& h, const BaseMesh& m) {
       }
     }
   }
+}
+
+void addLashes(Head& h, const BaseMesh& m) {
+  // Upper lashes only: the lower lid's margin vertices of hm08 sit inside the socket, and
+  // strands grown there came out below the lid instead of on its rim.
+  addLashRow(h, m, true);
 }
 
 }  // namespace
