@@ -98,6 +98,7 @@ const Face& face() {
       ADD_FAILURE() << path << ": " << err;
       return x;
     }
+    EXPECT_EQ(warn, "") << path;
     const auto& mesh = x->m.meshes.at(0);
     const auto& tn = mesh.extras.Get("targetNames");
     for (std::size_t i = 0; i < tn.ArrayLen(); ++i) x->targets.push_back(tn.Get(static_cast<int>(i)).Get<std::string>());
