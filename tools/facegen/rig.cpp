@@ -432,14 +432,14 @@ Field au12(Ctx& c) {  // lip corner puller: up, out and back
 }
 
 Field au13(Ctx& c) {  // sharp lip puller / cheek puffer
-  Field d = corner(c, glm::vec3(1.0f, 4.5f, -0.5f), 0.1f, 0.12f, 0.4f);
+  Field d = corner(c, glm::vec3(1.2f, 5.5f, -0.5f), 0.1f, 0.12f, 0.4f);
   add(d, bulge(c, c.m(c.L.mouthCorner + glm::vec3(0.2f, 0.08f, -0.15f)), glm::vec3(0.2f, 0.18f, 0.3f), 2.2f));
   return d;
 }
 
 Field au14(Ctx& c) {  // dimpler: corners tightened inward and back, dimple lateral
-  Field d = corner(c, glm::vec3(-1.6f, 0.6f, -2.0f), 0.14f, 0.12f, 0.3f);
-  add(d, bulge(c, c.m(c.L.mouthCorner + glm::vec3(0.09f, 0.0f, -0.05f)), glm::vec3(0.05f, 0.06f, 0.2f), -1.4f));
+  Field d = corner(c, glm::vec3(-1.8f, 0.8f, -2.6f), 0.14f, 0.12f, 0.3f);
+  add(d, bulge(c, c.m(c.L.mouthCorner + glm::vec3(0.09f, 0.0f, -0.05f)), glm::vec3(0.05f, 0.06f, 0.2f), -2.0f));
   return d;
 }
 
@@ -463,8 +463,8 @@ Field au16(Ctx& c) {  // lower lip depressor: lower lip down and out
 }
 
 Field au17(Ctx& c) {  // chin raiser
-  Field d = blob(c, c.L.chin + glm::vec3(0.0f, 0.05f, 0.0f), glm::vec3(0.3f, 0.2f, 0.4f), glm::vec3(0.0f, 2.5f, 0.0f), 0.0f, false);
-  add(d, bulge(c, c.L.chin + glm::vec3(0.0f, 0.03f, 0.0f), glm::vec3(0.18f, 0.14f, 0.3f), 1.5f, false));
+  Field d = blob(c, c.L.chin + glm::vec3(0.0f, 0.05f, 0.0f), glm::vec3(0.3f, 0.2f, 0.4f), glm::vec3(0.0f, 3.5f, 0.0f), 0.0f, false);
+  add(d, bulge(c, c.L.chin + glm::vec3(0.0f, 0.03f, 0.0f), glm::vec3(0.18f, 0.14f, 0.3f), 2.2f, false));
   auto lo = lowerLipMask(c);
   auto up = upperLipMask(c);
   for (std::size_t v = 0; v < c.n(); ++v) {

@@ -82,6 +82,7 @@ float browHair(const glm::vec3& p) {
   const float ang = (75.0f - 62.0f * smoothstep(0.0f, 0.45f, t)) * kPi / 180.0f;
   const glm::vec2 dir(std::cos(ang), std::sin(ang)), nrm(-dir.y, dir.x);
   const glm::vec2 q(ax, p.y);
+  const float density = 0.2f + 0.7f * smoothstep(0.0f, 0.8f, browMask(p));
   float best = 0;
   for (int layer = 0; layer < 3; ++layer) {
     const float len = 0.055f, gap = 0.0055f;
@@ -91,7 +92,8 @@ float browHair(const glm::vec3& p) {
     int iu = int(std::floor((u + off) / len));
     float fu = (u + off) / len - iu, fv = v / gap - iv;
     std::uint32_t hh = hash3(iu, iv, 31 + layer);
-    if ((hh & 0xff) > 200) continue;
+    // Denser in the middle of the brow, sparse toward its edges (feathered outline).
+    if ((hh & 0xff) / 255.0f > density) continue;
     float centre = 0.5f + 0.3f * (((hh >> 8) & 0xff) / 255.0f - 0.5f);
     float w = 1.0f - smoothstep(0.12f, 0.32f, std::abs(fv - centre));
     float taper = std::sin(kPi * std::clamp(fu, 0.0f, 1.0f));
@@ -251,8 +253,8 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
       float bm = browMask(p);
       if (bm > 0) {
         float hair = browHair(p);
-        base = mixc(base, glm::vec3(0.36f, 0.25f, 0.19f), 0.3f * bm);
-        base = mixc(base, glm::vec3(0.05f, 0.033f, 0.024f), smoothstep(0.05f, 0.7f, bm) * hair);
+        base = mixc(base, glm::vec3(0.36f, 0.25f, 0.19f), 0.25f * bm);
+        base = mixc(base, glm::vec3(0.045f, 0.03f, 0.022f), std::min(1.0f, 0.4f + bm) * hair);
       }
       return srgb(base);
     });
