@@ -509,3 +509,49 @@ TEST(FaceAsset, LipsStayInFrontOfTheTeeth) {
     EXPECT_EQ(crossed, 0) << t << ": " << info;
   }
 }
+
+TEST(FaceAsset, CombinationsStayPlausible) {
+  const Face& f = face();
+  auto both = [](std::map<std::string, float> m, int au, float w) {
+    m["AU" + std::to_string(au) + "_L"] = w;
+    m["AU" + std::to_string(au) + "_R"] = w;
+    return m;
+  };
+  // Surprise 1+2+5+26, happiness 6+12+25, anger 4+5+7+23, all at full weight.
+  std::map<std::string, float> surprise = both(both(both({{"AU26", 1.0f}}, 1, 1.0f), 2, 1.0f), 5, 1.0f);
+  std::map<std::string, float> happy = both(both({{"AU25", 1.0f}}, 6, 1.0f), 12, 1.0f);
+  std::map<std::string, float> anger = both(both(both({{"AU23", 1.0f}}, 4, 1.0f), 5, 1.0f), 7, 1.0f);
+  const int neutralRays = visibleEyeRays(f, f.pos);
+  // Eyes stay open (lids never cross), wider in surprise than in anger's tightened lids.
+  const int sRays = visibleEyeRays(f, f.posed(surprise)), hRays = visibleEyeRays(f, f.posed(happy)),
+            aRays = visibleEyeRays(f, f.posed(anger));
+  EXPECT_GT(sRays, neutralRays);
+  EXPECT_GT(hRays, neutralRays / 3);
+  EXPECT_GT(aRays, neutralRays / 3);
+  // The midline lips: apart in surprise and happiness, not crossed in anger.
+  std::vector<unsigned> mid;
+  for (unsigned v : f.verts("lips"))
+    if (std::abs(f.pos[v].x) < 0.004f) mid.push_back(v);
+  ASSERT_FALSE(mid.empty());
+  float yc = 0;
+  for (unsigned v : mid) yc += f.pos[v].y / float(mid.size());
+  // Front-most midline points of the upper and the lower lip; how far they separate.
+  int up = -1, lo = -1;
+  for (unsigned v : mid) {
+    if (std::abs(f.pos[v].y - yc) < 0.004f) continue;  // the contact zone, where the lips overlap
+    int& slot = f.pos[v].y > yc ? up : lo;
+    if (slot < 0 || f.pos[v].z > f.pos[slot].z) slot = static_cast<int>(v);
+  }
+  ASSERT_GE(up, 0);
+  ASSERT_GE(lo, 0);
+  auto opening = [&](const std::vector<glm::vec3>& p) { return (p[up].y - p[lo].y) - (f.pos[up].y - f.pos[lo].y); };
+  EXPECT_GT(opening(f.posed(surprise)), 0.008f);
+  EXPECT_GT(opening(f.posed(happy)), 0.002f);
+  EXPECT_LT(opening(f.posed(anger)), -0.002f);  // AU23 narrows the red of the lips
+  EXPECT_GT(f.posed(anger)[up].y, f.posed(anger)[lo].y);  // the lips do not pass each other
+  // Every posed vertex stays finite and within a few centimetres of neutral.
+  for (const auto* w : {&surprise, &happy, &anger}) {
+    auto p = f.posed(*w);
+    for (std::size_t i = 0; i < p.size(); ++i) ASSERT_LT(glm::length(p[i] - f.pos[i]), 0.06f);
+  }
+}
