@@ -4,7 +4,7 @@ include(GoogleTest)
 
 add_executable(face_tests test_generator.cpp test_asset.cpp)
 target_link_libraries(face_tests PRIVATE facegen_lib TinyGLTF::TinyGLTF GTest::gtest_main)
-target_compile_definitions(face_tests PRIVATE FACE_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets/face")
+target_compile_definitions(face_tests PRIVATE FACE_ASSET_DIR="${FACSRIG_SOURCE_ASSETS}/face")
 gtest_discover_tests(face_tests DISCOVERY_TIMEOUT 60)
 
 # The generator's command line: a missing input is reported with its file name.
