@@ -182,7 +182,7 @@ void addLashRow(Head& h, const BaseMesh& m, bool upper) {
   if (roots.size() < 4) throw InputError("base mesh: could not find the eyelid margin for the lashes");
   struct Strand { glm::vec3 p[4]; glm::vec3 side; Weights w; };
   std::vector<Strand> strands;
-  const int perGap = upper ? 4 : 2;
+  const int perGap = upper ? 2 : 1;  // few strands: dense rows alias into noise
   const float up = upper ? 1.0f : -1.0f;
   for (std::size_t i = 0; i + 1 < roots.size(); ++i)
     for (int k = 0; k < perGap; ++k) {
@@ -193,8 +193,8 @@ void addLashRow(Head& h, const BaseMesh& m, bool upper) {
       const float t = float(i + f) / float(roots.size() - 1);  // 0 nasal ... 1 temporal
       const float len = upper ? 0.035f + 0.03f * std::sin(kPiF * std::min(1.0f, t * 1.15f))
                               : 0.015f + 0.015f * std::sin(kPiF * std::min(1.0f, t * 1.1f));
-      glm::vec3 dir = glm::normalize(radial * 0.7f + glm::vec3(0.0f, 0.35f * up, 0.6f) + glm::vec3(0.3f * (t - 0.4f), 0.0f, 0.0f));
-      const float jitter = (static_cast<int>((i * 7 + static_cast<std::size_t>(k) * 3) % 5) - 2) * 0.004f;
+      glm::vec3 dir = glm::normalize(radial * 0.35f + glm::vec3(0.0f, 0.3f * up, 0.8f) + glm::vec3(0.35f * (t - 0.3f), 0.0f, 0.0f));
+      const float jitter = (static_cast<int>((i * 7 + static_cast<std::size_t>(k) * 3) % 5) - 2) * 0.0015f;
       Strand st;
       for (int j = 0; j < 4; ++j) {
         float u = j / 3.0f;

@@ -317,7 +317,7 @@ Field au1(Ctx& c) {  // inner brow raiser
     float front = smoothstep(0.6f, 1.3f, p.z);
     float g = lat * below * above * front * (1.0f - std::min(1.0f, wu[v] + we[v]));
     if (g < 1e-4f) continue;
-    d[v] = tangential(glm::vec3(-c.side * 0.8f, 9.5f, 0.0f) * kMm * g, c.N[v]);
+    d[v] = tangential(glm::vec3(-c.side * 0.8f, 12.0f, 0.0f) * kMm * g, c.N[v]);
   }
   return d;
 }
@@ -336,7 +336,7 @@ Field au2(Ctx& c) {  // outer brow raiser
     float front = smoothstep(0.4f, 1.1f, p.z);
     float g = lat * below * above * front * (1.0f - std::min(1.0f, wu[v] + we[v]));
     if (g < 1e-4f) continue;
-    d[v] = tangential(glm::vec3(c.side * 0.6f, 8.5f, 0.0f) * kMm * g, c.N[v]);
+    d[v] = tangential(glm::vec3(c.side * 0.6f, 11.0f, 0.0f) * kMm * g, c.N[v]);
   }
   return d;
 }
@@ -353,18 +353,18 @@ Field au4(Ctx& c) {  // brow lowerer: down and together, bunching between the br
     float front = smoothstep(0.8f, 1.4f, p.z);
     float g = lat * vert * front * (1.0f - 0.7f * std::min(1.0f, wu[v]));
     if (g < 1e-4f) continue;
-    glm::vec3 mv(-c.side * 4.5f, -6.0f, 0.0f);
+    glm::vec3 mv(-c.side * 6.0f, -8.5f, 0.0f);
     d[v] = tangential(mv * kMm * g, c.N[v]);
   }
-  add(d, bulge(c, c.m(glm::vec3(0.06f, c.L.browInner.y - 0.04f, c.L.browInner.z)), glm::vec3(0.08f, 0.1f, 0.2f), 1.2f));
+  add(d, bulge(c, c.m(glm::vec3(0.06f, c.L.browInner.y - 0.04f, c.L.browInner.z)), glm::vec3(0.08f, 0.1f, 0.2f), 2.0f));
   return d;
 }
 
 Field au5(Ctx& c) { return lids(c, -0.42f, 0.0f); }
 
 Field au6(Ctx& c) {  // cheek raiser
-  Field d = blob(c, c.m(c.L.cheek), glm::vec3(0.28f, 0.26f, 0.4f), glm::vec3(c.side * 0.8f, 5.0f, 0.0f));
-  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(0.0f, 0.05f, 0.0f)), glm::vec3(0.22f, 0.15f, 0.3f), 1.6f));
+  Field d = blob(c, c.m(c.L.cheek), glm::vec3(0.28f, 0.26f, 0.4f), glm::vec3(c.side * 1.0f, 6.5f, 0.0f));
+  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(0.0f, 0.05f, 0.0f)), glm::vec3(0.22f, 0.15f, 0.3f), 2.4f));
   add(d, lids(c, 0.08f, 0.3f));
   add(d, blob(c, c.m(c.L.browOuter), glm::vec3(0.15f, 0.12f, 0.3f), glm::vec3(0.0f, -1.2f, 0.0f)));
   return d;
@@ -378,16 +378,16 @@ Field au7(Ctx& c) {  // lid tightener: lower lid up and straight, upper slightly
 
 Field au9(Ctx& c) {  // nose wrinkler
   Field d = blob(c, c.m(glm::vec3(0.09f, 7.05f, c.L.noseWing.z + 0.1f)), glm::vec3(0.12f, 0.25f, 0.5f),
-                 glm::vec3(0.0f, 3.5f, 0.0f));
-  add(d, blob(c, c.m(c.L.noseWing), glm::vec3(0.1f, 0.1f, 0.3f), glm::vec3(c.side * 0.3f, 3.0f, 0.0f), 0.4f));
+                 glm::vec3(0.0f, 5.0f, 0.0f));
+  add(d, blob(c, c.m(c.L.noseWing), glm::vec3(0.1f, 0.1f, 0.3f), glm::vec3(c.side * 0.5f, 4.5f, 0.0f), 0.4f));
   add(d, blob(c, c.m(c.L.browInner + glm::vec3(-0.08f, -0.04f, 0.0f)), glm::vec3(0.14f, 0.1f, 0.3f),
-              glm::vec3(-c.side * 1.0f, -2.5f, 0.0f)));
+              glm::vec3(-c.side * 1.3f, -3.5f, 0.0f)));
   Field ul = zero(c);
   auto up = upperLipMask(c);
   for (std::size_t v = 0; v < c.n(); ++v) {
     float g = up[v] * gauss(c.s->P[v], c.m(glm::vec3(0.08f, 6.7f, 1.6f)), glm::vec3(0.18f, 0.2f, 0.4f)) *
               c.sideMask(c.s->P[v]);
-    ul[v] = glm::vec3(0.0f, 1.6f, 0.4f) * kMm * g;
+    ul[v] = glm::vec3(0.0f, 2.5f, 0.5f) * kMm * g;
   }
   add(d, ul);
   add(d, lids(c, 0.05f, 0.15f));
@@ -425,9 +425,9 @@ Field au11(Ctx& c) {
 }
 
 Field au12(Ctx& c) {  // lip corner puller: up, out and back
-  Field d = corner(c, glm::vec3(3.8f, 6.0f, -2.6f), 0.2f, 0.17f, 0.4f);
-  add(d, blob(c, c.m(c.L.cheek + glm::vec3(0.0f, -0.15f, 0.0f)), glm::vec3(0.22f, 0.2f, 0.4f), glm::vec3(0.0f, 1.5f, 0.0f)));
-  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(-0.05f, -0.18f, 0.0f)), glm::vec3(0.16f, 0.12f, 0.3f), 0.9f));
+  Field d = corner(c, glm::vec3(5.5f, 8.5f, -3.5f), 0.2f, 0.15f, 0.75f);
+  add(d, blob(c, c.m(c.L.cheek + glm::vec3(0.0f, -0.15f, 0.0f)), glm::vec3(0.22f, 0.2f, 0.4f), glm::vec3(0.0f, 2.5f, 0.0f)));
+  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(-0.05f, -0.18f, 0.0f)), glm::vec3(0.16f, 0.12f, 0.3f), 1.8f));
   return d;
 }
 
@@ -444,7 +444,7 @@ Field au14(Ctx& c) {  // dimpler: corners tightened inward and back, dimple late
 }
 
 Field au15(Ctx& c) {  // lip corner depressor
-  Field d = corner(c, glm::vec3(0.6f, -5.5f, -0.5f), 0.17f, 0.2f, 0.3f);
+  Field d = corner(c, glm::vec3(0.8f, -7.5f, -0.5f), 0.17f, 0.2f, 0.3f);
   add(d, blob(c, c.m(c.L.mouthCorner + glm::vec3(0.05f, -0.3f, -0.1f)), glm::vec3(0.15f, 0.2f, 0.3f), glm::vec3(0.0f, -1.2f, 0.0f)));
   return d;
 }
@@ -490,7 +490,7 @@ Field au18(Ctx& c) {  // lip pucker: forward and narrowed
 }
 
 Field au20(Ctx& c) {  // lip stretcher
-  Field d = corner(c, glm::vec3(6.0f, -1.0f, -1.2f), 0.2f, 0.12f, 0.3f);
+  Field d = corner(c, glm::vec3(8.5f, -1.5f, -1.5f), 0.2f, 0.12f, 0.6f);
   add(d, blob(c, c.m(glm::vec3(0.45f, 6.0f, 1.0f)), glm::vec3(0.3f, 0.4f, 0.5f), glm::vec3(c.side * 1.0f, -1.0f, 0.0f)));
   add(d, pressLips(c, 0.15f, 0.0f, true, 0.0f));
   return d;
@@ -536,7 +536,11 @@ Field au25(Ctx& c) {  // lips part
 
 BonePose jaw(Ctx& c, float deg) { return BonePose{c.h->bones.find("jaw"), {1, 0, 0}, deg, glm::vec3(0.0f)}; }
 
-Field au26(Ctx& c) { return poseDelta(c, {jaw(c, 13.0f)}); }
+Field au26(Ctx& c) {  // jaw drop: the lips part with it (the mouth reads open, not a slack chin)
+  Field d = poseDelta(c, {jaw(c, 13.0f)});
+  add(d, au25(c), 0.6f);
+  return d;
+}
 
 Field au27(Ctx& c) {
   BonePose j = jaw(c, 24.0f);
