@@ -41,6 +41,7 @@ add_subdirectory(src/net)
 add_subdirectory(src/session)
 add_subdirectory(src/app)
 add_subdirectory(tools/facegen)
+add_subdirectory(tools/contact-sheet)
 
 if(FACSRIG_TESTS)
   enable_testing()
