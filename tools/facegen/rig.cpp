@@ -87,7 +87,7 @@ Landmarks findLandmarks(const Head& h) {
   L.lowerLip = surfaceAt(0.0f, 6.52f);
   L.chin = surfaceAt(0.0f, 6.25f);
   // Mouth corner: the lateral-most vertex of the lips' contact region.
-  L.mouthCentre = glm::vec3(0.0f, 6.625f, 1.60f);
+  L.mouthCentre = glm::vec3(0.0f, 6.617f, 1.60f);
   L.mouthCorner = surfaceAt(0.23f, 6.63f);
   L.jawPivot = glm::vec3(0.0f, 6.885f, 0.641f);
   return L;
@@ -317,7 +317,7 @@ Field au1(Ctx& c) {  // inner brow raiser
     float front = smoothstep(0.6f, 1.3f, p.z);
     float g = lat * below * above * front * (1.0f - std::min(1.0f, wu[v] + we[v]));
     if (g < 1e-4f) continue;
-    d[v] = tangential(glm::vec3(-c.side * 0.8f, 9.5f, 0.0f) * kMm * g, c.N[v]);
+    d[v] = tangential(glm::vec3(-c.side * 0.8f, 12.0f, 0.0f) * kMm * g, c.N[v]);
   }
   return d;
 }
@@ -336,7 +336,7 @@ Field au2(Ctx& c) {  // outer brow raiser
     float front = smoothstep(0.4f, 1.1f, p.z);
     float g = lat * below * above * front * (1.0f - std::min(1.0f, wu[v] + we[v]));
     if (g < 1e-4f) continue;
-    d[v] = tangential(glm::vec3(c.side * 0.6f, 8.5f, 0.0f) * kMm * g, c.N[v]);
+    d[v] = tangential(glm::vec3(c.side * 0.6f, 11.0f, 0.0f) * kMm * g, c.N[v]);
   }
   return d;
 }
@@ -353,18 +353,18 @@ Field au4(Ctx& c) {  // brow lowerer: down and together, bunching between the br
     float front = smoothstep(0.8f, 1.4f, p.z);
     float g = lat * vert * front * (1.0f - 0.7f * std::min(1.0f, wu[v]));
     if (g < 1e-4f) continue;
-    glm::vec3 mv(-c.side * 4.5f, -6.0f, 0.0f);
+    glm::vec3 mv(-c.side * 6.0f, -8.5f, 0.0f);
     d[v] = tangential(mv * kMm * g, c.N[v]);
   }
-  add(d, bulge(c, c.m(glm::vec3(0.06f, c.L.browInner.y - 0.04f, c.L.browInner.z)), glm::vec3(0.08f, 0.1f, 0.2f), 1.2f));
+  add(d, bulge(c, c.m(glm::vec3(0.06f, c.L.browInner.y - 0.04f, c.L.browInner.z)), glm::vec3(0.08f, 0.1f, 0.2f), 2.0f));
   return d;
 }
 
 Field au5(Ctx& c) { return lids(c, -0.42f, 0.0f); }
 
 Field au6(Ctx& c) {  // cheek raiser
-  Field d = blob(c, c.m(c.L.cheek), glm::vec3(0.28f, 0.26f, 0.4f), glm::vec3(c.side * 0.8f, 5.0f, 0.0f));
-  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(0.0f, 0.05f, 0.0f)), glm::vec3(0.22f, 0.15f, 0.3f), 1.6f));
+  Field d = blob(c, c.m(c.L.cheek), glm::vec3(0.28f, 0.26f, 0.4f), glm::vec3(c.side * 1.0f, 6.5f, 0.0f));
+  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(0.0f, 0.05f, 0.0f)), glm::vec3(0.22f, 0.15f, 0.3f), 2.4f));
   add(d, lids(c, 0.08f, 0.3f));
   add(d, blob(c, c.m(c.L.browOuter), glm::vec3(0.15f, 0.12f, 0.3f), glm::vec3(0.0f, -1.2f, 0.0f)));
   return d;
@@ -378,16 +378,16 @@ Field au7(Ctx& c) {  // lid tightener: lower lid up and straight, upper slightly
 
 Field au9(Ctx& c) {  // nose wrinkler
   Field d = blob(c, c.m(glm::vec3(0.09f, 7.05f, c.L.noseWing.z + 0.1f)), glm::vec3(0.12f, 0.25f, 0.5f),
-                 glm::vec3(0.0f, 3.5f, 0.0f));
-  add(d, blob(c, c.m(c.L.noseWing), glm::vec3(0.1f, 0.1f, 0.3f), glm::vec3(c.side * 0.3f, 3.0f, 0.0f), 0.4f));
+                 glm::vec3(0.0f, 5.0f, 0.0f));
+  add(d, blob(c, c.m(c.L.noseWing), glm::vec3(0.1f, 0.1f, 0.3f), glm::vec3(c.side * 0.5f, 4.5f, 0.0f), 0.4f));
   add(d, blob(c, c.m(c.L.browInner + glm::vec3(-0.08f, -0.04f, 0.0f)), glm::vec3(0.14f, 0.1f, 0.3f),
-              glm::vec3(-c.side * 1.0f, -2.5f, 0.0f)));
+              glm::vec3(-c.side * 1.3f, -3.5f, 0.0f)));
   Field ul = zero(c);
   auto up = upperLipMask(c);
   for (std::size_t v = 0; v < c.n(); ++v) {
     float g = up[v] * gauss(c.s->P[v], c.m(glm::vec3(0.08f, 6.7f, 1.6f)), glm::vec3(0.18f, 0.2f, 0.4f)) *
               c.sideMask(c.s->P[v]);
-    ul[v] = glm::vec3(0.0f, 1.6f, 0.4f) * kMm * g;
+    ul[v] = glm::vec3(0.0f, 2.5f, 0.5f) * kMm * g;
   }
   add(d, ul);
   add(d, lids(c, 0.05f, 0.15f));
@@ -425,26 +425,26 @@ Field au11(Ctx& c) {
 }
 
 Field au12(Ctx& c) {  // lip corner puller: up, out and back
-  Field d = corner(c, glm::vec3(3.8f, 6.0f, -2.6f), 0.2f, 0.17f, 0.4f);
-  add(d, blob(c, c.m(c.L.cheek + glm::vec3(0.0f, -0.15f, 0.0f)), glm::vec3(0.22f, 0.2f, 0.4f), glm::vec3(0.0f, 1.5f, 0.0f)));
-  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(-0.05f, -0.18f, 0.0f)), glm::vec3(0.16f, 0.12f, 0.3f), 0.9f));
+  Field d = corner(c, glm::vec3(5.5f, 8.5f, -3.5f), 0.2f, 0.15f, 0.75f);
+  add(d, blob(c, c.m(c.L.cheek + glm::vec3(0.0f, -0.15f, 0.0f)), glm::vec3(0.22f, 0.2f, 0.4f), glm::vec3(0.0f, 2.5f, 0.0f)));
+  add(d, bulge(c, c.m(c.L.cheek + glm::vec3(-0.05f, -0.18f, 0.0f)), glm::vec3(0.16f, 0.12f, 0.3f), 1.8f));
   return d;
 }
 
 Field au13(Ctx& c) {  // sharp lip puller / cheek puffer
-  Field d = corner(c, glm::vec3(1.0f, 4.5f, -0.5f), 0.1f, 0.12f, 0.4f);
+  Field d = corner(c, glm::vec3(1.2f, 5.5f, -0.5f), 0.1f, 0.12f, 0.4f);
   add(d, bulge(c, c.m(c.L.mouthCorner + glm::vec3(0.2f, 0.08f, -0.15f)), glm::vec3(0.2f, 0.18f, 0.3f), 2.2f));
   return d;
 }
 
 Field au14(Ctx& c) {  // dimpler: corners tightened inward and back, dimple lateral
-  Field d = corner(c, glm::vec3(-1.6f, 0.6f, -2.0f), 0.14f, 0.12f, 0.3f);
-  add(d, bulge(c, c.m(c.L.mouthCorner + glm::vec3(0.09f, 0.0f, -0.05f)), glm::vec3(0.05f, 0.06f, 0.2f), -1.4f));
+  Field d = corner(c, glm::vec3(-1.8f, 0.8f, -2.6f), 0.14f, 0.12f, 0.3f);
+  add(d, bulge(c, c.m(c.L.mouthCorner + glm::vec3(0.09f, 0.0f, -0.05f)), glm::vec3(0.05f, 0.06f, 0.2f), -2.0f));
   return d;
 }
 
 Field au15(Ctx& c) {  // lip corner depressor
-  Field d = corner(c, glm::vec3(0.6f, -5.5f, -0.5f), 0.17f, 0.2f, 0.3f);
+  Field d = corner(c, glm::vec3(0.8f, -7.5f, -0.5f), 0.17f, 0.2f, 0.3f);
   add(d, blob(c, c.m(c.L.mouthCorner + glm::vec3(0.05f, -0.3f, -0.1f)), glm::vec3(0.15f, 0.2f, 0.3f), glm::vec3(0.0f, -1.2f, 0.0f)));
   return d;
 }
@@ -463,8 +463,8 @@ Field au16(Ctx& c) {  // lower lip depressor: lower lip down and out
 }
 
 Field au17(Ctx& c) {  // chin raiser
-  Field d = blob(c, c.L.chin + glm::vec3(0.0f, 0.05f, 0.0f), glm::vec3(0.3f, 0.2f, 0.4f), glm::vec3(0.0f, 2.5f, 0.0f), 0.0f, false);
-  add(d, bulge(c, c.L.chin + glm::vec3(0.0f, 0.03f, 0.0f), glm::vec3(0.18f, 0.14f, 0.3f), 1.5f, false));
+  Field d = blob(c, c.L.chin + glm::vec3(0.0f, 0.05f, 0.0f), glm::vec3(0.3f, 0.2f, 0.4f), glm::vec3(0.0f, 3.5f, 0.0f), 0.0f, false);
+  add(d, bulge(c, c.L.chin + glm::vec3(0.0f, 0.03f, 0.0f), glm::vec3(0.18f, 0.14f, 0.3f), 2.2f, false));
   auto lo = lowerLipMask(c);
   auto up = upperLipMask(c);
   for (std::size_t v = 0; v < c.n(); ++v) {
@@ -490,7 +490,7 @@ Field au18(Ctx& c) {  // lip pucker: forward and narrowed
 }
 
 Field au20(Ctx& c) {  // lip stretcher
-  Field d = corner(c, glm::vec3(6.0f, -1.0f, -1.2f), 0.2f, 0.12f, 0.3f);
+  Field d = corner(c, glm::vec3(8.5f, -1.5f, -1.5f), 0.2f, 0.12f, 0.6f);
   add(d, blob(c, c.m(glm::vec3(0.45f, 6.0f, 1.0f)), glm::vec3(0.3f, 0.4f, 0.5f), glm::vec3(c.side * 1.0f, -1.0f, 0.0f)));
   add(d, pressLips(c, 0.15f, 0.0f, true, 0.0f));
   return d;
@@ -513,7 +513,7 @@ Field au22(Ctx& c) {  // lip funneler
 }
 
 Field au23(Ctx& c) {  // lip tightener: red narrowed, lips tight
-  Field d = pressLips(c, 0.45f, 1.0f, false, 1.2f);
+  Field d = pressLips(c, 0.55f, 1.0f, false, 1.2f);
   return d;
 }
 
@@ -536,7 +536,11 @@ Field au25(Ctx& c) {  // lips part
 
 BonePose jaw(Ctx& c, float deg) { return BonePose{c.h->bones.find("jaw"), {1, 0, 0}, deg, glm::vec3(0.0f)}; }
 
-Field au26(Ctx& c) { return poseDelta(c, {jaw(c, 13.0f)}); }
+Field au26(Ctx& c) {  // jaw drop: the lips part with it (the mouth reads open, not a slack chin)
+  Field d = poseDelta(c, {jaw(c, 13.0f)});
+  add(d, au25(c), 0.6f);
+  return d;
+}
 
 Field au27(Ctx& c) {
   BonePose j = jaw(c, 24.0f);
@@ -551,7 +555,7 @@ Field au27(Ctx& c) {
 }
 
 Field au28(Ctx& c) {  // lip suck: both lips rolled in over the teeth
-  Field d = pressLips(c, 0.5f, 2.4f, false, 0.5f);
+  Field d = pressLips(c, 0.72f, 2.4f, false, 0.5f);
   return d;
 }
 
@@ -645,6 +649,47 @@ std::vector<int> mirrorMap(const std::vector<glm::vec3>& P, float tol) {
   return out;
 }
 
+// Skin that starts in front of the teeth stays in front of them (teeth posed by the same
+// target): a vertex pushed behind the front of the teeth at its (x, y) is held 0.4 mm in front.
+void keepInFrontOfTeeth(const Surf& s, std::vector<glm::vec3>& d) {
+  const float cellSize = 0.01f, reach = 0.007f, margin = 0.004f;  // 1 mm cells, 0.7 mm reach
+  auto key = [&](float x, float y) { return std::array<long, 2>{std::lround(std::floor(x / cellSize)), std::lround(std::floor(y / cellSize))}; };
+  auto pointsOf = [&](bool posed) {
+    std::map<std::array<long, 2>, std::vector<glm::vec3>> m;
+    for (std::size_t v = 0; v < s.P.size(); ++v) {
+      if (s.vpart[v] != kTeeth) continue;
+      glm::vec3 p = s.P[v] + (posed ? d[v] : glm::vec3(0.0f));
+      m[key(p.x, p.y)].push_back(p);
+    }
+    return m;
+  };
+  const auto rest = pointsOf(false), now = pointsOf(true);
+  // Front-most tooth surface within `reach` of (x, y), or -1e9.
+  auto front = [&](const std::map<std::array<long, 2>, std::vector<glm::vec3>>& m, glm::vec3 p) {
+    auto k = key(p.x, p.y);
+    float z = -1e9f;
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b) {
+        auto it = m.find({k[0] + a, k[1] + b});
+        if (it == m.end()) continue;
+        for (const glm::vec3& t : it->second)
+          if (std::abs(t.x - p.x) < reach && std::abs(t.y - p.y) < reach) z = std::max(z, t.z);
+      }
+    return z;
+  };
+  for (std::size_t v = 0; v < s.P.size(); ++v) {
+    if (s.vpart[v] != kSkin || d[v] == glm::vec3(0.0f)) continue;
+    const float zr = front(rest, s.P[v]);
+    if (zr > -1e8f && s.P[v].z < zr) continue;  // behind the teeth at rest
+    glm::vec3 q = s.P[v] + d[v];
+    float zf = front(now, q);
+    if (zf < -1e8f) continue;
+    const float floorZ = std::max(zf + 0.0005f, std::min(s.P[v].z, zf + margin));
+    // Pushes of more than 4 mm mean the vertex left the teeth's side of the face: leave it.
+    if (q.z < floorZ && floorZ - q.z < 0.04f) d[v].z = floorZ - s.P[v].z;
+  }
+}
+
 std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& heads) {
   Ctx c;
   c.h = &h;
@@ -671,8 +716,10 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& he
       // Exact mirror twins: R takes the mirrored L delta wherever a vertex has a twin.
       Field& L = out[out.size() - 2].d;
       Field& R = out.back().d;
+      keepInFrontOfTeeth(h.surf, L);
       for (std::size_t v = 0; v < L.size(); ++v)
         if (mir[v] >= 0) R[mir[v]] = glm::vec3(-L[v].x, L[v].y, L[v].z);
+      keepInFrontOfTeeth(h.surf, R);
     } else if (std::string(d.name) == "AU45") {
       Field f = zero(c);
       for (int s : {1, -1}) {
@@ -692,7 +739,13 @@ std::vector<Target> buildTargets(const Head& h, const std::vector<glm::vec3>& he
     } else {
       out.push_back({d.name, d.fn(c)});
     }
-    if (!d.lateral) symmetrise(out.back().d);
+    if (!d.lateral) {
+      // The teeth are not exactly symmetric: hold, symmetrise, hold again (the last
+      // correction is far below the 0.5 mm mirror tolerance).
+      keepInFrontOfTeeth(h.surf, out.back().d);
+      symmetrise(out.back().d);
+      keepInFrontOfTeeth(h.surf, out.back().d);
+    }
   }
   return out;
 }

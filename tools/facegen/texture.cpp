@@ -82,6 +82,7 @@ float browHair(const glm::vec3& p) {
   const float ang = (75.0f - 62.0f * smoothstep(0.0f, 0.45f, t)) * kPi / 180.0f;
   const glm::vec2 dir(std::cos(ang), std::sin(ang)), nrm(-dir.y, dir.x);
   const glm::vec2 q(ax, p.y);
+  const float density = 0.2f + 0.7f * smoothstep(0.0f, 0.8f, browMask(p));
   float best = 0;
   for (int layer = 0; layer < 3; ++layer) {
     const float len = 0.055f, gap = 0.0055f;
@@ -91,7 +92,8 @@ float browHair(const glm::vec3& p) {
     int iu = int(std::floor((u + off) / len));
     float fu = (u + off) / len - iu, fv = v / gap - iv;
     std::uint32_t hh = hash3(iu, iv, 31 + layer);
-    if ((hh & 0xff) > 200) continue;
+    // Denser in the middle of the brow, sparse toward its edges (feathered outline).
+    if ((hh & 0xff) / 255.0f > density) continue;
     float centre = 0.5f + 0.3f * (((hh >> 8) & 0xff) / 255.0f - 0.5f);
     float w = 1.0f - smoothstep(0.12f, 0.32f, std::abs(fv - centre));
     float taper = std::sin(kPi * std::clamp(fu, 0.0f, 1.0f));
@@ -251,8 +253,8 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
       float bm = browMask(p);
       if (bm > 0) {
         float hair = browHair(p);
-        base = mixc(base, glm::vec3(0.36f, 0.25f, 0.19f), 0.3f * bm);
-        base = mixc(base, glm::vec3(0.05f, 0.033f, 0.024f), smoothstep(0.05f, 0.7f, bm) * hair);
+        base = mixc(base, glm::vec3(0.36f, 0.25f, 0.19f), 0.25f * bm);
+        base = mixc(base, glm::vec3(0.045f, 0.03f, 0.022f), std::min(1.0f, 0.4f + bm) * hair);
       }
       return srgb(base);
     });
@@ -270,9 +272,9 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
   for (int s : {1, -1}) {
     const std::string S = s > 0 ? "_L" : "_R";
     wr.push_back({"AU1" + S, [=](glm::vec3 p) {
-                    float m = std::exp(-std::pow((s * p.x - 0.1f) / 0.2f, 2.0f)) * smoothstep(bi.y + 0.08f, bi.y + 0.18f, p.y) *
-                              (1.0f - smoothstep(bi.y + 0.5f, bi.y + 0.75f, p.y)) * side(s, p);
-                    return m * 0.004f * std::sin(2.0f * kPi * (p.y - bi.y) / 0.1f);
+                    float m = std::exp(-std::pow((s * p.x - 0.08f) / 0.2f, 2.0f)) * smoothstep(bi.y + 0.06f, bi.y + 0.14f, p.y) *
+                              (1.0f - smoothstep(bi.y + 0.45f, bi.y + 0.7f, p.y)) * side(s, p);
+                    return m * 0.006f * std::sin(2.0f * kPi * (p.y - bi.y) / 0.1f);
                   }});
     wr.push_back({"AU2" + S, [=](glm::vec3 p) {
                     float x = s * p.x;
@@ -288,22 +290,23 @@ Textures makeTextures(const Head& h, const Flat& fl, const std::vector<glm::vec3
                     return m * 0.005f * std::sin(2.0f * kPi * (x - 0.015f) / 0.055f);
                   }});
     wr.push_back({"AU6" + S, [=](glm::vec3 p) {
-                    glm::vec2 c(0.64f * s, L.eye.y - 0.01f);
+                    glm::vec2 c(0.55f * s, L.eye.y - 0.01f);
                     glm::vec2 d(p.x - c.x, p.y - c.y);
                     float r = glm::length(d);
-                    float m = smoothstep(0.04f, 0.09f, r) * (1.0f - smoothstep(0.22f, 0.32f, r)) * smoothstep(0.0f, 0.05f, s * d.x);
+                    float m = smoothstep(0.02f, 0.045f, r) * (1.0f - smoothstep(0.11f, 0.17f, r)) * smoothstep(0.0f, 0.03f, s * d.x);
                     float th = std::atan2(d.y, s * d.x);
                     return m * 0.003f * std::sin(th * 14.0f + r * 8.0f);
                   }});
     wr.push_back({"AU9" + S, [=](glm::vec3 p) {
+                    // "Bunny lines": oblique creases over the nasal root and the sides of the nose.
                     float x = s * p.x;
-                    float m = (1.0f - smoothstep(0.12f, 0.2f, x)) * smoothstep(-0.02f, 0.02f, x) *
-                              std::exp(-std::pow((p.y - 7.15f) / 0.1f, 2.0f)) * smoothstep(1.9f, 2.1f, p.z);
-                    return m * 0.0035f * std::sin(2.0f * kPi * (p.y - 7.1f + 0.3f * x * x) / 0.06f);
+                    float m = (1.0f - smoothstep(0.14f, 0.24f, x)) * smoothstep(-0.03f, 0.03f, x) *
+                              std::exp(-std::pow((p.y - (L.eye.y - 0.1f)) / 0.1f, 2.0f)) * smoothstep(1.25f, 1.4f, p.z);
+                    return m * 0.004f * std::sin(2.0f * kPi * (p.y - 0.6f * std::max(0.0f, x - 0.05f)) / 0.07f);
                   }});
   }
   for (const Wr& w : wr) {
-    Image img{512, 512, 3, std::vector<unsigned char>(512 * 512 * 3, 0)};
+    Image img{1024, 1024, 3, std::vector<unsigned char>(1024 * 1024 * 3, 0)};
     bake(img, fl, [&](int part, const unsigned* t, glm::vec3 b) {
       if (part == kCavity) return glm::vec3(0.5f, 0.5f, 1.0f);
       glm::vec3 p = P(t, b);
@@ -349,6 +352,26 @@ void classifyFaces(Head& h) {
     if (nearMouth && glm::dot(n, toM) > 0.0f && c.z < 1.45f && lm < 0.6f) f.part = kCavity;
     else if (lm > 0.55f && std::abs(c.x) < 0.32f) f.part = kLips;
     else if (browMask(c) > 0.3f) f.part = kBrows;
+  }
+}
+
+}  // namespace facegen
+
+namespace facegen {
+
+void sealLips(Head& h, float yc) {
+  // hm08's neutral mouth has a slit about 2 mm high that shows the teeth. Close it to
+  // about 0.4 mm: lip vertices near the contact line move 80 % of the way toward it.
+  Surf& s = h.surf;
+  for (std::size_t v = 0; v < s.P.size(); ++v) {
+    if (s.vpart[v] != kSkin) continue;
+    glm::vec3& p = s.P[v];
+    if (std::abs(p.x) > 0.3f || p.z < 1.3f) continue;
+    const float m = smoothstep(0.2f, 0.6f, lipMask(h, static_cast<int>(v)));
+    const float dy = p.y - yc;
+    const float band = 1.0f - smoothstep(0.012f, 0.05f, std::abs(dy));
+    const float along = 1.0f - smoothstep(0.15f, 0.26f, std::abs(p.x));
+    p.y -= dy * 0.8f * m * band * along;
   }
 }
 
