@@ -2,6 +2,7 @@
 // (or an OpenFace performance) live on the rig, with the UDP API and every
 // run extension (devices, --record, the window) active as in `facsrig`.
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -127,7 +128,9 @@ int play(PlaySettings& s) {
     if (player->finished(c.tickCount())) done->store(true);
   });
   rig.setStatus("play", name);
-  logInfo("play: " + name + ": " + std::to_string(rows) + " rows over " + std::to_string(duration) + " s at " +
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.3f", duration);
+  logInfo("play: " + name + ": " + std::to_string(rows) + " rows over " + seconds + " s at " +
           std::to_string(o.controller.tickHz) + " Hz (seed " + std::to_string(o.controller.seed) + ")" +
           (s.hold ? "; holding at the end until Ctrl-C" : ""));
   rig.start();

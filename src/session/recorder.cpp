@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -73,10 +74,10 @@ std::unique_ptr<Recorder> Recorder::create(const std::string& path, int tickHz, 
 }
 
 Recorder::Recorder(std::FILE* f, std::string path, int tickHz, std::uint64_t startTick)
-    : file_(f), path_(std::move(path)), tickHz_(tickHz), startTick_(startTick), lastSync_(startTick) {}
+    : file_(f), path_(std::move(path)), tickHz_(tickHz), startTick_(startTick), lastSync_(startTick), lastTick_(startTick) {}
 
 Recorder::~Recorder() {
-  if (file_) close(startTick_);
+  if (file_) close(lastTick_);
 }
 
 bool Recorder::check(bool ok) {
@@ -94,6 +95,7 @@ bool Recorder::fits(const Row& row, const TargetChange& c) const {
 
 void Recorder::observe(const TargetChange& c) {
   if (!file_ || c.channel >= channelCount()) return;
+  lastTick_ = std::max(lastTick_, c.tick);
   if (pending_.empty() || !fits(pending_.back(), c))
     pending_.push_back(Row{c.tick, c.source, c.speed, c.envelope, std::vector<std::optional<double>>(channelCount())});
   pending_.back().values[c.channel] = c.target;
@@ -124,6 +126,7 @@ void Recorder::writeRow(const Row& row) {
 
 bool Recorder::flush(std::uint64_t controllerTick) {
   if (!file_) return false;
+  lastTick_ = std::max(lastTick_, controllerTick);
   for (const Row& r : pending_) writeRow(r);
   pending_.clear();
   if (!dirty_) return error_.empty();
@@ -142,6 +145,7 @@ bool Recorder::close(std::uint64_t endTick) {
   for (const Row& r : pending_) writeRow(r);
   pending_.clear();
   // A blank row marks the end, so playback lasts as long as the session did.
+  endTick = std::max(endTick, lastTick_);
   const std::uint64_t t = endTick >= startTick_ ? endTick - startTick_ : 0;
   char time[48];
   std::snprintf(time, sizeof time, "%.6f", double(t) / tickHz_);

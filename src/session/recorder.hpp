@@ -35,7 +35,8 @@ class Recorder {
   void observe(const TargetChange& change);
   // Writes pending rows; `controllerTick` paces the once-a-second fdatasync.
   bool flush(std::uint64_t controllerTick);
-  // Writes pending rows and a blank end row at `endTick` (the session's length), then closes.
+  // Writes pending rows and a blank end row at `endTick` (the session's length;
+  // never before the last change), then closes. The destructor closes at the last tick seen.
   bool close(std::uint64_t endTick);
 
   std::uint64_t rowsWritten() const { return rows_; }
@@ -58,7 +59,7 @@ class Recorder {
   std::FILE* file_;
   std::string path_;
   int tickHz_;
-  std::uint64_t startTick_, lastSync_;
+  std::uint64_t startTick_, lastSync_, lastTick_;
   std::vector<Row> pending_;
   std::uint64_t rows_ = 0;
   bool dirty_ = false;

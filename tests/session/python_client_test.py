@@ -8,6 +8,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 facsrig, clients = sys.argv[1], sys.argv[2]
@@ -40,6 +41,8 @@ for line in proc.stderr:
     if m:
         port = int(m.group(1))
         break
+# Keep draining its log so facsrig never blocks on a full pipe.
+threading.Thread(target=lambda: [None for _ in proc.stderr], daemon=True).start()
 try:
     check(port is not None, "facsrig announced its port")
     with Client(port=port, timeout=1.0) as face:

@@ -204,3 +204,27 @@ TEST(Recorder, GroupsChangesIntoRowsKeepingOrder) {
   EXPECT_EQ(t.duration(), 0.5);
   std::filesystem::remove(path);
 }
+
+TEST(Recorder, ClosingWithoutAnEndTickStillGivesAValidTimeline) {
+  const std::string path = tempPath("unclosed.csv");
+  std::string error;
+  {
+    auto r = Recorder::create(path, 60, 10, &error);
+    ASSERT_TRUE(r);
+    r->observe(TargetChange{40, *channelByName("AU26"), 2.0, 0.3, 0});
+    r->flush(41);
+    r->close(12);  // an end before the last change is moved to it
+  }
+  auto read = readTimelineFile(path, nullptr);
+  ASSERT_TRUE(std::holds_alternative<Timeline>(read)) << std::get<std::string>(read);
+  EXPECT_EQ(tickOf(std::get<Timeline>(read).duration(), 60), 31u);
+  std::filesystem::remove(path);
+  {
+    auto r = Recorder::create(path, 60, 0, &error);
+    r->observe(TargetChange{5, *channelByName("AU26"), 2.0, 0.3, 0});
+  }  // destroyed without close(): pending rows and the end are written
+  read = readTimelineFile(path, nullptr);
+  ASSERT_TRUE(std::holds_alternative<Timeline>(read)) << std::get<std::string>(read);
+  EXPECT_EQ(std::get<Timeline>(read).rows.size(), 2u);
+  std::filesystem::remove(path);
+}
