@@ -1,5 +1,9 @@
 // `facsrig play`, `facsrig heatmap` and `facsrig --record` as a user runs them.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,7 +12,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "image.hpp"
+#include "net/udp_client.hpp"
 #include "text_table.hpp"
 #include "timeline.hpp"
 
@@ -127,5 +134,64 @@ TEST(RecordOption, TheLiveRigRecordsAndRefusesToOverwrite) {
   r = run("--listen 127.0.0.1:0 --duration 0.1 --record " + rec);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("it is never overwritten"), std::string::npos) << r.output;
+  fs::remove(rec);
+}
+
+// kill -9 during a live recording: every change acknowledged before the kill
+// (and a tick later, when it is flushed) is in the file, which reads back clean.
+TEST(RecordOption, SurvivesKillDashNine) {
+  const std::string rec = temp("killed_live.csv");
+  // A free port: bind, read it back, release (facsrig binds it a moment later).
+  int probe = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(probe, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  socklen_t len = sizeof addr;
+  ::getsockname(probe, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
+  ::close(probe);
+
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string listen = "127.0.0.1:" + std::to_string(port);
+    ::execl(FACSRIG_BINARY, FACSRIG_BINARY, "--listen", listen.c_str(), "--no-idle", "--log-level", "error", "--record",
+            rec.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  facsrig::test::UdpClient client{std::uint16_t(port)};
+  std::optional<std::string> reply;
+  for (int i = 0; i < 40 && !reply; ++i) reply = client.request(R"({"cmd":"help"})", 250);  // wait until it serves
+  ASSERT_TRUE(reply) << "facsrig did not answer on port " << port;
+  std::uint64_t lastTick = 0;
+  for (int i = 1; i <= 8; ++i) {
+    auto r = client.request(R"({"cmd":"set","aus":{"AU12":)" + std::to_string(i % 5) + R"(},"speed":0.)" +
+                            std::to_string(i) + R"(,"merge":true})");
+    ASSERT_TRUE(r);
+    lastTick = nlohmann::json::parse(*r)["tick"].get<std::uint64_t>();
+  }
+  // The recorder flushes in the hook before the next tick: wait for two more ticks.
+  for (int i = 0; i < 400; ++i) {
+    auto r = client.request(R"({"cmd":"get"})");
+    ASSERT_TRUE(r);
+    if (nlohmann::json::parse(*r)["tick"].get<std::uint64_t>() >= lastTick + 2) break;
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status));
+
+  std::vector<std::string> warnings;
+  auto t = facsrig::readTimelineFile(rec, &warnings);
+  ASSERT_TRUE(std::holds_alternative<facsrig::Timeline>(t)) << std::get<std::string>(t);
+  const auto& rows = std::get<facsrig::Timeline>(t).rows;
+  ASSERT_EQ(rows.size(), 8u);  // every acknowledged change; no end row (killed)
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].speed, (i + 1) / 10.0);
+    ASSERT_EQ(rows[i].values.size(), 2u);
+    EXPECT_EQ(rows[i].values[0].value, double((i + 1) % 5));
+  }
+  EXPECT_TRUE(warnings.empty());
   fs::remove(rec);
 }
