@@ -1,6 +1,7 @@
 #include "openface.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 
 #include "intensity.hpp"
