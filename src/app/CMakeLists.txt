@@ -14,6 +14,7 @@ add_library(facsrig_app STATIC
   record_extension.cpp
   cmd_play.cpp
   cmd_heatmap.cpp
+  render_timeline.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image facsrig_session CLI11::CLI11 Threads::Threads)

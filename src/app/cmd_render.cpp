@@ -11,6 +11,7 @@
 #include "log.hpp"
 #include "offscreen_renderer.hpp"
 #include "render_setup.hpp"
+#include "render_timeline.hpp"
 #include "run_options.hpp"
 
 namespace facsrig {
@@ -29,6 +30,7 @@ struct RenderSettings {
   int frames = 0;
   double fps = 30.0;
   std::optional<double> speed;
+  TimelineRenderOptions timeline;  // --timeline / --openface / --video (render_timeline.cpp)
 };
 
 // A face state with the given AUs exactly at target and idle motion off.
@@ -74,7 +76,7 @@ int runRender(RenderSettings& s) {
     std::cerr << "facsrig render: --aus " << *e << "\n";
     return 2;
   }
-  if (s.out.empty()) {
+  if (s.out.empty() && (s.timeline.video.empty() || !s.timeline.active())) {
     std::cerr << "facsrig render: --out is required (a .png file, or a directory with --frames)\n";
     return 2;
   }
@@ -99,6 +101,15 @@ int runRender(RenderSettings& s) {
   }
   auto& renderer = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
   for (const auto& p : renderer.binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
+
+  if (s.timeline.active()) {
+    const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
+    return renderTimelineJob(s.timeline, cc, !s.noIdle, s.fps, s.out, renderer);
+  }
+  if (!s.timeline.video.empty()) {
+    std::cerr << "facsrig render: --video needs --timeline or --openface\n";
+    return 2;
+  }
 
   Image image;
   if (s.frames <= 0) {
@@ -184,6 +195,7 @@ CommandEntry addRenderCommand(CLI::App& app) {
   sub->add_option("--speed", s->speed,
                   "Sequences: start neutral and approach --aus at this speed (fraction per 1/60 s) instead of starting at it")
       ->check(CLI::Range(0.0, 1.0));
+  s->timeline.add(*sub);
   return {sub, [s] { return runRender(*s); }};
 }
 

@@ -44,6 +44,11 @@ class IdleMotion {
   void tick(std::uint64_t tick);
 
   void setEnabled(IdleBehaviour b, bool on) { enabled_[std::size_t(b)] = on; }
+  // Ends every fade at once, so a run that starts with idle off starts still
+  // (offline rendering) instead of fading the idle motion out over 0.5 s.
+  void settle() {
+    for (std::size_t i = 0; i < kIdleBehaviourCount; ++i) gain_[i] = enabled_[i] ? 1.0 : 0.0;
+  }
   bool enabled(IdleBehaviour b) const { return enabled_[std::size_t(b)]; }
 
   // Eyelid closure added by the blink, 0 (open) to 1 (closed).

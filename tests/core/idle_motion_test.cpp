@@ -195,3 +195,13 @@ TEST(IdleWalk, ToggleFadesGainAndFreezesTheWalk) {
   EXPECT_EQ(idle.walkValue(IdleChannel::MouthL), held);
   EXPECT_EQ(idle.gain(IdleBehaviour::Neck), 1.0);
 }
+
+TEST(IdleMotion, SettleEndsTheFadesAtOnce) {
+  IdleMotion m(1, 60);
+  m.setEnabled(IdleBehaviour::Blink, false);
+  m.tick(1);
+  EXPECT_GT(m.gain(IdleBehaviour::Blink), 0.9);  // fading out over 0.5 s
+  m.settle();
+  EXPECT_EQ(m.gain(IdleBehaviour::Blink), 0.0);
+  EXPECT_EQ(m.gain(IdleBehaviour::Neck), 1.0);
+}

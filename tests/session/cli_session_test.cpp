@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "frame_sink.hpp"
 #include "image.hpp"
 #include "net/udp_client.hpp"
 #include "text_table.hpp"
@@ -194,4 +195,50 @@ TEST(RecordOption, SurvivesKillDashNine) {
   }
   EXPECT_TRUE(warnings.empty());
   fs::remove(rec);
+}
+
+// Offline rendering on real OSMesa: a 2-second timeline at 30 fps is 60 frames.
+TEST(RenderCommand, ATwoSecondTimelineAtThirtyFpsWritesSixtyFrames) {
+  const std::string timeline = temp("render.csv"), dir = temp("render_frames");
+  fs::remove_all(dir);
+  // Neutral for 1 s, then the jaw drops at once (speed 1), held to 2 s.
+  std::ofstream(timeline) << "time,AU26,speed\n0,0,1\n1.0,5,1\n2.0,,\n";
+  Result r = run("render --timeline " + timeline + " --fps 30 --out " + dir +
+                 " --size 96x96 --no-idle --seed 1 --aa none");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("60/60 frames"), std::string::npos) << r.output;  // the progress summary
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir)) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 60u);
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "frame_000059.png"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "frame_000060.png"));
+  std::string error;
+  auto frame = [&](int k) { return facsrig::readPng((fs::path(dir) / facsrig::pngFrameName(k, 60)).string(), &error).value(); };
+  // Frame k is time k/30: the row at 1 s shows from frame 31 (one tick after it applies).
+  EXPECT_EQ(frame(0).rgba, frame(30).rgba);
+  EXPECT_NE(frame(30).rgba, frame(31).rgba);
+  EXPECT_EQ(frame(31).rgba, frame(59).rgba);
+  // Frames are never overwritten.
+  r = run("render --timeline " + timeline + " --fps 30 --out " + dir + " --size 96x96");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("frames are never overwritten"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+  fs::remove(timeline);
+}
+
+TEST(RenderCommand, TimelineErrorsAndVideoWithoutFfmpeg) {
+  const std::string timeline = temp("render_bad.csv");
+  std::ofstream(timeline) << "time,AU26\n0,x\n";
+  Result r = run("render --timeline " + timeline + " --out " + temp("unused") + " --size 64x64");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(timeline + ":2:3: field AU26: intensity must be a number"), std::string::npos) << r.output;
+  std::ofstream(timeline, std::ios::trunc) << "time,AU26\n0,1\n0.1,\n";
+  r = run("render --timeline " + timeline + " --video " + temp("x.mp4") + " --size 64x64");
+  if (facsrig::ffmpegAvailable()) {
+    EXPECT_EQ(r.status, 0) << r.output;
+  } else {
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("--video needs ffmpeg"), std::string::npos) << r.output;
+  }
+  fs::remove(timeline);
 }

@@ -1,0 +1,119 @@
+#include "render_timeline.hpp"
+
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+#include "log.hpp"
+#include "offscreen_renderer.hpp"
+#include "openface.hpp"
+#include "timeline_render.hpp"
+
+namespace facsrig {
+
+namespace {
+
+// Writes every frame to all of its sinks (PNG directory and video).
+class TeeSink : public FrameSink {
+ public:
+  void add(std::unique_ptr<FrameSink> s) { sinks_.push_back(std::move(s)); }
+  bool write(const Image& f, std::string* error) override {
+    for (auto& s : sinks_)
+      if (!s->write(f, error)) return false;
+    return true;
+  }
+  bool finish(std::string* error) override {
+    bool ok = true;
+    for (auto& s : sinks_) ok = s->finish(error) && ok;
+    return ok;
+  }
+  std::string describe() const override {
+    std::string d;
+    for (const auto& s : sinks_) d += (d.empty() ? "" : " and ") + s->describe();
+    return d;
+  }
+
+ private:
+  std::vector<std::unique_ptr<FrameSink>> sinks_;
+};
+
+}  // namespace
+
+void TimelineRenderOptions::add(CLI::App& sub) {
+  sub.add_option("--timeline", timeline, "Render a timeline (CSV/JSON) frame by frame at --fps (frame k = time k/fps)");
+  sub.add_option("--openface", openface, "Render an OpenFace 2.x output CSV frame by frame")->type_name("FILE.csv");
+  sub.add_option("--confidence", confidence, "With --openface: rows below this confidence hold the last good values")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sub.add_option("--video", video, "With --timeline/--openface: pipe the frames into ffmpeg to make this video (e.g. out.mp4)");
+}
+
+int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& config, bool idle, double fps,
+                      const std::string& outDir, render::OffscreenRenderer& renderer) {
+  if (!t.timeline.empty() && !t.openface.empty()) {
+    std::cerr << "facsrig render: give --timeline or --openface, not both\n";
+    return 2;
+  }
+  std::vector<std::string> warnings;
+  TimelineResult r;
+  if (!t.openface.empty()) {
+    OpenFaceOptions o;
+    o.minConfidence = t.confidence;
+    r = readOpenFace(t.openface, o, nullptr, &warnings);
+  } else {
+    r = readTimelineFile(t.timeline, &warnings);
+  }
+  for (const auto& w : warnings) logWarn(w);
+  if (auto* e = std::get_if<std::string>(&r)) {
+    std::cerr << "facsrig render: " << *e << "\n";
+    return 1;
+  }
+  Timeline timeline = std::get<Timeline>(std::move(r));
+  AuController face(config);
+  face.setSupported(renderer.profile().supportedChannels());
+  if (!idle) {
+    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) face.idle().setEnabled(IdleBehaviour(b), false);
+    face.idle().settle();  // frame 0 already still
+  }
+  if (!t.openface.empty()) {
+    for (const auto& n : dropUnsupported(timeline, face)) logInfo("render: the face does not show " + n + "; left out");
+  } else if (std::string err = checkTimeline(timeline, face); !err.empty()) {
+    std::cerr << "facsrig render: " << err << "\n";
+    return 1;
+  }
+  TimelinePlayer player(std::move(timeline), config.tickHz);
+  FrameStepper frames(face, player, fps);
+
+  std::string error;
+  TeeSink sink;
+  if (!outDir.empty()) {
+    auto png = makePngDirectorySink(outDir, frames.frames(), &error);
+    if (!png) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+    sink.add(std::move(png));
+  }
+  if (!t.video.empty()) {
+    std::signal(SIGPIPE, SIG_IGN);  // ffmpeg exiting early is an error message, not a crash
+    auto video = makeFfmpegSink(t.video, renderer.options().width, renderer.options().height, fps, &error);
+    if (!video) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+    sink.add(std::move(video));
+  }
+  ProgressBar progress(std::cerr, frames.frames(), "frames", stderrIsTerminal());
+  const FrameRenderer draw = [&](const FaceState& s, Image& img, std::string* e) { return renderer.render(s, img, e); };
+  TimelineRenderStats stats;
+  if (!renderTimeline(frames, draw, sink, &progress, &stats, &error)) {
+    std::cerr << "facsrig render: " << error << "\n";
+    return 1;
+  }
+  logInfo("render: " + std::to_string(stats.frames) + " frames of " + (t.openface.empty() ? t.timeline : t.openface) +
+          " at " + std::to_string(fps) + " fps to " + sink.describe() +
+          (player.refused().empty() ? "" : " (" + std::to_string(player.refused().size()) + " rows refused)"));
+  return 0;
+}
+
+}  // namespace facsrig

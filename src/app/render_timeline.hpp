@@ -1,0 +1,33 @@
+// `facsrig render --timeline FILE | --openface FILE.csv [--video out.mp4]`:
+// offline rendering of a timeline at exactly its timing. The stepping, frame
+// sinks and progress bar are in src/session; this file only wires them to
+// the OSMesa renderer.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "au_controller.hpp"
+
+namespace facsrig {
+
+namespace render {
+class OffscreenRenderer;
+}
+
+struct TimelineRenderOptions {
+  std::string timeline;
+  std::string openface;
+  double confidence = 0.8;
+  std::string video;
+
+  void add(CLI::App& sub);
+  bool active() const { return !timeline.empty() || !openface.empty(); }
+};
+
+// Renders the timeline's frames at `fps` to numbered PNGs in `outDir` (and/or
+// a video through ffmpeg); returns the exit status, having printed any error.
+int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& config, bool idle, double fps,
+                      const std::string& outDir, render::OffscreenRenderer& renderer);
+
+}  // namespace facsrig
