@@ -4,3 +4,7 @@ target_include_directories(core_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 add_executable(session_bench session_bench.cpp)
 target_link_libraries(session_bench PRIVATE facsrig_session benchmark::benchmark)
+
+# Offline rendering throughput of a timeline on OSMesa (the bundled head).
+add_executable(timeline_render_bench timeline_render_bench.cpp)
+target_link_libraries(timeline_render_bench PRIVATE facsrig_app benchmark::benchmark)
