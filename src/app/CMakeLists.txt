@@ -18,6 +18,7 @@ add_library(facsrig_app STATIC
   device_extension.cpp
   cmd_devices.cpp
   cmd_hid_learn.cpp
+  render_timeline.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image facsrig_session facsrig_devices

@@ -1,5 +1,9 @@
 // `facsrig play`, `facsrig heatmap` and `facsrig --record` as a user runs them.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,7 +12,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "frame_sink.hpp"
 #include "image.hpp"
+#include "net/udp_client.hpp"
 #include "text_table.hpp"
 #include "timeline.hpp"
 
@@ -22,7 +30,9 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
+  // Mesa's llvmpipe leaks at exit (not ours): leak checks off for the render command under ASan.
+  const std::string env = args.rfind("render ", 0) == 0 ? "ASAN_OPTIONS=detect_leaks=0 " : "";
+  const std::string cmd = env + std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -128,4 +138,109 @@ TEST(RecordOption, TheLiveRigRecordsAndRefusesToOverwrite) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("it is never overwritten"), std::string::npos) << r.output;
   fs::remove(rec);
+}
+
+// kill -9 during a live recording: every change acknowledged before the kill
+// (and a tick later, when it is flushed) is in the file, which reads back clean.
+TEST(RecordOption, SurvivesKillDashNine) {
+  const std::string rec = temp("killed_live.csv");
+  // A free port: bind, read it back, release (facsrig binds it a moment later).
+  int probe = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(probe, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  socklen_t len = sizeof addr;
+  ::getsockname(probe, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
+  ::close(probe);
+
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string listen = "127.0.0.1:" + std::to_string(port);
+    ::execl(FACSRIG_BINARY, FACSRIG_BINARY, "--listen", listen.c_str(), "--no-idle", "--log-level", "error", "--record",
+            rec.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  facsrig::test::UdpClient client{std::uint16_t(port)};
+  std::optional<std::string> reply;
+  for (int i = 0; i < 40 && !reply; ++i) reply = client.request(R"({"cmd":"help"})", 250);  // wait until it serves
+  ASSERT_TRUE(reply) << "facsrig did not answer on port " << port;
+  std::uint64_t lastTick = 0;
+  for (int i = 1; i <= 8; ++i) {
+    auto r = client.request(R"({"cmd":"set","aus":{"AU12":)" + std::to_string(i % 5) + R"(},"speed":0.)" +
+                            std::to_string(i) + R"(,"merge":true})");
+    ASSERT_TRUE(r);
+    lastTick = nlohmann::json::parse(*r)["tick"].get<std::uint64_t>();
+  }
+  // The recorder flushes in the hook before the next tick: wait for two more ticks.
+  for (int i = 0; i < 400; ++i) {
+    auto r = client.request(R"({"cmd":"get"})");
+    ASSERT_TRUE(r);
+    if (nlohmann::json::parse(*r)["tick"].get<std::uint64_t>() >= lastTick + 2) break;
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status));
+
+  std::vector<std::string> warnings;
+  auto t = facsrig::readTimelineFile(rec, &warnings);
+  ASSERT_TRUE(std::holds_alternative<facsrig::Timeline>(t)) << std::get<std::string>(t);
+  const auto& rows = std::get<facsrig::Timeline>(t).rows;
+  ASSERT_EQ(rows.size(), 8u);  // every acknowledged change; no end row (killed)
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].speed, (i + 1) / 10.0);
+    ASSERT_EQ(rows[i].values.size(), 2u);
+    EXPECT_EQ(rows[i].values[0].value, double((i + 1) % 5));
+  }
+  EXPECT_TRUE(warnings.empty());
+  fs::remove(rec);
+}
+
+// Offline rendering on real OSMesa: a 2-second timeline at 30 fps is 60 frames.
+TEST(RenderCommand, ATwoSecondTimelineAtThirtyFpsWritesSixtyFrames) {
+  const std::string timeline = temp("render.csv"), dir = temp("render_frames");
+  fs::remove_all(dir);
+  // Neutral for 1 s, then the jaw drops at once (speed 1), held to 2 s.
+  std::ofstream(timeline) << "time,AU26,speed\n0,0,1\n1.0,5,1\n2.0,,\n";
+  Result r = run("render --timeline " + timeline + " --fps 30 --out " + dir +
+                 " --size 96x96 --no-idle --seed 1 --aa none");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("60/60 frames"), std::string::npos) << r.output;  // the progress summary
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir)) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 60u);
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "frame_000059.png"));
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "frame_000060.png"));
+  std::string error;
+  auto frame = [&](int k) { return facsrig::readPng((fs::path(dir) / facsrig::pngFrameName(k, 60)).string(), &error).value(); };
+  // Frame k is time k/30: the row at 1 s shows from frame 31 (one tick after it applies).
+  EXPECT_EQ(frame(0).rgba, frame(30).rgba);
+  EXPECT_NE(frame(30).rgba, frame(31).rgba);
+  EXPECT_EQ(frame(31).rgba, frame(59).rgba);
+  // Frames are never overwritten.
+  r = run("render --timeline " + timeline + " --fps 30 --out " + dir + " --size 96x96");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("frames are never overwritten"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+  fs::remove(timeline);
+}
+
+TEST(RenderCommand, TimelineErrorsAndVideoWithoutFfmpeg) {
+  const std::string timeline = temp("render_bad.csv");
+  std::ofstream(timeline) << "time,AU26\n0,x\n";
+  Result r = run("render --timeline " + timeline + " --out " + temp("unused") + " --size 64x64");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(timeline + ":2:3: field AU26: intensity must be a number"), std::string::npos) << r.output;
+  std::ofstream(timeline, std::ios::trunc) << "time,AU26\n0,1\n0.1,\n";
+  r = run("render --timeline " + timeline + " --video " + temp("x.mp4") + " --size 64x64");
+  if (facsrig::ffmpegAvailable()) {
+    EXPECT_EQ(r.status, 0) << r.output;
+  } else {
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("--video needs ffmpeg"), std::string::npos) << r.output;
+  }
+  fs::remove(timeline);
 }
