@@ -29,3 +29,4 @@ add_dependencies(net_tests facsrig)
 
 facsrig_test(image_tests image/image_test.cpp)
 target_link_libraries(image_tests PRIVATE facsrig_image)
+add_subdirectory(render)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
 
@@ -28,8 +29,16 @@ struct BenchSettings {
 };
 
 struct Result {
-  double fps = 0, blendMs = 0, uploadMs = 0;
+  double fps = 0, blendMs = 0, uploadMs = 0, cpuMs = 0;
 };
+
+// Process CPU time (all threads, llvmpipe's included): on a shared machine
+// it shows what a frame costs when wall-clock fps is diluted by other load.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
 
 Result run(render::OffscreenRenderer& r, bool morph, int frames) {
   render::ModelPose pose = render::restPose(r.model());
@@ -38,6 +47,7 @@ Result run(render::OffscreenRenderer& r, bool morph, int frames) {
   for (int f = 0; f < 5; ++f) r.renderPose(pose, image);
   double blend = 0, upload = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpuSeconds();
   for (int f = 0; f < frames; ++f) {
     if (morph) {
       for (std::size_t m = 0; m < pose.weights.size(); ++m)
@@ -49,7 +59,7 @@ Result run(render::OffscreenRenderer& r, bool morph, int frames) {
     upload += r.renderer().stats().uploadMs;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {frames / s, blend / frames, upload / frames};
+  return {frames / s, blend / frames, upload / frames, (cpuSeconds() - c0) * 1000.0 / frames};
 }
 
 int runBench(BenchSettings& s) {
@@ -113,9 +123,9 @@ int runBench(BenchSettings& s) {
       const Result st = run(r, false, s.frames);
       const Result mo = run(r, true, s.frames);
       char line[256];
-      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %7.1f fps   morph %7.1f fps (blend %.2f ms, upload %.2f ms; %+.1f %% frame time)\n",
-                    w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, mo.fps, mo.blendMs, mo.uploadMs,
-                    (st.fps / mo.fps - 1.0) * 100.0);
+      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms, upload %.2f ms; %+.1f %% frame time)\n",
+                    w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, mo.fps, mo.cpuMs,
+                    mo.blendMs, mo.uploadMs, (st.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
     }
   }

@@ -36,8 +36,17 @@ PoseBinding::PoseBinding(const model::Model& model, const RigProfile& profile) :
   std::set<std::string> found;
   for (const std::string& name : profile.targetNames()) {
     std::vector<Slot> slots;
+    const std::string key = canonicalTargetName(name);
     if (auto it = exact.find(name); it != exact.end()) slots = it->second;
-    else if (auto jt = canonical.find(canonicalTargetName(name)); jt != canonical.end()) slots = jt->second;
+    else if (auto jt = canonical.find(key); jt != canonical.end()) slots = jt->second;
+    else {
+      // A midline shape some tools split in two (ICT's browInnerUp_L/_R, cheekPuff_L/_R).
+      auto l = canonical.find(key + "left"), r = canonical.find(key + "right");
+      if (l != canonical.end() && r != canonical.end()) {
+        slots = l->second;
+        slots.insert(slots.end(), r->second.begin(), r->second.end());
+      }
+    }
     if (!slots.empty()) found.insert(name);
     targets_.push_back(std::move(slots));
   }

@@ -1,7 +1,8 @@
 // Connects a rig profile to a model: each profile target name to the morph
 // targets that carry it (in every mesh), each profile node to a model node.
 // Names match exactly, else by ARKit spelling: eyeBlinkLeft, eyeBlink_L and
-// EyeBlinkLeft are one name (docs/profile-format.md, "Target names").
+// EyeBlinkLeft are one name, and a midline name with only _L/_R halves in
+// the model drives both (docs/profile-format.md, "Target names").
 #pragma once
 
 #include <glm/gtc/quaternion.hpp>

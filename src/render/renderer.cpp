@@ -17,12 +17,12 @@ namespace {
 enum Loc {
   kModel, kNormalMatrix, kViewProjection, kKind, kBaseColor, kHasBase, kBaseTex, kHasNormal, kNormalTex,
   kNormalScale, kWrinkleCount, kWrinkle0, kWrinkle1, kWrinkle2, kWrinkle3, kWrinkleWeight, kRoughness, kOcclusion,
-  kEmissive, kAlphaMask, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kLocCount
+  kEmissive, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kLocCount
 };
 const char* const kLocNames[kLocCount] = {
     "uModel", "uNormalMatrix", "uViewProjection", "uKind", "uBaseColor", "uHasBaseTexture", "uBaseTexture",
     "uHasNormalTexture", "uNormalTexture", "uNormalScale", "uWrinkleCount", "uWrinkle0", "uWrinkle1", "uWrinkle2",
-    "uWrinkle3", "uWrinkleWeight", "uRoughness", "uOcclusion", "uEmissive", "uAlphaMask", "uAlphaCutoff",
+    "uWrinkle3", "uWrinkleWeight", "uRoughness", "uOcclusion", "uEmissive", "uAlphaCutoff",
     "uCameraPosition", "uLightDirection", "uLightColor", "uSky", "uGround"};
 static_assert(kLocCount <= 40);
 
@@ -123,19 +123,26 @@ unsigned Renderer::compile(const char* vs, const char* fs, const char* name, std
 }
 
 bool Renderer::init(std::string* error) {
-  surface_ = compile(shaders::kSurfaceVertex, shaders::kSurfaceFragment, "surface", error);
+  const std::string opaque = std::string("#version 330 core\n") + shaders::kSurfaceFragment;
+  const std::string masked = std::string("#version 330 core\n#define ALPHA_MASK 1\n") + shaders::kSurfaceFragment;
+  surface_ = compile(shaders::kSurfaceVertex, opaque.c_str(), "surface", error);
   if (!surface_) return false;
+  masked_ = compile(shaders::kSurfaceVertex, masked.c_str(), "masked surface", error);
+  if (!masked_) return false;
   background_ = compile(shaders::kFullscreenVertex, shaders::kBackgroundFragment, "background", error);
   if (!background_) return false;
   fxaa_ = compile(shaders::kFullscreenVertex, shaders::kFxaaFragment, "fxaa", error);
   if (!fxaa_) return false;
   overlay_ = compile(shaders::kFullscreenVertex, shaders::kOverlayFragment, "overlay", error);
   if (!overlay_) return false;
-  for (int i = 0; i < kLocCount; ++i) loc_[i] = uniform(surface_, kLocNames[i]);
-  gl_.UseProgram(surface_);
-  gl_.Uniform1i(loc_[kBaseTex], 0);
-  gl_.Uniform1i(loc_[kNormalTex], 1);
-  for (int k = 0; k < kMaxWrinkles; ++k) gl_.Uniform1i(loc_[kWrinkle0 + k], 2 + k);
+  for (int v = 0; v < 2; ++v) {
+    const unsigned prog = v == 0 ? surface_ : masked_;
+    for (int i = 0; i < kLocCount; ++i) loc_[v][i] = uniform(prog, kLocNames[i]);
+    gl_.UseProgram(prog);
+    gl_.Uniform1i(loc_[v][kBaseTex], 0);
+    gl_.Uniform1i(loc_[v][kNormalTex], 1);
+    for (int k = 0; k < kMaxWrinkles; ++k) gl_.Uniform1i(loc_[v][kWrinkle0 + k], 2 + k);
+  }
   gl_.GenVertexArrays(1, &emptyVao_);
 
   // Textures: base colours are sRGB, normal and wrinkle maps linear.
@@ -152,7 +159,7 @@ bool Renderer::init(std::string* error) {
     gl_.TexImage2D(GL_TEXTURE_2D, 0, srgb[i] ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0, GL_RGBA,
                    GL_UNSIGNED_BYTE, t.rgba.data());
     gl_.GenerateMipmap(GL_TEXTURE_2D);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, t.nearest ? GL_NEAREST : GL_LINEAR);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, t.clampS ? GL_CLAMP_TO_EDGE : GL_REPEAT);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, t.clampT ? GL_CLAMP_TO_EDGE : GL_REPEAT);
@@ -249,7 +256,7 @@ Renderer::~Renderer() {
   gl_.DeleteTextures(1, &whiteTexture_);
   if (overlayTexture_) gl_.DeleteTextures(1, &overlayTexture_);
   gl_.DeleteVertexArrays(1, &emptyVao_);
-  for (unsigned p : {surface_, background_, fxaa_, overlay_})
+  for (unsigned p : {surface_, masked_, background_, fxaa_, overlay_})
     if (p) gl_.DeleteProgram(p);
   Targets& t = targets_;
   if (t.sceneFbo) gl_.DeleteFramebuffers(1, &t.sceneFbo);
@@ -366,69 +373,95 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
   gl_.DepthMask(GL_TRUE);
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
-  // Backdrop first (it covers every pixel, so no colour clear is needed).
-  gl_.Disable(GL_DEPTH_TEST);
-  gl_.Disable(GL_BLEND);
-  gl_.Disable(GL_CULL_FACE);
-  gl_.UseProgram(background_);
-  gl_.Uniform3f(uniform(background_, "uTop"), 0.66f, 0.675f, 0.69f);
-  gl_.Uniform3f(uniform(background_, "uBottom"), 0.45f, 0.46f, 0.475f);
-  gl_.BindVertexArray(emptyVao_);
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
-  gl_.UseProgram(surface_);
+  gl_.Disable(GL_BLEND);
+
   const glm::mat4 vp = cam.projection * cam.view;
-  gl_.UniformMatrix4fv(loc_[kViewProjection], 1, GL_FALSE, glm::value_ptr(vp));
-  gl_.Uniform3fv(loc_[kCameraPos], 1, glm::value_ptr(cam.position));
   // Soft three-point lighting placed relative to the camera, so every view
   // is lit like a portrait: warm key above left, cool fill right, rim behind.
   const glm::vec3 back = -cam.forward;
   const glm::vec3 dirs[3] = {glm::normalize(-0.55f * cam.right + 0.5f * cam.up + 0.7f * back),
                              glm::normalize(0.8f * cam.right + 0.05f * cam.up + 0.6f * back),
                              glm::normalize(0.45f * cam.right + 0.55f * cam.up - 0.7f * back)};
-  const glm::vec3 colors[3] = {glm::vec3(1.0f, 0.95f, 0.88f) * 2.3f, glm::vec3(0.78f, 0.84f, 0.95f) * 0.55f,
-                               glm::vec3(1.0f, 0.98f, 0.95f) * 1.1f};
-  gl_.Uniform3fv(loc_[kLightDir], 3, glm::value_ptr(dirs[0]));
-  gl_.Uniform3fv(loc_[kLightColor], 3, glm::value_ptr(colors[0]));
-  gl_.Uniform3f(loc_[kSky], 0.20f, 0.21f, 0.24f);
-  gl_.Uniform3f(loc_[kGround], 0.10f, 0.085f, 0.075f);
+  const glm::vec3 colors[3] = {glm::vec3(1.0f, 0.95f, 0.88f) * 2.1f, glm::vec3(0.78f, 0.84f, 0.95f) * 0.45f,
+                               glm::vec3(1.0f, 0.98f, 0.95f) * 1.0f};
+  for (int v = 0; v < 2; ++v) {
+    const int* L = loc_[v];
+    gl_.UseProgram(v == 0 ? surface_ : masked_);
+    gl_.UniformMatrix4fv(L[kViewProjection], 1, GL_FALSE, glm::value_ptr(vp));
+    gl_.Uniform3fv(L[kCameraPos], 1, glm::value_ptr(cam.position));
+    gl_.Uniform3fv(L[kLightDir], 3, glm::value_ptr(dirs[0]));
+    gl_.Uniform3fv(L[kLightColor], 3, glm::value_ptr(colors[0]));
+    gl_.Uniform3f(L[kSky], 0.17f, 0.18f, 0.21f);
+    gl_.Uniform3f(L[kGround], 0.085f, 0.07f, 0.06f);
+  }
 
-  // Opaque and masked parts first, then blended ones back to front.
-  std::vector<std::pair<float, std::size_t>> order;
+  // Order: skin first (it hides the mouth interior and eyeball backs, so
+  // early depth tests skip their shading), other opaque parts, masked parts,
+  // the backdrop (only where nothing was drawn), then blended parts back to front.
+  struct Item {
+    int pass;
+    float depth;
+    std::size_t primitive;
+  };
+  std::vector<Item> order;
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     const GpuPrimitive& p = primitives_[i];
     const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
     const bool blended = (m && m->alphaMode == model::AlphaMode::Blend) || p.kind == 3;
-    float key = -1e30f;
+    const bool masked = m && m->alphaMode == model::AlphaMode::Mask;
+    float depth = 0.0f;
     if (blended) {
       int node = -1;
       for (std::size_t n = 0; n < model_.nodes.size(); ++n)
         if (model_.nodes[n].mesh == int(p.mesh)) node = int(n);
       const glm::vec3 wc = node >= 0 ? glm::vec3(world_[std::size_t(node)] * glm::vec4(p.center, 1.0f)) : p.center;
-      key = -glm::dot(wc - cam.position, cam.forward);  // farther first
+      depth = -glm::dot(wc - cam.position, cam.forward);  // farther first
     }
-    order.emplace_back(key, i);
+    order.push_back({blended ? 4 : masked ? 2 : (p.kind == 0 ? 0 : 1), depth, i});
   }
-  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  order.push_back({3, 0.0f, primitives_.size()});  // the backdrop
+  std::stable_sort(order.begin(), order.end(), [](const Item& a, const Item& b) {
+    return a.pass != b.pass ? a.pass < b.pass : a.depth < b.depth;
+  });
 
-  for (const auto& [key, pi] : order) {
-    const GpuPrimitive& p = primitives_[pi];
+  int current = -1;
+  for (const Item& item : order) {
+    if (item.primitive == primitives_.size()) {
+      // A calm, neutral backdrop at the far plane: only uncovered pixels pay for it.
+      gl_.DepthMask(GL_FALSE);
+      gl_.Disable(GL_CULL_FACE);
+      gl_.UseProgram(background_);
+      current = -1;
+      gl_.Uniform3f(uniform(background_, "uTop"), 0.66f, 0.675f, 0.69f);
+      gl_.Uniform3f(uniform(background_, "uBottom"), 0.45f, 0.46f, 0.475f);
+      gl_.BindVertexArray(emptyVao_);
+      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+      gl_.DepthMask(GL_TRUE);
+      continue;
+    }
+    const GpuPrimitive& p = primitives_[item.primitive];
     const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-    const bool blended = key > -1e30f;
+    const bool blended = item.pass == 4;
+    const int variant = item.pass == 2 ? 1 : 0;
+    if (variant != current) {
+      gl_.UseProgram(variant == 0 ? surface_ : masked_);
+      current = variant;
+    }
+    const int* L = loc_[variant];
     gl_.BindVertexArray(p.vao);
-    gl_.Uniform1i(loc_[kKind], p.kind);
-    gl_.Uniform4fv(loc_[kBaseColor], 1, glm::value_ptr(m ? m->baseColor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)));
+    gl_.Uniform1i(L[kKind], p.kind);
+    gl_.Uniform4fv(L[kBaseColor], 1, glm::value_ptr(m ? m->baseColor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)));
     gl_.ActiveTexture(GL_TEXTURE0);
     const bool hasBase = m && m->baseColorTexture >= 0;
     gl_.BindTexture(GL_TEXTURE_2D, hasBase ? textures_[std::size_t(m->baseColorTexture)] : whiteTexture_);
-    gl_.Uniform1i(loc_[kHasBase], hasBase ? 1 : 0);
+    gl_.Uniform1i(L[kHasBase], hasBase ? 1 : 0);
     const bool hasNormal = m && m->normalTexture >= 0;
     gl_.ActiveTexture(GL_TEXTURE1);
     gl_.BindTexture(GL_TEXTURE_2D, hasNormal ? textures_[std::size_t(m->normalTexture)] : whiteTexture_);
-    gl_.Uniform1i(loc_[kHasNormal], hasNormal ? 1 : 0);
-    gl_.Uniform1f(loc_[kNormalScale], m ? m->normalScale : 1.0f);
+    gl_.Uniform1i(L[kHasNormal], hasNormal ? 1 : 0);
+    gl_.Uniform1f(L[kNormalScale], m ? m->normalScale : 1.0f);
     // Wrinkle maps: the strongest few with non-zero weight, on skin only.
     int wrinkles = 0;
     float weights[kMaxWrinkles] = {};
@@ -446,13 +479,12 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
         weights[wrinkles++] = wgt;
       }
     }
-    gl_.Uniform1i(loc_[kWrinkleCount], wrinkles);
-    gl_.Uniform1fv(loc_[kWrinkleWeight], kMaxWrinkles, weights);
-    gl_.Uniform1f(loc_[kRoughness], m ? m->roughness : 0.6f);
-    gl_.Uniform1f(loc_[kOcclusion], p.occlusion);
-    gl_.Uniform3fv(loc_[kEmissive], 1, glm::value_ptr(m ? m->emissive : glm::vec3(0.0f)));
-    gl_.Uniform1i(loc_[kAlphaMask], m && m->alphaMode == model::AlphaMode::Mask ? 1 : 0);
-    gl_.Uniform1f(loc_[kAlphaCutoff], m ? m->alphaCutoff : 0.5f);
+    gl_.Uniform1i(L[kWrinkleCount], wrinkles);
+    gl_.Uniform1fv(L[kWrinkleWeight], kMaxWrinkles, weights);
+    gl_.Uniform1f(L[kRoughness], m ? m->roughness : 0.6f);
+    gl_.Uniform1f(L[kOcclusion], p.occlusion);
+    gl_.Uniform3fv(L[kEmissive], 1, glm::value_ptr(m ? m->emissive : glm::vec3(0.0f)));
+    gl_.Uniform1f(L[kAlphaCutoff], m ? m->alphaCutoff : 0.5f);
     if (m && m->doubleSided) gl_.Disable(GL_CULL_FACE);
     else gl_.Enable(GL_CULL_FACE);
     if (blended) {
@@ -469,8 +501,8 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
       const glm::mat4& world = world_[n];
       const glm::mat3 normal = glm::inverseTranspose(glm::mat3(world));
       gl_.FrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
-      gl_.UniformMatrix4fv(loc_[kModel], 1, GL_FALSE, glm::value_ptr(world));
-      gl_.UniformMatrix3fv(loc_[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
+      gl_.UniformMatrix4fv(L[kModel], 1, GL_FALSE, glm::value_ptr(world));
+      gl_.UniformMatrix3fv(L[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
       gl_.DrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
     }
   }
@@ -512,7 +544,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       gl_.Disable(GL_CULL_FACE);
       gl_.UseProgram(fxaa_);
       gl_.Uniform1i(uniform(fxaa_, "uImage"), 0);
-      gl_.Uniform2f(uniform(fxaa_, "uTexel"), 1.0f / float(w), 1.0f / float(h));
+      gl_.Uniform2i(uniform(fxaa_, "uSize"), w, h);
       gl_.ActiveTexture(GL_TEXTURE0);
       gl_.BindTexture(GL_TEXTURE_2D, targets_.sceneColor);
       gl_.BindVertexArray(emptyVao_);

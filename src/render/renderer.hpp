@@ -89,7 +89,7 @@ class Renderer {
 
   const GlApi& gl_;
   const model::Model& model_;
-  unsigned surface_ = 0, background_ = 0, fxaa_ = 0, overlay_ = 0;
+  unsigned surface_ = 0, masked_ = 0, background_ = 0, fxaa_ = 0, overlay_ = 0;
   unsigned emptyVao_ = 0, overlayTexture_ = 0, whiteTexture_ = 0;
   std::vector<unsigned> textures_;
   std::vector<GpuStream> streams_;                    // flattened over meshes
@@ -98,7 +98,7 @@ class Renderer {
   std::vector<glm::mat4> world_;
   ModelPose pose_;
   Targets targets_;
-  int loc_[40] = {};  // surface program uniform locations (see renderer.cpp)
+  int loc_[2][40] = {};  // uniform locations of the opaque and masked surface programs (renderer.cpp)
   FrameStats stats_;
 };
 

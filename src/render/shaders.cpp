@@ -28,7 +28,7 @@ void main() {
 // Lighting is in linear space with three lights (key, fill, rim) and a sky /
 // ground ambient; skin uses per-channel wrap diffuse (red light travels
 // further under the skin) and a Schlick-weighted Blinn-Phong lobe.
-const char* const kSurfaceFragment = R"(#version 330 core
+const char* const kSurfaceFragment = R"(
 in vec3 vWorld;
 in vec3 vNormal;
 in vec2 vUv;
@@ -50,7 +50,6 @@ uniform float uWrinkleWeight[4];
 uniform float uRoughness;
 uniform float uOcclusion;
 uniform vec3 uEmissive;
-uniform int uAlphaMask;
 uniform float uAlphaCutoff;
 uniform vec3 uCameraPosition;
 uniform vec3 uLightDirection[3];
@@ -80,7 +79,10 @@ vec3 wrinkled(vec3 n) {
 void main() {
   vec4 base = uBaseColor;
   if (uHasBaseTexture != 0) base *= texture(uBaseTexture, vUv);
-  if (uAlphaMask != 0 && base.a < uAlphaCutoff) discard;
+#ifdef ALPHA_MASK
+  // Only the masked variant has a discard, so opaque parts keep early depth tests.
+  if (base.a < uAlphaCutoff) discard;
+#endif
   vec3 albedo = base.rgb;
   vec3 n = normalize(vNormal);
   vec3 v = normalize(uCameraPosition - vWorld);
@@ -165,35 +167,35 @@ void main() {
 }
 )";
 
-// FXAA-style edge filter (after Lottes' FXAA 3.11 console variant): five
-// luma taps find the edge, two or four taps along it blend it.
+// A cheap edge-directed antialiasing filter (FXAA-like, sized for llvmpipe
+// where every texture tap costs): five unfiltered taps find local contrast
+// and the edge direction; edge pixels blend toward their neighbours across
+// the edge, in proportion to the contrast. Flat areas are left untouched.
 const char* const kFxaaFragment = R"(#version 330 core
-in vec2 vUv;
 out vec4 fragColor;
 uniform sampler2D uImage;
-uniform vec2 uTexel;
+uniform ivec2 uSize;
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
 void main() {
-  vec3 cM = texture(uImage, vUv).rgb;
-  float lNW = luma(texture(uImage, vUv + vec2(-0.5, -0.5) * uTexel).rgb);
-  float lNE = luma(texture(uImage, vUv + vec2(0.5, -0.5) * uTexel).rgb);
-  float lSW = luma(texture(uImage, vUv + vec2(-0.5, 0.5) * uTexel).rgb);
-  float lSE = luma(texture(uImage, vUv + vec2(0.5, 0.5) * uTexel).rgb);
-  float lM = luma(cM);
-  float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
-  float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
-  if (lMax - lMin < max(0.0312, lMax * 0.125)) {
-    fragColor = vec4(cM, 1.0);
-    return;
-  }
-  vec2 dir = vec2(-((lNW + lNE) - (lSW + lSE)), (lNW + lSW) - (lNE + lSE));
-  float reduce = max((lNW + lNE + lSW + lSE) * 0.03125, 1.0 / 128.0);
-  float scale = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
-  dir = clamp(dir * scale, vec2(-8.0), vec2(8.0)) * uTexel;
-  vec3 a = 0.5 * (texture(uImage, vUv + dir * (1.0 / 3.0 - 0.5)).rgb + texture(uImage, vUv + dir * (2.0 / 3.0 - 0.5)).rgb);
-  vec3 b = a * 0.5 + 0.25 * (texture(uImage, vUv - dir * 0.5).rgb + texture(uImage, vUv + dir * 0.5).rgb);
-  float lB = luma(b);
-  fragColor = vec4((lB < lMin || lB > lMax) ? a : b, 1.0);
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  ivec2 hi = uSize - 1;
+  vec3 c = texelFetch(uImage, p, 0).rgb;
+  vec3 n = texelFetch(uImage, min(p + ivec2(0, 1), hi), 0).rgb;
+  vec3 s = texelFetch(uImage, max(p - ivec2(0, 1), ivec2(0)), 0).rgb;
+  vec3 e = texelFetch(uImage, min(p + ivec2(1, 0), hi), 0).rgb;
+  vec3 w = texelFetch(uImage, max(p - ivec2(1, 0), ivec2(0)), 0).rgb;
+  float lc = luma(c), ln = luma(n), ls = luma(s), le = luma(e), lw = luma(w);
+  float lo = min(lc, min(min(ln, ls), min(le, lw)));
+  float range = max(lc, max(max(ln, ls), max(le, lw))) - lo;
+  // Second differences: which way the edge runs.
+  float vertical = abs(ln + ls - 2.0 * lc);
+  float horizontal = abs(le + lw - 2.0 * lc);
+  vec3 across = vertical >= horizontal ? (n + s) * 0.5 : (e + w) * 0.5;
+  float amount = smoothstep(0.04, 0.25, range) * 0.6;
+  vec3 soft = mix(c, across, amount);
+  // Keep a little of the diagonal neighbours' contribution for stair steps.
+  vec3 ring = (n + s + e + w) * 0.25;
+  fragColor = vec4(mix(soft, ring, amount * 0.25), 1.0);
 }
 )";
 

@@ -1,0 +1,14 @@
+# Renderer tests: real glTF files (written at test time) and real OSMesa frames.
+add_executable(render_tests
+  test_glb.cpp
+  model_test.cpp
+  render_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(render_tests PRIVATE facsrig_render facsrig_model nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}"
+                                                FACSRIG_BINARY="$<TARGET_FILE:facsrig>")
+add_dependencies(render_tests facsrig)
+# Mesa keeps some allocations until exit; leak checks are off for these tests.
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "FACSRIG_ASSETS=${FACSRIG_SOURCE_ASSETS};ASAN_OPTIONS=detect_leaks=0")

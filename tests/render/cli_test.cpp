@@ -1,0 +1,128 @@
+// `facsrig render` and `facsrig inspect` end to end: the real binary, real
+// files, exit codes and messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_glb.hpp"
+
+namespace facsrig::testing {
+namespace {
+
+struct CliResult {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+CliResult facsrig(const std::string& args) {
+  // Built-in profiles (arkit) come from the source tree's assets.
+  const std::string cmd =
+      "FACSRIG_ASSETS='" + std::string(FACSRIG_SOURCE_ASSETS) + "' " + std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string arkitModel() {
+  PanelScene s;
+  s.sparse = true;
+  s.targets.clear();
+  s.panelMoves.clear();
+  for (const auto& n : arkitNames()) {
+    s.targets.push_back(spell(n, ArkitSpelling::Ict));
+    s.panelMoves.push_back(n == "mouthSmileLeft" ? glm::vec3(0.3f, 0, 0) : glm::vec3(0));
+  }
+  const std::string path = tempDir() + "/arkit_ict.glb";
+  writeFile(path, panelGlb(s));
+  return path;
+}
+
+TEST(RenderCli, SameCommandWritesSamePng) {
+  const std::string model = arkitModel(), a = tempDir() + "/a.png", b = tempDir() + "/b.png", c = tempDir() + "/c.png";
+  const std::string args = "render --model " + model + " --profile arkit --size 64x48 --aus AU12=4 --seed 3 --out ";
+  CliResult r1 = facsrig(args + a), r2 = facsrig(args + b), r3 = facsrig("render --model " + model +
+                                                                   " --profile arkit --size 64x48 --out " + c);
+  ASSERT_EQ(r1.status, 0) << r1.output;
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  ASSERT_EQ(r3.status, 0) << r3.output;
+  const std::string pa = slurp(a);
+  EXPECT_EQ(pa.substr(1, 3), "PNG");
+  EXPECT_EQ(pa, slurp(b));
+  EXPECT_NE(pa, slurp(c)) << "AU12 made no difference";
+}
+
+TEST(RenderCli, SequenceWritesNumberedFrames) {
+  const std::string dir = tempDir() + "/seq";
+  CliResult r = facsrig("render --model " + arkitModel() + " --profile arkit --size 32x32 --aus AU12=3 --frames 3 --fps 10 --seed 1 --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"frame_00000.png", "frame_00001.png", "frame_00002.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+}
+
+TEST(RenderCli, BadInputsFailWithClearMessages) {
+  const std::string out = tempDir() + "/never.png";
+  CliResult missing = facsrig("render --model /nonexistent.glb --profile arkit --out " + out);
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.output.find("/nonexistent.glb: no such file"), std::string::npos) << missing.output;
+
+  const std::string junk = tempDir() + "/junk.glb";
+  writeFile(junk, {'g', 'l', 'T', 'F', 2, 0, 0, 0, 200, 0, 0, 0});
+  CliResult truncated = facsrig("render --model " + junk + " --profile arkit --out " + out);
+  EXPECT_EQ(truncated.status, 1);
+  EXPECT_NE(truncated.output.find("truncated GLB"), std::string::npos) << truncated.output;
+
+  // The panel scene lacks ARKit's targets: the profile's own path is named.
+  const std::string panel = tempDir() + "/panel.glb";
+  writeFile(panel, panelGlb({}));
+  CliResult absent = facsrig("render --model " + panel + " --profile arkit --out " + out);
+  EXPECT_EQ(absent.status, 1);
+  EXPECT_NE(absent.output.find("/channels/AU12L/targets/mouthSmileLeft: morph target \"mouthSmileLeft\" not in model panel.glb"),
+            std::string::npos)
+      << absent.output;
+
+  CliResult badAu = facsrig("render --model " + panel + " --aus AU99=3 --out " + out);
+  EXPECT_EQ(badAu.status, 2);
+  EXPECT_NE(badAu.output.find("'AU99=3': unknown AU"), std::string::npos) << badAu.output;
+  CliResult badSize = facsrig("render --model " + panel + " --size 0x10 --out " + out);
+  EXPECT_EQ(badSize.status, 2);
+  CliResult badCamera = facsrig("render --model " + panel + " --camera top --out " + out);
+  EXPECT_EQ(badCamera.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(InspectCli, ListsTargetsNodesAndDrivableAus) {
+  CliResult r = facsrig("inspect " + arkitModel() + " --profile arkit");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("morph targets"), std::string::npos);
+  EXPECT_NE(r.output.find("mouthSmile_L"), std::string::npos);
+  EXPECT_NE(r.output.find("head  [mesh panel]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("can drive"), std::string::npos);
+  EXPECT_NE(r.output.find("AU12L"), std::string::npos);
+  EXPECT_NE(r.output.find("mouthSmileLeft = mouthSmile_L"), std::string::npos) << r.output;
+  // Head turns are not in the ARKit profile.
+  const auto notIn = r.output.find("not in the profile");
+  ASSERT_NE(notIn, std::string::npos);
+  EXPECT_NE(r.output.find("AU51", notIn), std::string::npos);
+
+  CliResult bad = facsrig("inspect /nonexistent.glb");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("no such file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace facsrig::testing

@@ -1,0 +1,188 @@
+// The glTF loader on real files: what it reads, and that bad input of every
+// kind gives an error naming the file and the place, never a crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "gltf_loader.hpp"
+#include "test_glb.hpp"
+
+namespace facsrig::testing {
+namespace {
+
+using model::loadModel;
+using model::loadModelFromMemory;
+using model::Model;
+
+Model load(const std::vector<std::uint8_t>& bytes) {
+  auto m = loadModelFromMemory(bytes, "test.glb", ".");
+  if (auto* e = std::get_if<std::string>(&m)) ADD_FAILURE() << *e;
+  return std::get_if<Model>(&m) ? std::get<Model>(std::move(m)) : Model{};
+}
+
+std::string error(const std::vector<std::uint8_t>& bytes) {
+  auto m = loadModelFromMemory(bytes, "bad.glb", ".");
+  if (std::holds_alternative<Model>(m)) return "";
+  return std::get<std::string>(m);
+}
+
+TEST(GltfLoader, ReadsMeshesTargetsMaterialsAndNodes) {
+  for (bool sparse : {false, true}) {
+    PanelScene s;
+    s.targets = {"shift", "still"};
+    s.panelMoves = {{0.4f, 0, 0}, {0, 0, 0}};
+    s.sparse = sparse;
+    const Model m = load(panelGlb(s));
+    ASSERT_EQ(m.meshes.size(), 1u);
+    EXPECT_EQ(m.meshes[0].targetNames, (std::vector<std::string>{"shift", "still"}));
+    ASSERT_EQ(m.meshes[0].primitives.size(), 2u);
+    ASSERT_EQ(m.meshes[0].streams.size(), 2u);
+    const auto& panel = m.meshes[0].streams[m.meshes[0].primitives[1].stream];
+    ASSERT_EQ(panel.targets.size(), 2u);
+    // Deltas are kept sparsely: the panel's 4 vertices move, the plane's none.
+    EXPECT_EQ(panel.targets[0].vertex.size(), 4u);
+    EXPECT_FLOAT_EQ(panel.targets[0].position[2].x, 0.4f);
+    EXPECT_TRUE(panel.targets[1].vertex.empty());
+    EXPECT_TRUE(m.meshes[0].streams[m.meshes[0].primitives[0].stream].targets[0].vertex.empty());
+    ASSERT_EQ(m.materials.size(), 2u);
+    EXPECT_EQ(m.materials[1].name, "panel");
+    EXPECT_NEAR(m.materials[0].baseColor.b, 0.3f, 1e-6);
+    ASSERT_EQ(m.nodes.size(), 2u);
+    EXPECT_EQ(m.findNode("head"), 1);
+    EXPECT_EQ(m.nodes[1].parent, 0);
+    EXPECT_EQ(m.roots, std::vector<int>{0});
+    EXPECT_EQ(m.triangleCount(), 4u);
+    const auto b = m.restBounds();
+    EXPECT_FLOAT_EQ(b.min.x, -1.0f);
+    EXPECT_FLOAT_EQ(b.max.z, 0.05f);
+  }
+}
+
+TEST(GltfLoader, ReadsTextGltfWithExternalBuffer) {
+  // The same scene as .gltf + .bin: JSON from the GLB's first chunk.
+  const auto glb = panelGlb({});
+  const std::uint32_t jsonLen = std::uint32_t(glb[12]) | std::uint32_t(glb[13]) << 8 | std::uint32_t(glb[14]) << 16;
+  nlohmann::json j = nlohmann::json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + jsonLen));
+  const std::size_t binAt = 20 + jsonLen + 8;
+  const std::vector<std::uint8_t> bin(glb.begin() + std::ptrdiff_t(binAt), glb.end());
+  j["buffers"][0]["uri"] = "panel.bin";
+  const std::string dir = tempDir();
+  ASSERT_TRUE(writeFile(dir + "/panel.bin", bin));
+  const std::string text = j.dump(2);
+  ASSERT_TRUE(writeFile(dir + "/panel.gltf", std::vector<std::uint8_t>(text.begin(), text.end())));
+  auto m = loadModel(dir + "/panel.gltf");
+  ASSERT_TRUE(std::holds_alternative<Model>(m)) << std::get<std::string>(m);
+  EXPECT_EQ(std::get<Model>(m).meshes[0].targetNames[0], "shift");
+}
+
+TEST(GltfLoader, MissingFileNotGltfAndNoMeshAreNamed) {
+  auto missing = loadModel("/nonexistent/face.glb");
+  ASSERT_TRUE(std::holds_alternative<std::string>(missing));
+  EXPECT_NE(std::get<std::string>(missing).find("/nonexistent/face.glb: no such file"), std::string::npos);
+
+  const std::string text = "hello, I am not a model";
+  EXPECT_NE(error({text.begin(), text.end()}).find("bad.glb: not a glTF file"), std::string::npos);
+
+  const std::string noMesh = R"({"asset": {"version": "2.0"}, "nodes": [{"name": "a"}]})";
+  EXPECT_NE(error({noMesh.begin(), noMesh.end()}).find("bad.glb: /meshes: the file has no mesh"), std::string::npos);
+
+  EXPECT_NE(error({}).find("not a glTF file"), std::string::npos);
+}
+
+TEST(GltfLoader, TruncatedGlbSaysSo) {
+  auto bytes = panelGlb({});
+  bytes.resize(bytes.size() - 10);
+  EXPECT_NE(error(bytes).find("truncated GLB"), std::string::npos) << error(bytes);
+  bytes.resize(10);
+  EXPECT_NE(error(bytes).find("truncated GLB"), std::string::npos) << error(bytes);
+}
+
+// Edits the GLB's JSON and rebuilds it, for targeted bad files.
+std::vector<std::uint8_t> editJson(const std::vector<std::uint8_t>& glb,
+                                   const std::function<void(nlohmann::json&)>& edit) {
+  const std::uint32_t len = std::uint32_t(glb[12]) | std::uint32_t(glb[13]) << 8 | std::uint32_t(glb[14]) << 16;
+  nlohmann::json j = nlohmann::json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + len));
+  edit(j);
+  std::string text = j.dump();
+  while (text.size() % 4) text.push_back(' ');
+  std::vector<std::uint8_t> out(glb.begin(), glb.begin() + 12);
+  const std::vector<std::uint8_t> rest(glb.begin() + 20 + len, glb.end());
+  auto u32 = [&](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) out.push_back(std::uint8_t(v >> (8 * k)));
+  };
+  u32(std::uint32_t(text.size()));
+  u32(0x4E4F534A);
+  out.insert(out.end(), text.begin(), text.end());
+  out.insert(out.end(), rest.begin(), rest.end());
+  const std::uint32_t total = std::uint32_t(out.size());
+  for (int k = 0; k < 4; ++k) out[8 + std::size_t(k)] = std::uint8_t(total >> (8 * k));
+  return out;
+}
+
+TEST(GltfLoader, BadAccessorsIndicesAndCountsNameThePlace) {
+  const auto glb = panelGlb({});
+  struct Case {
+    std::function<void(nlohmann::json&)> edit;
+    std::string expect;
+  };
+  const std::vector<Case> cases{
+      {[](auto& j) { j["accessors"][1]["count"] = 4000; }, "/accessors/1"},
+      {[](auto& j) { j["accessors"][1]["count"] = 2147483647; }, "exceed the limit"},
+      {[](auto& j) { j["accessors"][1]["byteOffset"] = 1000000; }, "/accessors/1"},
+      {[](auto& j) { j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 99; }, "accessor 99 does not exist"},
+      {[](auto& j) { j["meshes"][0]["primitives"][0]["material"] = 7; }, "/meshes/0/primitives/0/material"},
+      {[](auto& j) { j["meshes"][0]["extras"]["targetNames"] = {"a", "b", "c"}; }, "/meshes/0/extras/targetNames"},
+      {[](auto& j) { j["nodes"][1]["children"] = {0}; }, "cycle"},
+      {[](auto& j) { j["nodes"][0]["children"] = {5}; }, "/nodes/0/children/0"},
+      {[](auto& j) { j["accessors"][0]["sparse"]["count"] = 9; }, "/accessors/0/sparse"},
+      {[](auto& j) { j["meshes"][0]["extras"]["wrinkles"] = {{{"target", "nope"}, {"normalTexture", 0}}}; },
+       "/meshes/0/extras/wrinkles/0"},
+      {[](auto& j) { j["materials"][0]["alphaMode"] = "SHINY"; }, "/materials/0/alphaMode"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string e = error(editJson(glb, cases[i].edit));
+    EXPECT_NE(e.find("bad.glb"), std::string::npos) << "case " << i << ": " << e;
+    EXPECT_NE(e.find(cases[i].expect), std::string::npos) << "case " << i << ": " << e;
+  }
+  // An index pointing past the plane's 4 vertices: patch the first index in the binary chunk.
+  const std::uint32_t len = std::uint32_t(glb[12]) | std::uint32_t(glb[13]) << 8 | std::uint32_t(glb[14]) << 16;
+  const auto j = nlohmann::json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + len));
+  const int indices = j["meshes"][0]["primitives"][0]["indices"];
+  const int view = j["accessors"][std::size_t(indices)]["bufferView"];
+  const std::size_t at = 20 + len + 8 + j["bufferViews"][std::size_t(view)]["byteOffset"].get<std::size_t>();
+  auto bad = glb;
+  bad[at] = 9;
+  EXPECT_NE(error(bad).find("/meshes/0/primitives/0/indices: index 9 at element 0 is out of range (4 vertices)"),
+            std::string::npos)
+      << error(bad);
+}
+
+TEST(GltfLoader, FuzzedCopiesNeverCrash) {
+  PanelScene s;
+  s.sparse = true;
+  const auto glb = panelGlb(s);
+  // Every truncation point, then random byte corruptions; all must load or fail cleanly.
+  for (std::size_t n = 0; n < glb.size(); n += 7) {
+    std::vector<std::uint8_t> cut(glb.begin(), glb.begin() + std::ptrdiff_t(n));
+    auto r = loadModelFromMemory(cut, "cut.glb", ".");
+    EXPECT_TRUE(std::holds_alternative<std::string>(r)) << "a " << n << "-byte prefix loaded";
+  }
+  std::mt19937 rng(12345);
+  int failures = 0;
+  for (int k = 0; k < 300; ++k) {
+    auto bytes = glb;
+    const int flips = 1 + int(rng() % 4);
+    for (int f = 0; f < flips; ++f) bytes[rng() % bytes.size()] = std::uint8_t(rng());
+    auto r = loadModelFromMemory(bytes, "fuzz.glb", ".");
+    if (auto* e = std::get_if<std::string>(&r)) {
+      ++failures;
+      EXPECT_EQ(e->rfind("fuzz.glb: ", 0), 0u) << *e;
+    }
+  }
+  EXPECT_GT(failures, 0);
+}
+
+}  // namespace
+}  // namespace facsrig::testing

@@ -1,0 +1,263 @@
+// Real OSMesa frames: morph targets change exactly the pixels they should,
+// renders repeat byte for byte, profiles (ARKit in three spellings, the
+// default head's) drive the face where FACS says.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "gltf_loader.hpp"
+#include "offscreen_renderer.hpp"
+#include "test_glb.hpp"
+
+namespace facsrig::testing {
+namespace {
+
+using render::OffscreenOptions;
+using render::OffscreenRenderer;
+
+std::string assetsDir() {
+  const char* env = std::getenv("FACSRIG_ASSETS");
+  return env && *env ? env : FACSRIG_SOURCE_ASSETS;
+}
+
+model::Model loadBytes(const std::vector<std::uint8_t>& bytes) {
+  auto m = model::loadModelFromMemory(bytes, "panel.glb", ".");
+  if (auto* e = std::get_if<std::string>(&m)) throw std::runtime_error(*e);
+  return std::get<model::Model>(std::move(m));
+}
+
+RigProfile profileFrom(const std::string& text) {
+  auto p = RigProfile::parse(text, "test-profile.json");
+  if (auto* e = std::get_if<std::string>(&p)) throw std::runtime_error(*e);
+  return std::get<RigProfile>(std::move(p));
+}
+
+RigProfile loadProfileFile(const std::string& path) {
+  auto p = RigProfile::load(path);
+  if (auto* e = std::get_if<std::string>(&p)) throw std::runtime_error(*e);
+  return std::get<RigProfile>(std::move(p));
+}
+
+std::unique_ptr<OffscreenRenderer> make(model::Model m, RigProfile p, OffscreenOptions o) {
+  auto r = OffscreenRenderer::create(std::move(m), std::move(p), o);
+  if (auto* e = std::get_if<std::string>(&r)) throw std::runtime_error(*e);
+  return std::move(std::get<std::unique_ptr<OffscreenRenderer>>(r));
+}
+
+FaceState face(std::initializer_list<std::pair<const char*, double>> aus) {
+  FaceState f;
+  f.target.assign(channelCount(), 0.0);
+  f.current = f.output = f.target;
+  for (const auto& [key, v] : aus) {
+    const auto ids = resolveAuKey(key);  // named: a range-for over *optional() would dangle
+    for (ChannelId c : *ids) f.target[c] = f.current[c] = f.output[c] = v;
+  }
+  return f;
+}
+
+bool differs(const Image& a, const Image& b, int x, int y, int threshold = 8) {
+  const std::size_t i = (std::size_t(y) * std::size_t(a.width) + std::size_t(x)) * 4;
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(int(a.rgba[i + std::size_t(c)]) - int(b.rgba[i + std::size_t(c)])) > threshold) return true;
+  return false;
+}
+
+struct Rect {
+  float x0, y0, x1, y1;  // pixels, y from the top
+  bool contains(float x, float y, float margin) const {
+    return x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin;
+  }
+};
+
+// Where the panel (offset by `shift`) lands on screen with the renderer's own framing.
+Rect projectPanel(const model::Model& m, glm::vec3 shift, int w, int h) {
+  const render::Camera cam = render::frameBounds(m.restBounds(), render::CameraView::Front, float(w) / float(h));
+  Rect r{1e9f, 1e9f, -1e9f, -1e9f};
+  for (int k = 0; k < 4; ++k) {
+    const glm::vec3 p{(k & 1) ? kPanelMax.x : kPanelMin.x, (k & 2) ? kPanelMax.y : kPanelMin.y, kPanelMin.z};
+    const glm::vec4 c = cam.projection * cam.view * glm::vec4(p + shift, 1.0f);
+    const float x = (c.x / c.w * 0.5f + 0.5f) * float(w), y = (1.0f - (c.y / c.w * 0.5f + 0.5f)) * float(h);
+    r = {std::min(r.x0, x), std::min(r.y0, y), std::max(r.x1, x), std::max(r.y1, y)};
+  }
+  return r;
+}
+
+TEST(Render, KnownMorphTargetChangesExactlyTheExpectedPixels) {
+  for (bool sparse : {false, true}) {
+    PanelScene s;
+    s.sparse = sparse;
+    const model::Model m = loadBytes(panelGlb(s));
+    OffscreenOptions o;
+    o.width = o.height = 128;
+    o.antialiasing = render::Antialiasing::None;
+    auto r = make(m, profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"), o);
+    Image rest, moved;
+    ASSERT_TRUE(r->render(face({}), rest));
+    ASSERT_TRUE(r->render(face({{"AU26", 5}}), moved));
+    const Rect before = projectPanel(m, {0, 0, 0}, 128, 128), after = projectPanel(m, s.panelMoves[0], 128, 128);
+    int changed = 0, expectedInside = 0, missed = 0;
+    for (int y = 0; y < 128; ++y)
+      for (int x = 0; x < 128; ++x) {
+        const float px = float(x) + 0.5f, py = float(y) + 0.5f;
+        const bool d = differs(rest, moved, x, y);
+        changed += d;
+        const bool mayChange = before.contains(px, py, 1.0f) || after.contains(px, py, 1.0f);
+        EXPECT_TRUE(mayChange || !d) << "pixel " << x << "," << y << " changed outside the panel's old and new place";
+        // Well inside either place (they do not overlap), the pixel must change.
+        if (before.contains(px, py, -1.0f) || after.contains(px, py, -1.0f)) {
+          ++expectedInside;
+          missed += !d;
+        }
+      }
+    EXPECT_GT(expectedInside, 200);
+    EXPECT_EQ(missed, 0) << "pixels in the panel's old or new place that did not change";
+    EXPECT_GE(changed, expectedInside);
+  }
+}
+
+TEST(Render, SameInputGivesSameBytesAndCamerasDiffer) {
+  PanelScene s;
+  auto r = make(loadBytes(panelGlb(s)),
+                profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"),
+                {96, 96, render::CameraView::ThreeQuarter, render::Antialiasing::Fxaa, false});
+  Image a, b, c;
+  ASSERT_TRUE(r->render(face({{"AU26", 2.5}}), a));
+  ASSERT_TRUE(r->render(face({}), c));
+  ASSERT_TRUE(r->render(face({{"AU26", 2.5}}), b));
+  EXPECT_EQ(a.rgba, b.rgba);
+  EXPECT_NE(a.rgba, c.rgba);
+  r->setCamera(render::CameraView::Profile);
+  ASSERT_TRUE(r->render(face({{"AU26", 2.5}}), c));
+  EXPECT_NE(a.rgba, c.rgba);
+  // Every antialiasing mode renders; MSAA and the edge filter both soften the panel's edges.
+  for (auto aa : {render::Antialiasing::None, render::Antialiasing::Msaa4}) {
+    r->setAntialiasing(aa);
+    ASSERT_TRUE(r->render(face({}), c));
+    EXPECT_EQ(c.rgba.size(), std::size_t(96 * 96 * 4));
+  }
+}
+
+TEST(Render, ProfileNamingAbsentTargetsIsAnError) {
+  PanelScene s;
+  auto r = OffscreenRenderer::create(
+      loadBytes(panelGlb(s)),
+      profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU12": {"targets": {"mouthSmile": 1}}}})"), {64, 64});
+  ASSERT_TRUE(std::holds_alternative<std::string>(r));
+  EXPECT_NE(std::get<std::string>(r).find("test-profile.json: /channels/AU12/targets/mouthSmile: morph target \"mouthSmile\" not in model panel.glb"),
+            std::string::npos)
+      << std::get<std::string>(r);
+}
+
+class ArkitProfile : public ::testing::TestWithParam<ArkitSpelling> {};
+
+TEST_P(ArkitProfile, ModelRespondsToAu12WhateverTheSpelling) {
+  PanelScene s;
+  s.sparse = true;
+  s.targets.clear();
+  s.panelMoves.clear();
+  for (const auto& n : arkitNames()) {
+    s.targets.push_back(spell(n, GetParam()));
+    s.panelMoves.push_back(n == "mouthSmileLeft"    ? glm::vec3(0.3f, 0, 0)
+                           : n == "mouthSmileRight" ? glm::vec3(0, 0.2f, 0)
+                                                    : glm::vec3(0));
+  }
+  const model::Model m = loadBytes(panelGlb(s));
+  auto r = make(m, loadProfileFile(std::string(FACSRIG_SOURCE_ASSETS) + "/profiles/arkit.json"),
+                {96, 96, render::CameraView::Front, render::Antialiasing::None, false});
+  EXPECT_TRUE(r->binding().problems().empty());
+  Image neutral, smile, brows;
+  ASSERT_TRUE(r->render(face({}), neutral));
+  ASSERT_TRUE(r->render(face({{"AU12", 5}}), smile));
+  ASSERT_TRUE(r->render(face({{"AU4", 5}}), brows));
+  EXPECT_NE(neutral.rgba, smile.rgba) << "AU12 did not move mouthSmile" << spell("Left", GetParam());
+  EXPECT_EQ(neutral.rgba, brows.rgba) << "AU4 moved a target it does not drive";
+}
+
+INSTANTIATE_TEST_SUITE_P(Spellings, ArkitProfile,
+                         ::testing::Values(ArkitSpelling::Apple, ArkitSpelling::Ict, ArkitSpelling::LiveLinkFace));
+
+TEST(Render, CanonicalNamesJoinTheThreeSpellings) {
+  EXPECT_EQ(render::canonicalTargetName("eyeBlinkLeft"), render::canonicalTargetName("eyeBlink_L"));
+  EXPECT_EQ(render::canonicalTargetName("eyeBlinkLeft"), render::canonicalTargetName("EyeBlinkLeft"));
+  EXPECT_NE(render::canonicalTargetName("eyeBlinkLeft"), render::canonicalTargetName("eyeBlinkRight"));
+}
+
+TEST(Render, OpenFacsProfileParses) {
+  const RigProfile p = loadProfileFile(std::string(FACSRIG_SOURCE_ASSETS) + "/profiles/openfacs.json");
+  const auto& t = p.targetNames();
+  EXPECT_NE(std::find(t.begin(), t.end(), "head_PHMMouthSmile"), t.end());
+  EXPECT_NE(std::find(t.begin(), t.end(), "head_PHMMouthOpenWide"), t.end());
+  EXPECT_TRUE(p.supports(*channelByName("AU26")));
+}
+
+// The bundled head (assets/face/face.glb): regions from its eye nodes.
+class DefaultHead : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string path = assetsDir() + "/face/face.glb";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "bundled head not present: " << path;
+    auto m = model::loadModel(path);
+    ASSERT_TRUE(std::holds_alternative<model::Model>(m)) << std::get<std::string>(m);
+    model_ = std::get<model::Model>(std::move(m));
+    profile_ = loadProfileFile(assetsDir() + "/face/profile.json");
+    const render::Camera cam = render::frameBounds(model_.restBounds(), render::CameraView::Front, 1.0f);
+    const auto world = model_.restWorldMatrices();
+    auto project = [&](int node) {
+      const glm::vec4 c = cam.projection * cam.view * world[std::size_t(node)] * glm::vec4(0, 0, 0, 1);
+      return glm::vec2((c.x / c.w * 0.5f + 0.5f) * kSize, (1.0f - (c.y / c.w * 0.5f + 0.5f)) * kSize);
+    };
+    const int l = model_.findNode("eye_L"), r = model_.findNode("eye_R");
+    ASSERT_GE(l, 0);
+    ASSERT_GE(r, 0);
+    eyeL_ = project(l);
+    eyeR_ = project(r);
+  }
+  // Counts pixels that differ inside a box given in interocular distances
+  // from the eyes' midpoint (y down).
+  int changedIn(const Image& a, const Image& b, float y0, float y1) const {
+    const float d = std::abs(eyeL_.x - eyeR_.x);
+    const glm::vec2 mid = (eyeL_ + eyeR_) * 0.5f;
+    int n = 0;
+    for (int y = int(mid.y + y0 * d); y < int(mid.y + y1 * d); ++y)
+      for (int x = int(mid.x - 0.5f * d); x < int(mid.x + 0.5f * d); ++x)
+        if (x >= 0 && y >= 0 && x < kSize && y < kSize) n += differs(a, b, x, y, 6);
+    return n;
+  }
+  static constexpr int kSize = 256;
+  model::Model model_;
+  std::optional<RigProfile> profile_;
+  glm::vec2 eyeL_, eyeR_;
+};
+
+TEST_F(DefaultHead, JawDropChangesTheMouthNotTheForehead) {
+  auto r = make(model_, *profile_, {kSize, kSize, render::CameraView::Front, render::Antialiasing::Fxaa, false});
+  Image neutral, jaw;
+  ASSERT_TRUE(r->render(face({}), neutral));
+  ASSERT_TRUE(r->render(face({{"AU26", 5}}), jaw));
+  EXPECT_GT(changedIn(neutral, jaw, 1.0f, 1.8f), 100) << "mouth region";
+  EXPECT_EQ(changedIn(neutral, jaw, -1.6f, -0.6f), 0) << "forehead region";
+}
+
+TEST_F(DefaultHead, BrowRaisersChangeTheForeheadNotTheMouth) {
+  auto r = make(model_, *profile_, {kSize, kSize, render::CameraView::Front, render::Antialiasing::Fxaa, false});
+  Image neutral, brows;
+  ASSERT_TRUE(r->render(face({}), neutral));
+  ASSERT_TRUE(r->render(face({{"AU1", 5}, {"AU2", 5}}), brows));
+  EXPECT_GT(changedIn(neutral, brows, -1.6f, -0.6f), 100) << "forehead region";
+  EXPECT_EQ(changedIn(neutral, brows, 1.0f, 1.8f), 0) << "mouth region";
+}
+
+TEST_F(DefaultHead, HeadAndEyeNodesFollowTheEngine) {
+  auto r = make(model_, *profile_, {128, 128, render::CameraView::Front, render::Antialiasing::None, false});
+  Image neutral, turned, eyes;
+  ASSERT_TRUE(r->render(face({}), neutral));
+  ASSERT_TRUE(r->render(face({{"AU51", 4}}), turned));
+  ASSERT_TRUE(r->render(face({{"AU61", 4}}), eyes));
+  EXPECT_NE(neutral.rgba, turned.rgba);
+  EXPECT_NE(neutral.rgba, eyes.rgba);
+}
+
+}  // namespace
+}  // namespace facsrig::testing
