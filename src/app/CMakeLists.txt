@@ -11,6 +11,8 @@ add_library(facsrig_app STATIC
   cmd_render.cpp
   cmd_inspect.cpp
   cmd_bench.cpp
+  window_overlay.cpp
+  live_window.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image CLI11::CLI11 Threads::Threads)

@@ -1,0 +1,27 @@
+// The live window: shows the running rig on the main thread. It reads the
+// latest published FaceState each frame and posts hotkey actions to the
+// simulation thread, so it never blocks the tick loop or the API.
+#pragma once
+
+#include <csignal>
+#include <string>
+
+#include "model.hpp"
+
+namespace facsrig {
+
+class RigRuntime;
+
+struct WindowSettings {
+  model::Model* model = nullptr;  // required
+  std::string antialiasing = "fxaa";
+  double duration = 0.0;          // s; 0 = until closed or interrupted
+  std::string screenshot;         // PNG of the last frame, written on exit
+  bool overlay = false;
+};
+
+// Runs until Esc, the window's close button, a signal in `signals` or the
+// duration. Returns false (with *error) when no window could be opened.
+bool runLiveWindow(RigRuntime& rig, const WindowSettings& settings, const sigset_t& signals, std::string* error);
+
+}  // namespace facsrig

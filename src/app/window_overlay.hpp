@@ -1,0 +1,24 @@
+// The live window's overlay (H): active AUs as bars, the runtime's status
+// lines (input bank, mode, ...), idle switches and the frame rate, drawn on
+// the CPU with the built-in bitmap font.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "au_controller.hpp"
+#include "image.hpp"
+
+namespace facsrig {
+
+struct OverlayInfo {
+  double fps = 0.0;
+  std::vector<std::pair<std::string, std::string>> status;
+};
+
+// An RGBA image (transparent where nothing is drawn) sized to its content;
+// `scale` enlarges the font for big windows.
+Image drawOverlay(const FaceState& state, const OverlayInfo& info, int scale);
+
+}  // namespace facsrig
