@@ -17,13 +17,13 @@ namespace {
 enum Loc {
   kModel, kNormalMatrix, kViewProjection, kKind, kBaseColor, kHasBase, kBaseTex, kHasNormal, kNormalTex,
   kNormalScale, kWrinkleCount, kWrinkle0, kWrinkle1, kWrinkle2, kWrinkle3, kWrinkleWeight, kRoughness, kOcclusion,
-  kEmissive, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kLocCount
+  kEmissive, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kCatchLight, kLocCount
 };
 const char* const kLocNames[kLocCount] = {
     "uModel", "uNormalMatrix", "uViewProjection", "uKind", "uBaseColor", "uHasBaseTexture", "uBaseTexture",
     "uHasNormalTexture", "uNormalTexture", "uNormalScale", "uWrinkleCount", "uWrinkle0", "uWrinkle1", "uWrinkle2",
     "uWrinkle3", "uWrinkleWeight", "uRoughness", "uOcclusion", "uEmissive", "uAlphaCutoff",
-    "uCameraPosition", "uLightDirection", "uLightColor", "uSky", "uGround"};
+    "uCameraPosition", "uLightDirection", "uLightColor", "uSky", "uGround", "uCatchLight"};
 static_assert(kLocCount <= 40);
 
 constexpr int kMaxWrinkles = 4;
@@ -381,11 +381,11 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
   // Soft three-point lighting placed relative to the camera, so every view
   // is lit like a portrait: warm key above left, cool fill right, rim behind.
   const glm::vec3 back = -cam.forward;
-  const glm::vec3 dirs[3] = {glm::normalize(-0.55f * cam.right + 0.5f * cam.up + 0.7f * back),
+  const glm::vec3 dirs[3] = {glm::normalize(-0.7f * cam.right + 0.55f * cam.up + 0.55f * back),
                              glm::normalize(0.8f * cam.right + 0.05f * cam.up + 0.6f * back),
                              glm::normalize(0.45f * cam.right + 0.55f * cam.up - 0.7f * back)};
-  const glm::vec3 colors[3] = {glm::vec3(1.0f, 0.95f, 0.88f) * 2.1f, glm::vec3(0.78f, 0.84f, 0.95f) * 0.45f,
-                               glm::vec3(1.0f, 0.98f, 0.95f) * 1.0f};
+  const glm::vec3 colors[3] = {glm::vec3(1.0f, 0.95f, 0.88f) * 1.75f, glm::vec3(0.78f, 0.84f, 0.95f) * 0.42f,
+                               glm::vec3(1.0f, 0.98f, 0.95f) * 0.9f};
   for (int v = 0; v < 2; ++v) {
     const int* L = loc_[v];
     gl_.UseProgram(v == 0 ? surface_ : masked_);
@@ -395,6 +395,8 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
     gl_.Uniform3fv(L[kLightColor], 3, glm::value_ptr(colors[0]));
     gl_.Uniform3f(L[kSky], 0.17f, 0.18f, 0.21f);
     gl_.Uniform3f(L[kGround], 0.085f, 0.07f, 0.06f);
+    const glm::vec3 catchLight = glm::normalize(-0.3f * cam.right + 0.35f * cam.up + back);
+    gl_.Uniform3fv(L[kCatchLight], 1, glm::value_ptr(catchLight));
   }
 
   // Order: skin first (it hides the mouth interior and eyeball backs, so

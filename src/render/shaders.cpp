@@ -55,6 +55,7 @@ uniform vec3 uCameraPosition;
 uniform vec3 uLightDirection[3];
 uniform vec3 uLightColor[3];
 uniform vec3 uSky;
+uniform vec3 uCatchLight;
 uniform vec3 uGround;
 
 vec3 wrinkled(vec3 n) {
@@ -113,11 +114,13 @@ void main() {
       vec3 h = normalize(l + v);
       float s = pow(max(dot(n, h), 0.0), shininess) * (shininess + 8.0) / 25.13;
       specular += uLightColor[i] * s * nl;
-      if (uKind == 2 || uKind == 3) {
-        // The wet highlight: a tight reflection of the key light on the cornea.
-        specular += uLightColor[i] * pow(max(dot(n, h), 0.0), 900.0) * 6.0;
-      }
     }
+  }
+  if (uKind == 2 || uKind == 3) {
+    // The wet highlight: a catch light near the camera reflected by the cornea,
+    // as a portrait photographer's key gives.
+    vec3 h = normalize(uCatchLight + v);
+    specular += uLightColor[0] * pow(max(dot(n, h), 0.0), 400.0) * 6.0;
   }
   vec3 ambient = mix(uGround, uSky, n.y * 0.5 + 0.5);
   vec3 color;
@@ -133,11 +136,12 @@ void main() {
     float specScale = uKind == 5 ? 0.15 : (uKind == 4 ? 0.4 : 1.0);
     color = albedo * (diffuse + ambient) * occlusion + specular * fresnel * specScale * occlusion;
     if (uKind == 0) color += albedo * vec3(0.9, 0.3, 0.2) * 0.04 * occlusion;  // light bleeding through
+    if (uKind == 2) color += mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5) * fresnel * 0.8;  // wet sheen
     color += uEmissive;
     fragColor = vec4(color, alpha);
   }
   // Filmic tone curve (Narkowicz ACES fit), then display gamma.
-  vec3 c = fragColor.rgb * 0.9;
+  vec3 c = fragColor.rgb * 0.8;
   c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
   fragColor.rgb = pow(c, vec3(1.0 / 2.2));
 }

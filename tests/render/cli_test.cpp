@@ -19,10 +19,10 @@ struct CliResult {
   std::string output;  // stdout and stderr
 };
 
-CliResult facsrig(const std::string& args) {
+CliResult facsrig(const std::string& args, const std::string& env = "") {
   // Built-in profiles (arkit) come from the source tree's assets.
   const std::string cmd =
-      "FACSRIG_ASSETS='" + std::string(FACSRIG_SOURCE_ASSETS) + "' " + std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
+      env + " FACSRIG_ASSETS='" + std::string(FACSRIG_SOURCE_ASSETS) + "' " + std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -122,6 +122,22 @@ TEST(InspectCli, ListsTargetsNodesAndDrivableAus) {
   CliResult bad = facsrig("inspect /nonexistent.glb");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.output.find("no such file"), std::string::npos);
+}
+
+// The live window through SDL's offscreen video driver (EGL, no X server):
+// the real window code path, closed by --duration, its last frame saved.
+TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
+  const std::string shot = tempDir() + "/window.png", none = tempDir() + "/headless.png";
+  const std::string args = "--model " + arkitModel() + " --profile arkit --listen 127.0.0.1:0 --seed 2 --duration 0.5 --overlay --screenshot ";
+  CliResult r = facsrig(args + shot, "SDL_VIDEODRIVER=offscreen");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("window: "), std::string::npos) << r.output;
+  const std::string png = slurp(shot);
+  ASSERT_GT(png.size(), 100u) << r.output;
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  CliResult headless = facsrig("--headless " + args + none, "SDL_VIDEODRIVER=offscreen");
+  ASSERT_EQ(headless.status, 0) << headless.output;
+  EXPECT_FALSE(std::filesystem::exists(none)) << "--headless opened a window";
 }
 
 }  // namespace
