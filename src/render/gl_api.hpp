@@ -18,6 +18,7 @@ namespace facsrig::render {
   X(PFNGLCLEARCOLORPROC, ClearColor)                                        \
   X(PFNGLCLEARDEPTHPROC, ClearDepth)                                        \
   X(PFNGLVIEWPORTPROC, Viewport)                                            \
+  X(PFNGLSCISSORPROC, Scissor)                                              \
   X(PFNGLENABLEPROC, Enable)                                                \
   X(PFNGLDISABLEPROC, Disable)                                              \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                          \

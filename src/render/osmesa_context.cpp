@@ -3,29 +3,69 @@
 // osmesa.h pulls in GL/gl.h; only this file sees it, the rest of the
 // renderer uses glcorearb.h typedefs and the loaded table.
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <cstdlib>
 
 namespace facsrig::render {
 
 namespace {
-void* osmesaProc(const char* name, void*) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+
+// libOSMesa (and the LLVM it pulls in, whose start-up is not free) is opened
+// only when an offscreen context is made, so `facsrig` runs that never
+// render headless do not pay for it.
+struct OsMesaLibrary {
+  decltype(&OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+  decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
+  decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
+  decltype(&OSMesaDestroyContext) destroyContext = nullptr;
+  std::string error;
+};
+
+const OsMesaLibrary& library() {
+  static const OsMesaLibrary lib = [] {
+    OsMesaLibrary l;
+    void* h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+    if (!h) h = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      const char* e = dlerror();
+      l.error = std::string("OSMesa: cannot load libOSMesa (") + (e ? e : "?") + "); install libosmesa6";
+      return l;
+    }
+    l.createContextAttribs = reinterpret_cast<decltype(l.createContextAttribs)>(dlsym(h, "OSMesaCreateContextAttribs"));
+    l.makeCurrent = reinterpret_cast<decltype(l.makeCurrent)>(dlsym(h, "OSMesaMakeCurrent"));
+    l.getProcAddress = reinterpret_cast<decltype(l.getProcAddress)>(dlsym(h, "OSMesaGetProcAddress"));
+    l.destroyContext = reinterpret_cast<decltype(l.destroyContext)>(dlsym(h, "OSMesaDestroyContext"));
+    if (!l.createContextAttribs || !l.makeCurrent || !l.getProcAddress || !l.destroyContext)
+      l.error = "OSMesa: libOSMesa lacks OSMesaCreateContextAttribs (need Mesa 11.2 or later)";
+    return l;  // the library stays loaded for the process's life
+  }();
+  return lib;
+}
+
+void* osmesaProc(const char* name, void*) { return reinterpret_cast<void*>(library().getProcAddress(name)); }
+
 }  // namespace
 
 std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
   // Two rasteriser threads are ~1.6x faster than one on two cores; a user's setting wins.
   setenv("LP_NUM_THREADS", "2", 0);
+  const OsMesaLibrary& lib = library();
+  if (!lib.error.empty()) {
+    if (error) *error = lib.error;
+    return nullptr;
+  }
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
                          OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  OSMesaContext ctx = lib.createContextAttribs(attribs, nullptr);
   if (!ctx) {
     if (error) *error = "OSMesa: cannot create an OpenGL 3.3 core context";
     return nullptr;
   }
   std::unique_ptr<OsMesaContext> c(new OsMesaContext());
   c->context_ = ctx;
-  if (!OSMesaMakeCurrent(ctx, c->buffer_, GL_UNSIGNED_BYTE, 4, 4)) {
+  if (!lib.makeCurrent(ctx, c->buffer_, GL_UNSIGNED_BYTE, 4, 4)) {
     if (error) *error = "OSMesa: cannot make the context current";
     return nullptr;
   }
@@ -34,7 +74,7 @@ std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
 }
 
 OsMesaContext::~OsMesaContext() {
-  if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+  if (context_) library().destroyContext(static_cast<OSMesaContext>(context_));
 }
 
 std::string OsMesaContext::version() const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -235,6 +236,7 @@ bool Renderer::init(std::string* error) {
     }
   }
   pose_ = restPose(model_);
+  bounds_ = model_.restBounds();
   setPose(pose_);
   if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
     *error = "OpenGL error " + std::to_string(e) + " while uploading the model";
@@ -514,6 +516,23 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
   gl_.BindVertexArray(0);
 }
 
+std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) const {
+  if (bounds_.empty) return {0, 0, w, h};
+  // Rest bounds grown by a quarter: head turns and morphs stay inside.
+  const glm::vec3 c = bounds_.center(), half = bounds_.size() * 0.625f;
+  float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 p = c + glm::vec3((k & 1) ? half.x : -half.x, (k & 2) ? half.y : -half.y, (k & 4) ? half.z : -half.z);
+    const glm::vec4 q = camera.projection * camera.view * glm::vec4(p, 1.0f);
+    if (q.w <= 1e-6f) return {0, 0, w, h};
+    const float x = (q.x / q.w * 0.5f + 0.5f) * float(w), y = (q.y / q.w * 0.5f + 0.5f) * float(h);
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  }
+  const int ix0 = std::clamp(int(std::floor(x0)) - 2, 0, w), iy0 = std::clamp(int(std::floor(y0)) - 2, 0, h);
+  const int ix1 = std::clamp(int(std::ceil(x1)) + 2, ix0, w), iy1 = std::clamp(int(std::ceil(y1)) + 2, iy0, h);
+  return {ix0, iy0, ix1, iy1};
+}
+
 bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
   if (w <= 0 || h <= 0) {
     if (error) *error = "framebuffer size must be positive";
@@ -540,8 +559,18 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
     case Antialiasing::Fxaa:
       gl_.BindFramebuffer(GL_FRAMEBUFFER, targets_.sceneFbo);
       drawScene(camera, w, h);
+      // The backdrop is smooth: copy the frame, then filter only the
+      // character's part of the screen (its bounds, with room for motion).
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.sceneFbo);
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+      gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
       gl_.Viewport(0, 0, w, h);
+      {
+        const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
+        gl_.Enable(GL_SCISSOR_TEST);
+        gl_.Scissor(x0, y0, x1 - x0, y1 - y0);
+      }
       gl_.Disable(GL_DEPTH_TEST);
       gl_.Disable(GL_CULL_FACE);
       gl_.UseProgram(fxaa_);
@@ -552,6 +581,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       gl_.BindVertexArray(emptyVao_);
       gl_.DrawArrays(GL_TRIANGLES, 0, 3);
       gl_.BindVertexArray(0);
+      gl_.Disable(GL_SCISSOR_TEST);
       break;
   }
   if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {

@@ -4,6 +4,7 @@
 // neutral backdrop and antialiases (FXAA post filter or 4x MSAA resolve).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -85,6 +86,8 @@ class Renderer {
   bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
   void drawScene(const Camera& camera, int w, int h);
   void computeWorld();
+  // Window-space rectangle (x0, y0, x1, y1; GL's y up) that can show the model.
+  std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;
   int uniform(unsigned program, const char* name) const { return gl_.GetUniformLocation(program, name); }
 
   const GlApi& gl_;
@@ -97,6 +100,7 @@ class Renderer {
   std::vector<GpuPrimitive> primitives_;
   std::vector<glm::mat4> world_;
   ModelPose pose_;
+  model::Bounds bounds_;
   Targets targets_;
   int loc_[2][40] = {};  // uniform locations of the opaque and masked surface programs (renderer.cpp)
   FrameStats stats_;
