@@ -22,5 +22,8 @@ CommandRunner addRunCommand(CLI::App& app);
 CommandEntry addRenderCommand(CLI::App& app);
 CommandEntry addInspectCommand(CLI::App& app);
 CommandEntry addBenchCommand(CLI::App& app);
+// Scripted sessions (src/session): `facsrig play`, `facsrig heatmap`.
+CommandEntry addPlayCommand(CLI::App& app);
+CommandEntry addHeatmapCommand(CLI::App& app);
 
 }  // namespace facsrig
