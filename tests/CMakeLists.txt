@@ -30,6 +30,7 @@ add_dependencies(net_tests facsrig)
 
 facsrig_test(image_tests image/image_test.cpp)
 target_link_libraries(image_tests PRIVATE facsrig_image)
+add_subdirectory(render)
 add_subdirectory(session)
 add_subdirectory(input)
 add_subdirectory(devices)

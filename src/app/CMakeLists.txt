@@ -11,6 +11,8 @@ add_library(facsrig_app STATIC
   cmd_render.cpp
   cmd_inspect.cpp
   cmd_bench.cpp
+  window_overlay.cpp
+  live_window.cpp
   record_extension.cpp
   cmd_play.cpp
   cmd_heatmap.cpp
