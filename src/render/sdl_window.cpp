@@ -86,6 +86,10 @@ std::vector<WindowEvent> SdlWindow::pollEvents() {
       out.push_back({WindowEvent::Type::Key, name});
     }
   }
+  // Gamepads are read by polling their state (devices/), not from events:
+  // drop their events so a moving stick can never fill SDL's queue and crowd
+  // out the window's own events.
+  SDL_FlushEvents(SDL_JOYAXISMOTION, SDL_CONTROLLERSENSORUPDATE);
   return out;
 }
 

@@ -74,16 +74,32 @@ TEST(Cli, NonLoopbackListenIsLoggedAsSuch) {
 }
 
 TEST(Cli, InterruptStopsCleanly) {
+  // Wait for the rig to say it runs (its signal handling is set up by then),
+  // rather than guessing with a sleep.
+  int out[2];
+  ASSERT_EQ(pipe(out), 0);
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(FACSRIG_BINARY, FACSRIG_BINARY, "--listen", "127.0.0.1:0", "--log-level", "error", nullptr);
+    dup2(out[1], STDERR_FILENO);
+    close(out[0]);
+    execl(FACSRIG_BINARY, FACSRIG_BINARY, "--listen", "127.0.0.1:0", "--headless", "--no-devices", nullptr);
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  close(out[1]);
+  std::string seen;
+  char buf[256];
+  while (seen.find("Ctrl-C stops") == std::string::npos) {
+    const ssize_t n = read(out[0], buf, sizeof buf);
+    if (n <= 0) break;
+    seen.append(buf, std::size_t(n));
+  }
+  ASSERT_NE(seen.find("Ctrl-C stops"), std::string::npos) << seen;
   kill(pid, SIGINT);
+  while (read(out[0], buf, sizeof buf) > 0) {}
+  close(out[0]);
   int st = 0;
   waitpid(pid, &st, 0);
-  ASSERT_TRUE(WIFEXITED(st));
+  ASSERT_TRUE(WIFEXITED(st)) << "killed by signal " << (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
   EXPECT_EQ(WEXITSTATUS(st), 0);
 }
