@@ -7,6 +7,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <optional>
 #include <string>
 
@@ -38,6 +39,22 @@ class UdpClient {
     for (int attempt = 0; attempt < 5; ++attempt) {
       send(d);
       if (auto r = receive(timeoutMs)) return r;
+    }
+    return std::nullopt;
+  }
+  // Sends a request carrying "id":<id> and returns the reply with that id,
+  // skipping stale replies to earlier (retried) requests.
+  std::optional<std::string> requestWithId(const std::string& json, long id, int timeoutMs = 2000) const {
+    std::string d = json;
+    d.insert(d.size() - 1, ",\"id\":" + std::to_string(id));
+    const std::string tag = "\"id\":" + std::to_string(id);
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      send(d);
+      while (auto r = receive(timeoutMs)) {
+        const auto at = r->find(tag);
+        if (at != std::string::npos && (at + tag.size() >= r->size() || !std::isdigit(static_cast<unsigned char>((*r)[at + tag.size()]))))
+          return r;
+      }
     }
     return std::nullopt;
   }
