@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -142,12 +143,7 @@ TEST(RecordOption, TheLiveRigRecordsAndRefusesToOverwrite) {
 
 // kill -9 during a live recording: every change acknowledged before the kill
 // (and a tick later, when it is flushed) is in the file, which reads back clean.
-// DISABLED: on an idle machine it fails in most runs when the eight changes
-// straddle two ticks - the changes of the later tick are missing from the file
-// although two more ticks have passed (the same sequence driven from Python
-// keeps all of them). Open bug, see the issue notes; the cut-file case is
-// covered by Recorder.AKilledRecordingReadsBackEveryCompleteRow.
-TEST(RecordOption, DISABLED_SurvivesKillDashNine) {
+TEST(RecordOption, SurvivesKillDashNine) {
   const std::string rec = temp("killed_live.csv");
   // A free port: bind, read it back, release (facsrig binds it a moment later).
   int probe = ::socket(AF_INET, SOCK_DGRAM, 0);
@@ -184,6 +180,7 @@ TEST(RecordOption, DISABLED_SurvivesKillDashNine) {
     auto r = client.requestWithId(R"({"cmd":"get"})", 1000 + i);
     ASSERT_TRUE(r);
     if (nlohmann::json::parse(*r)["tick"].get<std::uint64_t>() >= lastTick + 2) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));  // 400 polls must span two ticks
   }
   ::kill(pid, SIGKILL);
   int status = 0;
