@@ -115,7 +115,8 @@ class ProfileParser {
     for (std::size_t k = 0; k < val.size(); ++k) {
       const std::string q = p + "/" + std::to_string(k);
       const json& r = requireObject(val[k], q);
-      for (const auto& [rk, _] : r.items()) {
+      for (const auto& item : r.items()) {
+        const std::string& rk = item.key();  // a plain name: clang 14 cannot capture structured bindings
         if (std::find_if(keys.begin(), keys.end(), [&](const char* key) { return rk == key; }) == keys.end()) {
           std::string expected;
           for (const char* key : keys) expected += std::string(expected.empty() ? "" : ", ") + key;

@@ -10,5 +10,7 @@ target_compile_definitions(render_tests PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG
                                                 FACSRIG_BINARY="$<TARGET_FILE:facsrig>")
 add_dependencies(render_tests facsrig)
 # Mesa keeps some allocations until exit; leak checks are off for these tests.
+# One variable only: gtest_discover_tests splits a list in PROPERTIES at ';'.
+# (Assets are found through the compiled-in source path.)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "FACSRIG_ASSETS=${FACSRIG_SOURCE_ASSETS};ASAN_OPTIONS=detect_leaks=0")
+  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
