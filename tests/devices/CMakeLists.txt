@@ -15,7 +15,7 @@ target_link_libraries(devices_tests PRIVATE facsrig_app facsrig_devices SDL2::SD
 target_compile_definitions(devices_tests PRIVATE FACSRIG_BINARY="$<TARGET_FILE:facsrig>")
 target_compile_definitions(devices_tests PRIVATE FACSRIG_MAPPINGS_DIR="${PROJECT_SOURCE_DIR}/mappings"
                                                  FACSRIG_DEVICE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_include_directories(devices_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/input ${PROJECT_SOURCE_DIR}/tests/net)
+target_include_directories(devices_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/input ${PROJECT_SOURCE_DIR}/tests/net)
 add_dependencies(devices_tests facsrig)
 # SDL keeps allocations until exit; LeakSanitizer would report them.
 gtest_discover_tests(devices_tests DISCOVERY_TIMEOUT 60 PROPERTIES

@@ -14,26 +14,17 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include "support/run_command.hpp"
 #include <thread>
 
 #include "udp_client.hpp"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using facsrig::test::Result;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+Result run(const std::string& args) { return facsrig::test::runFacsrig(args); }
 
 std::uint16_t freeUdpPort() {
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);

@@ -1,6 +1,8 @@
 // `facsrig play`, `facsrig heatmap` and `facsrig --record` as a user runs them.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
+
+#include "support/run_command.hpp"
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -25,21 +27,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using facsrig::test::Result;
 
 Result run(const std::string& args) {
   // Mesa's llvmpipe leaks at exit (not ours): leak checks off for the render command under ASan.
-  const std::string env = args.rfind("render ", 0) == 0 ? "ASAN_OPTIONS=detect_leaks=0 " : "";
-  const std::string cmd = env + std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+  return facsrig::test::runFacsrig(args, args.rfind("render ", 0) == 0 ? "ASAN_OPTIONS=detect_leaks=0 " : "");
 }
 
 std::string temp(const std::string& name) {

@@ -1,0 +1,29 @@
+// Runs the facsrig binary as a user would, for CLI tests.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace facsrig::test {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+// Runs `FACSRIG_BINARY args` (after an optional "VAR=value " environment
+// prefix) and returns its exit status and combined stdout/stderr.
+inline Result runFacsrig(const std::string& args, const std::string& envPrefix = "") {
+  const std::string cmd = envPrefix + std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+}  // namespace facsrig::test
