@@ -41,7 +41,10 @@ void DeviceHub::handle(const DeviceEvent& e, AuController& c) {
       logInfo("devices: " + describe(e.info) + " plugged in; no mapping matches it (see `facsrig devices`)");
       return;
     }
-    auto [idIt, fresh] = sourceIds_.emplace(e.device, kFirstDeviceSource + SourceId(sourceIds_.size()));
+    auto idIt = sourceIds_.find(e.device);
+    const bool fresh = idIt == sourceIds_.end();
+    if (fresh)
+      idIt = sourceIds_.emplace(e.device, namer_ ? namer_(e.device) : kFirstDeviceSource + SourceId(sourceIds_.size())).first;
     ++stats_.plugged;
     Attached a{e.info, std::make_unique<MappingEngine>(*m, idIt->second, tickHz_)};
     logInfo("devices: " + describe(e.info) + (fresh ? " plugged in" : " plugged in again") + "; mapping \"" + m->name + "\" (" +

@@ -1,6 +1,6 @@
 // Devices meet their mappings: polls every source once per tick, attaches a
 // MappingEngine to each device a mapping matches, gives each device its own
-// SourceId (kept across unplug/replug), releases a device's AUs when it goes
+// SourceId, named after its device key by the runtime (kept across unplug/replug), releases a device's AUs when it goes
 // away and reattaches it when it comes back.
 #pragma once
 
@@ -16,6 +16,7 @@
 
 namespace facsrig {
 
+// Ids given to devices when no runtime names them (tests, benchmarks).
 inline constexpr SourceId kFirstDeviceSource = 100;
 
 struct HubStats {
@@ -42,6 +43,9 @@ class DeviceHub {
 
   // Called when the active bank or mode shown to the user changes ("bank", "mode").
   void setStatusSink(std::function<void(const std::string&, const std::string&)> sink) { status_ = std::move(sink); }
+  // Gives each new device its SourceId from its key ("gamepad:...", "hid:...");
+  // the live rig passes RigRuntime::registerSource so ids carry names.
+  void setSourceNamer(std::function<SourceId(const std::string&)> namer) { namer_ = std::move(namer); }
 
  private:
   struct Attached {
@@ -58,6 +62,7 @@ class DeviceHub {
   std::vector<DeviceEvent> events_;
   HubStats stats_;
   std::function<void(const std::string&, const std::string&)> status_;
+  std::function<SourceId(const std::string&)> namer_;
   std::string lastBank_, lastMode_, statusDevice_;
 };
 

@@ -10,7 +10,7 @@
 #include "activation_map_image.hpp"
 #include "commands.hpp"
 #include "log.hpp"
-#include "openface.hpp"
+#include "performance.hpp"
 #include "run_options.hpp"
 #include "text_table.hpp"
 
@@ -28,30 +28,17 @@ struct HeatmapSettings {
 };
 
 std::optional<Timeline> load(const std::string& path, const HeatmapSettings& s, bool* openface) {
-  std::string error;
-  auto text = readTextFile(path, &error);
-  if (!text) {
-    std::cerr << "facsrig heatmap: " << error << "\n";
-    return std::nullopt;
-  }
-  std::vector<std::string> warnings;
-  TimelineResult r;
-  *openface = looksLikeOpenFace(*text);
-  if (*openface) {
-    OpenFaceOptions o;
-    o.minConfidence = s.confidence;
-    r = parseOpenFace(*text, path, o, nullptr, &warnings);
-  } else {
-    const auto first = text->find_first_not_of(" \t\r\n");
-    r = first != std::string::npos && (*text)[first] == '{' ? parseTimelineJson(*text, path)
-                                                             : parseTimelineCsv(*text, path, &warnings);
-  }
-  for (const auto& w : warnings) logWarn(w);
-  if (auto* err = std::get_if<std::string>(&r)) {
+  OpenFaceOptions o;
+  o.minConfidence = s.confidence;
+  auto loaded = loadPerformance(path, PerformanceKind::Detect, o);
+  if (auto* err = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig heatmap: " << *err << "\n";
     return std::nullopt;
   }
-  return std::get<Timeline>(std::move(r));
+  Performance& p = std::get<Performance>(loaded);
+  for (const auto& w : p.warnings) logWarn(w);
+  *openface = p.openface;
+  return std::move(p.timeline);
 }
 
 bool writeValues(const std::string& path, const std::vector<ActivationMap>& maps, const std::vector<std::string>& names) {

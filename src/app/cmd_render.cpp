@@ -8,11 +8,14 @@
 
 #include "au_list.hpp"
 #include "commands.hpp"
+#include "frame_stepper.hpp"
 #include "log.hpp"
 #include "offscreen_renderer.hpp"
+#include "progress_bar.hpp"
 #include "render_setup.hpp"
 #include "render_timeline.hpp"
 #include "run_options.hpp"
+#include "timeline_render.hpp"
 
 namespace facsrig {
 namespace {
@@ -42,12 +45,6 @@ FaceState stillState(const std::vector<AuValue>& values) {
   f.output.assign(n, 0.0);
   for (const AuValue& v : values) f.target[v.channel] = f.current[v.channel] = f.output[v.channel] = v.value;
   return f;
-}
-
-std::string frameName(int frame, int frames) {
-  const int digits = std::max(5, int(std::to_string(std::max(frames - 1, 0)).size()));
-  std::string s = std::to_string(frame);
-  return "frame_" + std::string(std::size_t(std::max(0, digits - int(s.size()))), '0') + s + ".png";
 }
 
 int runRender(RenderSettings& s) {
@@ -135,39 +132,31 @@ int runRender(RenderSettings& s) {
     return 0;
   }
 
-  // A sequence: the engine runs at its tick rate; frames sample it at --fps.
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(s.out, ec);
-  if (ec || !fs::is_directory(s.out)) {
-    std::cerr << "facsrig render: --out " << s.out << ": cannot create directory\n";
-    return 1;
-  }
+  // A sequence: the engine runs at its tick rate; frames sample it at --fps
+  // (the frame stepper and PNG sink of --timeline).
   const std::uint64_t seed = s.engine.seedOrRandom();
   ControllerConfig cc{s.engine.tickHz, seed, s.engine.defaultSpeed};
   AuController c(cc);
   c.setSupported(profile.supportedChannels());
   const bool idle = !s.noIdle;
-  if (!idle)
-    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) c.idle().setEnabled(IdleBehaviour(b), false);
+  if (!idle) c.idle().setAllEnabled(false);
   // Start at the expression (or approach it from neutral at --speed); a
   // 1 s pre-roll settles idle motion first, so frame 0 is already "alive".
   if (!s.speed) c.apply(TargetRequest{aus, 1.0, false, kApiSource, std::nullopt});
   for (int t = 0; t < s.engine.tickHz; ++t) c.tick();
   if (s.speed) c.apply(TargetRequest{aus, *s.speed, false, kApiSource, std::nullopt});
-  const std::uint64_t start = c.tickCount();
-  for (int f = 0; f < s.frames; ++f) {
-    const auto due = start + std::uint64_t(std::llround(double(f) * double(s.engine.tickHz) / s.fps));
-    while (c.tickCount() < due) c.tick();
-    if (!renderer.render(c.snapshot(), image, &error)) {
-      std::cerr << "facsrig render: frame " << f << ": " << error << "\n";
-      return 1;
-    }
-    const std::string path = (fs::path(s.out) / frameName(f, s.frames)).string();
-    if (!writePng(image, path, &error)) {
-      std::cerr << "facsrig render: " << error << "\n";
-      return 1;
-    }
+  TimelinePlayer nothing(Timeline{}, s.engine.tickHz);
+  FrameStepper frames(c, nothing, s.fps, std::uint64_t(s.frames));
+  auto sink = makePngDirectorySink(s.out, frames.frames(), &error);
+  if (!sink) {
+    std::cerr << "facsrig render: " << error << "\n";
+    return 1;
+  }
+  ProgressBar progress(std::cerr, frames.frames(), "frames", stderrIsTerminal());
+  const FrameRenderer draw = [&](const FaceState& st, Image& img, std::string* e) { return renderer.render(st, img, e); };
+  if (!renderTimeline(frames, draw, *sink, &progress, nullptr, &error)) {
+    std::cerr << "facsrig render: " << error << "\n";
+    return 1;
   }
   logInfo("render: wrote " + std::to_string(s.frames) + " frames to " + s.out + " at " + std::to_string(s.fps) +
           " fps, seed " + std::to_string(seed) + (idle ? "" : ", idle off"));
@@ -181,7 +170,7 @@ CommandEntry addRenderCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("render", "Render an expression headless to a PNG (or a PNG sequence)");
   s->engine.add(*sub);
   sub->add_option("--aus", s->aus, "AU intensities, e.g. AU1=3,AU2=3,AU5=3,AU26=3 (0-5 or A-E; AU12L for one side)");
-  sub->add_option("--out", s->out, "Output PNG file; with --frames, a directory for frame_00000.png, ...");
+  sub->add_option("--out", s->out, "Output PNG file; with --frames, a new directory for frame_000000.png, ...");
   sub->add_option("--size", s->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
   sub->add_option("--model", s->model, "glTF 2.0 model (.glb or .gltf; default: the bundled head)");

@@ -17,7 +17,7 @@ struct CommandEntry {
 
 // The default job, with no subcommand: the live rig (engine + API).
 CommandRunner addRunCommand(CLI::App& app);
-// `facsrig devices` and `facsrig hid-learn VID:PID` (input issue).
+// `facsrig devices` and `facsrig hid-learn VID:PID`: devices and mapping your own hardware.
 CommandEntry addDevicesCommand(CLI::App& app);
 CommandEntry addHidLearnCommand(CLI::App& app);
 

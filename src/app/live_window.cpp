@@ -23,7 +23,7 @@ void postHotkey(RigRuntime& rig, char key) {
     case '1':
     case '2':
       rig.post([on = key == '2'](AuController& c) {
-        for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) c.idle().setEnabled(IdleBehaviour(b), on);
+        c.idle().setAllEnabled(on);
       });
       break;
     case '3': toggle(IdleBehaviour::Blink); break;
@@ -73,6 +73,7 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
     timespec zero{0, 0};
     if (sigtimedwait(&signals, nullptr, &zero) > 0) quit = true;
     if (s.duration > 0.0 && std::chrono::duration<double>(Clock::now() - start).count() >= s.duration) quit = true;
+    if (s.done && s.done()) quit = true;
 
     const FaceState state = rig.latest();
     rig.profile().evaluate(state, rigPose);

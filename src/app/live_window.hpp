@@ -4,6 +4,7 @@
 #pragma once
 
 #include <csignal>
+#include <functional>
 #include <string>
 
 #include "model.hpp"
@@ -18,10 +19,11 @@ struct WindowSettings {
   double duration = 0.0;          // s; 0 = until closed or interrupted
   std::string screenshot;         // PNG of the last frame, written on exit
   bool overlay = false;
+  std::function<bool()> done;     // closes the window when true (a timeline has ended)
 };
 
-// Runs until Esc, the window's close button, a signal in `signals` or the
-// duration. Returns false (with *error) when no window could be opened.
+// Runs until Esc, the window's close button, a signal in `signals`, the
+// duration or `done`. Returns false (with *error) when no window could be opened.
 bool runLiveWindow(RigRuntime& rig, const WindowSettings& settings, const sigset_t& signals, std::string* error);
 
 }  // namespace facsrig

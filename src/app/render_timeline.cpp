@@ -6,7 +6,7 @@
 
 #include "log.hpp"
 #include "offscreen_renderer.hpp"
-#include "openface.hpp"
+#include "performance.hpp"
 #include "timeline_render.hpp"
 
 namespace facsrig {
@@ -54,25 +54,22 @@ int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& co
     std::cerr << "facsrig render: give --timeline or --openface, not both\n";
     return 2;
   }
-  std::vector<std::string> warnings;
-  TimelineResult r;
-  if (!t.openface.empty()) {
-    OpenFaceOptions o;
-    o.minConfidence = t.confidence;
-    r = readOpenFace(t.openface, o, nullptr, &warnings);
-  } else {
-    r = readTimelineFile(t.timeline, &warnings);
-  }
-  for (const auto& w : warnings) logWarn(w);
-  if (auto* e = std::get_if<std::string>(&r)) {
+  OpenFaceOptions o;
+  o.minConfidence = t.confidence;
+  const bool openface = !t.openface.empty();
+  auto loaded = loadPerformance(openface ? t.openface : t.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o);
+  if (auto* e = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig render: " << *e << "\n";
     return 1;
   }
-  Timeline timeline = std::get<Timeline>(std::move(r));
+  Performance& p = std::get<Performance>(loaded);
+  for (const auto& w : p.warnings) logWarn(w);
+  if (openface) logInfo(describeOpenFace(p, t.confidence));
+  Timeline timeline = std::move(p.timeline);
   AuController face(config);
   face.setSupported(renderer.profile().supportedChannels());
   if (!idle) {
-    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) face.idle().setEnabled(IdleBehaviour(b), false);
+    face.idle().setAllEnabled(false);
     face.idle().settle();  // frame 0 already still
   }
   if (!t.openface.empty()) {

@@ -12,6 +12,8 @@ add_library(facsrig_core STATIC
   log.cpp
   presets.cpp
   api.cpp
+  au_list.cpp
+  source_registry.cpp
 )
 target_include_directories(facsrig_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_core PUBLIC nlohmann_json::nlohmann_json glm::glm)

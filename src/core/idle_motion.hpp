@@ -44,6 +44,7 @@ class IdleMotion {
   void tick(std::uint64_t tick);
 
   void setEnabled(IdleBehaviour b, bool on) { enabled_[std::size_t(b)] = on; }
+  void setAllEnabled(bool on) { enabled_.fill(on); }
   // Ends every fade at once, so a run that starts with idle off starts still
   // (offline rendering) instead of fading the idle motion out over 0.5 s.
   void settle() {

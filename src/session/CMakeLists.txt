@@ -10,6 +10,7 @@ add_library(facsrig_session STATIC
   timeline_render.cpp
   recorder.cpp
   openface.cpp
+  performance.cpp
   activation_map.cpp
   activation_map_image.cpp
   frame_sink.cpp

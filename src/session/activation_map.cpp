@@ -23,7 +23,7 @@ std::vector<int> defaultMapAus(const std::vector<const Timeline*>& timelines) {
 ActivationMap buildActivationMap(const Timeline& t, ControllerConfig config, double columnsPerSecond,
                                  const std::vector<int>& aus) {
   AuController face(config);
-  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) face.idle().setEnabled(IdleBehaviour(b), false);
+  face.idle().setAllEnabled(false);
   TimelinePlayer player(t, config.tickHz);
   FrameStepper frames(face, player, columnsPerSecond);
 

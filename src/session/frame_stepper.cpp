@@ -21,8 +21,10 @@ std::uint64_t tickOfFrame(std::uint64_t frame, double fps, int tickHz) {
 }
 
 FrameStepper::FrameStepper(AuController& face, TimelinePlayer& player, double fps)
-    : face_(face), player_(player), fps_(fps), frames_(frameCount(player.timeline().duration(), fps)),
-      start_(face.tickCount()) {
+    : FrameStepper(face, player, fps, frameCount(player.timeline().duration(), fps)) {}
+
+FrameStepper::FrameStepper(AuController& face, TimelinePlayer& player, double fps, std::uint64_t frames)
+    : face_(face), player_(player), fps_(fps), frames_(frames), start_(face.tickCount()) {
   player_.start(start_);
 }
 

@@ -22,6 +22,8 @@ class FrameStepper {
  public:
   // `face` should start neutral (a fresh controller); its config gives the tick rate.
   FrameStepper(AuController& face, TimelinePlayer& player, double fps);
+  // A fixed number of frames whatever the timeline's length (`render --frames`).
+  FrameStepper(AuController& face, TimelinePlayer& player, double fps, std::uint64_t frames);
 
   std::uint64_t frames() const { return frames_; }
   std::uint64_t nextFrame() const { return next_; }

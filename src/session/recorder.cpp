@@ -62,7 +62,7 @@ std::unique_ptr<Recorder> Recorder::create(const std::string& path, int tickHz, 
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::string header = std::string(kRecordingMarker) + " v1, tick-hz " + std::to_string(tickHz) + ", started " + stamp +
                        "\n# Every change of AU targets from any source; replay: facsrig play " + path +
-                       "\n# source: 0 = UDP API, others = devices or timelines (informative, ignored on replay)\n"
+                       "\n# source: who set the row (api, a device, a timeline, a stream; informative, ignored on replay)\n"
                        "time,source,speed,onset,apex,offset,easing";
   for (const Channel& c : channels()) header += "," + c.name;
   header += "\n";
@@ -106,7 +106,7 @@ void Recorder::writeRow(const Row& row) {
   char time[48];
   std::snprintf(time, sizeof time, "%.6f", double(t) / tickHz_);
   std::string line = time;
-  line += "," + std::to_string(row.source) + ",";
+  line += "," + (names_ ? names_(row.source) : std::to_string(row.source)) + ",";
   if (row.envelope) {
     const auto& e = *row.envelope;
     line += "," + shortest(e.onset) + "," + (e.apex < 0.0 ? std::string() : shortest(e.apex)) + "," + shortest(e.offset) +

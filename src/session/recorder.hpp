@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,6 +33,9 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
+  // Names the source column ("api", "sdl:...", "timeline:x.csv"); without
+  // it the column holds the numeric SourceId.
+  void setSourceNames(std::function<std::string(SourceId)> names) { names_ = std::move(names); }
   void observe(const TargetChange& change);
   // Writes pending rows; `controllerTick` paces the once-a-second fdatasync.
   bool flush(std::uint64_t controllerTick);
@@ -64,6 +68,7 @@ class Recorder {
   std::uint64_t rows_ = 0;
   bool dirty_ = false;
   std::string error_;
+  std::function<std::string(SourceId)> names_;
 };
 
 }  // namespace facsrig

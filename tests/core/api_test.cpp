@@ -12,7 +12,7 @@ struct ApiFixture : ::testing::Test {
   AuController controller{ControllerConfig{60, 1, 0.1}};
   Api api{controller};
   ApiFixture() {
-    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) controller.idle().setEnabled(IdleBehaviour(b), false);
+    controller.idle().setAllEnabled(false);
     setLogSink([](LogLevel, std::string_view) {});
   }
   ~ApiFixture() override { setLogSink(nullptr); }

@@ -16,7 +16,7 @@ TargetRequest set(const char* name, double v, double speed, bool merge = true) {
 
 AuController quiet(int hz) {
   AuController c(ControllerConfig{hz, 1, 0.1});
-  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) c.idle().setEnabled(IdleBehaviour(b), false);
+  c.idle().setAllEnabled(false);
   return c;
 }
 }  // namespace

@@ -10,7 +10,7 @@ using namespace facsrig;
 
 TEST(Envelope, ReachesApexAtTheRightTick) {
   AuController c(ControllerConfig{60, 1, 0.1});
-  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) c.idle().setEnabled(IdleBehaviour(b), false);
+  c.idle().setAllEnabled(false);
   const ChannelId au12 = *channelByName("AU12L");
   TargetRequest r{{{au12, 4.0}}, std::nullopt, true, kApiSource, TargetRequest::Timing{0.5, 1.0, 0.25, Easing::Linear}};
   ASSERT_TRUE(c.apply(r));

@@ -70,8 +70,12 @@ TEST(RenderCli, SequenceWritesNumberedFrames) {
   const std::string dir = tempDir() + "/seq";
   CliResult r = facsrig("render --model " + arkitModel() + " --profile arkit --size 32x32 --aus AU12=3 --frames 3 --fps 10 --seed 1 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"frame_00000.png", "frame_00001.png", "frame_00002.png"})
+  for (const char* f : {"frame_000000.png", "frame_000001.png", "frame_000002.png"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  // Like --timeline: frames are never overwritten.
+  CliResult again = facsrig("render --model " + arkitModel() + " --profile arkit --size 32x32 --aus AU12=3 --frames 3 --fps 10 --seed 1 --out " + dir);
+  EXPECT_EQ(again.status, 1);
+  EXPECT_NE(again.output.find("already holds frame_000000.png; frames are never overwritten"), std::string::npos) << again.output;
 }
 
 TEST(RenderCli, BadInputsFailWithClearMessages) {

@@ -1,6 +1,6 @@
 # Scripted sessions: timelines, player, recorder, OpenFace replay, heat maps,
 # frame stepping and sinks; the Python client against the real binary.
-facsrig_test(session_tests
+facsrig_test(session_tests BINARY
   timeline_test.cpp
   player_test.cpp
   recorder_test.cpp
@@ -9,11 +9,9 @@ facsrig_test(session_tests
   frame_output_test.cpp
   cli_session_test.cpp
 )
-target_link_libraries(session_tests PRIVATE facsrig_session facsrig_app)
-target_include_directories(session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(session_tests PRIVATE facsrig_session facsrig_runtime facsrig_plugins)
 target_compile_definitions(session_tests PRIVATE FACSRIG_SESSION_DATA="${PROJECT_SOURCE_DIR}/tests/data/session"
                                                  FACSRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(session_tests facsrig)
 
 # The Python client and the shell example against the real binary (python3 only).
 find_package(Python3 COMPONENTS Interpreter)

@@ -19,7 +19,7 @@ Timeline csv(const std::string& text) {
 
 AuController quietFace(int hz = 60) {
   AuController c(ControllerConfig{hz, 1, 0.1});
-  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) c.idle().setEnabled(IdleBehaviour(b), false);
+  c.idle().setAllEnabled(false);
   return c;
 }
 

@@ -107,7 +107,7 @@ TEST(Recorder, ALiveSessionReplaysToTheSameTargetsAtTheSameTicks) {
 
   // Replay on a fresh controller: every tick starts from the same targets and currents.
   AuController face(ControllerConfig{60, 3, 0.1});
-  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) face.idle().setEnabled(IdleBehaviour(b), false);
+  face.idle().setAllEnabled(false);
   TimelinePlayer player(t, 60);
   player.start(startTick);
   for (std::uint64_t i = 0; i < startTick; ++i) face.tick();

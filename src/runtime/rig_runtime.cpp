@@ -1,6 +1,7 @@
 #include "rig_runtime.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "log.hpp"
 
@@ -15,7 +16,7 @@ RigRuntime::RigRuntime(RuntimeOptions options, RigProfile profile)
       api_(controller_) {
   controller_.setSupported(profile_.supportedChannels());
   if (!options_.idle)
-    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) controller_.idle().setEnabled(IdleBehaviour(b), false);
+    controller_.idle().setAllEnabled(false);
   controller_.snapshot(published_);
 }
 
@@ -48,7 +49,17 @@ void RigRuntime::post(std::function<void(AuController&)> action) {
   posted_.push_back(std::move(action));
 }
 
-void RigRuntime::addTickHook(std::function<void(AuController&)> hook) { hooks_.push_back(std::move(hook)); }
+// Hooks and observers are read by the simulation thread without a lock, so
+// they are fixed before it starts.
+void RigRuntime::addTickHook(std::function<void(AuController&)> hook) {
+  if (running_) throw std::logic_error("RigRuntime::addTickHook after start()");
+  hooks_.push_back(std::move(hook));
+}
+
+void RigRuntime::addFrameObserver(std::function<void(const FaceState&)> observer) {
+  if (running_) throw std::logic_error("RigRuntime::addFrameObserver after start()");
+  frameObservers_.push_back(std::move(observer));
+}
 
 FaceState RigRuntime::latest() const {
   std::lock_guard lock(stateMutex_);
@@ -82,10 +93,15 @@ std::vector<std::pair<std::string, std::string>> RigRuntime::status() const {
 }
 
 void RigRuntime::publish() {
-  std::lock_guard lock(stateMutex_);
-  controller_.snapshot(published_);
-  publishedStats_ = api_.stats();
+  if (!frameObservers_.empty()) controller_.snapshot(frame_);
+  {
+    std::lock_guard lock(stateMutex_);
+    if (frameObservers_.empty()) controller_.snapshot(published_);
+    else published_ = frame_;
+    publishedStats_ = api_.stats();
+  }
   stateCv_.notify_all();
+  for (auto& o : frameObservers_) o(frame_);
 }
 
 void RigRuntime::loop() {

@@ -1,16 +1,17 @@
-// `--record FILE`: the recorder as a run extension. Every change of AU
-// targets, from any source, goes to FILE as a timeline (src/session/recorder.hpp).
+// `--record FILE`: the recorder as a plug-in. Every change of AU targets,
+// from any source, goes to FILE as a timeline (src/session/recorder.hpp),
+// each row naming its source.
 #include <memory>
 
 #include "log.hpp"
 #include "recorder.hpp"
-#include "record_extension.hpp"
+#include "record_plugin.hpp"
 #include "rig_runtime.hpp"
 
 namespace facsrig {
 namespace {
 
-class RecordExtension : public RunExtension {
+class RecordPlugin : public Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--record", path_,
@@ -26,8 +27,9 @@ class RecordExtension : public RunExtension {
     if (!recorder_) return false;
     rig_ = &rig;
     Recorder* r = recorder_.get();
+    r->setSourceNames([&rig](SourceId id) { return rig.sourceName(id); });
     face.addObserver([r](const TargetChange& c) { r->observe(c); });
-    rig.addTickHook([r](AuController& c) { r->flush(c.tickCount()); });
+    rig.addFrameObserver([r](const FaceState& f) { r->flush(f.tick); });
     rig.setStatus("record", path_);
     logInfo("recording AU target changes to " + path_);
     return true;
@@ -48,6 +50,6 @@ class RecordExtension : public RunExtension {
 
 }  // namespace
 
-std::unique_ptr<RunExtension> makeRecordExtension() { return std::make_unique<RecordExtension>(); }
+std::unique_ptr<Plugin> makeRecordPlugin() { return std::make_unique<RecordPlugin>(); }
 
 }  // namespace facsrig

@@ -1,6 +1,11 @@
 // The running rig: controller, API and UDP server on a fixed-rate simulation
 // thread. Other threads (the window, the main thread) read published
 // FaceState snapshots and post actions; they never block the tick loop.
+//
+// One tick, on the simulation thread: serve UDP until the tick is due, run
+// posted actions, run tick hooks (inputs: devices, timelines, streams), tick
+// the controller, publish the state, run frame observers (outputs: streams,
+// the recorder's flush), so every output sees one consistent face.
 #pragma once
 
 #include <atomic>
@@ -17,6 +22,7 @@
 #include "api.hpp"
 #include "au_controller.hpp"
 #include "rig_profile.hpp"
+#include "source_registry.hpp"
 #include "udp_server.hpp"
 
 namespace facsrig {
@@ -42,8 +48,18 @@ class RigRuntime {
 
   // Runs `action` on the simulation thread before the next tick.
   void post(std::function<void(AuController&)> action);
-  // Called on the simulation thread before every tick (device polling, timelines).
+  // Called on the simulation thread before every tick (device polling,
+  // timelines, stream inputs). Only before start().
   void addTickHook(std::function<void(AuController&)> hook);
+  // Called on the simulation thread after every tick's state is published
+  // (stream outputs, the recorder). Only before start().
+  void addFrameObserver(std::function<void(const FaceState&)> observer);
+
+  // The SourceId for a named source ("gamepad:...", "osc:...", "timeline:...");
+  // the same name gets the same id. Any thread.
+  SourceId registerSource(std::string_view name) { return sources_.registerSource(name); }
+  std::string sourceName(SourceId id) const { return sources_.name(id); }
+  const SourceRegistry& sources() const { return sources_; }
 
   // The latest published state (copy); blocks only for the copy.
   FaceState latest() const;
@@ -77,6 +93,9 @@ class RigRuntime {
   std::mutex postMutex_;
   std::vector<std::function<void(AuController&)>> posted_;
   std::vector<std::function<void(AuController&)>> hooks_;
+  std::vector<std::function<void(const FaceState&)>> frameObservers_;
+  FaceState frame_;  // the simulation thread's copy of what it published
+  SourceRegistry sources_;
 
   mutable std::mutex stateMutex_;
   mutable std::condition_variable stateCv_;

@@ -1,10 +1,11 @@
-// The run extension inside a real RigRuntime: options, attach, the tick
-// hook on the simulation thread, and the status lines for the window overlay.
+// The device plug-in inside a real RigRuntime: options, attach, the tick
+// hook on the simulation thread, source names, and the status lines for the
+// window overlay.
 #include <gtest/gtest.h>
 
 #include <chrono>
 
-#include "device_extension.hpp"
+#include "devices/device_plugin.hpp"
 #include "rig_runtime.hpp"
 
 using namespace facsrig;
@@ -17,9 +18,9 @@ std::string statusOf(const RigRuntime& rig, const std::string& key) {
 }
 }  // namespace
 
-TEST(DeviceExtension, ReplayDrivesTheRigAndPublishesBankAndMode) {
+TEST(DevicePlugin, ReplayDrivesTheRigAndPublishesBankAndMode) {
   CLI::App app;
-  auto ext = makeDeviceExtension();
+  auto ext = makeDevicePlugin();
   ext->addOptions(app);
   app.parse("--no-devices --device-replay " FACSRIG_DEVICE_DATA "/alfred.replay.jsonl", false);
   RuntimeOptions o;
@@ -37,14 +38,16 @@ TEST(DeviceExtension, ReplayDrivesTheRigAndPublishesBankAndMode) {
   ext->detach();
   ASSERT_GE(s.tick, 70u);
   EXPECT_EQ(s.target[*channelByName("AU26")], 5.0);
+  // The device's id carries its name, given by the runtime.
+  EXPECT_EQ(rig.sourceName(rig.controllerForSetup().owner(*channelByName("AU26"))).rfind("replay:", 0), 0u);
   // The box (a fader map is not loaded here) has no mapping; the pad shows its bank.
   EXPECT_EQ(statusOf(rig, "bank"), "lower");
   EXPECT_EQ(statusOf(rig, "mode"), "direct");
 }
 
-TEST(DeviceExtension, ABadMappingRefusesToStart) {
+TEST(DevicePlugin, ABadMappingRefusesToStart) {
   CLI::App app;
-  auto ext = makeDeviceExtension();
+  auto ext = makeDevicePlugin();
   ext->addOptions(app);
   app.parse("--no-devices --mapping /nonexistent/map.json", false);
   RuntimeOptions o;

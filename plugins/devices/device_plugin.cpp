@@ -1,4 +1,4 @@
-#include "device_extension.hpp"
+#include "device_plugin.hpp"
 
 #include <algorithm>
 
@@ -15,7 +15,7 @@
 namespace facsrig {
 namespace {
 
-class DeviceExtension : public RunExtension {
+class DevicePlugin : public Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--mapping", files_, "Device mapping file (JSON; repeatable). The shipped Alfred gamepad map is always last")
@@ -60,6 +60,7 @@ class DeviceExtension : public RunExtension {
     }
     rig.setStatus("bank", "-");
     rig.setStatus("mode", "-");
+    hub_->setSourceNamer([&rig](const std::string& key) { return rig.registerSource(key); });
     hub_->setStatusSink([&rig](const std::string& k, const std::string& v) { rig.setStatus(k, v); });
     DeviceHub* hub = hub_.get();
     rig.addTickHook([hub](AuController& c) { hub->tick(c); });
@@ -85,6 +86,6 @@ class DeviceExtension : public RunExtension {
 
 }  // namespace
 
-std::unique_ptr<RunExtension> makeDeviceExtension() { return std::make_unique<DeviceExtension>(); }
+std::unique_ptr<Plugin> makeDevicePlugin() { return std::make_unique<DevicePlugin>(); }
 
 }  // namespace facsrig

@@ -1,0 +1,9 @@
+// Gamepads and HID devices playing the live rig: --mapping, --device-replay,
+// --no-devices, --gamecontrollerdb.
+#pragma once
+
+#include "plugin.hpp"
+
+namespace facsrig {
+std::unique_ptr<Plugin> makeDevicePlugin();
+}

@@ -1,0 +1,18 @@
+// The one table of plug-ins, in the order they attach (as SDL lists its
+// joystick drivers). A new input or output is a folder under plugins/ and
+// one line here.
+#include "plugin.hpp"
+
+#include "devices/device_plugin.hpp"
+#include "record/record_plugin.hpp"
+
+namespace facsrig {
+
+std::vector<std::unique_ptr<Plugin>> makePlugins() {
+  std::vector<std::unique_ptr<Plugin>> list;
+  list.push_back(makeRecordPlugin());  // first, so it sees every change
+  list.push_back(makeDevicePlugin());
+  return list;
+}
+
+}  // namespace facsrig

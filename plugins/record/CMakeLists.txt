@@ -1,0 +1,1 @@
+facsrig_plugin(record SOURCES record_plugin.cpp LIBS facsrig_session)

@@ -1,0 +1,8 @@
+// `--record FILE`: every AU target change, from any source, to a timeline.
+#pragma once
+
+#include "plugin.hpp"
+
+namespace facsrig {
+std::unique_ptr<Plugin> makeRecordPlugin();
+}

@@ -1,0 +1,9 @@
+// The template plug-in: copy this folder to start a new input or output.
+// See docs/architecture.md, "Adding an input" and "Adding an output".
+#pragma once
+
+#include "plugin.hpp"
+
+namespace facsrig {
+std::unique_ptr<Plugin> makeTemplatePlugin();
+}

@@ -1,0 +1,56 @@
+#include "live_front_end.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "assets.hpp"
+#include "gltf_loader.hpp"
+#include "live_window.hpp"
+#include "log.hpp"
+#include "pose_binding.hpp"
+#include "render_setup.hpp"
+#include "sdl_window.hpp"
+
+namespace facsrig {
+
+void LiveFrontEnd::addOptions(CLI::App& app) {
+  app.add_flag("--headless", headless_, "No window even when a display is available");
+  app.add_option("--model", model_, "The window's glTF character (default: the bundled head)");
+  app.add_option("--aa", aa_, "Window antialiasing: none, fxaa or msaa")
+      ->check(CLI::IsMember({"none", "fxaa", "msaa"}))
+      ->capture_default_str();
+  app.add_flag("--overlay", overlay_, "Start with the overlay (H) shown");
+  app.add_option("--screenshot", screenshot_, "Write the window's last frame to this PNG on exit");
+}
+
+std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::string& who) {
+  if (headless_ || !(render::displayAvailable() || std::getenv("SDL_VIDEODRIVER"))) return std::nullopt;
+  const std::string path = model_.empty() ? defaultModelPath() : model_;
+  auto m = model::loadModel(path);
+  if (auto* e = std::get_if<std::string>(&m)) {
+    if (!model_.empty() || std::filesystem::exists(path)) {
+      std::cerr << who << ": " << *e << "\n";
+      return 1;
+    }
+    logInfo("no bundled head at " + path + "; running headless");
+    return std::nullopt;
+  }
+  character_ = std::move(std::get<model::Model>(m));
+  const render::PoseBinding binding(*character_, rig.profile());
+  if (!binding.problems().empty()) {
+    for (const auto& p : binding.problems()) std::cerr << who << ": " << p << "\n";
+    return 1;
+  }
+  return std::nullopt;
+}
+
+RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::function<bool()> done) {
+  if (!character_) return {};
+  return [this, duration, done = std::move(done)](RigRuntime& rig, const sigset_t& signals, std::string* error) {
+    WindowSettings ws{&*character_, aa_, duration, screenshot_, overlay_, done};
+    return runLiveWindow(rig, ws, signals, error);
+  };
+}
+
+}  // namespace facsrig

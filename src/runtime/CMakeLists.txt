@@ -1,0 +1,12 @@
+# The runtime: the live rig (simulation thread, API socket, published state),
+# the plug-in interface, the session that `facsrig` and `play` share, and
+# where bundled data is found. Tests and benchmarks link this, not the app.
+add_library(facsrig_runtime STATIC
+  assets.cpp
+  run_options.cpp
+  rig_runtime.cpp
+  rig_session.cpp
+)
+target_include_directories(facsrig_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facsrig_runtime PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)
+target_compile_definitions(facsrig_runtime PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}")
