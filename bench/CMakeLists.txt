@@ -3,7 +3,7 @@ target_link_libraries(core_bench PRIVATE facsrig_core facsrig_runtime benchmark:
 target_include_directories(core_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 add_executable(input_bench input_bench.cpp)
-target_link_libraries(input_bench PRIVATE facsrig_runtime facsrig_plugins facsrig_devices benchmark::benchmark)
+target_link_libraries(input_bench PRIVATE facsrig_runtime facsrig_plugins facsrig_devices facsrig_devices_testing benchmark::benchmark)
 target_compile_definitions(input_bench PRIVATE FACSRIG_MAPPINGS_DIR="${PROJECT_SOURCE_DIR}/mappings")
 
 add_executable(session_bench session_bench.cpp)

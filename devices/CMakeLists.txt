@@ -1,6 +1,7 @@
 # Device backends behind the input layer's DeviceSource interface: SDL2
 # game controllers, hidapi (one backend per binary: hidraw), libusb hot-plug,
-# the replay source, and mocks for tests.
+# the replay source. The test doubles are a target of their own
+# (facsrig_devices_testing), never linked into the facsrig binary.
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 find_package(SDL2 REQUIRED)
@@ -11,7 +12,10 @@ add_library(facsrig_devices STATIC
   libusb_hotplug.cpp
   hid_source.cpp
   replay_source.cpp
-  mock_hid_backend.cpp
 )
 target_include_directories(facsrig_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_devices PUBLIC facsrig_input PRIVATE SDL2::SDL2 PkgConfig::HIDAPI PkgConfig::LIBUSB)
+
+add_library(facsrig_devices_testing STATIC testing/mock_hid_backend.cpp)
+target_include_directories(facsrig_devices_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+target_link_libraries(facsrig_devices_testing PUBLIC facsrig_devices)

@@ -48,17 +48,16 @@ void HidSource::rescan(std::vector<DeviceEvent>& out) {
     const std::string key = d.key;  // d is moved from below
     open_[key] = Open{std::move(d), std::move(h)};
   }
-  for (auto it = open_.begin(); it != open_.end();) {
-    if (seen.count(it->first)) {
-      ++it;
-      continue;
-    }
-    DeviceEvent e;
-    e.type = DeviceEvent::Type::Removed;
-    e.device = it->first;
-    out.push_back(std::move(e));
-    it = open_.erase(it);
-  }
+  for (auto it = open_.begin(); it != open_.end();) it = seen.count(it->first) ? std::next(it) : remove(it, out);
+}
+
+std::map<std::string, HidSource::Open>::iterator HidSource::remove(std::map<std::string, Open>::iterator it,
+                                                                   std::vector<DeviceEvent>& out) {
+  DeviceEvent e;
+  e.type = DeviceEvent::Type::Removed;
+  e.device = it->first;
+  out.push_back(std::move(e));
+  return open_.erase(it);
 }
 
 void HidSource::poll(double time, std::vector<DeviceEvent>& out) {
@@ -82,15 +81,7 @@ void HidSource::poll(double time, std::vector<DeviceEvent>& out) {
       e.report.assign(buf_.begin(), buf_.begin() + n);
       out.push_back(std::move(e));
     }
-    if (!gone) {
-      ++it;
-      continue;
-    }
-    DeviceEvent e;
-    e.type = DeviceEvent::Type::Removed;
-    e.device = it->first;
-    out.push_back(std::move(e));
-    it = open_.erase(it);
+    it = gone ? remove(it, out) : std::next(it);
   }
 }
 

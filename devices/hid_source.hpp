@@ -32,6 +32,8 @@ class HidSource : public DeviceSource {
     DeviceInfo info;
     std::unique_ptr<HidHandle> handle;
   };
+  // Closes a device (unplugged or failing) and reports it removed.
+  std::map<std::string, Open>::iterator remove(std::map<std::string, Open>::iterator it, std::vector<DeviceEvent>& out);
   std::shared_ptr<HidBackend> backend_;
   std::unique_ptr<HotplugMonitor> hotplug_;
   std::function<bool(const DeviceInfo&)> wanted_;

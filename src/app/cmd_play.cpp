@@ -22,7 +22,7 @@ struct PlaySettings {
   double confidence = 0.8;
   double openfaceSpeed = 1.0;
   bool hold = false;
-  RigSession session{"facsrig play"};
+  RigSession session{"facsrig play", makePlugins()};
   LiveFrontEnd window;
 };
 

@@ -10,7 +10,7 @@ namespace facsrig {
 namespace {
 
 struct RunSettings {
-  RigSession session{"facsrig"};
+  RigSession session{"facsrig", makePlugins()};
   LiveFrontEnd window;
 };
 

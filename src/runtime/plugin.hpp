@@ -32,7 +32,7 @@ class Plugin {
 };
 
 // Every plug-in compiled into this binary, in the order they attach
-// (plugins/plugin_table.cpp).
+// (defined by the table, plugins/plugin_table.cpp, target facsrig_plugins).
 std::vector<std::unique_ptr<Plugin>> makePlugins();
 
 }  // namespace facsrig

@@ -9,7 +9,8 @@
 
 namespace facsrig {
 
-RigSession::RigSession(std::string who) : who_(std::move(who)), plugins_(makePlugins()) {}
+RigSession::RigSession(std::string who, std::vector<std::unique_ptr<Plugin>> plugins)
+    : who_(std::move(who)), plugins_(std::move(plugins)) {}
 
 RigSession::~RigSession() {
   if (rig_) rig_->stop();

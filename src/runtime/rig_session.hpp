@@ -2,7 +2,7 @@
 // the engine options, --listen, --no-idle and every plug-in's options; the
 // endpoint and profile; the stop signals; attach, run, stop, detach.
 //
-//   RigSession session("facsrig play");
+//   RigSession session("facsrig play", makePlugins());
 //   session.addOptions(app);                 // before parsing
 //   if (auto code = session.build()) return *code;
 //   ... session.rig(): add a timeline hook, check the profile ...
@@ -25,8 +25,9 @@ namespace facsrig {
 
 class RigSession {
  public:
-  // `who` starts every message ("facsrig", "facsrig play").
-  explicit RigSession(std::string who);
+  // `who` starts every message ("facsrig", "facsrig play"); `plugins` are
+  // the ones to offer and attach (the app passes makePlugins(), the table).
+  RigSession(std::string who, std::vector<std::unique_ptr<Plugin>> plugins);
   ~RigSession();
 
   void addOptions(CLI::App& app);

@@ -8,7 +8,7 @@ facsrig_test(devices_tests BINARY
   hid_learn_test.cpp
   cli_devices_test.cpp
   device_plugin_test.cpp
-  LIBS facsrig_runtime facsrig_plugins facsrig_devices facsrig_app SDL2::SDL2
+  LIBS facsrig_runtime facsrig_plugins facsrig_devices facsrig_devices_testing facsrig_app SDL2::SDL2
   # SDL keeps allocations until exit; LeakSanitizer would report them.
   ENV SDL_VIDEODRIVER=dummy ASAN_OPTIONS=detect_leaks=0 FACSRIG_MAPPINGS=${PROJECT_SOURCE_DIR}/mappings
 )
