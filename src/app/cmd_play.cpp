@@ -32,7 +32,8 @@ std::optional<Timeline> loadInput(const PlaySettings& s) {
   o.minConfidence = s.confidence;
   o.speed = s.openfaceSpeed;
   const bool openface = !s.openface.empty();
-  auto loaded = loadPerformance(openface ? s.openface : s.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o);
+  auto loaded = loadPerformance(openface ? s.openface : s.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o,
+                                "facsrig play");
   if (auto* err = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig play: " << *err << "\n";
     return std::nullopt;

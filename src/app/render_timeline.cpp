@@ -57,7 +57,8 @@ int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& co
   OpenFaceOptions o;
   o.minConfidence = t.confidence;
   const bool openface = !t.openface.empty();
-  auto loaded = loadPerformance(openface ? t.openface : t.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o);
+  auto loaded = loadPerformance(openface ? t.openface : t.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o,
+                                "facsrig render");
   if (auto* e = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig render: " << *e << "\n";
     return 1;

@@ -7,7 +7,7 @@
 namespace facsrig {
 
 std::variant<Performance, std::string> loadPerformance(const std::string& path, PerformanceKind kind,
-                                                       const OpenFaceOptions& openface) {
+                                                       const OpenFaceOptions& openface, const std::string& command) {
   std::string error;
   auto text = readTextFile(path, &error);
   if (!text) return error;
@@ -21,7 +21,7 @@ std::variant<Performance, std::string> loadPerformance(const std::string& path, 
     r = first != std::string::npos && (*text)[first] == '{' ? parseTimelineJson(*text, path)
                                                              : parseTimelineCsv(*text, path, &p.warnings);
     if (auto* err = std::get_if<std::string>(&r); err && looksLikeOpenFace(*text))
-      *err += "\n  (this looks like OpenFace output: give it as --openface " + path + ")";
+      *err += "\n  (this looks like OpenFace output: use " + command + " --openface " + path + ")";
   }
   if (auto* err = std::get_if<std::string>(&r)) return std::move(*err);
   p.timeline = std::get<Timeline>(std::move(r));

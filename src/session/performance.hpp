@@ -25,8 +25,11 @@ struct Performance {
   std::vector<std::string> warnings;  // problems that did not stop reading
 };
 
+// `command` ("facsrig play") names the way to read an OpenFace file given as
+// a timeline, in the hint that follows the error.
 std::variant<Performance, std::string> loadPerformance(const std::string& path, PerformanceKind kind,
-                                                       const OpenFaceOptions& openface = {});
+                                                       const OpenFaceOptions& openface = {},
+                                                       const std::string& command = "facsrig");
 
 // One line about an OpenFace input: frames read, used, failed, below the
 // confidence threshold, other faces.
