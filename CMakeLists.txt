@@ -30,7 +30,7 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# Where the bundled assets live, so binaries find them from the build tree and when installed.
+# The source tree's assets, for tests (the facsrig binary finds its data itself: src/app/assets.hpp).
 set(FACSRIG_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(src/image)
@@ -44,6 +44,7 @@ add_subdirectory(src/session)
 add_subdirectory(src/app)
 add_subdirectory(tools/facegen)
 add_subdirectory(tools/contact-sheet)
+include(cmake/Install.cmake)  # install rules, man page, completion, cpack -G DEB
 
 if(FACSRIG_TESTS)
   enable_testing()

@@ -21,12 +21,13 @@ add_library(facsrig_app STATIC
   cmd_devices.cpp
   cmd_hid_learn.cpp
   render_timeline.cpp
+  cmd_check.cpp
+  help_text.cpp
+  profile_coverage.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image facsrig_session facsrig_devices
                       CLI11::CLI11 Threads::Threads)
-target_compile_definitions(facsrig_app PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}"
-                                            FACSRIG_SOURCE_MAPPINGS="${PROJECT_SOURCE_DIR}/mappings")
 
 add_executable(facsrig main.cpp)
 target_link_libraries(facsrig PRIVATE facsrig_app)

@@ -28,5 +28,7 @@ CommandEntry addBenchCommand(CLI::App& app);
 // Scripted sessions (src/session): `facsrig play`, `facsrig heatmap`.
 CommandEntry addPlayCommand(CLI::App& app);
 CommandEntry addHeatmapCommand(CLI::App& app);
+// `facsrig check FILE...`: validates files with the messages the commands give.
+CommandEntry addCheckCommand(CLI::App& app);
 
 }  // namespace facsrig

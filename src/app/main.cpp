@@ -5,7 +5,9 @@
 #include <iostream>
 #include <vector>
 
+#include "assets.hpp"
 #include "commands.hpp"
+#include "help_text.hpp"
 
 int main(int argc, char** argv) {
   // glibc heap trimming halves llvmpipe throughput (page faults from brk).
@@ -13,7 +15,8 @@ int main(int argc, char** argv) {
   mallopt(M_TOP_PAD, 64 << 20);
 
   CLI::App app{"facsrig " FACSRIG_VERSION ": FACS Action Unit face rig with an OpenFACS-compatible UDP API", "facsrig"};
-  app.set_version_flag("--version", "facsrig " FACSRIG_VERSION);
+  // Says where the data comes from, so an install is easy to check.
+  app.set_version_flag("--version", [] { return "facsrig " FACSRIG_VERSION "\n" + facsrig::dataLocationReport(); });
   app.require_subcommand(0, 1);
   const facsrig::CommandRunner runRig = facsrig::addRunCommand(app);
   std::vector<facsrig::CommandEntry> subcommands;
@@ -25,6 +28,8 @@ int main(int argc, char** argv) {
   subcommands.push_back(facsrig::addHeatmapCommand(app));
   subcommands.push_back(facsrig::addDevicesCommand(app));
   subcommands.push_back(facsrig::addHidLearnCommand(app));
+  subcommands.push_back(facsrig::addCheckCommand(app));
+  facsrig::addHelpFooters(app);
 
   try {
     app.parse(argc, argv);

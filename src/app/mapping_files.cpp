@@ -1,21 +1,10 @@
 #include "mapping_files.hpp"
 
-#include <cstdlib>
-#include <filesystem>
+#include "assets.hpp"
 
 namespace facsrig {
 
-std::string mappingsDir() {
-  namespace fs = std::filesystem;
-  if (const char* env = std::getenv("FACSRIG_MAPPINGS"); env && *env) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "facsrig" / "mappings";
-    if (fs::exists(installed, ec)) return installed.string();
-  }
-  return FACSRIG_SOURCE_MAPPINGS;
-}
+std::string mappingsDir() { return dataLocation().mappings; }
 
 bool loadMappingSet(const std::vector<std::string>& files, bool withDefault, std::vector<Mapping>& out, std::string* error) {
   std::vector<std::string> all = files;

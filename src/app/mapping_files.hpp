@@ -10,7 +10,7 @@
 
 namespace facsrig {
 
-// $FACSRIG_MAPPINGS, else <prefix>/share/facsrig/mappings, else the source tree's mappings/.
+// $FACSRIG_MAPPINGS, else <prefix>/share/facsrig/mappings, else the build tree's (assets.hpp).
 std::string mappingsDir();
 inline constexpr const char* kDefaultGamepadMapping = "alfred-gamepad.json";
 
