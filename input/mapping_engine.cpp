@@ -35,6 +35,8 @@ MappingEngine::MappingEngine(const Mapping& mapping, SourceId source, int tickHz
     }
   }
   const std::size_t n = value_.size();
+  known_.assign(n, mapping.kind == DeviceKind::Gamepad);
+  live_.assign(channelCount(), false);
   pressed_.assign(n, false);
   latched_.assign(n, false);
   globalActions_.resize(n);
@@ -83,6 +85,7 @@ void MappingEngine::setControl(std::string_view control, double value) {
 void MappingEngine::setControlIndex(std::size_t i, double value) {
   if (!std::isfinite(value)) return;
   value_[i] = value;
+  known_[i] = true;
   // Presses are caught here, not at the tick, so a tap shorter than a tick still counts.
   const double drive = bipolar_[i] ? std::abs(value) : value;
   const bool down = pressed_[i] ? drive >= kPressed * 0.8 : drive >= kPressed;  // hysteresis against chatter
@@ -192,6 +195,22 @@ void MappingEngine::execute(const Action& a, bool pressed, AuController& c) {
   }
 }
 
+// A hold keeps what it has shown. Not taken over yet (switched into its bank
+// with the control up, say), its peak was never written: when the control
+// is back at rest, the peak goes, so the control at rest picks the channel
+// up like any control would. A peak the face still shows (after a freeze)
+// stays and picks the channel up at once.
+void MappingEngine::dropUnshownHold(const Binding& x, ShapingState& st, std::size_t control, const AuController& c) {
+  if (st.peak == 0.0 || controlValue(x, control) > 0.0) return;
+  for (const AuDrive& d : x.drives) {
+    if (engaged_[d.channel]) return;
+    if (std::abs(c.target(d.channel) - std::clamp(d.atRest + (d.atFull - d.atRest) * st.peak, 0.0, kMaxIntensity)) <= kPickup)
+      return;
+  }
+  st.peak = 0.0;
+  st.away = false;
+}
+
 void MappingEngine::tick(AuController& c) {
   // Actions of a bank left in this tick still run: they were pressed in it.
   for (std::size_t i = 0; i < pending_.size(); ++i) execute(*pending_[i].action, pending_[i].pressed, c);
@@ -199,14 +218,20 @@ void MappingEngine::tick(AuController& c) {
 
   const Bank& b = bank();
   BankState& s = banks_[bank_];
-  for (ChannelId ch : s.channels) out_[ch] = 0.0;
+  for (ChannelId ch : s.channels) out_[ch] = 0.0, live_[ch] = false;
   for (std::size_t i = 0; i < b.bindings.size(); ++i) {
     const Binding& x = b.bindings[i];
-    const double m = shapeTick(x.shaping, s.binding[i], controlValue(x, s.bindingControl[i]), tickHz_);
-    for (const AuDrive& d : x.drives) out_[d.channel] += d.atRest + (d.atFull - d.atRest) * m;
+    const std::size_t control = s.bindingControl[i];
+    if (!known_[control] && !x.shaping.latch) continue;
+    if (x.shaping.hold) dropUnshownHold(x, s.binding[i], control, c);
+    const double m = shapeTick(x.shaping, s.binding[i], controlValue(x, control), tickHz_);
+    for (const AuDrive& d : x.drives) out_[d.channel] += d.atRest + (d.atFull - d.atRest) * m, live_[d.channel] = true;
   }
   for (std::size_t i = 0; i < b.wheels.size(); ++i) {
     const Wheel& w = b.wheels[i];
+    if (!known_[s.wheelControls[i].first] || !known_[s.wheelControls[i].second]) continue;
+    for (const WheelPoint& p : w.points)
+      for (const AuValue& v : p.levels) live_[v.channel] = true;
     const double x = value_[s.wheelControls[i].first];
     const double y = value_[s.wheelControls[i].second] * (w.yDown ? -1.0 : 1.0);
     const double r = std::min(1.0, std::hypot(x, y));
@@ -228,7 +253,9 @@ void MappingEngine::tick(AuController& c) {
     for (const AuValue& v : a.levels) out_[v.channel] += scale * (1.0 - t) * v.value;
     for (const AuValue& v : bpt.levels) out_[v.channel] += scale * t * v.value;
   }
-  if (b.modify) {
+  if (b.modify && (!b.modify->intensity || known_[s.intensityControl])) {
+    for (const std::string& e : b.modify->emotions)
+      for (const AuValue& v : presetValues(*findPreset(e), 5.0)) live_[v.channel] = true;
     double factor = 1.0;
     if (b.modify->intensity) {
       const Binding& ib = *b.modify->intensity;
@@ -244,7 +271,7 @@ void MappingEngine::tick(AuController& c) {
   }
   request_.values.clear();
   for (ChannelId ch : s.channels) {
-    if (!c.supported(ch)) continue;
+    if (!c.supported(ch) || !live_[ch]) continue;
     const double v = std::clamp(out_[ch], 0.0, kMaxIntensity);
     const double prev = fresh_[ch] ? v : prevValue_[ch];
     fresh_[ch] = false;

@@ -67,6 +67,7 @@ class MappingEngine {
   void switchBank(std::size_t to, AuController& c);
   void forgetWrites();
   double controlValue(const Binding& b, std::size_t control) const;
+  void dropUnshownHold(const Binding& x, ShapingState& st, std::size_t control, const AuController& c);
 
   const Mapping& mapping_;
   SourceId source_;
@@ -77,6 +78,11 @@ class MappingEngine {
   std::unordered_map<std::string, std::size_t> controlIndex_;
   std::vector<double> value_;
   std::vector<bool> bipolar_, pressed_, latched_;
+  // A HID field's value is unknown until the device's first report (an
+  // inverted fader must not write its full value at plug-in); SDL reports a
+  // gamepad's whole state, so its controls start known at rest.
+  std::vector<bool> known_;
+  std::vector<bool> live_;  // per channel, this tick: some control that drives it is known
   std::vector<std::vector<const Action*>> globalActions_;  // per control
 
   struct BankState {
