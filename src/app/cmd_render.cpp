@@ -10,6 +10,8 @@
 #include "commands.hpp"
 #include "log.hpp"
 #include "offscreen_renderer.hpp"
+#include "pose_binding.hpp"
+#include "profile_coverage.hpp"
 #include "render_setup.hpp"
 #include "render_timeline.hpp"
 #include "run_options.hpp"
@@ -94,16 +96,30 @@ int runRender(RenderSettings& s) {
       return 1;
     }
   RigProfile profile = character.profile;
+  // A generic profile drives what the character has, said once; any other
+  // profile's missing targets are an error that names the way out.
+  const bool generic = isGenericProfile(s.engine.profile);
+  if (const render::PoseBinding pre(character.model, character.profile); !pre.problems().empty()) {
+    if (generic) {
+      o.allowMissing = true;
+      logInfo("render: " + coverageSummary(profileCoverage(pre, character.profile), s.engine.profile, character.model.source));
+    } else if (!s.allowMissing) {
+      std::cerr << "facsrig render: " << bindingProblemsMessage(pre.problems()) << "\n";
+      return 1;
+    }
+  }
   auto created = render::OffscreenRenderer::create(std::move(character.model), std::move(character.profile), o);
   if (auto* e = std::get_if<std::string>(&created)) {
     std::cerr << "facsrig render: " << *e << "\n";
     return 1;
   }
   auto& renderer = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
-  for (const auto& p : renderer.binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
+  if (!generic)
+    for (const auto& p : renderer.binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
 
   if (s.timeline.active()) {
     const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
+    s.timeline.maxFrames = s.frames;  // --frames caps a timeline's frames
     return renderTimelineJob(s.timeline, cc, !s.noIdle, s.fps, s.out, renderer);
   }
   if (!s.timeline.video.empty()) {
@@ -189,7 +205,7 @@ CommandEntry addRenderCommand(CLI::App& app) {
   sub->add_flag("--idle", s->idle, "Stills: show idle motion (as one second into a run with --seed)");
   sub->add_flag("--no-idle", s->noIdle, "Sequences: idle motion off (it runs by default)");
   sub->add_flag("--allow-missing", s->allowMissing, "Profile targets or nodes absent from the model drive nothing (warned) instead of failing");
-  sub->add_option("--frames", s->frames, "Render a sequence of N frames with dynamics and idle motion")
+  sub->add_option("--frames", s->frames, "Render a sequence of N frames with dynamics and idle motion; with --timeline/--openface, at most N frames")
       ->check(CLI::Range(0, 1000000));
   sub->add_option("--fps", s->fps, "Sequence frame rate")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
   sub->add_option("--speed", s->speed,

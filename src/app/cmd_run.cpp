@@ -10,6 +10,7 @@
 #include "live_window.hpp"
 #include "log.hpp"
 #include "pose_binding.hpp"
+#include "profile_coverage.hpp"
 #include "render_setup.hpp"
 #include "sdl_window.hpp"
 #include "rig_runtime.hpp"
@@ -89,8 +90,11 @@ int runRig(RunSettings& s) {
       character = std::move(std::get<model::Model>(m));
       const render::PoseBinding binding(*character, rig.profile());
       if (!binding.problems().empty()) {
-        for (const auto& p : binding.problems()) std::cerr << "facsrig: " << p << "\n";
-        return 1;
+        if (!isGenericProfile(s.engine.profile)) {
+          std::cerr << "facsrig: " << bindingProblemsMessage(binding.problems()) << "\n";
+          return 1;
+        }
+        logInfo(coverageSummary(profileCoverage(binding, rig.profile()), s.engine.profile, path));
       }
     }
   }

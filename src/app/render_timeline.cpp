@@ -1,6 +1,7 @@
 #include "render_timeline.hpp"
 
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -46,6 +47,7 @@ void TimelineRenderOptions::add(CLI::App& sub) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   sub.add_option("--video", video, "With --timeline/--openface: pipe the frames into ffmpeg to make this video (e.g. out.mp4)");
+  sub.add_flag("--overwrite", overwrite, "Replace an existing --video file or frames in --out (refused otherwise)");
 }
 
 int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& config, bool idle, double fps,
@@ -83,11 +85,12 @@ int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& co
   }
   TimelinePlayer player(std::move(timeline), config.tickHz);
   FrameStepper frames(face, player, fps);
+  if (t.maxFrames > 0) frames.limit(std::uint64_t(t.maxFrames));
 
   std::string error;
   TeeSink sink;
   if (!outDir.empty()) {
-    auto png = makePngDirectorySink(outDir, frames.frames(), &error);
+    auto png = makePngDirectorySink(outDir, frames.frames(), &error, t.overwrite);
     if (!png) {
       std::cerr << "facsrig render: " << error << "\n";
       return 1;
@@ -95,6 +98,12 @@ int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& co
     sink.add(std::move(png));
   }
   if (!t.video.empty()) {
+    // Refused before any frame is rendered, like a directory that holds frames.
+    std::error_code ec;
+    if (!t.overwrite && std::filesystem::exists(t.video, ec)) {
+      std::cerr << "facsrig render: --video " << t.video << ": the file exists; it is not overwritten (--overwrite replaces it)\n";
+      return 1;
+    }
     std::signal(SIGPIPE, SIG_IGN);  // ffmpeg exiting early is an error message, not a crash
     auto video = makeFfmpegSink(t.video, renderer.options().width, renderer.options().height, fps, &error);
     if (!video) {

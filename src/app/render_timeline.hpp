@@ -20,6 +20,8 @@ struct TimelineRenderOptions {
   std::string openface;
   double confidence = 0.8;
   std::string video;
+  bool overwrite = false;  // --overwrite: replace an existing video or frames
+  int maxFrames = 0;       // render's --frames: at most this many (0: the whole timeline)
 
   void add(CLI::App& sub);
   bool active() const { return !timeline.empty() || !openface.empty(); }

@@ -78,15 +78,16 @@ class FfmpegSink : public FrameSink {
 
 }  // namespace
 
-std::unique_ptr<FrameSink> makePngDirectorySink(const std::string& dir, std::uint64_t frameCount, std::string* error) {
+std::unique_ptr<FrameSink> makePngDirectorySink(const std::string& dir, std::uint64_t frameCount, std::string* error,
+                                                bool overwrite) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     if (error) *error = dir + ": cannot create the output directory: " + (ec ? ec.message() : "not a directory");
     return nullptr;
   }
-  if (fs::exists(fs::path(dir) / pngFrameName(0, frameCount))) {
-    if (error) *error = dir + ": already holds " + pngFrameName(0, frameCount) + "; frames are never overwritten (use an empty directory)";
+  if (!overwrite && fs::exists(fs::path(dir) / pngFrameName(0, frameCount))) {
+    if (error) *error = dir + ": already holds " + pngFrameName(0, frameCount) + "; frames are never overwritten (use an empty directory, or --overwrite)";
     return nullptr;
   }
   return std::make_unique<PngDirectorySink>(dir, frameCount);

@@ -22,8 +22,10 @@ class FrameSink {
 };
 
 // DIR/frame_000000.png, frame_000001.png, ... (at least 6 digits, more when
-// `frameCount` needs them). Creates DIR; refuses to overwrite existing frames.
-std::unique_ptr<FrameSink> makePngDirectorySink(const std::string& dir, std::uint64_t frameCount, std::string* error);
+// `frameCount` needs them). Creates DIR; refuses to overwrite existing frames
+// unless `overwrite`.
+std::unique_ptr<FrameSink> makePngDirectorySink(const std::string& dir, std::uint64_t frameCount, std::string* error,
+                                                bool overwrite = false);
 // The PNG file name of frame k in such a directory.
 std::string pngFrameName(std::uint64_t frame, std::uint64_t frameCount);
 

@@ -24,6 +24,8 @@ class FrameStepper {
   FrameStepper(AuController& face, TimelinePlayer& player, double fps);
 
   std::uint64_t frames() const { return frames_; }
+  // Stops after at most n frames (render --frames with a timeline).
+  void limit(std::uint64_t n) { frames_ = n < frames_ ? n : frames_; }
   std::uint64_t nextFrame() const { return next_; }
   // Steps to the next frame and copies its state; false after the last frame.
   bool next(FaceState& out);
