@@ -15,8 +15,17 @@ host=${FACSRIG_HOST:-127.0.0.1}
 port=${FACSRIG_PORT:-5000}
 wait=${FACSRIG_TIMEOUT:-1}
 
+usage() {
+  echo "usage: $0 'JSON'   (one message per call; see docs/api.md)"
+  echo "  e.g. $0 '{\"cmd\":\"set\",\"aus\":{\"AU12\":3},\"speed\":0.1}'"
+  echo "environment: FACSRIG_HOST ($host), FACSRIG_PORT ($port), FACSRIG_TIMEOUT ($wait s)"
+}
+case ${1-} in
+  -h | --help) usage; exit 0 ;;
+  -*) echo "facsrig.sh: unknown option $1" >&2; usage >&2; exit 64 ;;  # never sent as a datagram
+esac
 if [ $# -ne 1 ]; then
-  echo "usage: $0 'JSON'   (one message per call; see docs/api.md)" >&2
+  usage >&2
   exit 64
 fi
 message=$1
@@ -31,9 +40,15 @@ case $message in
 esac
 
 # One read() takes one whole datagram (bash's read builtin would take one byte of it).
-reply=$(timeout "$wait" dd bs=65536 count=1 status=none <&3)
+# dd's own errors (ECONNREFUSED when nothing listens) become one clear line.
+reply=$(timeout "$wait" dd bs=65536 count=1 status=none <&3 2>/dev/null)
+status=$?
 if [ -z "$reply" ]; then
-  echo "facsrig.sh: no reply from $host:$port within $wait s" >&2
+  if [ "$status" -eq 124 ]; then
+    echo "facsrig.sh: no reply from $host:$port within $wait s" >&2
+  else
+    echo "facsrig.sh: no facsrig listening on $host:$port (connection refused)" >&2
+  fi
   exit 2
 fi
 printf '%s\n' "$reply"

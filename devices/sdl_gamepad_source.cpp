@@ -3,13 +3,28 @@
 #include <SDL.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <set>
 
 #include "log.hpp"
 
 namespace facsrig {
 
+bool SdlGamepadSource::checkDatabase(const std::string& db, std::string* error) {
+  // SDL's own message for a missing file is "Invalid RWops"; say what is wrong.
+  std::FILE* f = std::fopen(db.c_str(), "rb");
+  if (!f) {
+    *error = "--gamecontrollerdb " + db + ": cannot open file: " + std::strerror(errno);
+    return false;
+  }
+  std::fclose(f);
+  return true;
+}
+
 std::unique_ptr<SdlGamepadSource> SdlGamepadSource::open(const std::string& db, std::string* error) {
+  if (!db.empty() && !checkDatabase(db, error)) return nullptr;
   // A rig is played while another window (the face) has focus.
   SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
   if (SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) != 0) {

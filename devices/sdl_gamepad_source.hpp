@@ -27,6 +27,8 @@ class SdlGamepadSource : public DeviceSource {
   // Initialises SDL's game controller subsystem and loads extra mappings
   // from a gamecontrollerdb.txt (empty: none). Null with a message on failure.
   static std::unique_ptr<SdlGamepadSource> open(const std::string& gamecontrollerdb, std::string* error);
+  // Whether a --gamecontrollerdb file can be read; false with "--gamecontrollerdb F: cannot open file: reason".
+  static bool checkDatabase(const std::string& gamecontrollerdb, std::string* error);
   ~SdlGamepadSource() override;
 
   std::string_view name() const override { return "sdl-gamepad"; }

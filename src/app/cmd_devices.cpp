@@ -43,9 +43,18 @@ int runDevices(const DevicesSettings& s) {
     std::cerr << "facsrig devices: " << error << "\n";
     return 1;
   }
+  // A mappings file the user names must be there, whatever SDL can do.
+  if (!s.gcdb.empty() && !SdlGamepadSource::checkDatabase(s.gcdb, &error)) {
+    std::cerr << "facsrig devices: " << error << "\n";
+    return 1;
+  }
   std::cout << "Gamepads (SDL game controllers):\n";
   std::vector<DeviceEvent> events;
   auto pads = SdlGamepadSource::open(s.gcdb, &error);
+  if (!pads && !s.gcdb.empty()) {
+    std::cerr << "facsrig devices: " << error << "\n";
+    return 1;
+  }
   if (!pads) {
     std::cout << "  unavailable: " << error << "\n";
   } else {
