@@ -11,6 +11,7 @@ add_library(facsrig_devices STATIC
   libusb_hotplug.cpp
   hid_source.cpp
   replay_source.cpp
+  device_recorder.cpp
   mock_hid_backend.cpp
 )
 target_include_directories(facsrig_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "device_hub.hpp"
+#include "device_recorder.hpp"
 #include "hid_source.hpp"
 #include "hidapi_backend.hpp"
 #include "libusb_hotplug.hpp"
@@ -22,26 +23,32 @@ class DeviceExtension : public RunExtension {
         ->type_name("FILE");
     app.add_option("--device-replay", replay_, "Play a recorded device stream (JSON lines) into the rig")->type_name("FILE");
     app.add_flag("--no-devices", noDevices_, "Do not open gamepads or HID devices (a --device-replay still plays)");
+    app.add_option("--record-devices", record_, "Record what the devices send as a --device-replay file (never overwritten)")
+        ->type_name("FILE");
     app.add_option("--gamecontrollerdb", gcdb_, "Extra SDL game controller mappings (gamecontrollerdb.txt)")->type_name("FILE");
   }
 
   bool attach(RigRuntime& rig, std::string* error) override {
+    if (!gcdb_.empty() && !SdlGamepadSource::checkDatabase(gcdb_, error)) return false;  // even with --no-devices
     std::vector<Mapping> mappings;
     if (!loadMappingSet(files_, true, mappings, error)) return false;
     const bool anyHid = std::any_of(mappings.begin(), mappings.end(), [](const Mapping& m) { return m.kind == DeviceKind::Hid; });
     hub_ = std::make_unique<DeviceHub>(std::move(mappings), rig.controllerForSetup().config().tickHz);
+    std::shared_ptr<DeviceRecorder> rec;
+    if (!record_.empty() && !(rec = DeviceRecorder::create(record_, error))) return false;
+    auto add = [&](std::unique_ptr<DeviceSource> src) { hub_->addSource(rec ? recordingSource(std::move(src), rec) : std::move(src)); };
     if (!replay_.empty()) {
       auto r = ReplaySource::load(replay_);
       if (auto* e = std::get_if<std::string>(&r)) {
         *error = "--device-replay " + *e;
         return false;
       }
-      hub_->addSource(std::move(std::get<std::unique_ptr<ReplaySource>>(r)));
+      add(std::move(std::get<std::unique_ptr<ReplaySource>>(r)));
     }
     if (!noDevices_) {
       std::string why;
       if (auto pads = SdlGamepadSource::open(gcdb_, &why)) {
-        hub_->addSource(std::move(pads));
+        add(std::move(pads));
       } else if (!gcdb_.empty()) {
         *error = why;  // the user asked for these mappings: refuse rather than ignore them
         return false;
@@ -52,7 +59,7 @@ class DeviceExtension : public RunExtension {
         auto hotplug = LibusbHotplug::open(&why);
         if (!hotplug) logInfo("devices: no USB hot-plug notices (" + why + "); HID devices are rescanned every 2 s");
         const std::vector<Mapping>* ms = &hub_->mappings();
-        hub_->addSource(std::make_unique<HidSource>(
+        add(std::make_unique<HidSource>(
             std::make_shared<HidapiBackend>(), std::move(hotplug), [ms](const DeviceInfo& d) {
               return std::any_of(ms->begin(), ms->end(), [&](const Mapping& m) { return m.kind == DeviceKind::Hid && m.matches(d); });
             }));
@@ -78,7 +85,7 @@ class DeviceExtension : public RunExtension {
 
  private:
   std::vector<std::string> files_;
-  std::string replay_, gcdb_;
+  std::string replay_, gcdb_, record_;
   bool noDevices_ = false;
   std::unique_ptr<DeviceHub> hub_;
 };
