@@ -12,6 +12,9 @@
 # The binary finds share/facsrig relative to itself (src/app/assets.cpp), so
 # the prefix can be moved; it has no source-tree path compiled in.
 include(GNUInstallDirs)
+# cpack (and `make install`) install what is built; they do not build everything
+# first (tests, tools): that keeps `cpack -G DEB` quick and runnable from a test.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 # Build-tree runs find the source tree's data through this file (searched
 # upwards from the executable); it is never installed.
@@ -37,16 +40,19 @@ install(FILES ${PROJECT_SOURCE_DIR}/tools/completion/facsrig.bash
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
   set(FACSRIG_MAN ${CMAKE_BINARY_DIR}/man/facsrig.1)
+  # help2man's view of facsrig (named so, for the page's name): --help without
+  # the footer, whose examples and docs page are in facsrig.h2m already.
+  set(FACSRIG_MAN_WRAPPER ${CMAKE_BINARY_DIR}/man/bin/facsrig)
+  file(GENERATE OUTPUT ${FACSRIG_MAN_WRAPPER}
+       CONTENT "#!/bin/sh\nASAN_OPTIONS=detect_leaks=0 '$<TARGET_FILE:facsrig>' \"$@\" | sed '/^Examples:$/,$d'\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
   add_custom_command(
     OUTPUT ${FACSRIG_MAN}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
-    # detect_leaks=0: a sanitizer build's exit-time reports would end up in the page.
-    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 FACSRIG_ASSETS=${PROJECT_SOURCE_DIR}/assets
-            ${HELP2MAN} --no-info --no-discard-stderr --section=1 --source=facsrig
+    COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section=1 --source=facsrig
             "--name=FACS-based 3D face animation and puppeteering rig"
             --include=${PROJECT_SOURCE_DIR}/tools/man/facsrig.h2m
-            --version-string=${PROJECT_VERSION} --output=${FACSRIG_MAN} $<TARGET_FILE:facsrig>
-    DEPENDS facsrig ${PROJECT_SOURCE_DIR}/tools/man/facsrig.h2m
+            --version-string=${PROJECT_VERSION} --output=${FACSRIG_MAN} ${FACSRIG_MAN_WRAPPER}
+    DEPENDS facsrig ${FACSRIG_MAN_WRAPPER} ${PROJECT_SOURCE_DIR}/tools/man/facsrig.h2m
     COMMENT "Generating the facsrig(1) man page with help2man"
     VERBATIM)
   add_custom_target(facsrig_man ALL DEPENDS ${FACSRIG_MAN})
