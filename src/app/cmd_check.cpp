@@ -303,7 +303,13 @@ class Checker {
       o.message = bindingProblemsMessage(binding.problems());
       return o;
     }
-    o.notes.push_back(coverageSummary(profileCoverage(binding, *p), s_.profile, path));
+    const ProfileCoverage cov = profileCoverage(binding, *p);
+    if (cov.nothing() && !binding.problems().empty()) {
+      o.ok = false;
+      o.message = nothingBoundMessage(binding.problems(), s_.profile, path);
+      return o;
+    }
+    o.notes.push_back(coverageSummary(cov, s_.profile, path));
     return o;
   }
 

@@ -100,9 +100,14 @@ int runRender(RenderSettings& s) {
   // profile's missing targets are an error that names the way out.
   const bool generic = isGenericProfile(s.engine.profile);
   if (const render::PoseBinding pre(character.model, character.profile); !pre.problems().empty()) {
+    const ProfileCoverage cov = profileCoverage(pre, character.profile);
+    if (generic && cov.nothing() && !s.allowMissing) {
+      std::cerr << "facsrig render: " << nothingBoundMessage(pre.problems(), s.engine.profile, character.model.source) << "\n";
+      return 1;
+    }
     if (generic) {
       o.allowMissing = true;
-      logInfo("render: " + coverageSummary(profileCoverage(pre, character.profile), s.engine.profile, character.model.source));
+      logInfo("render: " + coverageSummary(cov, s.engine.profile, character.model.source));
     } else if (!s.allowMissing) {
       std::cerr << "facsrig render: " << bindingProblemsMessage(pre.problems()) << "\n";
       return 1;

@@ -90,11 +90,15 @@ int runRig(RunSettings& s) {
       character = std::move(std::get<model::Model>(m));
       const render::PoseBinding binding(*character, rig.profile());
       if (!binding.problems().empty()) {
-        if (!isGenericProfile(s.engine.profile)) {
-          std::cerr << "facsrig: " << bindingProblemsMessage(binding.problems()) << "\n";
+        const ProfileCoverage cov = profileCoverage(binding, rig.profile());
+        if (!isGenericProfile(s.engine.profile) || cov.nothing()) {
+          std::cerr << "facsrig: "
+                    << (cov.nothing() ? nothingBoundMessage(binding.problems(), s.engine.profile, path)
+                                      : bindingProblemsMessage(binding.problems()))
+                    << "\n";
           return 1;
         }
-        logInfo(coverageSummary(profileCoverage(binding, rig.profile()), s.engine.profile, path));
+        logInfo(coverageSummary(cov, s.engine.profile, path));
       }
     }
   }

@@ -51,7 +51,7 @@ const std::map<std::string, Help>& helps() {
 }
 
 std::string footer(const Help& h) {
-  return std::string("\nExamples:\n") + h.examples + "\n\nDocumentation: " + docPage(h.doc) + "\n";
+  return std::string("Examples:\n") + h.examples + "\n\nDocumentation: " + docPage(h.doc);
 }
 
 }  // namespace
@@ -59,7 +59,7 @@ std::string footer(const Help& h) {
 void addHelpFooters(CLI::App& app) {
   for (const auto& [name, h] : helps()) {
     if (name.empty()) {
-      app.footer(footer(h) + "Each command has its own help: facsrig COMMAND --help\n");
+      app.footer(footer(h) + "\nEach command has its own help: facsrig COMMAND --help");
       continue;
     }
     try {

@@ -56,4 +56,12 @@ std::string bindingProblemsMessage(const std::vector<std::string>& problems) {
   return s;
 }
 
+std::string nothingBoundMessage(const std::vector<std::string>& problems, const std::string& profileName,
+                                const std::string& modelName) {
+  std::string s;
+  for (const auto& p : problems) s += p + "\n";
+  return s + "profile " + profileName + " drives nothing on " + modelName +
+         ": none of its morph targets or nodes are in the model; is it the right profile? (`facsrig inspect " + modelName + "`)";
+}
+
 }  // namespace facsrig

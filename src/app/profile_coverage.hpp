@@ -15,6 +15,8 @@ namespace facsrig {
 struct ProfileCoverage {
   std::size_t driven = 0, partly = 0, notDriven = 0;
   std::vector<std::string> notDrivenNames;  // channel names, for the summary
+  // None of the profile is in the model: the wrong profile, not a partial character.
+  bool nothing() const { return driven == 0 && partly == 0; }
 };
 
 ProfileCoverage profileCoverage(const render::PoseBinding& binding, const RigProfile& profile);
@@ -24,5 +26,9 @@ std::string coverageSummary(const ProfileCoverage& c, const std::string& profile
 bool isGenericProfile(const std::string& spec);
 // The binding problems as one message: the first few, a count, and the --allow-missing hint.
 std::string bindingProblemsMessage(const std::vector<std::string>& problems);
+// For a generic profile none of whose targets the model has: every problem
+// (the names it expects) and the question whether it is the right profile.
+std::string nothingBoundMessage(const std::vector<std::string>& problems, const std::string& profileName,
+                                const std::string& modelName);
 
 }  // namespace facsrig
