@@ -34,3 +34,4 @@ add_subdirectory(render)
 add_subdirectory(session)
 add_subdirectory(input)
 add_subdirectory(devices)
+add_subdirectory(app)  # install, package, facsrig check, the issue 16 rough edges
