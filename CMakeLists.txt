@@ -45,7 +45,7 @@ if(FACSRIG_TESTS)
   include(FacsrigTest)
 endif()
 
-# Where the bundled assets live, so binaries find them from the build tree and when installed.
+# The source tree's assets, for tests (the facsrig binary finds its data itself: src/runtime/assets.hpp).
 set(FACSRIG_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(src/image)
@@ -61,6 +61,7 @@ add_subdirectory(plugins)
 add_subdirectory(src/app)
 add_subdirectory(tools/facegen)
 add_subdirectory(tools/contact-sheet)
+include(cmake/Install.cmake)  # install rules, man page, completion, cpack -G DEB
 
 if(FACSRIG_TESTS)
   add_subdirectory(tests)

@@ -12,6 +12,7 @@ add_library(facsrig_devices STATIC
   libusb_hotplug.cpp
   hid_source.cpp
   replay_source.cpp
+  device_recorder.cpp
 )
 target_include_directories(facsrig_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_devices PUBLIC facsrig_input PRIVATE SDL2::SDL2 PkgConfig::HIDAPI PkgConfig::LIBUSB)

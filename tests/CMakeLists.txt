@@ -23,3 +23,4 @@ add_subdirectory(render)
 add_subdirectory(session)
 add_subdirectory(input)
 add_subdirectory(devices)
+add_subdirectory(app)  # install, package, facsrig check, rough edges

@@ -67,7 +67,7 @@ int play(PlaySettings& s) {
     std::cerr << "facsrig play: " << err << "\n";
     return 1;
   }
-  if (auto code = s.window.prepare(rig, "facsrig play")) return *code;
+  if (auto code = s.window.prepare(rig, "facsrig play", session.engine().profile)) return *code;
   if (auto code = session.open()) return *code;
 
   const std::string name = timeline->name;

@@ -16,7 +16,7 @@ struct RunSettings {
 
 int runRig(RunSettings& s) {
   if (auto code = s.session.build()) return *code;
-  if (auto code = s.window.prepare(s.session.rig(), "facsrig")) return *code;
+  if (auto code = s.window.prepare(s.session.rig(), "facsrig", s.session.engine().profile)) return *code;
   if (auto code = s.session.open()) return *code;
   s.session.run(s.window.frontEnd(s.session.duration()));
   return 0;

@@ -9,6 +9,7 @@
 #include "live_window.hpp"
 #include "log.hpp"
 #include "pose_binding.hpp"
+#include "profile_coverage.hpp"
 #include "render_setup.hpp"
 #include "sdl_window.hpp"
 
@@ -24,7 +25,7 @@ void LiveFrontEnd::addOptions(CLI::App& app) {
   app.add_option("--screenshot", screenshot_, "Write the window's last frame to this PNG on exit");
 }
 
-std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::string& who) {
+std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::string& who, const std::string& profileSpec) {
   if (headless_ || !(render::displayAvailable() || std::getenv("SDL_VIDEODRIVER"))) return std::nullopt;
   const std::string path = model_.empty() ? defaultModelPath() : model_;
   auto m = model::loadModel(path);
@@ -39,8 +40,16 @@ std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::strin
   character_ = std::move(std::get<model::Model>(m));
   const render::PoseBinding binding(*character_, rig.profile());
   if (!binding.problems().empty()) {
-    for (const auto& p : binding.problems()) std::cerr << who << ": " << p << "\n";
-    return 1;
+    // A generic profile (arkit, openfacs) drives what the character has.
+    const ProfileCoverage cov = profileCoverage(binding, rig.profile());
+    if (!isGenericProfile(profileSpec) || cov.nothing()) {
+      std::cerr << who << ": "
+                << (cov.nothing() ? nothingBoundMessage(binding.problems(), profileSpec, path)
+                                  : bindingProblemsMessage(binding.problems()))
+                << "\n";
+      return 1;
+    }
+    logInfo(coverageSummary(cov, profileSpec, path));
   }
   return std::nullopt;
 }

@@ -17,8 +17,9 @@ class LiveFrontEnd {
  public:
   void addOptions(CLI::App& app);
   // Loads and checks the character when a window is wanted and possible.
-  // An exit code (message printed) when the user's model cannot be shown.
-  std::optional<int> prepare(const RigRuntime& rig, const std::string& who);
+  // An exit code (message printed) when the user's model cannot be shown;
+  // `profileSpec` is --profile as given (a generic one drives what is there).
+  std::optional<int> prepare(const RigRuntime& rig, const std::string& who, const std::string& profileSpec);
   // The front end to run, or an empty function for headless runs; it stops
   // at `duration` seconds (0: never) or when `done` says so.
   RigSession::FrontEnd frontEnd(double duration, std::function<bool()> done = {});

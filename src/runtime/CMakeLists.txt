@@ -9,4 +9,3 @@ add_library(facsrig_runtime STATIC
 )
 target_include_directories(facsrig_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_runtime PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)
-target_compile_definitions(facsrig_runtime PRIVATE FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}")
