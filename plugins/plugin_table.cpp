@@ -5,6 +5,7 @@
 
 #include "devices/device_plugin.hpp"
 #include "record/record_plugin.hpp"
+#include "speech/speech_plugin.hpp"
 
 namespace facsrig {
 
@@ -12,6 +13,7 @@ std::vector<std::unique_ptr<Plugin>> makePlugins() {
   std::vector<std::unique_ptr<Plugin>> list;
   list.push_back(makeRecordPlugin());  // first, so it sees every change
   list.push_back(makeDevicePlugin());
+  list.push_back(makeSpeechPlugin());
   return list;
 }
 

@@ -17,7 +17,7 @@ add_library(facsrig_app STATIC
 )
 target_include_directories(facsrig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image facsrig_session facsrig_devices
-                      facsrig_runtime facsrig_plugins
+                      facsrig_runtime facsrig_plugins facsrig_speech_render
                       CLI11::CLI11 Threads::Threads)
 
 add_executable(facsrig main.cpp)

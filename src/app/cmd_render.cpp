@@ -15,6 +15,7 @@
 #include "render_setup.hpp"
 #include "render_timeline.hpp"
 #include "run_options.hpp"
+#include "speech_render.hpp"
 #include "timeline_render.hpp"
 
 namespace facsrig {
@@ -34,6 +35,7 @@ struct RenderSettings {
   double fps = 30.0;
   std::optional<double> speed;
   TimelineRenderOptions timeline;  // --timeline / --openface / --video (render_timeline.cpp)
+  SpeechRenderOptions say;         // --say / --voice / --rate (plugins/speech/speech_render.cpp)
 };
 
 // A face state with the given AUs exactly at target and idle motion off.
@@ -73,7 +75,7 @@ int runRender(RenderSettings& s) {
     std::cerr << "facsrig render: --aus " << *e << "\n";
     return 2;
   }
-  if (s.out.empty() && (s.timeline.video.empty() || !s.timeline.active())) {
+  if (s.out.empty() && (s.timeline.video.empty() || !(s.timeline.active() || s.say.active()))) {
     std::cerr << "facsrig render: --out is required (a .png file, or a directory with --frames)\n";
     return 2;
   }
@@ -99,6 +101,14 @@ int runRender(RenderSettings& s) {
   auto& renderer = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
   for (const auto& p : renderer.binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
 
+  if (s.say.active()) {
+    if (s.timeline.active()) {
+      std::cerr << "facsrig render: give --say or --timeline/--openface, not both\n";
+      return 2;
+    }
+    const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
+    return renderSpeechJob(s.say, aus, cc, !s.noIdle, s.fps, s.out, s.timeline.video, renderer);
+  }
   if (s.timeline.active()) {
     const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
     return renderTimelineJob(s.timeline, cc, !s.noIdle, s.fps, s.out, renderer);
@@ -185,6 +195,7 @@ CommandEntry addRenderCommand(CLI::App& app) {
                   "Sequences: start neutral and approach --aus at this speed (fraction per 1/60 s) instead of starting at it")
       ->check(CLI::Range(0.0, 1.0));
   s->timeline.add(*sub);
+  s->say.add(*sub);
   return {sub, [s] { return runRender(*s); }};
 }
 

@@ -97,11 +97,21 @@ void AuController::release(SourceId source, std::optional<double> speed) {
   }
 }
 
+void AuController::borrow(ChannelId c, double value) {
+  if (frozen_ || c >= channelCount() || !supported_[c]) return;
+  state_[c].lent = std::clamp(std::isfinite(value) ? value : 0.0, 0.0, kMaxIntensity);
+}
+
+void AuController::giveBack(ChannelId c) {
+  if (c < channelCount()) state_[c].lent.reset();
+}
+
 void AuController::setFrozen(bool frozen) {
   if (frozen && !frozen_) {
     // Hold what is shown now, not where it was heading.
     for (ChannelId c = 0; c < channelCount(); ++c) {
       ChannelState& s = state_[c];
+      s.lent.reset();
       s.envelope.reset();
       if (s.target != s.current) {
         s.target = s.current;
@@ -120,7 +130,7 @@ void AuController::tick() {
     if (s.envelope) {
       bool done = false;
       const double v = s.envelope->valueAtTick(tick_ - s.envelope->startTick, config_.tickHz, &done);
-      s.current = v;
+      s.current = s.lent.value_or(v);
       if (done) {
         s.target = s.envelope->rest;
         s.envelope.reset();
@@ -128,7 +138,7 @@ void AuController::tick() {
       }
       continue;
     }
-    s.current = approach(s.current, s.target, s.fraction);
+    s.current = s.lent ? *s.lent : approach(s.current, s.target, s.fraction);
   }
 }
 

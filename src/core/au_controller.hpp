@@ -92,6 +92,14 @@ class AuController {
   // disappears so its AUs are released smoothly, never left stuck.
   void release(SourceId source, std::optional<double> speed = std::nullopt);
 
+  // Borrowing: a source that computes its own curve (speech) shows `value`
+  // on channel `c` from the next tick on, exactly, above the target other
+  // sources keep writing underneath; giveBack() returns the channel, whose
+  // value then approaches that target at its own speed. Ignored while frozen.
+  void borrow(ChannelId c, double value);
+  void giveBack(ChannelId c);
+  bool borrowed(ChannelId c) const { return state_[c].lent.has_value(); }
+
   // Holds every channel at its present value, ignoring new targets, until unfrozen.
   void setFrozen(bool frozen);
   bool frozen() const { return frozen_; }
@@ -123,6 +131,7 @@ class AuController {
     double speed = 1.0;     // per 1/60 s, as requested
     SourceId owner = kApiSource;
     std::optional<Envelope> envelope;
+    std::optional<double> lent;  // the borrower's value, while borrowed
   };
   void setTarget(ChannelId c, double value, double speed, SourceId source,
                  const std::optional<TargetRequest::Timing>& timing);

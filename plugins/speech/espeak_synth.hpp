@@ -1,0 +1,46 @@
+// Text to speech with Debian's espeak-ng: the audio samples and the phonemes
+// with their start times (espeak-ng's phoneme events, IPA names), in one
+// synchronous call. espeak-ng is a process-wide singleton, so calls are
+// serialised here; it is initialised on the first call, not at start.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace facsrig::speech {
+
+inline constexpr std::size_t kMaxSayBytes = 600;  // about 40 s of speech at 160 wpm
+inline constexpr std::size_t kMaxVoiceBytes = 40;
+inline constexpr int kMinRate = 80, kMaxRate = 450;  // espeak-ng's words per minute
+inline constexpr int kDefaultRate = 160;
+
+struct SayRequest {
+  std::string text;
+  std::string voice = "en-us";
+  int rate = kDefaultRate;
+};
+
+struct Phoneme {
+  std::string ipa;  // "b", "ɑː", "aɪ"; empty for a pause
+  double start = 0.0, end = 0.0;  // seconds from the start of the audio
+};
+
+struct Utterance {
+  int sampleRate = 22050;
+  std::vector<std::int16_t> samples;  // mono
+  std::vector<Phoneme> phonemes;      // in time order, end = next start
+  double duration() const { return sampleRate > 0 ? double(samples.size()) / sampleRate : 0.0; }
+};
+
+// The reason a request cannot be spoken (empty text, text over kMaxSayBytes,
+// NUL bytes, rate out of range, malformed voice name); empty when it can.
+// Does not touch espeak-ng: an unknown voice is found by synthesize().
+std::string checkSayRequest(const SayRequest& r);
+
+// Synthesises the whole utterance; nothing on failure, with *error
+// ("voice 'xx': not an espeak-ng voice").
+std::optional<Utterance> synthesize(const SayRequest& r, std::string* error);
+
+}  // namespace facsrig::speech

@@ -1,0 +1,35 @@
+#include "say_command.hpp"
+
+#include "api.hpp"
+
+namespace facsrig::speech {
+
+std::variant<SayRequest, SayStop> parseSayCommand(const nlohmann::json& m, const std::string& defaultVoice) {
+  if (m.contains("stop")) {
+    if (!Api::parseBool(m["stop"], "/stop")) throw ApiError("/stop: must be true (leave it out to speak)");
+    if (m.contains("text")) throw ApiError("/stop: give text or stop, not both");
+    return SayStop{};
+  }
+  if (!m.contains("text")) throw ApiError("/text: missing");
+  if (!m["text"].is_string()) throw ApiError("/text: must be a string");
+  SayRequest r;
+  r.text = m["text"].get<std::string>();
+  r.voice = defaultVoice;
+  if (m.contains("voice")) {
+    if (!m["voice"].is_string()) throw ApiError("/voice: must be a string (an espeak-ng voice, e.g. \"en-us\")");
+    r.voice = m["voice"].get<std::string>();
+  }
+  if (m.contains("rate")) {
+    const auto& v = m["rate"];
+    if (!v.is_number_integer() && !(v.is_number_float() && v.get<double>() == double(std::int64_t(v.get<double>()))))
+      throw ApiError("/rate: must be whole words per minute");
+    const double rate = v.get<double>();
+    if (rate < kMinRate || rate > kMaxRate)
+      throw ApiError("/rate: must be " + std::to_string(kMinRate) + "-" + std::to_string(kMaxRate) + " words per minute");
+    r.rate = int(rate);
+  }
+  if (std::string why = checkSayRequest(r); !why.empty()) throw ApiError((r.text.empty() || why.starts_with("text") ? "/text: " : "/voice: ") + why);
+  return r;
+}
+
+}  // namespace facsrig::speech

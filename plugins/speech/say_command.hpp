@@ -1,0 +1,20 @@
+// The "say" API command's request, parsed strictly (types, the text limit,
+// the rate range) before anything is synthesised or applied:
+//   {"cmd":"say","text":"Hello","voice":"en-us","rate":160}
+//   {"cmd":"say","stop":true}
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <variant>
+
+#include "espeak_synth.hpp"
+
+namespace facsrig::speech {
+
+struct SayStop {};
+
+// Throws ApiError with the JSON path for a bad request.
+std::variant<SayRequest, SayStop> parseSayCommand(const nlohmann::json& m, const std::string& defaultVoice);
+
+}  // namespace facsrig::speech

@@ -1,0 +1,27 @@
+// One utterance ready to show: espeak-ng's audio, its viseme segments and
+// the mouth track that coarticulates them. Made whole before anything is
+// applied, so a refused request never half-moves the face.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "coarticulation.hpp"
+#include "espeak_synth.hpp"
+#include "viseme_table.hpp"
+
+namespace facsrig::speech {
+
+struct SpeechClip {
+  Utterance utterance;
+  MouthTrack track;
+  int unknownPhonemes = 0;
+  std::size_t phonemeCount() const;  // spoken phonemes (pauses not counted)
+};
+
+// Synthesises `r` and builds its track with `table` (which must outlive the
+// clip); nothing with *error on failure.
+std::shared_ptr<const SpeechClip> makeClip(const SayRequest& r, const VisemeTable& table, std::string* error);
+
+}  // namespace facsrig::speech

@@ -1,0 +1,33 @@
+#include "speech_player.hpp"
+
+namespace facsrig::speech {
+
+void SpeechPlayer::start(std::shared_ptr<const SpeechClip> clip, AuController& c) {
+  if (clip_) stop(c);
+  clip_ = std::move(clip);
+  startTick_ = c.tickCount() + 1;
+  time_ = 0.0;
+}
+
+bool SpeechPlayer::stop(AuController& c) {
+  if (!clip_) return false;
+  for (ChannelId ch : clip_->track.channels()) c.giveBack(ch);
+  clip_.reset();
+  return true;
+}
+
+void SpeechPlayer::apply(AuController& c) {
+  if (!clip_) return;
+  const std::uint64_t next = c.tickCount() + 1;
+  time_ = double(next - startTick_) / double(c.config().tickHz);
+  if (time_ > clip_->track.duration()) {
+    stop(c);
+    ++finished_;
+    return;
+  }
+  clip_->track.valuesAt(time_, values_);
+  const auto& channels = clip_->track.channels();
+  for (std::size_t i = 0; i < channels.size(); ++i) c.borrow(channels[i], values_[i]);
+}
+
+}  // namespace facsrig::speech

@@ -1,0 +1,11 @@
+// Speech: the face speaks. An API command {"cmd":"say","text":...} turns
+// text into espeak-ng audio and phonemes, the phonemes into coarticulated
+// visemes, and plays both: the voice through SDL audio, the mouth as the
+// source "speech" borrowing the lower-face channels (docs/speech.md).
+#pragma once
+
+#include "plugin.hpp"
+
+namespace facsrig {
+std::unique_ptr<Plugin> makeSpeechPlugin();
+}

@@ -1,0 +1,157 @@
+#include "speech_render.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "assets.hpp"
+#include "frame_sink.hpp"
+#include "frame_stepper.hpp"
+#include "log.hpp"
+#include "offscreen_renderer.hpp"
+#include "speech_player.hpp"
+#include "wav_file.hpp"
+
+extern char** environ;
+
+namespace facsrig {
+namespace {
+
+using namespace speech;
+namespace fs = std::filesystem;
+
+// Runs a program (no shell, so no quoting); false with *error unless it exits 0.
+bool runProgram(const std::vector<std::string>& args, std::string* error) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+    *error = "cannot start " + args[0];
+    return false;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    *error = args[0] + " failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) + ")";
+    return false;
+  }
+  return true;
+}
+
+// Both sinks of one frame sequence (PNG directory and the silent video).
+bool writeFrame(std::vector<std::unique_ptr<FrameSink>>& sinks, const Image& img, std::string* error) {
+  for (auto& s : sinks)
+    if (!s->write(img, error)) return false;
+  return true;
+}
+
+bool muxVoice(const std::string& silentVideo, const std::string& wav, const std::string& out, std::string* error) {
+  return runProgram({"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-i", silentVideo, "-i", wav, "-map", "0:v",
+                     "-map", "1:a", "-c:v", "copy", "-c:a", "aac", "-b:a", "96k", out},
+                    error);
+}
+
+}  // namespace
+
+void SpeechRenderOptions::add(CLI::App& sub) {
+  sub.add_option("--say", say, "Render the head speaking this text (espeak-ng), frames at --fps, voice as speech.wav");
+  sub.add_option("--voice", voice, "With --say: espeak-ng voice")->capture_default_str();
+  sub.add_option("--rate", rate, "With --say: words per minute")->check(CLI::Range(80, 450))->capture_default_str();
+  sub.add_option("--speech-table", table, "With --say: viseme table (default: assets/speech/visemes.json)");
+}
+
+int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& expression, const ControllerConfig& config,
+                    bool idle, double fps, const std::string& outDir, const std::string& video,
+                    render::OffscreenRenderer& renderer) {
+  auto loaded = VisemeTable::load(s.table.empty() ? assetPath("speech/visemes.json") : s.table);
+  if (auto* e = std::get_if<std::string>(&loaded)) {
+    std::cerr << "facsrig render: " << *e << "\n";
+    return 1;
+  }
+  const VisemeTable& table = std::get<VisemeTable>(loaded);
+  std::string error;
+  auto clip = makeClip({s.say, s.voice, s.rate}, table, &error);
+  if (!clip) {
+    std::cerr << "facsrig render: --say: " << error << "\n";
+    return 1;
+  }
+  const std::uint64_t frames = frameCount(clip->utterance.duration() + s.tail, fps);
+  // The voice padded with silence to exactly the frames' length.
+  std::vector<std::int16_t> voice = clip->utterance.samples;
+  voice.resize(std::size_t(std::llround(double(frames) / fps * clip->utterance.sampleRate)), 0);
+
+  std::vector<std::unique_ptr<FrameSink>> sinks;
+  std::string wav = outDir.empty() ? video + ".speech.wav" : (fs::path(outDir) / "speech.wav").string();
+  const std::string silentVideo = video + ".silent.mp4";
+  if (!outDir.empty()) {
+    auto png = makePngDirectorySink(outDir, frames, &error);
+    if (!png) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+    sinks.push_back(std::move(png));
+  }
+  if (!video.empty()) {
+    std::signal(SIGPIPE, SIG_IGN);
+    auto v = makeFfmpegSink(silentVideo, renderer.options().width, renderer.options().height, fps, &error);
+    if (!v) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+    sinks.push_back(std::move(v));
+  }
+
+  AuController face(config);
+  face.setSupported(renderer.profile().supportedChannels());
+  if (!idle) face.idle().setAllEnabled(false);
+  face.apply(TargetRequest{expression, 1.0, false, kApiSource, std::nullopt});
+  for (int t = 0; t < config.tickHz; ++t) face.tick();  // settled at the expression
+  SpeechPlayer player;
+  player.start(clip, face);
+  const std::uint64_t first = face.tickCount() + 1;
+  FaceState state;
+  Image image;
+  for (std::uint64_t k = 0; k < frames; ++k) {
+    const std::uint64_t due = first + tickOfFrame(k, fps, config.tickHz);
+    while (face.tickCount() < due) {
+      player.apply(face);
+      face.tick();
+    }
+    face.snapshot(state);
+    if (!renderer.render(state, image, &error) || !writeFrame(sinks, image, &error)) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+  }
+  for (auto& sink : sinks)
+    if (!sink->finish(&error)) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
+  if (!writeWav(wav, voice, clip->utterance.sampleRate, &error)) {
+    std::cerr << "facsrig render: " << error << "\n";
+    return 1;
+  }
+  if (!video.empty()) {
+    const bool ok = muxVoice(silentVideo, wav, video, &error);
+    std::error_code ec;
+    fs::remove(silentVideo, ec);
+    if (outDir.empty()) fs::remove(wav, ec);
+    if (!ok) {
+      std::cerr << "facsrig render: " << video << ": " << error << "\n";
+      return 1;
+    }
+  }
+  logInfo("render: \"" + s.say.substr(0, 40) + "\": " + std::to_string(frames) + " frames at " + std::to_string(fps) +
+          " fps, " + std::to_string(clip->phonemeCount()) + " phonemes, " + std::to_string(clip->utterance.duration()) +
+          " s of voice" + (outDir.empty() ? "" : ", " + wav) + (video.empty() ? "" : ", " + video));
+  return 0;
+}
+
+}  // namespace facsrig
