@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "gltf_loader.hpp"
 #include "lip_gap.hpp"
@@ -43,7 +44,7 @@ struct Spoken {
   FaceState after;              // 1.5 s after the end
 };
 
-Spoken speak(const std::string& text, const std::vector<AuValue>& expression) {
+Spoken speak(const std::string& text, const std::vector<AuValue>& expression, int prerollTicks = 60) {
   Spoken s;
   std::string error;
   s.clip = makeClip({text, "en-us", 160}, head().table, &error);
@@ -56,7 +57,7 @@ Spoken speak(const std::string& text, const std::vector<AuValue>& expression) {
   c.idle().setAllEnabled(false);
   c.idle().setEnabled(IdleBehaviour::Blink, true);
   c.apply(TargetRequest{expression, 1.0, false, kApiSource, std::nullopt});
-  for (int i = 0; i < 60; ++i) c.tick();
+  for (int i = 0; i < prerollTicks; ++i) c.tick();
   SpeechPlayer player;
   player.start(s.clip, c);
   const std::uint64_t first = c.tickCount() + 1;
@@ -89,9 +90,6 @@ double nearest(const std::vector<double>& gap, double t, bool smallest) {
 }
 
 bool isBilabial(const std::string& ipa) { return ipa == "p" || ipa == "b" || ipa == "m"; }
-bool isOpenVowel(const std::string& ipa) {
-  return ipa.starts_with("ɑ") || ipa.starts_with("a") || ipa.starts_with("æ");
-}
 
 const char* kSentences[] = {
     "Bob bought a map.",
@@ -105,6 +103,7 @@ TEST(SpeechLips, CloseAtEveryBilabialAndOpenForOpenVowels) {
   FaceState neutral = AuController().snapshot();
   const double closedAt = g.gapMm(neutral) + kClosedMm;
   int bilabials = 0, vowels = 0;
+  double worstClosed = -1e9, leastOpen = 1e9;
   for (const char* text : kSentences) {
     const Spoken s = speak(text, {});
     ASSERT_TRUE(s.clip);
@@ -112,13 +111,21 @@ TEST(SpeechLips, CloseAtEveryBilabialAndOpenForOpenVowels) {
       const double mid = 0.5 * (p.start + p.end);
       if (isBilabial(p.ipa)) {
         ++bilabials;
+        worstClosed = std::max(worstClosed, nearest(s.gap, mid, true));
         EXPECT_LE(nearest(s.gap, mid, true), closedAt) << text << ": /" << p.ipa << "/ at " << mid << " s";
-      } else if (isOpenVowel(p.ipa) && p.end - p.start >= 0.06) {
-        ++vowels;
-        EXPECT_GE(nearest(s.gap, mid, false), kOpenMm) << text << ": /" << p.ipa << "/ at " << mid << " s";
       }
     }
+    // Open vowels: the "aa" viseme segments (a diphthong's open half too).
+    for (const VisemeSegment& v : s.clip->track.segments()) {
+      if (v.viseme != Viseme::aa || v.end - v.start < 0.05) continue;
+      ++vowels;
+      const double mid = 0.5 * (v.start + v.end);
+      leastOpen = std::min(leastOpen, nearest(s.gap, mid, false));
+      EXPECT_GE(nearest(s.gap, mid, false), kOpenMm) << text << ": /" << v.phoneme << "/ at " << mid << " s";
+    }
   }
+  std::cout << "neutral gap " << closedAt - kClosedMm << " mm; " << bilabials << " bilabials, widest " << worstClosed
+            << " mm; " << vowels << " open vowels, narrowest " << leastOpen << " mm\n";
   EXPECT_GE(bilabials, 20);
   EXPECT_GE(vowels, 6);
 }
@@ -130,7 +137,7 @@ TEST(SpeechLips, SmileStaysBlinksGoOnAndTheMouthReturnsToTheExpression) {
   double blink = 0.0;
   bool moved = false;
   for (const char* text : kSentences) {
-    const Spoken s = speak(text, smile);
+    const Spoken s = speak(text, smile, 300);  // idle blinks start about 6 s in
     ASSERT_TRUE(s.clip);
     for (const FaceState& f : s.face) {
       EXPECT_DOUBLE_EQ(f.current[au12], 3.0) << text;
