@@ -57,6 +57,24 @@ bool muxVoice(const std::string& silentVideo, const std::string& wav, const std:
                     error);
 }
 
+// The PNG directory and/or the silent video (muxed with the voice afterwards).
+bool makeSinks(const std::string& outDir, const std::string& silentVideo, std::uint64_t frames, double fps,
+               const render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<FrameSink>>& sinks,
+               std::string* error) {
+  if (!outDir.empty()) {
+    auto png = makePngDirectorySink(outDir, frames, error);
+    if (!png) return false;
+    sinks.push_back(std::move(png));
+  }
+  if (!silentVideo.empty()) {
+    std::signal(SIGPIPE, SIG_IGN);  // ffmpeg exiting early is an error message, not a crash
+    auto v = makeFfmpegSink(silentVideo, renderer.options().width, renderer.options().height, fps, error);
+    if (!v) return false;
+    sinks.push_back(std::move(v));
+  }
+  return true;
+}
+
 }  // namespace
 
 void SpeechRenderOptions::add(CLI::App& sub) {
@@ -87,24 +105,11 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& ex
   voice.resize(std::size_t(std::llround(double(frames) / fps * clip->utterance.sampleRate)), 0);
 
   std::vector<std::unique_ptr<FrameSink>> sinks;
-  std::string wav = outDir.empty() ? video + ".speech.wav" : (fs::path(outDir) / "speech.wav").string();
+  const std::string wav = outDir.empty() ? video + ".speech.wav" : (fs::path(outDir) / "speech.wav").string();
   const std::string silentVideo = video + ".silent.mp4";
-  if (!outDir.empty()) {
-    auto png = makePngDirectorySink(outDir, frames, &error);
-    if (!png) {
-      std::cerr << "facsrig render: " << error << "\n";
-      return 1;
-    }
-    sinks.push_back(std::move(png));
-  }
-  if (!video.empty()) {
-    std::signal(SIGPIPE, SIG_IGN);
-    auto v = makeFfmpegSink(silentVideo, renderer.options().width, renderer.options().height, fps, &error);
-    if (!v) {
-      std::cerr << "facsrig render: " << error << "\n";
-      return 1;
-    }
-    sinks.push_back(std::move(v));
+  if (!makeSinks(outDir, video.empty() ? "" : silentVideo, frames, fps, renderer, sinks, &error)) {
+    std::cerr << "facsrig render: " << error << "\n";
+    return 1;
   }
 
   AuController face(config);
