@@ -56,3 +56,5 @@ void BM_MouthTrackTick(benchmark::State& state) {
 BENCHMARK(BM_MouthTrackTick);
 
 }  // namespace
+
+BENCHMARK_MAIN();
