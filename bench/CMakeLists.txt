@@ -12,3 +12,11 @@ target_link_libraries(session_bench PRIVATE facsrig_session benchmark::benchmark
 # Offline rendering throughput of a timeline on OSMesa (the bundled head).
 add_executable(timeline_render_bench timeline_render_bench.cpp)
 target_link_libraries(timeline_render_bench PRIVATE facsrig_app benchmark::benchmark)
+
+# PNG encoding (libspng) per zlib level and filter, on one rendered frame,
+# and stb_image_write (the encoder before) for reference.
+if(NOT TARGET PkgConfig::STB)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
+add_executable(png_bench png_bench.cpp)
+target_link_libraries(png_bench PRIVATE facsrig_app benchmark::benchmark PkgConfig::STB)

@@ -1,7 +1,8 @@
 // `facsrig bench`: headless frame rate of a model, so facsrig can be compared
 // with other renderers on the same file. Every frame reads the pixels back;
 // "morph" changes every morph target's weight every frame, "static" keeps
-// them all at 0. One line per configuration.
+// them all at 0. One line per configuration; with --stages, a second,
+// profiled pass per configuration prints where a frame's time goes.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "au_list.hpp"
 #include "commands.hpp"
 #include "offscreen_renderer.hpp"
+#include "png_encoder.hpp"
 #include "render_setup.hpp"
 #include "run_options.hpp"
 
@@ -26,6 +28,7 @@ struct BenchSettings {
   std::vector<std::string> aa;
   int frames = 300;
   std::string camera = "front";
+  bool stages = false;
 };
 
 struct Result {
@@ -40,11 +43,15 @@ double cpuSeconds() {
   return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
-Result run(render::OffscreenRenderer& r, bool morph, int frames) {
+// With `timer`, every stage is timed (glFinish between them) and each frame
+// is PNG-encoded too, as `render --frames` does.
+Result run(render::OffscreenRenderer& r, bool morph, int frames, render::StageTimer* timer = nullptr) {
   render::ModelPose pose = render::restPose(r.model());
   Image image;
+  std::vector<std::uint8_t> png;
   // Warm-up frames: shader variants, framebuffer creation, caches.
   for (int f = 0; f < 5; ++f) r.renderPose(pose, image);
+  r.renderer().setStageTimer(timer);
   double blend = 0, upload = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpuSeconds();
@@ -57,9 +64,34 @@ Result run(render::OffscreenRenderer& r, bool morph, int frames) {
     r.renderPose(pose, image);
     blend += r.renderer().stats().blendMs;
     upload += r.renderer().stats().uploadMs;
+    if (timer) {
+      const auto e0 = std::chrono::steady_clock::now();
+      encodePng(image, png, nullptr);
+      timer->add(render::Stage::Encode, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - e0).count());
+      timer->endFrame();
+    }
   }
+  r.renderer().setStageTimer(nullptr);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {frames / s, blend / frames, upload / frames, (cpuSeconds() - c0) * 1000.0 / frames};
+}
+
+// The per-stage table of one configuration, static and morphing side by side.
+void printStages(render::OffscreenRenderer& r, int frames) {
+  const render::GlApi& gl = r.glApi();
+  render::StageTimer st(&gl), mo(&gl);
+  const Result a = run(r, false, frames, &st), b = run(r, true, frames, &mo);
+  std::printf("    %-16s %9s %9s\n", "stage (ms)", "static", "morph");
+  double ta = 0, tb = 0;
+  for (int i = 0; i < int(render::Stage::Count); ++i) {
+    const auto stage = render::Stage(i);
+    ta += st.meanMs(stage);
+    tb += mo.meanMs(stage);
+    std::printf("    %-16s %9.2f %9.2f\n", std::string(render::stageName(stage)).c_str(), st.meanMs(stage), mo.meanMs(stage));
+  }
+  std::printf("    %-16s %9.2f %9.2f   (profiled: %.1f / %.1f fps with glFinish per stage and PNG encoding)\n", "sum", ta,
+              tb, a.fps, b.fps);
+  std::fflush(stdout);
 }
 
 int runBench(BenchSettings& s) {
@@ -127,6 +159,7 @@ int runBench(BenchSettings& s) {
                     w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, mo.fps, mo.cpuMs,
                     mo.blendMs, mo.uploadMs, (st.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
+      if (s.stages) printStages(r, s.frames);
     }
   }
   return 0;
@@ -143,6 +176,7 @@ CommandEntry addBenchCommand(CLI::App& app) {
   sub->add_option("--aa", s->aa, "Antialiasing mode(s): none, fxaa, msaa (default: none and fxaa)");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
+  sub->add_flag("--stages", s->stages, "Also time each stage (blend, upload, draw groups, AA, readback, PNG encode)");
   return {sub, [s] { return runBench(*s); }};
 }
 

@@ -1,12 +1,17 @@
-# Pure-CPU imaging: RGBA8 images, a built-in bitmap font, PNG files via stb (libstb-dev
-# provides the stb implementation, so nothing here defines STB_*_IMPLEMENTATION).
+# Pure-CPU imaging: RGBA8 images, a built-in bitmap font, PNG files: libspng
+# encodes (fast), stb decodes (libstb-dev provides the stb implementation, so
+# nothing here defines STB_*_IMPLEMENTATION).
 if(NOT TARGET PkgConfig::STB)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
+if(NOT TARGET PkgConfig::SPNG)
+  pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 endif()
 
 add_library(facsrig_image STATIC
   bitmap_font.cpp
   image.cpp
+  png_encoder.cpp
 )
 target_include_directories(facsrig_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_image PRIVATE PkgConfig::STB)
+target_link_libraries(facsrig_image PRIVATE PkgConfig::STB PkgConfig::SPNG)

@@ -1,7 +1,8 @@
 #include "image.hpp"
 
+#include "png_encoder.hpp"
+
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -32,12 +33,6 @@ bool sizeIsConsistent(const Image& image) {
          image.rgba.size() == static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4u;
 }
 
-void appendBytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
-  out->insert(out->end(), bytes, bytes + size);
-}
-
 }  // namespace
 
 void fillRect(Image& image, int x, int y, int w, int h, Rgba8 color) {
@@ -64,10 +59,10 @@ bool writePng(const Image& image, const std::string& path, std::string* error) {
                            " with " + std::to_string(image.rgba.size()) + " bytes of pixels");
   if (image.width > std::numeric_limits<int>::max() / 4) return fail(error, prefix + "image is too wide");
   // Encode in memory first so a file is only created for a complete PNG, and file errors
-  // can be reported with errno (stb's own file writer only says "failed").
+  // can be reported with errno.
   std::vector<std::uint8_t> png;
-  if (stbi_write_png_to_func(appendBytes, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4) == 0)
-    return fail(error, prefix + "PNG encoding failed");
+  std::string why;
+  if (!encodePng(image, png, &why)) return fail(error, prefix + why);
   errno = 0;
   File file(std::fopen(path.c_str(), "wb"));
   if (!file) return fail(error, prefix + std::strerror(errno));

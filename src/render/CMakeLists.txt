@@ -11,6 +11,7 @@ add_library(facsrig_render STATIC
   camera.cpp
   pose_binding.cpp
   morph_blender.cpp
+  stage_timer.cpp
   renderer.cpp
   offscreen_renderer.cpp
 )

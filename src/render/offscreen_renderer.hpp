@@ -50,6 +50,7 @@ class OffscreenRenderer {
   const OffscreenOptions& options() const { return options_; }
   Renderer& renderer() { return *renderer_; }
   std::string glVersion() const { return context_->version(); }
+  const GlApi& glApi() const { return context_->gl(); }
 
  private:
   OffscreenRenderer(RigProfile profile) : profile_(std::move(profile)) {}

@@ -53,6 +53,12 @@ void classify(const model::Material* m, int& kind, float& occlusion) {
     kind = 0;
 }
 
+// The bench's draw group of a primitive in pass `pass` (see drawScene).
+Stage stageOf(int pass, int kind) {
+  if (pass >= 2 || kind == 5) return Stage::Layers;
+  return kind == 0 ? Stage::Skin : kind == 2 ? Stage::Eyes : kind == 4 ? Stage::Mouth : Stage::Other;
+}
+
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
@@ -292,6 +298,9 @@ void Renderer::setPose(const ModelPose& pose) {
     stats_.uploadMs += msSince(t1);
   }
   computeWorld();
+  timer_->add(Stage::Blend, stats_.blendMs);
+  timer_->add(Stage::Upload, stats_.uploadMs);
+  timer_->start();
 }
 
 void Renderer::computeWorld() {
@@ -430,6 +439,7 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
     return a.pass != b.pass ? a.pass < b.pass : a.depth < b.depth;
   });
 
+  timer_->mark(Stage::Setup);
   int current = -1;
   for (const Item& item : order) {
     if (item.primitive == primitives_.size()) {
@@ -443,6 +453,7 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
       gl_.BindVertexArray(emptyVao_);
       gl_.DrawArrays(GL_TRIANGLES, 0, 3);
       gl_.DepthMask(GL_TRUE);
+      timer_->mark(Stage::Backdrop);
       continue;
     }
     const GpuPrimitive& p = primitives_[item.primitive];
@@ -509,6 +520,7 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
       gl_.UniformMatrix3fv(L[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
       gl_.DrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
     }
+    timer_->mark(stageOf(item.pass, p.kind));
   }
   gl_.DepthMask(GL_TRUE);
   gl_.Disable(GL_BLEND);
@@ -584,6 +596,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       gl_.Disable(GL_SCISSOR_TEST);
       break;
   }
+  if (aa != Antialiasing::None) timer_->mark(Stage::Antialias);
   if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
     if (error) *error = "OpenGL error " + std::to_string(e) + " while drawing";
     return false;
@@ -635,6 +648,7 @@ void Renderer::readPixels(unsigned target, int w, int h, std::vector<std::uint8_
     std::memcpy(a, b, row);
     std::memcpy(b, tmp.data(), row);
   }
+  timer_->mark(Stage::Readback);
 }
 
 }  // namespace facsrig::render

@@ -18,6 +18,7 @@
 #include "model.hpp"
 #include "morph_blender.hpp"
 #include "pose_binding.hpp"
+#include "stage_timer.hpp"
 
 namespace facsrig::render {
 
@@ -41,6 +42,8 @@ class Renderer {
   // Morph weights and node transforms for the next draws.
   void setPose(const ModelPose& pose);
   const FrameStats& stats() const { return stats_; }
+  // Per-stage timing (bench --stages); null turns it off. Not owned.
+  void setStageTimer(StageTimer* timer) { timer_ = timer ? timer : &noTimer_; }
 
   // Draws the frame into framebuffer `target` (0: the window's) of w x h
   // pixels. False with a message when a framebuffer cannot be made.
@@ -104,6 +107,8 @@ class Renderer {
   Targets targets_;
   int loc_[2][40] = {};  // uniform locations of the opaque and masked surface programs (renderer.cpp)
   FrameStats stats_;
+  StageTimer noTimer_;
+  StageTimer* timer_ = &noTimer_;
 };
 
 }  // namespace facsrig::render

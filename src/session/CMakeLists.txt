@@ -14,7 +14,8 @@ add_library(facsrig_session STATIC
   activation_map.cpp
   activation_map_image.cpp
   frame_sink.cpp
+  png_directory_sink.cpp
   progress_bar.cpp
 )
 target_include_directories(facsrig_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_session PUBLIC facsrig_core facsrig_image)
+target_link_libraries(facsrig_session PUBLIC facsrig_core facsrig_image Threads::Threads)

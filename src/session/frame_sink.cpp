@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "png_directory_sink.hpp"
+
 namespace facsrig {
 
 namespace fs = std::filesystem;
@@ -20,20 +22,6 @@ std::string pngFrameName(std::uint64_t frame, std::uint64_t frameCount) {
 }
 
 namespace {
-
-class PngDirectorySink : public FrameSink {
- public:
-  PngDirectorySink(std::string dir, std::uint64_t count) : dir_(std::move(dir)), count_(count) {}
-  bool write(const Image& frame, std::string* error) override {
-    return writePng(frame, (fs::path(dir_) / pngFrameName(next_++, count_)).string(), error);
-  }
-  bool finish(std::string*) override { return true; }
-  std::string describe() const override { return dir_ + "/" + pngFrameName(0, count_) + " ..."; }
-
- private:
-  std::string dir_;
-  std::uint64_t count_, next_ = 0;
-};
 
 // The shell-quoted form of an argument.
 std::string quote(const std::string& s) {
