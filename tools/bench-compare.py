@@ -32,8 +32,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("variants", nargs="+", help="NAME=COMMAND (the facsrig binary, maybe behind env)")
-    args, extra = ap.parse_known_args()
-    extra = [a for a in extra if a != "--"]
+    argv = sys.argv[1:]
+    cut = argv.index("--") if "--" in argv else len(argv)
+    args, extra = ap.parse_args(argv[:cut]), argv[cut + 1:]
     variants = [v.split("=", 1) for v in args.variants]
     results = {name: {} for name, _ in variants}
     for i in range(args.runs):

@@ -28,6 +28,7 @@ const char* const kLocNames[kLocCount] = {
 static_assert(kLocCount <= 40);
 
 constexpr int kMaxWrinkles = 4;
+constexpr GLenum kPackInvertMesa = 0x8758;  // GL_PACK_INVERT_MESA
 
 std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -348,13 +349,10 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl_.GenRenderbuffers(1, &t.sceneDepth);
-    gl_.BindRenderbuffer(GL_RENDERBUFFER, t.sceneDepth);
-    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    // Colour only: the scene is drawn in the target, this holds the filter's input.
     gl_.GenFramebuffers(1, &t.sceneFbo);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, t.sceneFbo);
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.sceneColor, 0);
-    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.sceneDepth);
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer";
       return false;
@@ -568,21 +566,21 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
       break;
-    case Antialiasing::Fxaa:
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, targets_.sceneFbo);
+    case Antialiasing::Fxaa: {
+      // The backdrop is smooth: draw the frame straight into the target,
+      // copy only the character's part of the screen (its bounds with room
+      // for motion, plus the filter's one-pixel reach) and filter that part.
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
       drawScene(camera, w, h);
-      // The backdrop is smooth: copy the frame, then filter only the
-      // character's part of the screen (its bounds, with room for motion).
-      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.sceneFbo);
-      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-      gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
+      const int cx0 = std::max(x0 - 1, 0), cy0 = std::max(y0 - 1, 0), cx1 = std::min(x1 + 1, w), cy1 = std::min(y1 + 1, h);
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, targets_.sceneFbo);
+      gl_.BlitFramebuffer(cx0, cy0, cx1, cy1, cx0, cy0, cx1, cy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
       gl_.Viewport(0, 0, w, h);
-      {
-        const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
-        gl_.Enable(GL_SCISSOR_TEST);
-        gl_.Scissor(x0, y0, x1 - x0, y1 - y0);
-      }
+      gl_.Enable(GL_SCISSOR_TEST);
+      gl_.Scissor(x0, y0, x1 - x0, y1 - y0);
       gl_.Disable(GL_DEPTH_TEST);
       gl_.Disable(GL_CULL_FACE);
       gl_.UseProgram(fxaa_);
@@ -595,6 +593,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       gl_.BindVertexArray(0);
       gl_.Disable(GL_SCISSOR_TEST);
       break;
+    }
   }
   if (aa != Antialiasing::None) timer_->mark(Stage::Antialias);
   if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
@@ -637,8 +636,20 @@ void Renderer::readPixels(unsigned target, int w, int h, std::vector<std::uint8_
   rgba.resize(std::size_t(w) * std::size_t(h) * 4);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  // GL's first row is the bottom; images start at the top. Mesa can write
+  // the rows top first itself (GL_MESA_pack_invert), saving a second pass.
+  if (packInvert_ != 0) {
+    gl_.PixelStorei(kPackInvertMesa, 1);
+    gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    gl_.PixelStorei(kPackInvertMesa, 0);
+    if (packInvert_ == 1 || gl_.GetError() == GL_NO_ERROR) {
+      packInvert_ = 1;
+      timer_->mark(Stage::Readback);
+      return;
+    }
+    packInvert_ = 0;  // not supported here: flip by hand from now on
+  }
   gl_.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  // GL's first row is the bottom; images start at the top.
   const std::size_t row = std::size_t(w) * 4;
   std::vector<std::uint8_t> tmp(row);
   for (int y = 0; y < h / 2; ++y) {

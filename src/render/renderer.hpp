@@ -107,6 +107,7 @@ class Renderer {
   Targets targets_;
   int loc_[2][40] = {};  // uniform locations of the opaque and masked surface programs (renderer.cpp)
   FrameStats stats_;
+  int packInvert_ = -1;  // GL_MESA_pack_invert: -1 untried, 0 absent, 1 works
   StageTimer noTimer_;
   StageTimer* timer_ = &noTimer_;
 };

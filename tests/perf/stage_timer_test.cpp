@@ -24,7 +24,7 @@ std::unique_ptr<render::OffscreenRenderer> defaultHead(render::Antialiasing aa) 
   o.height = 240;
   o.antialiasing = aa;
   o.allowMissing = true;
-  auto r = render::OffscreenRenderer::create(std::get<model::Model>(std::move(m)), RigProfile{}, o);
+  auto r = render::OffscreenRenderer::create(std::get<model::Model>(std::move(m)), RigProfile::permissive(), o);
   if (auto* e = std::get_if<std::string>(&r)) throw std::runtime_error(*e);
   return std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(r));
 }
