@@ -46,7 +46,7 @@ void encode(benchmark::State& state) {
   std::vector<std::uint8_t> png;
   for (auto _ : state) {
     std::string error;
-    if (!encodePng(img, png, &error)) state.SkipWithError(error.c_str());
+    if (!encodePng(img, png, &error, s)) state.SkipWithError(error.c_str());
     benchmark::DoNotOptimize(png.data());
   }
   state.counters["bytes"] = double(png.size());
