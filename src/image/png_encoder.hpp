@@ -1,7 +1,7 @@
 // Fast PNG encoding with libspng (Debian's libspng-dev). The zlib level and
 // row filter were picked by measurement on facsrig frames (docs/rendering.md):
-// level 1 with the Up filter is ~6x faster than stb's level 8 Paeth-style
-// search and the files are about as large.
+// zlib level 1 with the Sub filter encodes a 512x512 frame ~5x faster than
+// stb_image_write did (7 vs 35 ms) into a file 5 % smaller.
 #pragma once
 
 #include <cstdint>
@@ -13,8 +13,8 @@
 namespace facsrig {
 
 struct PngSettings {
-  int level = 1;             // zlib level 0-9
-  int filter = 32;           // SPNG_FILTER_CHOICE_* bits (32: Up)
+  int level = 1;    // zlib level 0-9
+  int filter = 16;  // SPNG_FILTER_CHOICE_* bits (16: Sub)
 };
 
 // Encodes `image` (8-bit RGBA) into `png`. False with *error on failure.
