@@ -22,6 +22,7 @@ facsrig_test(image_tests image/image_test.cpp)
 target_link_libraries(image_tests PRIVATE facsrig_image)
 add_subdirectory(render)
 add_subdirectory(session)
+add_subdirectory(perf)
 add_subdirectory(input)
 add_subdirectory(devices)
 add_subdirectory(app)  # install, package, facsrig check, rough edges
