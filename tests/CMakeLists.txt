@@ -8,6 +8,7 @@ facsrig_test(core_tests
   core/api_test.cpp
   core/envelope_test.cpp
   core/source_registry_test.cpp
+  core/arkit_retarget_test.cpp
 )
 target_link_libraries(core_tests PRIVATE facsrig_core)
 

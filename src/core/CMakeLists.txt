@@ -14,6 +14,7 @@ add_library(facsrig_core STATIC
   api.cpp
   au_list.cpp
   source_registry.cpp
+  arkit_retarget.cpp
 )
 target_include_directories(facsrig_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_core PUBLIC nlohmann_json::nlohmann_json glm::glm)
