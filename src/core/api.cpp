@@ -110,22 +110,45 @@ std::optional<std::string> Api::handle(std::string_view datagram) {
     id = &*it;
   }
   try {
-    if (!cmd->is_string()) throw ApiError("/cmd: must be a string");
-    const auto& name = cmd->get_ref<const std::string&>();
-    auto c = commands_.find(name);
-    if (c == commands_.end()) throw ApiError("/cmd: unknown command \"" + clip(name, 32) + "\"");
-    for (const auto& [key, _] : msg.items()) {
-      if (key == "cmd" || key == "id") continue;
-      if (std::find(c->second.keys.begin(), c->second.keys.end(), key) == c->second.keys.end())
-        throw ApiError(jsonPath("", clip(key, 32)) + ": unknown key for \"" + name + "\"");
-    }
-    json body = c->second.handler(msg);
-    body["ok"] = true;
+    json body = run(msg);
     ++stats_.commandsOk;
     return reply(std::move(body), id);
   } catch (const ApiError& e) {
     ++stats_.commandsFailed;
     return reply({{"ok", false}, {"error", clip(e.what())}}, id);
+  }
+}
+
+json Api::run(const json& msg) {
+  const json& cmd = msg.at("cmd");
+  if (!cmd.is_string()) throw ApiError("/cmd: must be a string");
+  const auto& name = cmd.get_ref<const std::string&>();
+  auto c = commands_.find(name);
+  if (c == commands_.end()) throw ApiError("/cmd: unknown command \"" + clip(name, 32) + "\"");
+  for (const auto& [key, _] : msg.items()) {
+    if (key == "cmd" || key == "id") continue;
+    if (std::find(c->second.keys.begin(), c->second.keys.end(), key) == c->second.keys.end())
+      throw ApiError(jsonPath("", clip(key, 32)) + ": unknown key for \"" + name + "\"");
+  }
+  json body = c->second.handler(msg);
+  body["ok"] = true;
+  return body;
+}
+
+json Api::command(const json& request, SourceId source) {
+  struct Restore {
+    SourceId& s;
+    ~Restore() { s = kApiSource; }
+  } restore{source_};
+  source_ = source;
+  try {
+    if (!request.is_object() || !request.contains("cmd")) throw ApiError("/cmd: missing");
+    json body = run(request);
+    ++stats_.commandsOk;
+    return body;
+  } catch (const ApiError& e) {
+    ++stats_.commandsFailed;
+    return json{{"ok", false}, {"error", clip(e.what())}};
   }
 }
 
@@ -150,6 +173,7 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
 void Api::registerCoreCommands() {
   addCommand("set", {"aus", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
     TargetRequest r;
+    r.source = source_;
     if (!m.contains("aus")) throw ApiError("/aus: missing");
     r.values = parseAus(m["aus"], "/aus");
     if (m.contains("speed")) r.speed = parseSpeed(m["speed"], "/speed");
@@ -216,7 +240,7 @@ void Api::registerCoreCommands() {
   addCommand("reset", {"speed"}, [this](const json& m) {
     std::optional<double> speed;
     if (m.contains("speed")) speed = parseSpeed(m["speed"], "/speed");
-    controller_.reset(speed);
+    controller_.reset(speed, source_);
     return json{{"tick", controller_.tickCount()}};
   });
 

@@ -52,6 +52,11 @@ class Api {
   // Handles one datagram; returns the reply to send, if any (never more than kMaxReply bytes).
   std::optional<std::string> handle(std::string_view datagram);
 
+  // Runs one extended command already parsed (the OSC address space enters
+  // here), as `source`: the same keys, checks and handlers as a datagram.
+  // Returns the reply object ({"ok":false,"error":...} when refused).
+  nlohmann::json command(const nlohmann::json& request, SourceId source);
+
   const ApiStats& stats() const { return stats_; }
   AuController& controller() { return controller_; }
 
@@ -71,12 +76,14 @@ class Api {
     Handler handler;
   };
   std::optional<std::string> handleLegacy(const nlohmann::json& msg);
+  nlohmann::json run(const nlohmann::json& msg);  // throws ApiError
   std::string reply(nlohmann::json body, const nlohmann::json* id);
   void registerCoreCommands();
 
   AuController& controller_;
   std::map<std::string, Command, std::less<>> commands_;
   ApiStats stats_;
+  SourceId source_ = kApiSource;  // who the running command writes as
   LogLimiter legacyLog_;
 };
 

@@ -100,7 +100,8 @@ bool UdpServer::open(const Endpoint& at, std::string* error) {
 std::size_t UdpServer::poll(const Handler& handler, std::size_t budget) {
   std::size_t handled = 0;
   while (fd_ >= 0 && handled < budget) {
-    sockaddr_storage from{};
+    sockaddr_storage& from = from_;
+    from = {};
     socklen_t fromLen = sizeof from;
     // One byte more than the API accepts, so oversize datagrams are detected
     // (MSG_TRUNC returns the real length).
@@ -124,6 +125,18 @@ std::size_t UdpServer::poll(const Handler& handler, std::size_t budget) {
     }
   }
   return handled;
+}
+
+std::string UdpServer::peer() const {
+  char host[INET6_ADDRSTRLEN] = "?";
+  if (from_.ss_family == AF_INET6) {
+    const auto* a = reinterpret_cast<const sockaddr_in6*>(&from_);
+    inet_ntop(AF_INET6, &a->sin6_addr, host, sizeof host);
+    return "[" + std::string(host) + "]:" + std::to_string(ntohs(a->sin6_port));
+  }
+  const auto* a = reinterpret_cast<const sockaddr_in*>(&from_);
+  inet_ntop(AF_INET, &a->sin_addr, host, sizeof host);
+  return std::string(host) + ":" + std::to_string(ntohs(a->sin_port));
 }
 
 bool UdpServer::wait(int timeoutMs) const {

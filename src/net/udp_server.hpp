@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,6 +43,10 @@ class UdpServer {
   // Waits up to timeoutMs for a datagram to arrive (for idle loops).
   bool wait(int timeoutMs) const;
 
+  // "HOST:PORT" of the datagram being handled (inside the handler), so
+  // streams can name their sources by sender ("osc:127.0.0.1:9000").
+  std::string peer() const;
+
   std::uint64_t received() const { return received_; }
   std::uint64_t truncated() const { return truncated_; }
   std::uint64_t replyDrops() const { return replyDrops_; }
@@ -50,6 +56,7 @@ class UdpServer {
   std::uint16_t port_ = 0;
   std::uint64_t received_ = 0, truncated_ = 0, replyDrops_ = 0;
   std::string buffer_;
+  sockaddr_storage from_{};
 };
 
 }  // namespace facsrig
