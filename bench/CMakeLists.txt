@@ -12,3 +12,9 @@ target_link_libraries(session_bench PRIVATE facsrig_session benchmark::benchmark
 # Offline rendering throughput of a timeline on OSMesa (the bundled head).
 add_executable(timeline_render_bench timeline_render_bench.cpp)
 target_link_libraries(timeline_render_bench PRIVATE facsrig_app benchmark::benchmark)
+
+# Stream inputs and outputs (OSC, VMC, Live Link) over loopback: latency,
+# messages/s, the ARKit solve, output rates.
+add_executable(streams_bench streams_bench.cpp)
+target_link_libraries(streams_bench PRIVATE facsrig_plugin_osc facsrig_plugin_vmc facsrig_plugin_livelink benchmark::benchmark)
+target_include_directories(streams_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${PROJECT_SOURCE_DIR}/plugins/streams)

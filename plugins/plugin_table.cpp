@@ -4,7 +4,10 @@
 #include "plugin.hpp"
 
 #include "devices/device_plugin.hpp"
+#include "livelink/livelink_plugin.hpp"
+#include "osc/osc_plugin.hpp"
 #include "record/record_plugin.hpp"
+#include "vmc/vmc_plugin.hpp"
 
 namespace facsrig {
 
@@ -12,6 +15,9 @@ std::vector<std::unique_ptr<Plugin>> makePlugins() {
   std::vector<std::unique_ptr<Plugin>> list;
   list.push_back(makeRecordPlugin());  // first, so it sees every change
   list.push_back(makeDevicePlugin());
+  list.push_back(makeOscPlugin());
+  list.push_back(makeVmcPlugin());
+  list.push_back(makeLiveLinkPlugin());
   return list;
 }
 

@@ -1,0 +1,171 @@
+#include "osc_plugin.hpp"
+
+#include <cmath>
+
+#include "au_catalog.hpp"
+#include "intensity.hpp"
+#include "osc_address_space.hpp"
+#include "presets.hpp"
+#include "rig_runtime.hpp"
+#include "stream_endpoint.hpp"
+#include "stream_sources.hpp"
+#include "udp_sender.hpp"
+
+namespace facsrig {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kPacketsPerTick = 256;  // bounded work per tick; the rest waits in the socket
+constexpr double kChangeThreshold = 5e-4;     // OSC out: smaller moves are not sent
+
+// The API applies one command at a time; a bundle must apply whole, so every
+// command in it is checked here with the API's own parsers first.
+std::string precheck(const json& cmd, const AuController& c) {
+  try {
+    const std::string& name = cmd["cmd"].get_ref<const std::string&>();
+    if (name == "set") {
+      TargetRequest r;
+      r.values = Api::parseAus(cmd["aus"], "/aus");
+      if (cmd.contains("speed")) r.speed = Api::parseSpeed(cmd["speed"], "/speed");
+      return c.check(r);
+    }
+    if (name == "preset") {
+      if (!findPreset(cmd["name"].get<std::string>())) return "/name: unknown preset \"" + cmd["name"].get<std::string>() + "\"";
+      if (cmd.contains("intensity")) {
+        auto v = parseIntensity(cmd["intensity"]);
+        if (auto* e = std::get_if<std::string>(&v)) return "/intensity: " + *e;
+      }
+      if (cmd.contains("speed")) Api::parseSpeed(cmd["speed"], "/speed");
+    }
+    if (name == "reset" && cmd.contains("speed")) Api::parseSpeed(cmd["speed"], "/speed");
+    if (name == "idle") {
+      for (const auto& [key, _] : cmd.items()) {
+        bool known = key == "cmd" || key == "all";
+        for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) known |= key == idleBehaviourName(IdleBehaviour(b));
+        if (!known) return "/" + key + ": unknown idle behaviour (blink, mouth, eyelids, neck, all)";
+      }
+    }
+  } catch (const ApiError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+class OscPlugin : public Plugin {
+ public:
+  void addOptions(CLI::App& app) override {
+    app.add_option("--osc", in_, "Take OSC commands (/facsrig/au/AU12 f, ...) on HOST:PORT (loopback unless a host is given)")
+        ->type_name("HOST:PORT");
+    app.add_option("--osc-out", out_, "Send changed AU values as OSC (/facsrig/au/AU12L f), one bundle per tick, to HOST:PORT")
+        ->type_name("HOST:PORT");
+  }
+
+  bool attach(RigRuntime& rig, std::string* error) override {
+    rig_ = &rig;
+    if (!in_.empty() && !attachInput(rig, error)) return false;
+    if (!out_.empty() && !attachOutput(rig, error)) return false;
+    return true;
+  }
+
+  void detach() override {
+    if (!in_.empty())
+      logInfo("osc: " + std::to_string(packets_) + " packets, " + std::to_string(applied_) + " commands applied, " +
+              std::to_string(bad_.total()) + " refused");
+    if (!out_.empty())
+      logInfo("osc-out: " + std::to_string(sender_.sent()) + " bundles sent, " + std::to_string(sender_.dropped()) + " dropped");
+  }
+
+ private:
+  bool attachInput(RigRuntime& rig, std::string* error) {
+    auto at = parseStreamEndpoint("--osc", in_, error);
+    if (!at) return false;
+    std::string why;
+    if (!server_.open(*at, &why)) {
+      *error = "--osc " + in_ + ": " + why;
+      return false;
+    }
+    sources_ = std::make_unique<StreamSources>(rig, "osc");
+    rig.addTickHook([this](AuController& c) {
+      server_.poll([&](std::string_view packet) { return onPacket(packet, c); }, kPacketsPerTick);
+      sources_->releaseSilent(c);
+    });
+    rig.setStatus("osc", "in " + at->host + ":" + std::to_string(server_.port()));
+    return true;
+  }
+
+  bool attachOutput(RigRuntime& rig, std::string* error) {
+    auto to = parseStreamEndpoint("--osc-out", out_, error);
+    if (!to) return false;
+    std::string why;
+    if (!sender_.open(*to, &why)) {
+      *error = "--osc-out " + out_ + ": " + why;
+      return false;
+    }
+    sent_.assign(channelCount(), NAN);
+    rig.addFrameObserver([this](const FaceState& f) { sendChanges(f); });
+    rig.setStatus("osc-out", to->host + ":" + std::to_string(to->port));
+    return true;
+  }
+
+  std::optional<std::string> onPacket(std::string_view packet, AuController& c) {
+    ++packets_;
+    const std::string peer = server_.peer();
+    std::string why;
+    if (!decodeOsc(packet, messages_, &why)) {
+      bad_.count(peer, why);
+      return std::nullopt;
+    }
+    std::vector<json> commands;
+    for (const OscMessage& m : messages_) {
+      auto cmd = oscToCommand(m, &why);
+      if (cmd) why = precheck(*cmd, c);
+      if (!cmd || !why.empty()) {
+        bad_.count(peer, (cmd ? m.path + ": " : std::string()) + why + (messages_.size() > 1 ? " (whole bundle refused)" : ""));
+        return std::nullopt;
+      }
+      commands.push_back(std::move(*cmd));
+    }
+    const auto source = sources_->heard(peer);
+    if (!source) {
+      bad_.count(peer, "too many senders");
+      return std::nullopt;
+    }
+    std::vector<OscMessage> replies;
+    for (const json& cmd : commands) {
+      const json reply = rig_->api().command(cmd, *source);
+      if (!reply.value("ok", false)) bad_.count(peer, reply.value("error", std::string("refused")));
+      else ++applied_;
+      if (cmd["cmd"] == "get") replies = oscReply(reply);
+    }
+    if (replies.empty()) return std::nullopt;
+    return encodeOscBundle(replies);
+  }
+
+  void sendChanges(const FaceState& f) {
+    std::vector<OscMessage> changed;
+    for (ChannelId c = 0; c < f.output.size() && c < sent_.size(); ++c) {
+      const double v = f.output[c];
+      if (!std::isnan(sent_[c]) && std::abs(v - sent_[c]) < kChangeThreshold) continue;
+      sent_[c] = v;
+      changed.push_back({"/facsrig/au/" + channel(c).name, {oscFloat(v)}});
+    }
+    if (!changed.empty()) sender_.send(encodeOscBundle(changed));
+  }
+
+  std::string in_, out_;
+  RigRuntime* rig_ = nullptr;
+  UdpServer server_;
+  UdpSender sender_;
+  std::unique_ptr<StreamSources> sources_;
+  BadPackets bad_{"osc"};
+  std::vector<OscMessage> messages_;
+  std::vector<double> sent_;
+  std::uint64_t packets_ = 0, applied_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Plugin> makeOscPlugin() { return std::make_unique<OscPlugin>(); }
+
+}  // namespace facsrig

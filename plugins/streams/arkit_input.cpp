@@ -1,0 +1,37 @@
+#include "arkit_input.hpp"
+
+#include <algorithm>
+
+#include "assets.hpp"
+
+namespace facsrig {
+
+bool ArkitInput::load(std::string* error) {
+  auto p = RigProfile::load(assetPath("profiles/arkit.json"));
+  if (auto* e = std::get_if<std::string>(&p)) {
+    *error = *e;
+    return false;
+  }
+  profile_ = std::make_unique<RigProfile>(std::get<RigProfile>(std::move(p)));
+  retarget_ = std::make_unique<ArkitRetarget>(*profile_);
+  return true;
+}
+
+TargetRequest ArkitInput::request(const std::vector<double>& weights, const std::vector<AuValue>& extra,
+                                  SourceId source, const AuController& c) const {
+  retarget_->solve(weights, scratch_);
+  std::vector<bool> touched(scratch_.size(), false);
+  for (const AuValue& v : extra) {
+    scratch_[v.channel] = std::max(scratch_[v.channel], std::clamp(v.value, 0.0, 5.0));
+    touched[v.channel] = true;
+  }
+  TargetRequest r;
+  r.merge = true;
+  r.speed = 1.0;
+  r.source = source;
+  for (ChannelId ch = 0; ch < scratch_.size(); ++ch)
+    if (c.supported(ch) && (retarget_->drives(ch) || touched[ch])) r.values.push_back({ch, scratch_[ch]});
+  return r;
+}
+
+}  // namespace facsrig

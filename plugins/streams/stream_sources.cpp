@@ -1,0 +1,40 @@
+#include "stream_sources.hpp"
+
+#include <algorithm>
+
+#include "rig_runtime.hpp"
+
+namespace facsrig {
+
+std::optional<SourceId> StreamSources::heard(const std::string& peer, Clock::time_point now) {
+  for (Sender& s : senders_)
+    if (s.peer == peer) {
+      s.last = now;
+      return s.id;
+    }
+  if (senders_.size() >= kMaxSenders) {
+    ++refused_;
+    return std::nullopt;
+  }
+  const SourceId id = rig_.registerSource(prefix_ + ":" + peer);
+  senders_.push_back({peer, id, now});
+  logInfo(prefix_ + ": " + peer + " started sending");
+  return id;
+}
+
+void StreamSources::releaseSilent(AuController& c, Clock::time_point now) {
+  auto silent = [&](const Sender& s) { return now - s.last >= kSilence; };
+  for (const Sender& s : senders_)
+    if (silent(s)) {
+      c.release(s.id);
+      logInfo(prefix_ + ": " + s.peer + " fell silent; its AUs are released");
+    }
+  senders_.erase(std::remove_if(senders_.begin(), senders_.end(), silent), senders_.end());
+}
+
+void BadPackets::count(const std::string& peer, const std::string& why) {
+  if (log_.allow())
+    logWarn(stream_ + ": refused a packet from " + peer + " (" + std::to_string(log_.count()) + " so far): " + why);
+}
+
+}  // namespace facsrig

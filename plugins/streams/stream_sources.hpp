@@ -1,0 +1,61 @@
+// Who is talking on a stream: each sender is a named source ("osc:" + peer)
+// with owner tracking like a device; a sender silent for kSilence releases
+// its channels smoothly. The number of senders is bounded. Malformed packets
+// are counted and logged rate-limited (BadPackets).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "au_controller.hpp"
+#include "log.hpp"
+
+namespace facsrig {
+
+class RigRuntime;
+
+class StreamSources {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr auto kSilence = std::chrono::seconds(1);
+  static constexpr std::size_t kMaxSenders = 64;
+
+  // `prefix` is the protocol: "osc", "vmc", "livelink".
+  StreamSources(RigRuntime& rig, std::string prefix) : rig_(rig), prefix_(std::move(prefix)) {}
+
+  // The source for a sender, marked as heard now; nothing when kMaxSenders
+  // others are already active (the packet is dropped).
+  std::optional<SourceId> heard(const std::string& peer, Clock::time_point now = Clock::now());
+  // Releases the channels of senders silent for kSilence (call every tick).
+  void releaseSilent(AuController& c, Clock::time_point now = Clock::now());
+  std::size_t active() const { return senders_.size(); }
+  std::uint64_t refused() const { return refused_; }
+
+ private:
+  struct Sender {
+    std::string peer;
+    SourceId id;
+    Clock::time_point last;
+  };
+  RigRuntime& rig_;
+  std::string prefix_;
+  std::vector<Sender> senders_;
+  std::uint64_t refused_ = 0;
+};
+
+// Counts packets refused whole and logs the first few, then every 1000th.
+class BadPackets {
+ public:
+  explicit BadPackets(std::string stream) : stream_(std::move(stream)) {}
+  void count(const std::string& peer, const std::string& why);
+  std::uint64_t total() const { return log_.count(); }
+
+ private:
+  std::string stream_;
+  LogLimiter log_;
+};
+
+}  // namespace facsrig

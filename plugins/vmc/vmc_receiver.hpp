@@ -1,0 +1,46 @@
+// The VMC receiver's state machine, transport-free: messages from one
+// sender in, one TargetRequest per /VMC/Ext/Blend/Apply (and per head bone)
+// out. A packet is checked whole before any of it is taken.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arkit_input.hpp"
+#include "osc_codec.hpp"
+
+namespace facsrig {
+
+class VmcReceiver {
+ public:
+  static constexpr std::size_t kMaxPendingNames = 256;  // per frame
+
+  explicit VmcReceiver(const ArkitInput& arkit) : arkit_(arkit), weights_(arkit.targetCount(), 0.0) {}
+
+  // Checks a packet's messages; the reason when one is malformed (wrong
+  // argument types for a VMC address). Unknown addresses are ignored.
+  static std::string check(const std::vector<OscMessage>& messages);
+
+  // Takes checked messages; returns the head requests to apply now. A
+  // /VMC/Ext/Blend/Apply completes a frame: only the latest complete frame
+  // is solved, once per tick (frame()), so a flood costs one solve a tick.
+  std::vector<TargetRequest> take(const std::vector<OscMessage>& messages, SourceId source, const AuController& c);
+  // The latest completed frame as AUs, once; nothing if none completed since.
+  std::optional<TargetRequest> frame(const AuController& c);
+
+  std::uint64_t unknownNames() const { return unknownNames_; }
+  std::uint64_t frames() const { return frames_; }
+
+ private:
+  const ArkitInput& arkit_;
+  std::vector<double> weights_;   // this frame's ARKit weights, per profile target
+  std::vector<AuValue> presets_;  // this frame's VRM preset AUs
+  std::size_t pending_ = 0;
+  std::vector<double> readyWeights_;  // the latest completed frame
+  std::vector<AuValue> readyPresets_;
+  std::optional<SourceId> readySource_;
+  std::uint64_t unknownNames_ = 0, frames_ = 0;
+};
+
+}  // namespace facsrig
