@@ -41,8 +41,10 @@ const std::map<std::string, std::vector<AuValue>, std::less<>>& byName() {
     std::map<std::string, std::vector<AuValue>, std::less<>> m;
     for (const Entry& e : entries()) {
       std::vector<AuValue> values;
-      for (auto [key, level] : e.aus)
-        for (ChannelId c : *resolveAuKey(key)) values.push_back({c, level});
+      for (auto [key, level] : e.aus) {
+        const std::vector<ChannelId> ids = resolveAuKey(key).value();
+        for (ChannelId c : ids) values.push_back({c, level});
+      }
       for (std::string_view n : e.names) m[std::string(n)] = values;
     }
     return m;

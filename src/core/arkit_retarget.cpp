@@ -109,8 +109,11 @@ ArkitRetarget::ArkitRetarget(const RigProfile& profile) : profile_(profile), tar
         break;
       }
     }
+  tied_.assign(channelCount(), false);
   for (std::size_t k = 0; k < candidates.size(); ++k)
     if (!dropped[k]) {
+      if (candidates[k].channels.size() > 1)
+        for (ChannelId c : candidates[k].channels) tied_[c] = true;
       unknowns_.push_back(std::move(candidates[k]));
       curveTables_.push_back(std::move(tables[k]));
     }
@@ -137,32 +140,24 @@ std::optional<std::size_t> ArkitRetarget::target(std::string_view name) const {
   return std::nullopt;
 }
 
-// Projected coordinate descent on 1/2 f'Gf - rhs'f + lambda * norm'f over the
-// box 0 <= f <= upper; `only` restricts the moving coordinates.
-void ArkitRetarget::coordinateDescent(std::vector<double>& f, const std::vector<double>& rhs, double lambda,
-                                      const std::vector<bool>* only) const {
+// Projected coordinate descent on 1/2 f'Gf - rhs'f over the box
+// 0 <= f <= upper, moving only the coordinates in `support`; keeps `grad`
+// (= Gf - rhs) current for every coordinate.
+void ArkitRetarget::coordinateDescent(std::vector<double>& f, std::vector<double>& grad,
+                                      const std::vector<std::size_t>& support) const {
   const std::size_t n = unknowns_.size();
-  std::vector<double> grad(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    double g = -rhs[a];
-    for (std::size_t b = 0; b < n; ++b) g += gram_[a * n + b] * f[b];
-    grad[a] = g;
-  }
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     double moved = 0.0;
-    for (std::size_t a = 0; a < n; ++a) {
-      if (only && !(*only)[a]) continue;
+    for (std::size_t a : support) {
       const double h = gram_[a * n + a];
-      if (h <= 0.0) continue;
-      const double penalty = lambda * unknowns_[a].norm / std::max(unknowns_[a].upper, 1e-9);
-      const double next = std::clamp(f[a] - (grad[a] + penalty) / h, 0.0, unknowns_[a].upper);
+      const double next = std::clamp(f[a] - grad[a] / h, 0.0, unknowns_[a].upper);
       const double d = next - f[a];
       if (d == 0.0) continue;
       f[a] = next;
       for (std::size_t b = 0; b < n; ++b) grad[b] += d * gram_[b * n + a];
       moved = std::max(moved, std::abs(d));
     }
-    if (moved < 1e-9) break;
+    if (moved < 1e-10) break;
   }
 }
 
@@ -192,10 +187,32 @@ void ArkitRetarget::solve(const std::vector<double>& weights, std::vector<double
   for (std::size_t a = 0; a < n; ++a)
     for (auto [t, w] : unknowns_[a].column)
       if (t < weights.size() && std::isfinite(weights[t])) rhs[a] += w * std::clamp(weights[t], 0.0, 1.0);
-  coordinateDescent(f, rhs, kLambda, nullptr);
-  std::vector<bool> support(n);
-  for (std::size_t a = 0; a < n; ++a) support[a] = f[a] > 0.0;
-  coordinateDescent(f, rhs, 0.0, &support);  // debias: no shrinkage on what stayed
+  // Non-negative orthogonal matching pursuit: add the unknown whose shapes
+  // best match what is left unexplained (correlation over column length),
+  // re-solve the bounded least squares on the chosen ones, repeat. A pattern
+  // one AU explains exactly is taken by that AU, not by a sum of others.
+  std::vector<double> grad(n);
+  for (std::size_t a = 0; a < n; ++a) grad[a] = -rhs[a];
+  double yy = 0;
+  for (double w : weights) yy += std::isfinite(w) ? std::clamp(w, 0.0, 1.0) * std::clamp(w, 0.0, 1.0) : 0.0;
+  std::vector<std::size_t> support;
+  std::vector<bool> chosen(n, false);
+  for (std::size_t step = 0; step < kMaxSupport; ++step) {
+    std::size_t best = n;
+    double bestScore = kMinCorrelation;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (chosen[a] || gram_[a * n + a] <= 0.0) continue;
+      const double score = -grad[a] / std::sqrt(gram_[a * n + a]);
+      if (score > bestScore) best = a, bestScore = score;
+    }
+    if (best == n) break;
+    chosen[best] = true;
+    support.push_back(best);
+    coordinateDescent(f, grad, support);
+    double residual = yy;  // |y - A f|^2 = y'y - 2 rhs'f + f'Gf = y'y + f'(grad - rhs)
+    for (std::size_t a = 0; a < n; ++a) residual += f[a] * (grad[a] - rhs[a]);
+    if (residual < kResidual) break;
+  }
   intensities.assign(channelCount(), 0.0);
   for (std::size_t a = 0; a < n; ++a) {
     const double i = std::clamp(intensityFor(a, f[a]), 0.0, kMaxIntensity);

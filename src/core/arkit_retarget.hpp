@@ -4,11 +4,11 @@
 //
 // The profile is linear per channel: weight_t = sum_c a_tc * f_c(i_c). The
 // solve is a bounded least squares in factor space (0 <= f_c <= f_c(5)),
-// min |A f - y|^2 + lambda * sum |a_c| f_c, by projected coordinate descent,
-// then a debiasing pass without the penalty on the channels that stayed
-// non-zero. The small norm-weighted L1 term picks the one AU that explains a
-// pattern over a sum of others (AU23 over AU24 + AU28, AU45 over AU43L +
-// AU43R). Channels whose column is a multiple of another's cannot be told
+// min |A f - y|^2, by non-negative orthogonal matching pursuit: the unknown
+// whose shapes best match the unexplained rest joins, the bounded problem is
+// re-solved on the joined ones by projected coordinate descent, until the
+// rest is explained. So the one AU that explains a pattern wins over a sum
+// of others (AU23 over AU24 + AU28, AU45 over AU43L + AU43R). Channels whose column is a multiple of another's cannot be told
 // apart from ARKit weights: they are left out (aliases(); AU46L -> AU43L),
 // and the left and right halves of an AU that drive the same shapes (AU1 ->
 // browInnerUp) are one unknown applied to both.
@@ -49,10 +49,17 @@ class ArkitRetarget {
   // Channels the profile drives shapes with (solved or aliased): a stream
   // of ARKit weights owns these.
   bool drives(ChannelId c) const { return c < driven_.size() && driven_[c]; }
+  // True for one half of an AU whose halves drive the same shapes (AU1L):
+  // solved as one unknown, so AU1L alone comes back as AU1 at half.
+  bool tied(ChannelId c) const { return c < tied_.size() && tied_[c]; }
   std::size_t unknowns() const { return unknowns_.size(); }
 
-  static constexpr int kMaxSweeps = 400;
-  static constexpr double kLambda = 0.004;  // L1 weight, in weight units
+  // Bounded work per frame: at most kMaxSupport unknowns join, each
+  // re-solve at most kMaxSweeps passes.
+  static constexpr std::size_t kMaxSupport = 24;
+  static constexpr int kMaxSweeps = 200;
+  static constexpr double kMinCorrelation = 1e-7;  // weights this small are noise
+  static constexpr double kResidual = 1e-10;        // explained: stop
 
  private:
   struct Unknown {
@@ -61,8 +68,8 @@ class ArkitRetarget {
     double upper = 1.0;                              // f(5)
     double norm = 1.0;
   };
-  void coordinateDescent(std::vector<double>& f, const std::vector<double>& rhs, double lambda,
-                         const std::vector<bool>* only) const;
+  void coordinateDescent(std::vector<double>& f, std::vector<double>& grad,
+                         const std::vector<std::size_t>& support) const;
   double intensityFor(std::size_t unknown, double factor) const;
 
   const RigProfile& profile_;
@@ -72,7 +79,7 @@ class ArkitRetarget {
   std::vector<std::vector<double>> curveTables_;  // per unknown: factor at i = 5k/100
   std::vector<double> gram_;            // unknowns x unknowns, row-major
   std::vector<Alias> aliases_;
-  std::vector<bool> driven_;
+  std::vector<bool> driven_, tied_;
 };
 
 // "eyeBlink_L" -> "eyeblinkleft": the spelling-independent key of an ARKit name.

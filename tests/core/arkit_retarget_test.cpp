@@ -47,6 +47,8 @@ TEST(ArkitRetarget, EverySingleAuRoundTripsWithinATenth) {
       if (!profile.supports(ids.front()) || !profile.mapping(ids.front())->targets.size()) continue;
       bool alias = false;
       for (ChannelId c : ids) alias |= aliased.count(c) > 0;
+      // One half of AU1 (both halves drive browInnerUp) comes back as AU1 at half.
+      alias |= ids.size() == 1 && retarget.tied(ids[0]);
       // Both eyes closed (AU43 on both sides) is the blink AU45's pattern.
       if (alias || key == "AU43") {
         ++skipped;
@@ -62,7 +64,7 @@ TEST(ArkitRetarget, EverySingleAuRoundTripsWithinATenth) {
     }
   }
   EXPECT_GE(checked, 5 * 40);
-  EXPECT_LE(skipped, 14);
+  EXPECT_LE(skipped, 16);
   std::printf("round trip: %d AU/intensity pairs within 0.1, %d AU keys aliased, %zu unknowns\n", checked, skipped,
               retarget.unknowns());
 }
@@ -94,8 +96,10 @@ TEST(ArkitRetarget, ExpressionsOfSeveralAusRoundTrip) {
   };
   for (const auto& face : faces) {
     std::vector<double> in(channelCount(), 0.0);
-    for (auto [key, v] : face)
-      for (ChannelId c : *resolveAuKey(key)) in[c] = v;
+    for (auto [key, v] : face) {
+      const std::vector<ChannelId> ids = *resolveAuKey(key);
+      for (ChannelId c : ids) in[c] = v;
+    }
     const auto out = retarget.solve(weightsOf(profile, in));
     EXPECT_LE(worstError(in, out), 0.1) << face.front().first;
   }
