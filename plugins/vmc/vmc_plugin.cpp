@@ -91,6 +91,7 @@ class VmcPlugin : public Plugin {
       return false;
     }
     for (const std::string& n : arkit_.profile().targetNames()) names_.push_back(perfectSyncName(n));
+    tickHz_ = rig.controllerForSetup().config().tickHz;
     rig.addFrameObserver([this](const FaceState& f) { sendFace(f); });
     rig.setStatus("vmc-out", to->host + ":" + std::to_string(to->port));
     return true;
@@ -100,7 +101,7 @@ class VmcPlugin : public Plugin {
     arkit_.profile().evaluate(f, pose_);
     bundle_.clear();
     bundle_.push_back({"/VMC/Ext/OK", {oscInt(1)}});
-    bundle_.push_back({"/VMC/Ext/T", {oscFloat(double(f.tick) / 60.0)}});
+    bundle_.push_back({"/VMC/Ext/T", {oscFloat(double(f.tick) / tickHz_)}});
     for (std::size_t t = 0; t < names_.size(); ++t)
       bundle_.push_back({"/VMC/Ext/Blend/Val", {oscString(names_[t]), oscFloat(pose_.weights[t])}});
     bundle_.push_back({"/VMC/Ext/Blend/Apply", {}});
@@ -122,6 +123,7 @@ class VmcPlugin : public Plugin {
   std::vector<std::string> names_;
   RigPose pose_;
   std::uint64_t packets_ = 0;
+  int tickHz_ = 60;
 };
 
 }  // namespace

@@ -39,6 +39,7 @@ TEST(ArkitRetarget, EverySingleAuRoundTripsWithinATenth) {
   std::set<ChannelId> aliased;
   for (const auto& a : retarget.aliases()) aliased.insert(a.channel);
   int checked = 0, skipped = 0;
+  double worst = 0;
   for (const AuInfo& au : auCatalog()) {
     std::vector<std::string> keys = {"AU" + std::to_string(au.code)};
     if (au.lateral) keys.push_back(keys[0] + "L"), keys.push_back(keys[0] + "R");
@@ -58,15 +59,17 @@ TEST(ArkitRetarget, EverySingleAuRoundTripsWithinATenth) {
         std::vector<double> in(channelCount(), 0.0);
         for (ChannelId c : ids) in[c] = level;
         const auto out = retarget.solve(weightsOf(profile, in));
-        EXPECT_LE(worstError(in, out), 0.1) << key << " at " << level;
+        const double error = worstError(in, out);
+        EXPECT_LE(error, 0.1) << key << " at " << level;
+        worst = std::max(worst, error);
         ++checked;
       }
     }
   }
   EXPECT_GE(checked, 5 * 40);
   EXPECT_LE(skipped, 16);
-  std::printf("round trip: %d AU/intensity pairs within 0.1, %d AU keys aliased, %zu unknowns\n", checked, skipped,
-              retarget.unknowns());
+  std::printf("round trip: %d AU/intensity pairs within 0.1 (worst %.2g), %d AU keys aliased, %zu unknowns\n", checked,
+              worst, skipped, retarget.unknowns());
 }
 
 TEST(ArkitRetarget, AliasesComeBackAsTheirStrongerTwin) {
