@@ -22,7 +22,7 @@ struct PlaySettings {
   double confidence = 0.8;
   double openfaceSpeed = 1.0;
   bool hold = false;
-  RigSession session{"facsrig play"};
+  RigSession session{"facsrig play", makePlugins()};
   LiveFrontEnd window;
 };
 
@@ -32,7 +32,8 @@ std::optional<Timeline> loadInput(const PlaySettings& s) {
   o.minConfidence = s.confidence;
   o.speed = s.openfaceSpeed;
   const bool openface = !s.openface.empty();
-  auto loaded = loadPerformance(openface ? s.openface : s.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o);
+  auto loaded = loadPerformance(openface ? s.openface : s.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o,
+                                "facsrig play");
   if (auto* err = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig play: " << *err << "\n";
     return std::nullopt;
