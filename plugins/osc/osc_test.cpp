@@ -125,8 +125,9 @@ TEST_F(OscRig, OscOutSendsChangedAusToOscdump) {
   start({"--osc-out", "127.0.0.1:" + std::to_string(dumpPort)});
   // Keep the value moving so a bundle goes out after oscdump is listening.
   rig->post([](AuController& c) { c.apply(TargetRequest{{{*channelByName("AU12L"), 5.0}}, 0.01, true, kApiSource, std::nullopt}); });
-  ASSERT_TRUE(dump.waitFor("/facsrig/au/AU12L f")) << dump.output();
-  EXPECT_EQ(dump.output().find("/facsrig/au/AU12R f"), std::string::npos) << "unchanged values are not resent";
+  ASSERT_TRUE(dump.waitForCount("/facsrig/au/AU12L f", 3)) << dump.output();
+  // The first bundle has every channel; after it, only what changed.
+  EXPECT_LE(dump.count("/facsrig/au/AU12R f"), 1u) << dump.output();
 }
 
 TEST(OscAddressSpace, MirrorsTheJsonCommands) {

@@ -82,6 +82,17 @@ class Child {
     }
     return output_.find(text) != std::string::npos;
   }
+  // Reads until `text` has been seen `n` times.
+  bool waitForCount(const std::string& text, std::size_t n, int timeoutMs = 10000) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+    while (count(text) < n && std::chrono::steady_clock::now() < end) readSome(20);
+    return count(text) >= n;
+  }
+  std::size_t count(const std::string& text) const {
+    std::size_t n = 0;
+    for (auto at = output_.find(text); at != std::string::npos; at = output_.find(text, at + 1)) ++n;
+    return n;
+  }
   const std::string& output() const { return output_; }
   // Waits for the child to exit by itself (reading its output); its status.
   int finish(int timeoutMs = 20000) {
@@ -132,7 +143,8 @@ inline std::string runPython(const std::string& script) {
   if (fd < 0) return "mkstemp failed";
   (void)!write(fd, script.data(), script.size());
   close(fd);
-  Child py({"python3", path});
+  // Debian's interpreter: python3-liblo is built for it (a pyenv python3 on PATH lacks it).
+  Child py({"/usr/bin/python3", path});
   const int status = py.finish();
   unlink(path);
   return py.output() + (status == 0 ? "" : "\n(python3 exit status " + std::to_string(status) + ")");

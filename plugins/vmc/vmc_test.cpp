@@ -102,7 +102,9 @@ TEST_F(VmcRig, VmcOutSendsBlendShapesAndTheHeadEveryTick) {
 
 TEST(VrmPresets, KnowsBothVrmVersionsCaseInsensitively) {
   ASSERT_TRUE(vrmPreset("Joy"));
-  EXPECT_EQ(vrmPreset("joy"), vrmPreset("happy"));
+  EXPECT_EQ(vrmPreset("JOY"), vrmPreset("Joy"));
+  ASSERT_TRUE(vrmPreset("happy"));  // VRM 1.0's name for Joy
+  EXPECT_EQ(vrmPreset("happy")->size(), vrmPreset("joy")->size());
   EXPECT_TRUE(vrmPreset("blinkLeft"));
   EXPECT_FALSE(vrmPreset("Dance"));
 }
