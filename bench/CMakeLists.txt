@@ -24,3 +24,9 @@ if(NOT TARGET PkgConfig::STB)
 endif()
 add_executable(png_bench png_bench.cpp)
 target_link_libraries(png_bench PRIVATE facsrig_app benchmark::benchmark PkgConfig::STB)
+
+# Stream inputs and outputs (OSC, VMC, Live Link) over loopback: latency,
+# messages/s, the ARKit solve, output rates.
+add_executable(streams_bench streams_bench.cpp)
+target_link_libraries(streams_bench PRIVATE facsrig_plugin_osc facsrig_plugin_vmc facsrig_plugin_livelink benchmark::benchmark)
+target_include_directories(streams_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${PROJECT_SOURCE_DIR}/plugins/streams)

@@ -4,8 +4,11 @@
 #include "plugin.hpp"
 
 #include "devices/device_plugin.hpp"
+#include "livelink/livelink_plugin.hpp"
+#include "osc/osc_plugin.hpp"
 #include "record/record_plugin.hpp"
 #include "speech/speech_plugin.hpp"
+#include "vmc/vmc_plugin.hpp"
 
 namespace facsrig {
 
@@ -14,6 +17,9 @@ std::vector<std::unique_ptr<Plugin>> makePlugins() {
   list.push_back(makeRecordPlugin());  // first, so it sees every change
   list.push_back(makeDevicePlugin());
   list.push_back(makeSpeechPlugin());
+  list.push_back(makeOscPlugin());
+  list.push_back(makeVmcPlugin());
+  list.push_back(makeLiveLinkPlugin());
   return list;
 }
 
