@@ -1,4 +1,4 @@
-# facegen: the generator of assets/face (see docs/face.md). Not needed to run facsrig.
+# facegen: the generator of assets/face from ICT-FaceKit (see docs/face.md). Not needed to run facsrig.
 # Builds inside facsrig or on its own (tools/facegen/generate.sh does the latter).
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   cmake_minimum_required(VERSION 3.25)
@@ -13,8 +13,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
 endif()
 pkg_check_modules(FACEGEN_STB REQUIRED IMPORTED_TARGET stb)
 
-add_library(facegen_lib STATIC
-  mh_data.cpp head.cpp rig.cpp texture.cpp glb.cpp profile.cpp)
+add_library(facegen_lib STATIC obj.cpp ict.cpp targets.cpp bake.cpp glb.cpp profile.cpp)
 target_include_directories(facegen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facegen_lib PUBLIC nlohmann_json::nlohmann_json glm::glm PRIVATE PkgConfig::FACEGEN_STB)
 

@@ -79,6 +79,24 @@ int GlbBuilder::addSparseVec3(std::size_t count, const std::vector<unsigned>& id
   return static_cast<int>(j_["accessors"].size()) - 1;
 }
 
+int GlbBuilder::addSparseVec3(std::size_t count, int indexView, std::size_t n, const std::vector<glm::vec3>& val,
+                              bool minmax) {
+  json a = {{"componentType", 5126}, {"count", count}, {"type", "VEC3"}};
+  if (minmax) {
+    std::vector<glm::vec3> all = val;
+    if (n < count) all.push_back(glm::vec3(0.0f));
+    a.update(minMax3(all));
+  }
+  if (n > 0) {
+    int vv = addView(val.data(), val.size() * sizeof(glm::vec3));
+    a["sparse"] = {{"count", n},
+                   {"indices", {{"bufferView", indexView}, {"componentType", 5125}}},
+                   {"values", {{"bufferView", vv}}}};
+  }
+  j_["accessors"].push_back(a);
+  return static_cast<int>(j_["accessors"].size()) - 1;
+}
+
 int GlbBuilder::addPng(const std::vector<unsigned char>& png) {
   int view = addView(png.data(), png.size());
   if (!j_.contains("images")) j_["images"] = json::array();

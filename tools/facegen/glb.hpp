@@ -22,6 +22,9 @@ class GlbBuilder {
   // Sparse VEC3 accessor of `count` elements; only (index, value) pairs stored.
   int addSparseVec3(std::size_t count, const std::vector<unsigned>& idx,
                     const std::vector<glm::vec3>& val, bool minmax);
+  // The same, with the indices already in bufferView `indexView` (uint32),
+  // so POSITION and NORMAL deltas of one target share them.
+  int addSparseVec3(std::size_t count, int indexView, std::size_t n, const std::vector<glm::vec3>& val, bool minmax);
   int addPng(const std::vector<unsigned char>& png);  // returns image index
   std::vector<unsigned char> finish() const;
 
