@@ -7,6 +7,7 @@ endif()
 add_library(facsrig_model STATIC
   model.cpp
   gltf_loader.cpp
+  identity.cpp
 )
 target_include_directories(facsrig_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
+target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF PkgConfig::STB)

@@ -49,6 +49,18 @@ Bounds Model::restBounds() const {
   return b;
 }
 
+Bounds Model::framingBounds() const {
+  const int f = findNode("frame");
+  if (f < 0 || nodes[std::size_t(f)].mesh >= 0) return restBounds();
+  const glm::mat4 w = restWorldMatrices()[std::size_t(f)];
+  Bounds b;
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 c((k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f);
+    b.add(glm::vec3(w * glm::vec4(c, 1.0f)));
+  }
+  return b;
+}
+
 std::size_t Model::vertexCount() const {
   std::size_t n = 0;
   for (const Mesh& m : meshes)

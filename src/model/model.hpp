@@ -110,6 +110,11 @@ struct Model {
   std::vector<glm::mat4> restWorldMatrices() const;
   // Bounds of all mesh vertices in the rest pose, world space.
   Bounds restBounds() const;
+  // What cameras frame: the box of an empty node named "frame" (translation
+  // = centre, scale = half extent, world space) when the model has one - the
+  // default head uses it to centre the face with head and neck in view -
+  // else restBounds().
+  Bounds framingBounds() const;
   std::size_t vertexCount() const;
   std::size_t triangleCount() const;
   int findNode(const std::string& name) const;  // -1 when absent

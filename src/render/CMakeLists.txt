@@ -13,6 +13,7 @@ add_library(facsrig_render STATIC
   morph_blender.cpp
   renderer.cpp
   offscreen_renderer.cpp
+  appearance.cpp
 )
 target_include_directories(facsrig_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_image glm::glm

@@ -76,7 +76,7 @@ bool OffscreenRenderer::resize(int width, int height, std::string* error) {
 
 void OffscreenRenderer::setCamera(CameraView view) {
   options_.camera = view;
-  camera_ = frameBounds(model_->restBounds(), view, float(options_.width) / float(options_.height));
+  camera_ = frameBounds(model_->framingBounds(), view, float(options_.width) / float(options_.height));
 }
 
 bool OffscreenRenderer::render(const FaceState& state, Image& out, std::string* error) {

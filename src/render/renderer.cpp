@@ -36,18 +36,22 @@ std::string lower(std::string s) {
 bool has(const std::string& s, const char* w) { return s.find(w) != std::string::npos; }
 
 // Shading kind from the material name: glTF has no notion of skin or eyes,
-// so facsrig reads the names (default head: skin, lips, brows, eye, cornea,
-// teeth, tongue, mouth_cavity, lashes); anything else is shaded generically.
+// so facsrig reads the names (default head: skin, lips, skin_head, sclera,
+// iris, lacrimal_fluid, eye_blend, eye_occlusion, eye_socket, teeth, gums,
+// tongue, mouth_cavity, eyelashes); anything else is shaded generically.
 void classify(const model::Material* m, int& kind, float& occlusion) {
   kind = 1;
   occlusion = 1.0f;
   if (!m) return;
   const std::string n = lower(m->name);
   if (has(n, "cornea")) kind = 3;
+  else if (has(n, "occlusion") || has(n, "eye_blend") || has(n, "lacrimal")) kind = 6;
   else if (has(n, "lash") || has(n, "hair") || has(n, "beard")) kind = 5;
-  else if (has(n, "teeth") || has(n, "tooth")) kind = 4, occlusion = 0.7f;
-  else if (has(n, "tongue")) kind = 4, occlusion = 0.55f;
-  else if (has(n, "cavity") || has(n, "mouth") || has(n, "gum")) kind = 4, occlusion = 0.4f;
+  else if (has(n, "teeth") || has(n, "tooth")) kind = 4, occlusion = 0.75f;
+  else if (has(n, "tongue")) kind = 4, occlusion = 0.4f;
+  else if (has(n, "socket") && has(n, "eye")) kind = 4, occlusion = 0.6f;
+  else if (has(n, "gum")) kind = 4, occlusion = 0.45f;
+  else if (has(n, "cavity") || has(n, "mouth")) kind = 4, occlusion = 0.4f;
   else if (has(n, "eye") || has(n, "iris") || has(n, "sclera") || has(n, "pupil")) kind = 2;
   else if (has(n, "skin") || has(n, "lip") || has(n, "brow") || has(n, "face") || has(n, "head") || has(n, "body"))
     kind = 0;
@@ -267,6 +271,23 @@ Renderer::~Renderer() {
   if (t.msaaFbo) gl_.DeleteFramebuffers(1, &t.msaaFbo);
   if (t.msaaColor) gl_.DeleteRenderbuffers(1, &t.msaaColor);
   if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
+}
+
+void Renderer::restChanged() {
+  std::size_t si = 0;
+  for (std::size_t mi = 0; mi < model_.meshes.size(); ++mi)
+    for (const auto& st : model_.meshes[mi].streams) {
+      GpuStream& g = streams_[si++];
+      g.blender = std::make_unique<MorphBlender>(st);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(st.positions.size() * sizeof(glm::vec3)), st.positions.data());
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(st.normals.size() * sizeof(glm::vec3)), st.normals.data());
+    }
+  bounds_ = model_.restBounds();
+  const ModelPose pose = pose_;
+  pose_ = restPose(model_);
+  setPose(pose);  // the new blenders start at rest: blend the current pose again
 }
 
 void Renderer::setPose(const ModelPose& pose) {

@@ -38,6 +38,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // The model's rest positions/normals changed (a new identity): re-upload
+  // them and restart blending from them. Costs one upload, not per frame.
+  void restChanged();
+
   // Morph weights and node transforms for the next draws.
   void setPose(const ModelPose& pose);
   const FrameStats& stats() const { return stats_; }

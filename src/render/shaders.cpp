@@ -24,7 +24,8 @@ void main() {
 }
 )";
 
-// Kinds: 0 skin, 1 generic, 2 eye, 3 cornea, 4 mouth interior, 5 hair.
+// Kinds: 0 skin, 1 generic, 2 eye, 3 cornea / tear film, 4 mouth interior, 5 hair,
+// 6 unlit shadow overlay (eye occlusion and blend: colour and alpha as given).
 // Lighting is in linear space with three lights (key, fill, rim) and a sky /
 // ground ambient; skin uses per-channel wrap diffuse (red light travels
 // further under the skin) and a Schlick-weighted Blinn-Phong lobe.
@@ -125,6 +126,10 @@ void main() {
   vec3 ambient = mix(uGround, uSky, n.y * 0.5 + 0.5);
   vec3 color;
   float alpha = base.a;
+  if (uKind == 6) {
+    fragColor = base;
+    return;
+  }
   if (uKind == 3) {
     // Cornea: clear, only reflections; alpha follows the Fresnel term.
     vec3 refl = mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5);
