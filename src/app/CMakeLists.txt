@@ -3,6 +3,7 @@
 add_library(facsrig_app STATIC
   assets.cpp
   run_options.cpp
+  appearance_options.cpp
   rig_runtime.cpp
   cmd_run.cpp
   run_extensions.cpp

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "au_list.hpp"
+#include "appearance_options.hpp"
 #include "commands.hpp"
 #include "log.hpp"
 #include "offscreen_renderer.hpp"
@@ -19,6 +20,7 @@ namespace {
 
 struct RenderSettings {
   EngineOptions engine;
+  AppearanceOptions appearance;
   std::string aus;
   std::string out;
   std::string size = "1024x1024";
@@ -86,6 +88,11 @@ int runRender(RenderSettings& s) {
     return 1;
   }
   auto& character = std::get<LoadedCharacter>(loaded);
+  render::AppearanceRuntime appearance;
+  if (auto e = s.appearance.apply(character.model, s.model, appearance)) {
+    std::cerr << "facsrig render: " << *e << "\n";
+    return 1;
+  }
   const auto& aus = std::get<std::vector<AuValue>>(values);
   for (const AuValue& v : aus)
     if (!character.profile.supports(v.channel)) {
@@ -180,6 +187,7 @@ CommandEntry addRenderCommand(CLI::App& app) {
   auto s = std::make_shared<RenderSettings>();
   CLI::App* sub = app.add_subcommand("render", "Render an expression headless to a PNG (or a PNG sequence)");
   s->engine.add(*sub);
+  s->appearance.add(*sub);
   sub->add_option("--aus", s->aus, "AU intensities, e.g. AU1=3,AU2=3,AU5=3,AU26=3 (0-5 or A-E; AU12L for one side)");
   sub->add_option("--out", s->out, "Output PNG file; with --frames, a directory for frame_00000.png, ...");
   sub->add_option("--size", s->size, "Image size WIDTHxHEIGHT")->capture_default_str();

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "appearance_options.hpp"
 #include "commands.hpp"
 #include "gltf_loader.hpp"
 #include "live_window.hpp"
@@ -21,6 +22,7 @@ namespace {
 
 struct RunSettings {
   EngineOptions engine;
+  AppearanceOptions appearance;
   std::string listen = "127.0.0.1:5000";
   bool noIdle = false;
   bool headless = false;
@@ -76,6 +78,7 @@ int runRig(RunSettings& s) {
   // The window, when a display is there and it is wanted; it runs on this
   // (the main) thread while the simulation ticks on its own.
   std::optional<model::Model> character;
+  render::AppearanceRuntime appearance;  // identity, skin and eyes; switched live through the API
   if (!s.headless && (render::displayAvailable() || std::getenv("SDL_VIDEODRIVER"))) {
     const std::string path = s.model.empty() ? defaultModelPath() : s.model;
     auto m = model::loadModel(path);
@@ -87,6 +90,11 @@ int runRig(RunSettings& s) {
       logInfo("no bundled head at " + path + "; running headless");
     } else {
       character = std::move(std::get<model::Model>(m));
+      if (auto e = s.appearance.apply(*character, s.model, appearance)) {
+        std::cerr << "facsrig: " << *e << "\n";
+        return 1;
+      }
+      addAppearanceCommands(rig.api(), appearance);
       const render::PoseBinding binding(*character, rig.profile());
       if (!binding.problems().empty()) {
         for (const auto& p : binding.problems()) std::cerr << "facsrig: " << p << "\n";
@@ -97,7 +105,7 @@ int runRig(RunSettings& s) {
   rig.start();
   bool windowed = false;
   if (character) {
-    WindowSettings ws{&*character, s.aa, s.duration, s.screenshot, s.overlay};
+    WindowSettings ws{&*character, s.aa, s.duration, s.screenshot, s.overlay, &appearance};
     if (runLiveWindow(rig, ws, signals, &error)) windowed = true;
     else logWarn(error + "; running headless");
   }
@@ -125,6 +133,7 @@ int runRig(RunSettings& s) {
 CommandRunner addRunCommand(CLI::App& app) {
   auto s = std::make_shared<RunSettings>();
   s->engine.add(app);
+  s->appearance.add(app);
   app.add_option("--listen", s->listen, "UDP address for the JSON API (HOST:PORT); non-loopback is logged")
       ->capture_default_str();
   app.add_flag("--no-idle", s->noIdle, "Start with idle motion (blinks, mouth, eyelids, neck) off");

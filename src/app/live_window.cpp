@@ -51,7 +51,7 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
   const render::PoseBinding binding(*s.model, rig.profile());
   logInfo("window: " + window->version() + "; H shows the overlay, F11 fullscreen, Esc quits");
 
-  const model::Bounds bounds = s.model->restBounds();
+  const model::Bounds bounds = s.model->framingBounds();
   RigPose rigPose;
   render::ModelPose pose = render::restPose(*s.model);
   bool overlay = s.overlay;
@@ -77,6 +77,8 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
     const FaceState state = rig.latest();
     rig.profile().evaluate(state, rigPose);
     binding.apply(rigPose, pose);
+    // A new identity is baked here, between frames, never in the tick loop.
+    if (s.appearance && s.appearance->update(*s.model)) renderer->restChanged();
     renderer->setPose(pose);
     int w = 0, h = 0;
     window->drawableSize(w, h);

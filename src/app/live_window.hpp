@@ -6,6 +6,7 @@
 #include <csignal>
 #include <string>
 
+#include "appearance.hpp"
 #include "model.hpp"
 
 namespace facsrig {
@@ -18,6 +19,7 @@ struct WindowSettings {
   double duration = 0.0;          // s; 0 = until closed or interrupted
   std::string screenshot;         // PNG of the last frame, written on exit
   bool overlay = false;
+  render::AppearanceRuntime* appearance = nullptr;  // live identity / skin / eye changes
 };
 
 // Runs until Esc, the window's close button, a signal in `signals` or the
