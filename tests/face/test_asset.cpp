@@ -1,557 +1,380 @@
-// Tests on the committed asset: assets/face/face.glb and profile.json.
+// Tests on the committed asset (assets/face/): the glTF opens as plain glTF
+// 2.0, the profile drives every AU of the catalog, and each AU at 5 moves
+// ICT's 68 landmark vertices the way FACS describes - on the generic face and
+// on 20 drawn identities.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <set>
-#include <sstream>
-#include <string>
 #include <tiny_gltf.h>
-#include <unordered_map>
-#include <vector>
 
-#include <glm/glm.hpp>
-#include <nlohmann/json.hpp>
+#include "au_catalog.hpp"
+#include "gltf_loader.hpp"
+#include "identity.hpp"
+#include "morph_blender.hpp"
+#include "pose_binding.hpp"
+#include "rig_profile.hpp"
+
+using namespace facsrig;
 
 namespace {
 
-struct Face {
-  tinygltf::Model m;
-  std::vector<std::string> targets;
-  std::vector<glm::vec3> pos;  // head mesh, node-local metres
-  std::map<std::string, std::vector<unsigned>> prim;  // material name -> triangle indices
-  std::vector<std::string> nodeNames;
+const std::string kDir = FACE_ASSET_DIR;
 
-  glm::vec3 nodeT(const std::string& n) const {
-    for (const auto& nd : m.nodes)
-      if (nd.name == n && nd.translation.size() == 3)
-        return glm::vec3(float(nd.translation[0]), float(nd.translation[1]), float(nd.translation[2]));
-    return glm::vec3(0.0f);
-  }
-  std::vector<glm::vec3> readVec3(int acc) const {
-    const auto& a = m.accessors[acc];
-    std::vector<glm::vec3> out(a.count, glm::vec3(0.0f));
-    if (a.bufferView >= 0) {
-      const auto& bv = m.bufferViews[a.bufferView];
-      std::memcpy(out.data(), m.buffers[bv.buffer].data.data() + bv.byteOffset + a.byteOffset, a.count * 12);
-    }
-    if (a.sparse.isSparse) {
-      const auto& iv = m.bufferViews[a.sparse.indices.bufferView];
-      const auto& vv = m.bufferViews[a.sparse.values.bufferView];
-      const unsigned char* ip = m.buffers[iv.buffer].data.data() + iv.byteOffset + a.sparse.indices.byteOffset;
-      const unsigned char* vp = m.buffers[vv.buffer].data.data() + vv.byteOffset + a.sparse.values.byteOffset;
-      for (int i = 0; i < a.sparse.count; ++i) {
-        unsigned idx = 0;
-        if (a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) std::memcpy(&idx, ip + 4 * i, 4);
-        else { unsigned short s; std::memcpy(&s, ip + 2 * i, 2); idx = s; }
-        std::memcpy(&out[idx], vp + 12 * i, 12);
-      }
-    }
-    return out;
-  }
-  std::vector<unsigned> readIndices(int acc) const {
-    const auto& a = m.accessors[acc];
-    const auto& bv = m.bufferViews[a.bufferView];
-    std::vector<unsigned> out(a.count);
-    const unsigned char* p = m.buffers[bv.buffer].data.data() + bv.byteOffset + a.byteOffset;
-    for (std::size_t i = 0; i < a.count; ++i) {
-      if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) std::memcpy(&out[i], p + 4 * i, 4);
-      else { unsigned short s; std::memcpy(&s, p + 2 * i, 2); out[i] = s; }
-    }
-    return out;
-  }
-  int targetIndex(const std::string& n) const {
-    auto it = std::find(targets.begin(), targets.end(), n);
-    return it == targets.end() ? -1 : static_cast<int>(it - targets.begin());
-  }
-  std::vector<glm::vec3> delta(const std::string& n, const char* attr = "POSITION") const {
-    int t = targetIndex(n);
-    if (t < 0) return {};
-    return readVec3(m.meshes[0].primitives[0].targets[t].at(attr));
-  }
-  std::vector<glm::vec3> posed(const std::map<std::string, float>& w) const {
-    std::vector<glm::vec3> p = pos;
-    for (auto& [n, x] : w) {
-      auto d = delta(n);
-      for (std::size_t i = 0; i < p.size(); ++i) p[i] += x * d[i];
-    }
+// ICT's landmark vertex indices (its README), Multi-PIE 68-point order.
+const int kLandmarks[68] = {
+    1225, 1888, 1052, 367,  1719, 1722, 2199, 1447, 966,  3661, 4390, 3927, 3924, 2608, 3272, 4088, 3443,
+    268,  493,  1914, 2044, 1401, 3615, 4240, 4114, 2734, 2509, 978,  4527, 4942, 4857, 1140, 2075, 1147,
+    4269, 3360, 1507, 1542, 1537, 1528, 1518, 1511, 3742, 3751, 3756, 3721, 3725, 3732, 5708, 5695, 2081,
+    0,    4275, 6200, 6213, 6346, 6461, 5518, 5957, 5841, 5702, 5711, 5533, 6216, 6207, 6470, 5517, 5966};
+// Multi-PIE mirror twins (the point on the other side of the face).
+int mirrorOf(int i) {
+  static const std::map<int, int> pairs = [] {
+    std::map<int, int> p;
+    auto add = [&](int a, int b) { p[a] = b, p[b] = a; };
+    for (int k = 0; k < 8; ++k) add(k, 16 - k);
+    for (int k = 0; k < 5; ++k) add(17 + k, 26 - k);
+    add(31, 35), add(32, 34), add(36, 45), add(37, 44), add(38, 43), add(39, 42), add(40, 47), add(41, 46);
+    add(48, 54), add(49, 53), add(50, 52), add(55, 59), add(56, 58), add(60, 64), add(61, 63), add(65, 67);
     return p;
-  }
-  std::set<unsigned> verts(const std::string& material) const {
-    std::set<unsigned> s;
-    auto it = prim.find(material);
-    if (it != prim.end()) s.insert(it->second.begin(), it->second.end());
-    return s;
-  }
+  }();
+  auto it = pairs.find(i);
+  return it == pairs.end() ? i : it->second;
+}
+
+struct Asset {
+  model::Model model;
+  RigProfile profile = RigProfile::permissive();
+  model::IdentityModes modes;
+  std::vector<std::uint32_t> landmark;  // render vertex of each landmark
+  std::vector<std::uint32_t> sclera[2];  // render vertices of the left (+x) / right eyeball shell (sclera + cornea)
+  std::vector<std::uint32_t> iris[2];
+  std::vector<std::uint32_t> scleraOnly[2];  // without the cornea's bulge
 };
 
-const Face& face() {
-  static Face* f = [] {
-    auto* x = new Face;
-    tinygltf::TinyGLTF loader;
-    std::string err, warn;
-    const std::string path = std::string(FACE_ASSET_DIR) + "/face.glb";
-    if (!loader.LoadBinaryFromFile(&x->m, &err, &warn, path)) {
-      ADD_FAILURE() << path << ": " << err;
-      return x;
-    }
-    EXPECT_EQ(warn, "") << path;
-    const auto& mesh = x->m.meshes.at(0);
-    const auto& tn = mesh.extras.Get("targetNames");
-    for (std::size_t i = 0; i < tn.ArrayLen(); ++i) x->targets.push_back(tn.Get(static_cast<int>(i)).Get<std::string>());
-    x->pos = x->readVec3(mesh.primitives.at(0).attributes.at("POSITION"));
-    for (const auto& p : mesh.primitives) x->prim[x->m.materials.at(p.material).name] = x->readIndices(p.indices);
-    for (const auto& n : x->m.nodes) x->nodeNames.push_back(n.name);
-    return x;
+const Asset& asset() {
+  static Asset* a = [] {
+    auto* s = new Asset;
+    auto m = model::loadModel(kDir + "/face.glb");
+    if (auto* e = std::get_if<std::string>(&m)) throw std::runtime_error(*e);
+    s->model = std::get<model::Model>(std::move(m));
+    auto p = RigProfile::load(kDir + "/profile.json");
+    if (auto* e = std::get_if<std::string>(&p)) throw std::runtime_error(*e);
+    s->profile = std::get<RigProfile>(std::move(p));
+    auto id = model::loadIdentityModes(kDir + "/identity.bin");
+    if (auto* e = std::get_if<std::string>(&id)) throw std::runtime_error(*e);
+    s->modes = std::get<model::IdentityModes>(std::move(id));
+    std::map<std::uint32_t, std::uint32_t> first;
+    for (std::uint32_t i = 0; i < s->modes.topo.size(); ++i) first.try_emplace(s->modes.topo[i], i);
+    for (int v : kLandmarks) s->landmark.push_back(first.at(std::uint32_t(v)));
+    const auto& mesh = s->model.meshes[0];
+    for (const auto& prim : mesh.primitives)
+      if (prim.material >= 0 && (s->model.materials[std::size_t(prim.material)].name == "sclera" ||
+                                 s->model.materials[std::size_t(prim.material)].name == "cornea"))
+        for (std::uint32_t v : prim.indices) {
+          s->sclera[mesh.streams[0].positions[v].x >= 0 ? 0 : 1].push_back(v);
+          if (s->model.materials[std::size_t(prim.material)].name == "sclera")
+            s->scleraOnly[mesh.streams[0].positions[v].x >= 0 ? 0 : 1].push_back(v);
+        }
+      else if (prim.material >= 0 && s->model.materials[std::size_t(prim.material)].name == "iris")
+        for (std::uint32_t v : prim.indices) s->iris[mesh.streams[0].positions[v].x >= 0 ? 0 : 1].push_back(v);
+    return s;
   }();
-  return *f;
+  return *a;
 }
 
-const int kLateral[] = {1, 2, 4, 5, 6, 7, 9, 10, 11, 12, 13, 14, 15, 16, 20, 38, 41, 42, 43, 44, 46};
-const int kMidline[] = {17, 18, 22, 23, 24, 25, 26, 27, 28, 39, 45};
+// World positions of every vertex of mesh 0 for AU intensities `aus` on `m`.
+std::vector<glm::vec3> posed(const model::Model& m, const std::map<std::string, double>& aus) {
+  const Asset& a = asset();
+  FaceState st;
+  st.output.assign(channelCount(), 0.0);
+  for (const auto& [key, v] : aus) {
+    auto ids = resolveAuKey(key);
+    if (!ids) throw std::runtime_error("bad AU " + key);
+    for (ChannelId c : *ids) st.output[c] = v;
+  }
+  const RigPose rp = a.profile.evaluate(st);
+  render::PoseBinding binding(m, a.profile);
+  render::ModelPose mp = render::restPose(m);
+  binding.apply(rp, mp);
+  render::MorphBlender blender(m.meshes[0].streams[0]);
+  blender.blend(mp.weights[0]);
+  const model::Node& node = m.nodes[0];
+  const glm::mat4 world = glm::translate(glm::mat4(1.0f), node.translation + mp.translation[0]) *
+                          glm::mat4_cast(node.rotation * mp.rotation[0]);
+  std::vector<glm::vec3> out;
+  out.reserve(blender.positions().size());
+  for (const glm::vec3& p : blender.positions()) out.push_back(glm::vec3(world * glm::vec4(p, 1.0f)));
+  return out;
+}
+
+struct Marks {
+  std::vector<glm::vec3> p;  // 68 landmarks, metres
+  glm::vec3 operator[](int i) const { return p[std::size_t(i)]; }
+};
+Marks marks(const std::vector<glm::vec3>& all) {
+  Marks m;
+  for (std::uint32_t v : asset().landmark) m.p.push_back(all[v]);
+  return m;
+}
+
+constexpr float kMm = 0.001f;
+
+// The FACS reading of one AU at 5, against the rest pose r; empty when it holds.
+std::string facsCheck(const std::string& au, const Marks& r, const Marks& x) {
+  auto dy = [&](int i) { return x[i].y - r[i].y; };
+  auto dz = [&](int i) { return x[i].z - r[i].z; };
+  auto absx = [&](const Marks& m, int i) { return std::abs(m[i].x); };
+  auto dist = [](const Marks& m, int i, int j) { return glm::length(m[i] - m[j]); };
+  auto width = [&](const Marks& m) { return dist(m, 48, 54); };
+  auto gap = [&](const Marks& m) { return dist(m, 62, 66); };
+  auto eyeOpen = [&](const Marks& m) { return (dist(m, 37, 41) + dist(m, 38, 40) + dist(m, 43, 47) + dist(m, 44, 46)) / 4; };
+  std::string f;
+  auto need = [&](bool ok, const char* what) {
+    if (!ok) f += std::string(f.empty() ? "" : "; ") + what;
+  };
+  // Inner brow ends: 21/22; outer: 17/26; upper lids 37,38,43,44; lower 40,41,46,47.
+  const float innerUp = (dy(21) + dy(22)) / 2, outerUp = (dy(17) + dy(26)) / 2;
+  if (au == "AU1") need(innerUp > 2 * kMm && innerUp > outerUp + 1 * kMm, "inner brow up more than outer");
+  if (au == "AU2") need(outerUp > 2 * kMm && outerUp > innerUp, "outer brow up more than inner");
+  if (au == "AU4")
+    need((dy(19) + dy(24)) / 2 < -1.5f * kMm && absx(x, 21) + absx(x, 22) < absx(r, 21) + absx(r, 22) - 0.5f * kMm,
+         "brows down and together");
+  if (au == "AU5") need((dy(37) + dy(38) + dy(43) + dy(44)) / 4 > 0.7f * kMm, "upper lids up");
+  if (au == "AU6") need((dy(40) + dy(41) + dy(46) + dy(47)) / 4 > 0.5f * kMm && eyeOpen(x) < eyeOpen(r), "cheeks/lower lids up, eye narrowed");
+  if (au == "AU7") need((dy(40) + dy(41) + dy(46) + dy(47)) / 4 > 0.3f * kMm && eyeOpen(x) < eyeOpen(r) - 0.5f * kMm, "lower lids up, eye narrowed");
+  if (au == "AU9") need((dy(31) + dy(35)) / 2 > 1 * kMm, "nostril wings up");
+  if (au == "AU10") need(dy(51) > 1 * kMm && (dy(50) + dy(52)) / 2 > 1 * kMm, "upper lip up");
+  if (au == "AU11") need((dy(50) + dy(52)) / 2 > 0.5f * kMm, "mid-lateral upper lip up");
+  if (au == "AU12")
+    need((dy(48) + dy(54)) / 2 > 2 * kMm && width(x) > width(r) + 2 * kMm, "lip corners up and out");
+  if (au == "AU13") need((dy(48) + dy(54)) / 2 > 1.5f * kMm, "corners up");
+  if (au == "AU14") need(dz(48) + dz(54) < 0 || width(x) > width(r), "corners back (dimpler)");
+  if (au == "AU15") need((dy(48) + dy(54)) / 2 < -1.5f * kMm, "lip corners down");
+  if (au == "AU16") need(dy(57) < -1.5f * kMm, "lower lip down");
+  if (au == "AU17") need(dy(57) > 0.5f * kMm, "lower lip pushed up");
+  if (au == "AU18") need(width(x) < width(r) - 3 * kMm && (dz(51) + dz(57)) / 2 > 1 * kMm, "lips narrowed and forward");
+  if (au == "AU20") need(width(x) > width(r) + 2 * kMm, "lips stretched sideways");
+  if (au == "AU22") need((dz(51) + dz(57)) / 2 > 1 * kMm, "lips funnel forward");
+  if (au == "AU23") need(dist(x, 51, 57) < dist(r, 51, 57) - 0.5f * kMm, "red parts narrowed");
+  // ICT's inner lip landmarks roll apart as the lips press; the red parts' height is the reading.
+  if (au == "AU24") need(dist(x, 51, 57) < dist(r, 51, 57) - 2 * kMm && width(x) < width(r) + 3 * kMm, "lips pressed together");
+  if (au == "AU25") need(gap(x) > gap(r) + 2 * kMm && dy(8) > -6 * kMm, "lips part, jaw nearly still");
+  if (au == "AU26") need(dy(8) < -8 * kMm && gap(x) > gap(r) + 8 * kMm, "chin down, lips parted");
+  if (au == "AU27") need(dy(8) < -18 * kMm, "mouth stretched open");
+  if (au == "AU28") need(dist(x, 51, 57) < dist(r, 51, 57) - 3 * kMm, "lips sucked in");
+  if (au == "AU38") need(dist(x, 31, 35) > dist(r, 31, 35) + 0.5f * kMm, "nostrils wider");
+  if (au == "AU39") need(dist(x, 31, 35) < dist(r, 31, 35) - 0.3f * kMm, "nostrils narrower");
+  if (au == "AU41") need(eyeOpen(x) < eyeOpen(r) - 1.5f * kMm && eyeOpen(x) > 1 * kMm, "upper lids lower, eye still open");
+  if (au == "AU42") need(eyeOpen(x) < eyeOpen(r) * 0.45f && eyeOpen(x) > 0.2f * kMm, "a slit");
+  // Closed: each upper lid landmark comes down to the lower one (at rest 8 mm apart); what
+  // is left is the lids' thickness and the landmarks' offset along the lid (about 1 mm).
+  auto shut = [&](int up, int low) { return x[up].y - x[low].y < 1.2f * kMm && dist(x, up, low) < 2 * kMm; };
+  if (au == "AU43" || au == "AU45") {
+    const float worst = std::max({x[37].y - x[41].y, x[38].y - x[40].y, x[43].y - x[47].y, x[44].y - x[46].y});
+    if (!(shut(37, 41) && shut(38, 40) && shut(43, 47) && shut(44, 46)))
+      f += "eyes closed, no gap (gap " + std::to_string(worst / kMm) + " mm)";
+  }
+  if (au == "AU46") need(shut(37, 41) && shut(38, 40) && shut(43, 47) && shut(44, 46), "eyes closed, no gap");
+  if (au == "AU44") need(eyeOpen(x) < eyeOpen(r) - 1.5f * kMm, "squint");
+  if (au == "AU51") need(x[30].x > r[30].x + 20 * kMm && glm::length(x[8] - r[8]) > 10 * kMm, "face turns to its left (+x)");
+  if (au == "AU52") need(x[30].x < r[30].x - 20 * kMm, "face turns to its right (-x)");
+  if (au == "AU53") need(x[30].y > r[30].y + 5 * kMm || dz(8) > 5 * kMm, "head up");
+  if (au == "AU54") need(dy(30) < -5 * kMm, "head down");
+  if (au == "AU55") need(x[27].x > r[27].x + 5 * kMm, "head tilts to its left");
+  if (au == "AU56") need(x[27].x < r[27].x - 5 * kMm, "head tilts to its right");
+  if (au == "AU57") need(dz(30) > 10 * kMm, "head forward");
+  if (au == "AU58") need(dz(30) < -10 * kMm, "head back");
+  if (au == "AU63") need((dy(37) + dy(44)) / 2 > 0.3f * kMm, "upper lids follow the eyes up");
+  if (au == "AU64") need((dy(37) + dy(44)) / 2 < -0.3f * kMm, "upper lids follow the eyes down");
+  return f;
+}
+
+std::vector<std::string> auNames() {
+  std::vector<std::string> out;
+  for (const AuInfo& a : auCatalog()) out.push_back("AU" + std::to_string(a.code));
+  return out;
+}
+
+glm::vec3 centroid(const std::vector<glm::vec3>& all, const std::vector<std::uint32_t>& idx) {
+  glm::vec3 c(0.0f);
+  for (std::uint32_t v : idx) c += all[v];
+  return c / float(idx.size());
+}
 
 }  // namespace
 
-TEST(FaceAsset, NodesAndHierarchy) {
-  const Face& f = face();
-  ASSERT_FALSE(f.m.nodes.empty());
-  int head = -1;
-  for (std::size_t i = 0; i < f.m.nodes.size(); ++i)
-    if (f.m.nodes[i].name == "head") head = static_cast<int>(i);
-  ASSERT_GE(head, 0);
-  EXPECT_EQ(f.m.nodes[head].mesh, 0);
-  std::set<std::string> kids;
-  for (int c : f.m.nodes[head].children) kids.insert(f.m.nodes[c].name);
-  EXPECT_TRUE(kids.count("eye_L"));
-  EXPECT_TRUE(kids.count("eye_R"));
-  // L is the character's left: +X; eyes above the neck pivot and in front of it.
-  EXPECT_GT(f.nodeT("eye_L").x, 0.02f);
-  EXPECT_LT(f.nodeT("eye_R").x, -0.02f);
-  EXPECT_GT(f.nodeT("eye_L").y, 0.03f);
-  EXPECT_GT(f.nodeT("eye_L").z, 0.03f);
-  EXPECT_NEAR(f.nodeT("eye_L").x, -f.nodeT("eye_R").x, 1e-6f);
+TEST(FaceAsset, SizesStayWithinTheRepositoryBudget) {
+  std::uintmax_t total = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kDir)) {
+    EXPECT_LT(e.file_size(), 20u * 1000 * 1000) << e.path();
+    total += e.file_size();
+  }
+  EXPECT_LT(total, 30u * 1000 * 1000);
 }
 
-TEST(FaceAsset, CountsMaterialsAndAttributes) {
-  const Face& f = face();
-  std::size_t verts = 0, tris = 0;
-  for (const auto& mesh : f.m.meshes) {
-    std::set<int> posAcc;
-    for (const auto& p : mesh.primitives) {
-      int a = p.attributes.at("POSITION");
-      if (posAcc.insert(a).second) verts += f.m.accessors[a].count;
-      tris += f.m.accessors[p.indices].count / 3;
-      EXPECT_TRUE(p.attributes.count("NORMAL"));
-      EXPECT_TRUE(p.attributes.count("TEXCOORD_0"));
-    }
-  }
-  EXPECT_GE(verts, 10000u);
-  EXPECT_GE(tris, 17000u);
-  EXPECT_TRUE(f.m.meshes[0].primitives[0].attributes.count("TANGENT"));
+TEST(FaceAsset, PlainGltfWithNamedTargets) {
+  // tinygltf as an independent reader: the file is plain glTF 2.0 (no extensions).
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model m;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, kDir + "/face.glb")) << err;
+  EXPECT_TRUE(m.extensionsUsed.empty());
+  ASSERT_EQ(m.meshes.size(), 1u);
+  const auto& names = m.meshes[0].extras.Get("targetNames");
+  ASSERT_TRUE(names.IsArray());
+  std::set<std::string> got;
+  for (std::size_t i = 0; i < names.ArrayLen(); ++i) got.insert(names.Get(int(i)).Get<std::string>());
+  for (const char* n : {"eyeBlink_L", "mouthSmile_R", "jawOpen", "browInnerUp_L", "PupilDilate_L", "cheekRaiser_R"})
+    EXPECT_TRUE(got.count(n)) << n;
+  for (const auto& p : m.meshes[0].primitives) EXPECT_EQ(p.targets.size(), names.ArrayLen());
+}
+
+TEST(FaceAsset, EveryPartHasItsMaterial) {
   std::set<std::string> mats;
-  for (const auto& m : f.m.materials) mats.insert(m.name);
-  for (const char* n : {"skin", "lips", "brows", "eye", "cornea", "teeth", "tongue", "mouth_cavity", "lashes"})
+  for (const auto& p : asset().model.meshes[0].primitives) mats.insert(asset().model.materials[std::size_t(p.material)].name);
+  for (const char* n : {"skin", "lips", "skin_head", "mouth_cavity", "eye_socket", "gums", "tongue", "teeth", "sclera",
+                        "cornea", "iris", "lacrimal_fluid", "eye_blend", "eye_occlusion", "eyelashes"})
     EXPECT_TRUE(mats.count(n)) << n;
-  for (const auto& m : f.m.materials)
-    if (m.name == "cornea") {
-      EXPECT_EQ(m.alphaMode, "BLEND");
-    }
-  // Every primitive of the head mesh has the same targets.
-  for (const auto& p : f.m.meshes[0].primitives) EXPECT_EQ(p.targets.size(), f.targets.size());
-  // Images are embedded PNGs that decode.
-  ASSERT_FALSE(f.m.images.empty());
-  for (const auto& im : f.m.images) {
-    EXPECT_EQ(im.mimeType, "image/png");
-    EXPECT_GT(im.width, 0);
+}
+
+TEST(FaceAsset, ProfileDrivesEveryCatalogAuOnThisModel) {
+  const Asset& a = asset();
+  for (const Channel& c : channels()) EXPECT_TRUE(a.profile.mapping(c.id).has_value()) << c.name;
+  render::PoseBinding binding(a.model, a.profile);
+  EXPECT_TRUE(binding.problems().empty()) << (binding.problems().empty() ? "" : binding.problems()[0]);
+}
+
+TEST(FaceAsset, ZeroWeightsLeaveTheRestPoseUntouched) {
+  const auto& m = asset().model;
+  const auto p = posed(m, {});
+  const glm::vec3 t = m.nodes[0].translation;
+  for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(p[i], m.meshes[0].streams[0].positions[i] + t) << i;
+  // Identity 0 restores exactly what the file holds.
+  model::Model copy = m;
+  auto baker = model::IdentityBaker::create(copy, asset().modes);
+  ASSERT_TRUE(std::holds_alternative<model::IdentityBaker>(baker));
+  auto& b = std::get<model::IdentityBaker>(baker);
+  b.apply(copy, model::drawIdentity(5, b.modes()));
+  EXPECT_NE(copy.meshes[0].streams[0].positions, m.meshes[0].streams[0].positions);
+  b.apply(copy, model::drawIdentity(0, b.modes()));
+  EXPECT_EQ(copy.meshes[0].streams[0].positions, m.meshes[0].streams[0].positions);
+  EXPECT_EQ(copy.meshes[0].streams[0].normals, m.meshes[0].streams[0].normals);
+}
+
+class FacsAu : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FacsAu, MovesLandmarksTheFacsWay) {
+  const auto& m = asset().model;
+  const Marks r = marks(posed(m, {}));
+  const Marks x = marks(posed(m, {{GetParam(), 5.0}}));
+  EXPECT_EQ(facsCheck(GetParam(), r, x), "");
+}
+
+TEST_P(FacsAu, MovesLandmarksTheFacsWayOnTwentyIdentities) {
+  model::Model copy = asset().model;
+  auto baker = std::get<model::IdentityBaker>(model::IdentityBaker::create(copy, asset().modes));
+  std::string failures;
+  for (int id = 1; id <= 20; ++id) {
+    baker.apply(copy, model::drawIdentity(std::uint64_t(id), baker.modes()));
+    const std::string f = facsCheck(GetParam(), marks(posed(copy, {})), marks(posed(copy, {{GetParam(), 5.0}})));
+    if (!f.empty()) failures += "identity " + std::to_string(id) + ": " + f + "\n";
   }
+  EXPECT_EQ(failures, "");
 }
 
-TEST(FaceAsset, TargetNamesCoverTheCatalog) {
-  const Face& f = face();
-  for (int au : kLateral)
-    for (const char* s : {"_L", "_R"}) EXPECT_GE(f.targetIndex("AU" + std::to_string(au) + s), 0) << au << s;
-  for (int au : kMidline) EXPECT_GE(f.targetIndex("AU" + std::to_string(au)), 0) << au;
-  for (const char* n : {"idle_mouth_up_L", "idle_mouth_up_R", "idle_mouth_down_L", "idle_mouth_down_R",
-                        "idle_squint_L", "idle_squint_R"})
-    EXPECT_GE(f.targetIndex(n), 0) << n;
-}
+INSTANTIATE_TEST_SUITE_P(Catalog, FacsAu, ::testing::ValuesIn(auNames()),
+                         [](const auto& info) { return info.param; });
 
-TEST(FaceAsset, DeltasFiniteSparseAndNeutralUntouched) {
-  const Face& f = face();
-  const auto& prim = f.m.meshes[0].primitives[0];
-  for (std::size_t t = 0; t < f.targets.size(); ++t) {
-    for (const char* attr : {"POSITION", "NORMAL"}) {
-      const auto& acc = f.m.accessors[prim.targets[t].at(attr)];
-      EXPECT_TRUE(acc.sparse.isSparse) << f.targets[t] << " " << attr;
-      EXPECT_LT(static_cast<std::size_t>(acc.sparse.count), acc.count) << f.targets[t];
-      for (const glm::vec3& d : f.readVec3(prim.targets[t].at(attr))) {
-        ASSERT_TRUE(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z)) << f.targets[t];
-        if (std::string(attr) == "POSITION") {
-          ASSERT_LT(glm::length(d), 0.06f) << f.targets[t];
+TEST(FaceAsset, BlinkClosesWithoutLidsInsideTheEyeball) {
+  const Asset& a = asset();
+  for (int id : {0, 3, 11}) {
+    model::Model copy = a.model;
+    auto baker = std::get<model::IdentityBaker>(model::IdentityBaker::create(copy, a.modes));
+    baker.apply(copy, model::drawIdentity(std::uint64_t(id), baker.modes()));
+    const auto rest = posed(copy, {});
+    const auto shut = posed(copy, {{"AU45", 5.0}});
+    for (int e = 0; e < 2; ++e) {
+      // The shell's bounding-box centre (the cornea bulges, so use the sclera's extent in x and y).
+      glm::vec3 lo(1e9f), hi(-1e9f);
+      for (std::uint32_t v : a.sclera[e]) lo = glm::min(lo, rest[v]), hi = glm::max(hi, rest[v]);
+      const glm::vec3 c = (lo + hi) * 0.5f;
+      float radius = 0.0f;
+      for (std::uint32_t v : a.sclera[e]) radius += glm::length(rest[v] - c);
+      radius /= float(a.sclera[e].size());
+      // Lid landmarks (both eyes' upper and lower lids) stay on or outside the eyeball.
+      const int lids[2][4] = {{43, 44, 46, 47}, {37, 38, 40, 41}};
+      const Marks x = marks(shut);
+      for (int l : lids[e]) {
+        const glm::vec3 p = x[l];
+        if ((p.x >= 0) != (e == 0)) continue;
+        // The eyeball's surface in the landmark's direction: the sclera vertex nearest that
+        // direction (the cornea's 1.4 mm bulge is left out: ICT's closed lids touch it).
+        const glm::vec3 dir = glm::normalize(p - c);
+        float best = -2.0f, surface = radius;
+        for (std::uint32_t v : a.scleraOnly[e]) {
+          const float cosA = glm::dot(glm::normalize(shut[v] - c), dir);
+          if (cosA > best) best = cosA, surface = glm::length(shut[v] - c);
         }
+        // 0.5 mm: the lid margin rests on the eyeball, whose facets are coarser than that.
+        EXPECT_GT(glm::length(p - c), surface - 0.5f * kMm) << "identity " << id << " landmark " << l;
       }
     }
   }
-  // All weights zero: the neutral mesh, exactly.
-  std::map<std::string, float> zero;
-  for (const auto& n : f.targets) zero[n] = 0.0f;
-  auto p = f.posed(zero);
-  for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(p[i], f.pos[i]);
-  for (double w : f.m.meshes[0].weights) EXPECT_EQ(w, 0.0);
 }
 
-TEST(FaceAsset, JawDropLowersChinAndLowerTeeth) {
-  const Face& f = face();
-  const float eyeY = f.nodeT("eye_L").y;
-  // Chin: the front-most midline skin vertex 90-130 mm below the eyes.
-  int chin = -1;
-  for (unsigned v : f.verts("skin")) {
-    const glm::vec3& p = f.pos[v];
-    if (std::abs(p.x) < 0.003f && p.y < eyeY - 0.09f && p.y > eyeY - 0.13f && (chin < 0 || p.z > f.pos[chin].z))
-      chin = static_cast<int>(v);
-  }
-  ASSERT_GE(chin, 0);
-  auto d = f.delta("AU26");
-  EXPECT_LE(d[chin].y, -0.012f) << "chin drop " << d[chin].y;
-  // Lower teeth: the lower half of the teeth vertices all move down; the upper ones stay.
-  const std::set<unsigned> teethSet = f.verts("teeth");
-  std::vector<unsigned> teeth(teethSet.begin(), teethSet.end());
-  ASSERT_FALSE(teeth.empty());
-  std::sort(teeth.begin(), teeth.end(), [&](unsigned a, unsigned b) { return f.pos[a].y < f.pos[b].y; });
-  const std::size_t q = teeth.size() / 4;
-  float mean = 0;
-  for (std::size_t i = 0; i < q; ++i) {
-    EXPECT_LT(d[teeth[i]].y, -0.0002f);
-    mean += d[teeth[i]].y / float(q);
-  }
-  EXPECT_LT(mean, -0.006f);
-  for (std::size_t i = teeth.size() - q; i < teeth.size(); ++i) EXPECT_LT(glm::length(d[teeth[i]]), 1e-6f);
-  // The tongue goes with the jaw too.
-  float tongue = 0;
-  const std::set<unsigned> tongueSet = f.verts("tongue");
-  for (unsigned v : tongueSet) tongue += d[v].y;
-  EXPECT_LT(tongue / float(tongueSet.size()), -0.003f);
-}
-
-namespace {
-bool rayTri(const glm::vec3& o, const glm::vec3& dir, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float& t) {
-  glm::vec3 e1 = b - a, e2 = c - a, p = glm::cross(dir, e2);
-  float det = glm::dot(e1, p);
-  if (std::abs(det) < 1e-14f) return false;
-  float inv = 1.0f / det;
-  glm::vec3 s = o - a;
-  float u = glm::dot(s, p) * inv;
-  if (u < 0 || u > 1) return false;
-  glm::vec3 q = glm::cross(s, e1);
-  float v = glm::dot(dir, q) * inv;
-  if (v < 0 || u + v > 1) return false;
-  t = glm::dot(e2, q) * inv;
-  return t > 0;
-}
-
-// Count rays from the front that reach an eyeball before the lids, over each eye's opening.
-int visibleEyeRays(const Face& f, const std::vector<glm::vec3>& p, std::string* where = nullptr) {
-  int visible = 0;
-  for (const char* eye : {"eye_L", "eye_R"}) {
-    const glm::vec3 c = f.nodeT(eye);
-    float r = 0;
-    std::vector<glm::vec3> eyeTri;  // the eyeball's own triangles (ball and cornea), head frame
-    for (const auto& mesh : f.m.meshes) {
-      if (mesh.name != eye) continue;
-      for (const auto& prim : mesh.primitives) {
-        auto ep = f.readVec3(prim.attributes.at("POSITION"));
-        for (const glm::vec3& q : ep) r = std::max(r, glm::length(q));
-        for (unsigned i : f.readIndices(prim.indices)) eyeTri.push_back(c + ep[i]);
-      }
+TEST(FaceAsset, LateralTwinsMirror) {
+  const auto& m = asset().model;
+  const Marks r = marks(posed(m, {}));
+  for (const AuInfo& au : auCatalog()) {
+    if (!au.lateral) continue;
+    const std::string base = "AU" + std::to_string(au.code);
+    const Marks L = marks(posed(m, {{base + "L", 5.0}})), R = marks(posed(m, {{base + "R", 5.0}}));
+    float worst = 0.0f;
+    for (int i = 0; i < 68; ++i) {
+      const glm::vec3 dl = L[i] - r[i];
+      const glm::vec3 dr = R[mirrorOf(i)] - r[mirrorOf(i)];
+      worst = std::max(worst, glm::length(glm::vec3(-dl.x, dl.y, dl.z) - dr));
     }
-    std::vector<unsigned> tri;
-    for (const char* mat : {"skin", "lashes", "brows"}) {
-      auto it = f.prim.find(mat);
-      if (it != f.prim.end()) tri.insert(tri.end(), it->second.begin(), it->second.end());
+    EXPECT_LT(worst, 1.0f * kMm) << base << ": L and R differ by " << worst / kMm << " mm at some landmark";
+    // And the left one moves the left (+x) side more.
+    float left = 0.0f, right = 0.0f;
+    for (int i = 0; i < 68; ++i) {
+      if (r[i].x > 1 * kMm) left += glm::length(L[i] - r[i]);
+      if (r[i].x < -1 * kMm) right += glm::length(L[i] - r[i]);
     }
-    // Pre-select triangles near the eye.
-    std::vector<unsigned> near;
-    for (std::size_t i = 0; i + 2 < tri.size(); i += 3)
-      if (glm::length(p[tri[i]] - c) < 2.5f * r) near.insert(near.end(), {tri[i], tri[i + 1], tri[i + 2]});
-    for (float dx = -0.9f * r; dx <= 0.9f * r; dx += 0.04f * r)
-      for (float dy = -0.7f * r; dy <= 0.7f * r; dy += 0.03f * r) {
-        glm::vec3 o(c.x + dx, c.y + dy, c.z + 1.0f), dir(0, 0, -1);
-        float tEye = 1e9f;
-        for (std::size_t i = 0; i + 2 < eyeTri.size(); i += 3) {
-          float t;
-          if (rayTri(o, dir, eyeTri[i], eyeTri[i + 1], eyeTri[i + 2], t)) tEye = std::min(tEye, t);
-        }
-        if (tEye > 1e8f) continue;
-        bool blocked = false;
-        for (std::size_t i = 0; i + 2 < near.size() && !blocked; i += 3) {
-          float t;
-          if (rayTri(o, dir, p[near[i]], p[near[i + 1]], p[near[i + 2]], t) && t < tEye) blocked = true;
-        }
-        if (!blocked) {
-          ++visible;
-          if (where) *where += std::string(eye) + " at (" + std::to_string(dx * 1000) + ", " + std::to_string(dy * 1000) + ") mm; ";
-        }
-      }
+    EXPECT_GT(left, right) << base << "L";
   }
-  return visible;
-}
-}  // namespace
-
-TEST(FaceAsset, BlinkClosesTheLidsWithoutAGap) {
-  const Face& f = face();
-  EXPECT_GT(visibleEyeRays(f, f.pos), 100) << "neutral eyes should be open";
-  std::string where;
-  EXPECT_EQ(visibleEyeRays(f, f.posed({{"AU45", 1.0f}}), &where), 0) << where;
-  EXPECT_EQ(visibleEyeRays(f, f.posed({{"AU43_L", 1.0f}, {"AU43_R", 1.0f}})), 0);
-  // Half a blink leaves part of the eye visible.
-  EXPECT_GT(visibleEyeRays(f, f.posed({{"AU45", 0.4f}})), 0);
 }
 
-TEST(FaceAsset, SmilePullsCornersUpAndOut) {
-  const Face& f = face();
-  int cl = -1, cr = -1;
-  for (unsigned v : f.verts("lips")) {
-    if (cl < 0 || f.pos[v].x > f.pos[cl].x) cl = static_cast<int>(v);
-    if (cr < 0 || f.pos[v].x < f.pos[cr].x) cr = static_cast<int>(v);
-  }
-  ASSERT_GE(cl, 0);
-  auto dl = f.delta("AU12_L"), dr = f.delta("AU12_R");
-  EXPECT_GT(dl[cl].y, 0.002f);
-  EXPECT_GT(dl[cl].x, 0.001f);
-  EXPECT_GT(dr[cr].y, 0.002f);
-  EXPECT_LT(dr[cr].x, -0.001f);
-  // Corners move back too (oblique pull toward the cheekbone), and AU15 pulls them down.
-  EXPECT_LT(dl[cl].z, 0.0f);
-  EXPECT_LT(f.delta("AU15_L")[cl].y, -0.002f);
-}
-
-TEST(FaceAsset, InnerAndOuterBrowRaisers) {
-  const Face& f = face();
-  std::vector<unsigned> brow;
-  for (unsigned v : f.verts("brows"))
-    if (f.pos[v].x > 0) brow.push_back(v);
-  ASSERT_GT(brow.size(), 20u);
-  std::sort(brow.begin(), brow.end(), [&](unsigned a, unsigned b) { return f.pos[a].x < f.pos[b].x; });
-  const std::size_t q = brow.size() / 5;
-  auto meanUp = [&](const std::vector<glm::vec3>& d, bool inner) {
-    float s = 0;
-    for (std::size_t i = 0; i < q; ++i) s += d[inner ? brow[i] : brow[brow.size() - 1 - i]].y;
-    return s / float(q);
+TEST(FaceAsset, EyesTurnWithTheirShapes) {
+  const Asset& a = asset();
+  const auto rest = posed(a.model, {});
+  auto irisShift = [&](const char* au, int e) {
+    return centroid(posed(a.model, {{au, 5.0}}), a.iris[e]) - centroid(rest, a.iris[e]);
   };
-  auto a1 = f.delta("AU1_L"), a2 = f.delta("AU2_L"), a4 = f.delta("AU4_L");
-  EXPECT_GT(meanUp(a1, true), 0.002f);
-  EXPECT_GT(meanUp(a1, true), 2.0f * meanUp(a1, false));
-  EXPECT_GT(meanUp(a2, false), 0.002f);
-  EXPECT_GT(meanUp(a2, false), 2.0f * meanUp(a2, true));
-  EXPECT_LT(meanUp(a4, true), -0.002f);
-  // AU4 draws the brows together: the inner left brow moves toward -X.
-  float dx = 0;
-  for (std::size_t i = 0; i < q; ++i) dx += a4[brow[i]].x;
-  EXPECT_LT(dx, 0.0f);
-  // AU1_L leaves the right brow alone.
-  for (unsigned v : f.verts("brows"))
-    if (f.pos[v].x < -0.01f) {
-      EXPECT_LT(glm::length(a1[v]), 1e-4f);
-    }
-}
-
-TEST(FaceAsset, LeftTargetsMirrorRightTwins) {
-  const Face& f = face();
-  // Mirror map by position (0.05 mm grid).
-  auto key = [](glm::vec3 p) {
-    long x = std::lround(p.x * 20000.0f), y = std::lround(p.y * 20000.0f), z = std::lround(p.z * 20000.0f);
-    return std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(z);
-  };
-  std::unordered_map<std::string, unsigned> at;
-  for (unsigned i = 0; i < f.pos.size(); ++i) at.emplace(key(f.pos[i]), i);
-  std::vector<int> mir(f.pos.size(), -1);
-  std::size_t found = 0, skin = 0, skinFound = 0;
-  std::set<unsigned> skinV = f.verts("skin");
-  for (unsigned i = 0; i < f.pos.size(); ++i) {
-    glm::vec3 q = f.pos[i];
-    q.x = -q.x;
-    auto it = at.find(key(q));
-    if (it != at.end()) { mir[i] = static_cast<int>(it->second); ++found; }
-    if (skinV.count(i)) { ++skin; skinFound += mir[i] >= 0; }
-  }
-  EXPECT_GT(double(skinFound), 0.99 * double(skin));
-  int pairs = 0;
-  for (const std::string& n : f.targets) {
-    if (n.size() < 2 || n.compare(n.size() - 2, 2, "_L") != 0) continue;
-    const std::string r = n.substr(0, n.size() - 2) + "_R";
-    ASSERT_GE(f.targetIndex(r), 0) << r;
-    auto dl = f.delta(n), dr = f.delta(r);
-    float worst = 0;
-    for (std::size_t i = 0; i < dl.size(); ++i) {
-      if (mir[i] < 0) continue;
-      glm::vec3 m = dl[i];
-      m.x = -m.x;
-      worst = std::max(worst, glm::length(m - dr[mir[i]]));
-    }
-    EXPECT_LT(worst, 0.0005f) << n << " vs " << r;
-    ++pairs;
-  }
-  EXPECT_GE(pairs, 24);
-  // Midline targets are symmetric in themselves.
-  for (int au : kMidline) {
-    auto d = f.delta("AU" + std::to_string(au));
-    float worst = 0;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      if (mir[i] < 0) continue;
-      glm::vec3 m = d[i];
-      m.x = -m.x;
-      worst = std::max(worst, glm::length(m - d[mir[i]]));
-    }
-    EXPECT_LT(worst, 0.0005f) << "AU" << au;
+  for (int e = 0; e < 2; ++e) {
+    EXPECT_GT(irisShift("AU61", e).x, 1 * kMm) << e;  // both eyes turn to the character's left
+    EXPECT_LT(irisShift("AU62", e).x, -1 * kMm) << e;
+    EXPECT_GT(irisShift("AU63", e).y, 1 * kMm) << e;
+    EXPECT_LT(irisShift("AU64", e).y, -1 * kMm) << e;
   }
 }
 
-TEST(FaceAsset, LipsDoNotCrossAtFullIntensity) {
-  const Face& f = face();
-  // Along the midline the upper lip's lowest point stays above the lower lip's highest
-  // front point for the lip AUs that keep the mouth closed.
-  auto lips = f.verts("lips");
-  const float eyeY = f.nodeT("eye_L").y;
-  for (const char* t : {"AU23", "AU24", "AU28", "AU17", "AU18", "AU22"}) {
-    auto p = f.posed({{t, 1.0f}});
-    // Neutral: split the midline lip vertices at the contact height.
-    float upMin = 1e9f, loMax = -1e9f;
-    std::vector<unsigned> mid;
-    for (unsigned v : lips)
-      if (std::abs(f.pos[v].x) < 0.004f) mid.push_back(v);
-    ASSERT_FALSE(mid.empty());
-    float yc = 0;
-    for (unsigned v : mid) yc += f.pos[v].y;
-    yc /= float(mid.size());
-    for (unsigned v : mid) {
-      if (f.pos[v].y > yc) upMin = std::min(upMin, p[v].y);
-      else loMax = std::max(loMax, p[v].y);
-    }
-    (void)eyeY;
-    EXPECT_LE(loMax, upMin + 0.0015f) << t;
-  }
-}
-
-TEST(FaceAsset, ProfileNamesOnlyWhatTheModelHas) {
-  const Face& f = face();
-  std::ifstream in(std::string(FACE_ASSET_DIR) + "/profile.json");
-  ASSERT_TRUE(in);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  nlohmann::json p = nlohmann::json::parse(ss.str());
-  EXPECT_EQ(p["format"], "facsrig-profile/1");
-  std::set<std::string> nodes(f.nodeNames.begin(), f.nodeNames.end());
-  auto checkEntry = [&](const std::string& where, const nlohmann::json& c) {
-    for (const char* key : {"targets", "negative"}) {
-      if (!c.contains(key)) continue;
-      for (auto& [t, w] : c[key].items()) {
-        EXPECT_GE(f.targetIndex(t), 0) << where << ": target " << t;
-        EXPECT_TRUE(w.is_number() && std::isfinite(w.get<double>())) << where;
-      }
-    }
-    for (const char* key : {"rotate", "translate"}) {
-      if (!c.contains(key)) continue;
-      for (const auto& r : c[key]) EXPECT_TRUE(nodes.count(r["node"].get<std::string>())) << where;
-    }
-  };
-  for (auto& [k, c] : p["channels"].items()) checkEntry("/channels/" + k, c);
-  for (auto& [k, c] : p["idle"].items()) checkEntry("/idle/" + k, c);
-  for (int au : kLateral)
-    for (const char* s : {"L", "R"}) EXPECT_TRUE(p["channels"].contains("AU" + std::to_string(au) + s));
-  for (int au : kMidline) EXPECT_TRUE(p["channels"].contains("AU" + std::to_string(au)));
-  for (int au = 51; au <= 58; ++au) EXPECT_TRUE(p["channels"].contains("AU" + std::to_string(au)));
-  for (int au = 61; au <= 64; ++au) EXPECT_TRUE(p["channels"].contains("AU" + std::to_string(au)));
-  // Every wrinkle map names a target and a texture.
-  const auto& wr = f.m.meshes[0].extras.Get("wrinkles");
-  ASSERT_TRUE(wr.IsArray());
-  EXPECT_GE(wr.ArrayLen(), 9u);
-  for (std::size_t i = 0; i < wr.ArrayLen(); ++i) {
-    const auto& e = wr.Get(static_cast<int>(i));
-    EXPECT_GE(f.targetIndex(e.Get("target").Get<std::string>()), 0);
-    int tex = e.Get("normalTexture").GetNumberAsInt();
-    EXPECT_GE(tex, 0);
-    EXPECT_LT(tex, static_cast<int>(f.m.textures.size()));
-  }
-}
-
-TEST(FaceAsset, LipsStayInFrontOfTheTeeth) {
-  const Face& f = face();
-  // A lip vertex in front of the teeth at rest must not end up behind a tooth at the same
-  // (x, y) (teeth posed by the same target), for every target at full weight.
-  const std::set<unsigned> lips = f.verts("lips"), teethSet = f.verts("teeth");
-  const std::vector<unsigned> teeth(teethSet.begin(), teethSet.end());
-  auto frontAt = [&](const std::vector<glm::vec3>& p, glm::vec3 q) {
-    float z = -1e9f;
-    for (unsigned t : teeth)
-      if (std::abs(p[t].x - q.x) < 0.0007f && std::abs(p[t].y - q.y) < 0.0007f) z = std::max(z, p[t].z);
-    return z;
-  };
-  std::vector<unsigned> candidates;
-  for (unsigned v : lips) {
-    float z = frontAt(f.pos, f.pos[v]);
-    if (z > -1e8f && f.pos[v].z > z) candidates.push_back(v);
-  }
-  ASSERT_GT(candidates.size(), 20u);
-  for (const std::string& t : f.targets) {
-    auto p = f.posed({{t, 1.0f}});
-    int crossed = 0;
-    std::string info;
-    for (unsigned v : candidates) {
-      float z = frontAt(p, p[v]);
-      if (z > -1e8f && p[v].z < z - 0.0002f) {
-        ++crossed;
-        info += std::to_string((z - p[v].z) * 1000) + " mm at y " + std::to_string(f.pos[v].y * 1000) + "; ";
-      }
-    }
-    EXPECT_EQ(crossed, 0) << t << ": " << info;
-  }
-}
-
-TEST(FaceAsset, CombinationsStayPlausible) {
-  const Face& f = face();
-  auto both = [](std::map<std::string, float> m, int au, float w) {
-    m["AU" + std::to_string(au) + "_L"] = w;
-    m["AU" + std::to_string(au) + "_R"] = w;
-    return m;
-  };
-  // Surprise 1+2+5+26, happiness 6+12+25, anger 4+5+7+23, all at full weight.
-  std::map<std::string, float> surprise = both(both(both({{"AU26", 1.0f}}, 1, 1.0f), 2, 1.0f), 5, 1.0f);
-  std::map<std::string, float> happy = both(both({{"AU25", 1.0f}}, 6, 1.0f), 12, 1.0f);
-  std::map<std::string, float> anger = both(both(both({{"AU23", 1.0f}}, 4, 1.0f), 5, 1.0f), 7, 1.0f);
-  const int neutralRays = visibleEyeRays(f, f.pos);
-  // Eyes stay open (lids never cross), wider in surprise than in anger's tightened lids.
-  const int sRays = visibleEyeRays(f, f.posed(surprise)), hRays = visibleEyeRays(f, f.posed(happy)),
-            aRays = visibleEyeRays(f, f.posed(anger));
-  EXPECT_GT(sRays, neutralRays);
-  EXPECT_GT(hRays, neutralRays / 3);
-  EXPECT_GT(aRays, neutralRays / 3);
-  // The midline lips: apart in surprise and happiness, not crossed in anger.
-  std::vector<unsigned> mid;
-  for (unsigned v : f.verts("lips"))
-    if (std::abs(f.pos[v].x) < 0.004f) mid.push_back(v);
-  ASSERT_FALSE(mid.empty());
-  float yc = 0;
-  for (unsigned v : mid) yc += f.pos[v].y / float(mid.size());
-  // Front-most midline points of the upper and the lower lip; how far they separate.
-  int up = -1, lo = -1;
-  for (unsigned v : mid) {
-    if (std::abs(f.pos[v].y - yc) < 0.004f) continue;  // the contact zone, where the lips overlap
-    int& slot = f.pos[v].y > yc ? up : lo;
-    if (slot < 0 || f.pos[v].z > f.pos[slot].z) slot = static_cast<int>(v);
-  }
-  ASSERT_GE(up, 0);
-  ASSERT_GE(lo, 0);
-  auto opening = [&](const std::vector<glm::vec3>& p) { return (p[up].y - p[lo].y) - (f.pos[up].y - f.pos[lo].y); };
-  EXPECT_GT(opening(f.posed(surprise)), 0.008f);
-  EXPECT_GT(opening(f.posed(happy)), 0.002f);
-  EXPECT_LT(opening(f.posed(anger)), -0.002f);  // AU23 narrows the red of the lips
-  EXPECT_GT(f.posed(anger)[up].y, f.posed(anger)[lo].y);  // the lips do not pass each other
-  // Every posed vertex stays finite and within a few centimetres of neutral.
-  for (const auto* w : {&surprise, &happy, &anger}) {
-    auto p = f.posed(*w);
-    for (std::size_t i = 0; i < p.size(); ++i) ASSERT_LT(glm::length(p[i] - f.pos[i]), 0.06f);
+TEST(FaceAsset, HeadTurnKeepsTheNeckCut) {
+  const auto& m = asset().model;
+  const auto rest = posed(m, {});
+  float yMin = 1e9f;
+  for (const glm::vec3& p : rest) yMin = std::min(yMin, p.y);
+  for (const char* au : {"AU51", "AU53", "AU55", "AU57"}) {
+    const auto p = posed(m, {{au, 5.0}});
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (rest[i].y < yMin + 0.01f) worst = std::max(worst, glm::length(p[i] - rest[i]));
+    EXPECT_LT(worst, 0.5f * kMm) << au;
   }
 }

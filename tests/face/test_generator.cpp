@@ -1,39 +1,33 @@
-// Unit tests of facegen's pieces on small synthetic inputs.
+// Unit tests of facegen's pieces on small synthetic inputs (no ICT data).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <tiny_gltf.h>
+#include <glm/gtc/quaternion.hpp>
 
+#include "bake.hpp"
 #include "glb.hpp"
-#include "head.hpp"
-#include "mh_data.hpp"
+#include "ict.hpp"
+#include "identity.hpp"
+#include "obj.hpp"
 #include "profile.hpp"
-#include "rig.hpp"
-#include "texture.hpp"
+#include "targets.hpp"
 
 using namespace facegen;
-using nlohmann::json;
 
 namespace {
 
-// A unit quad in the three.js 3.1 layout with two bones.
-json tinyModel() {
-  return json{{"vertices", {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}},
-              {"uvs", {{0, 0, 1, 0, 1, 1, 0, 1}}},
-              {"faces", {11, 0, 1, 2, 3, 0, 0, 1, 2, 3}},
-              {"materials", {{{"DbgName", "body"}}}},
-              {"influencesPerVertex", 4},
-              {"skinIndices", {0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}},
-              {"skinWeights", {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}},
-              {"bones", {{{"name", "root____head"}, {"parent", -1}}, {{"name", "jaw____head"}, {"parent", 0}}}},
-              {"metadata", {{"joint_pos_idxs", {{"jaw____head", {0, 1}}}}}}};
-}
+// Two quads side by side sharing an edge; the right one on its own uv island (a seam).
+const char* kTwoQuads =
+    "# two quads\n"
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+    "vt 0 0\nvt 0.5 0\nvt 0.5 1\nvt 0 1\nvt 0.6 0\nvt 1 0\nvt 1 1\nvt 0.6 1\n"
+    "usemtl M_Face\n"
+    "f 1/1 2/2 3/3 4/4\n"
+    "f 2/5/1 5/6/1 6/7/1 3/8/1\n";
 
-std::string errorOf(const json& j) {
+std::string errorOf(const std::string& text) {
   try {
-    parseBaseMesh(j, "model.json");
+    parseObj(text, "t.obj");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -42,214 +36,188 @@ std::string errorOf(const json& j) {
 
 }  // namespace
 
-TEST(FacegenParse, ReadsTinyModel) {
-  BaseMesh m = parseBaseMesh(tinyModel(), "model.json");
-  ASSERT_EQ(m.pos.size(), 4u);
-  ASSERT_EQ(m.faces.size(), 1u);
-  EXPECT_EQ(m.faces[0].v[2], 2);
-  EXPECT_EQ(m.bones[1], "jaw");  // "____head" suffix removed
-  EXPECT_EQ(m.boneParent[1], 0);
-  EXPECT_FLOAT_EQ(jointPos(m, "jaw____head").x, 0.5f);
+TEST(FacegenObj, ReadsPositionsUvsAndQuads) {
+  const ObjMesh m = parseObj(kTwoQuads, "t.obj");
+  ASSERT_EQ(m.v.size(), 6u);
+  ASSERT_EQ(m.vt.size(), 8u);
+  ASSERT_EQ(m.f.size(), 2u);
+  EXPECT_EQ(m.f[1].n, 4);
+  EXPECT_EQ(m.f[1].v[1], 4);
+  EXPECT_EQ(m.f[1].t[2], 6);
 }
 
-TEST(FacegenParse, MissingKeyNamesFileAndPath) {
-  json j = tinyModel();
-  j.erase("vertices");
-  EXPECT_EQ(errorOf(j), "model.json: /vertices: missing");
+TEST(FacegenObj, ErrorsNameFileAndLine) {
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2 9\n"), "t.obj:3: vertex index 9 out of range");
+  EXPECT_EQ(errorOf("v 0 0 x\n"), "t.obj:1: expected a number");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2\n"), "t.obj:4: a face needs at least 3 corners");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 2 0\nf 1 2 3 4 5\n"),
+            "t.obj:6: faces with more than 4 corners are not supported");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1/4 2 3\n"), "t.obj:4: uv index 4 out of range");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 1 1 0\nf -1 -2 -3\n"), "t.obj:4: relative (negative) face indices are not supported");
+  EXPECT_EQ(errorOf("# nothing\n"), "t.obj: no vertices");
 }
 
-TEST(FacegenParse, BadFaceIndexNamesPlace) {
-  json j = tinyModel();
-  j["faces"][3] = 99;
-  std::string e = errorOf(j);
-  EXPECT_NE(e.find("model.json: /faces/0"), std::string::npos) << e;
-  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
-}
-
-TEST(FacegenParse, NonNumberAndBadLength) {
-  json j = tinyModel();
-  j["vertices"][4] = "x";
-  EXPECT_EQ(errorOf(j), "model.json: /vertices/4: expected a number");
-  j = tinyModel();
-  j["vertices"].push_back(1.0);
-  EXPECT_NE(errorOf(j).find("/vertices: length 13 is not a multiple of 3"), std::string::npos);
-  j = tinyModel();
-  j["skinWeights"].erase(j["skinWeights"].begin());
-  EXPECT_NE(errorOf(j).find("model.json: /skinWeights"), std::string::npos);
-}
-
-TEST(FacegenParse, FileErrorsNameTheFile) {
+TEST(FacegenObj, ShapesMustMatchTheNeutralCount) {
+  EXPECT_EQ(parseObjPositions("v 1 2 3\nv 4 5 6\nf 1 2 1\n", "s.obj", 2)[1], glm::vec3(4, 5, 6));
   try {
-    readJsonFile("/nonexistent/human.json");
+    parseObjPositions("v 1 2 3\n", "s.obj", 2);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/human.json: cannot open file");
-  }
-  const std::string path = ::testing::TempDir() + "facegen_bad.json";
-  {
-    std::ofstream(path) << "{\"vertices\": [1, 2,";
-  }
-  try {
-    readJsonFile(path);
-    FAIL();
-  } catch (const InputError& e) {
-    std::string w = e.what();
-    EXPECT_EQ(w.rfind(path + ": not valid JSON at byte", 0), 0u) << w;
-  }
-  std::remove(path.c_str());
-}
-
-TEST(FacegenParse, ProxyFit) {
-  BaseMesh m = parseBaseMesh(tinyModel(), "model.json");
-  json p = {{"ref_vIdxs", {{0, 1, 2}}}, {"weights", {{0.5, 0.25, 0.25}}}, {"offsets", {{0, 0, 0.1}}},
-            {"uvs", {{0, 0}}}, {"faces", json::array()}};
-  Proxy px = parseProxy(p, "proxy.json");
-  auto v = fitProxy(px, m, "proxy.json");
-  ASSERT_EQ(v.size(), 1u);
-  EXPECT_NEAR(v[0].x, 0.5f, 1e-6f);
-  EXPECT_NEAR(v[0].y, 0.25f, 1e-6f);
-  EXPECT_NEAR(v[0].z, 0.1f, 1e-6f);
-  p["ref_vIdxs"][0][1] = 12;
-  px = parseProxy(p, "proxy.json");
-  try {
-    fitProxy(px, m, "proxy.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("proxy.json: /ref_vIdxs/0"), std::string::npos);
+    EXPECT_STREQ(e.what(), "s.obj: 1 vertices, expected 2 (the neutral mesh's count)");
   }
 }
 
-TEST(FacegenMesh, SubdivideQuadIntoFour) {
-  Surf s;
-  s.P = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
-  s.W.assign(4, Weights{{0, 1.0f}});
-  s.W[2] = Weights{{1, 1.0f}};
-  s.vpart.assign(4, kSkin);
-  s.lowerTeeth.assign(4, 0);
-  s.UV = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  Surf::Face f;
-  f.v = {0, 1, 2, 3};
-  f.uv = {0, 1, 2, 3};
-  s.F.push_back(f);
-  Surf o = subdivide(s);
-  EXPECT_EQ(o.P.size(), 9u);
-  EXPECT_EQ(o.F.size(), 4u);
-  // The centre vertex: average position and weights.
-  EXPECT_EQ(o.P[8], glm::vec3(1, 1, 0));
-  ASSERT_EQ(o.W[8].size(), 2u);
-  EXPECT_FLOAT_EQ(o.W[8][0].second, 0.75f);
-  Flat fl = flatten(o);
-  EXPECT_EQ(fl.topo.size(), 9u);
-  EXPECT_EQ(fl.indices[kSkin].size(), 24u);
-  auto n = topoNormals(o, o.P);
-  for (auto& x : n) EXPECT_NEAR(x.z, 1.0f, 1e-6f);
+TEST(FacegenIct, PartsNeedIctsFaceCount) {
+  EXPECT_THROW(ictFaceParts(2, "t.obj"), InputError);
+  const auto parts = ictFaceParts(kIctFaces, "n.obj");
+  EXPECT_EQ(parts.front(), kFace);
+  EXPECT_EQ(parts[9230], kHeadNeck);
+  EXPECT_EQ(parts[17006], kTeeth);
+  EXPECT_EQ(parts.back(), kLashesR);
 }
 
-TEST(FacegenRig, CloseOnSphereKeepsRadius) {
-  glm::vec3 c(1, 2, 3), p = c + glm::vec3(0.0f, 0.3f, 0.4f);
-  glm::vec3 q = closeOnSphere(p, c, -0.2f);
-  EXPECT_NEAR(glm::length(q - c), 0.5f, 1e-5f);
-  EXPECT_LT(q.y, p.y);
-  EXPECT_NEAR(q.x, c.x, 1e-6f);
-  EXPECT_EQ(closeOnSphere(c, c, 0.3f), c);
+TEST(FacegenIct, LayoutSplitsVerticesAtUvSeams) {
+  const ObjMesh m = parseObj(kTwoQuads, "t.obj");
+  const Layout l = buildLayout(m, {kFace, kHeadNeck});
+  // Vertices 2 and 3 (1-based) carry two uvs each: 6 positions, 8 render vertices.
+  EXPECT_EQ(l.topo.size(), 8u);
+  EXPECT_EQ(l.triangles[kFace].size(), 6u);
+  EXPECT_EQ(l.triangles[kHeadNeck].size(), 6u);
+  // glTF's v runs down.
+  EXPECT_FLOAT_EQ(l.uv[3].y, 0.0f);
+  EXPECT_FLOAT_EQ(l.uv[0].y, 1.0f);
 }
 
-TEST(FacegenRig, SkinPoseChildFollowsParent) {
-  Surf s;
-  s.P = {{0, 0, 1}, {0, 0, 2}};
-  s.W = {Weights{{1, 1.0f}}, Weights{{0, 0.5f}, {1, 0.5f}}};
-  s.vpart.assign(2, kSkin);
-  BoneTable b;
-  b.names = {"head", "jaw", "chin"};
-  b.parent = {-1, 0, 1};
-  std::vector<glm::vec3> heads = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  auto q = skinPose(s, b, heads, {BonePose{1, {1, 0, 0}, 90.0f, glm::vec3(0.0f)}});
-  EXPECT_NEAR(q[0].y, -1.0f, 1e-5f);  // rotated by the jaw
-  EXPECT_NEAR(q[0].z, 0.0f, 1e-5f);
-  EXPECT_NEAR(q[1].y, -1.0f, 1e-5f);  // half on the head, half on the jaw
-  EXPECT_NEAR(q[1].z, 1.0f, 1e-5f);
-  EXPECT_TRUE(b.isDescendant(2, 0));
-  EXPECT_FALSE(b.isDescendant(0, 2));
-  EXPECT_FLOAT_EQ(smoothstep(0, 1, 0.5f), 0.5f);
+TEST(FacegenIct, NormalsFaceTheWindingSide) {
+  const ObjMesh m = parseObj(kTwoQuads, "t.obj");
+  for (const glm::vec3& n : vertexNormals(m.f, m.v)) EXPECT_NEAR(n.z, 1.0f, 1e-6f);
 }
 
-TEST(FacegenTexture, NoiseAndPngDeterministic) {
-  float a = valueNoise(glm::vec3(1.3f, 2.7f, 0.1f));
-  EXPECT_EQ(a, valueNoise(glm::vec3(1.3f, 2.7f, 0.1f)));
-  for (int i = 0; i < 100; ++i) {
-    float v = valueNoise(glm::vec3(i * 0.37f, i * 0.11f, -i * 0.7f));
-    EXPECT_GE(v, 0.0f);
-    EXPECT_LE(v, 1.0f);
+TEST(FacegenIct, SparseTargetsDropOnlyTinyDeltas) {
+  const ObjMesh m = parseObj(kTwoQuads, "t.obj");
+  const Layout l = buildLayout(m, {kFace, kFace});
+  std::vector<glm::vec3> d(6, glm::vec3(0.0f)), n(6, glm::vec3(0.0f));
+  d[1] = glm::vec3(0, 0, 0.5f);     // kept: on a seam, so twice
+  d[4] = glm::vec3(0.0005f, 0, 0);  // below the threshold
+  const SparseTarget t = sparseTarget(l, d, n, 0.001f);
+  EXPECT_EQ(t.index.size(), 2u);
+  for (std::size_t k = 0; k < t.index.size(); ++k) EXPECT_EQ(l.topo[t.index[k]], 1u);
+  EXPECT_FLOAT_EQ(t.maxDropped, 0.0005f);
+}
+
+TEST(FacegenIct, QuantisationKeepsItsErrorBound) {
+  std::vector<glm::vec3> small(50), large(50);
+  for (int i = 0; i < 50; ++i) {
+    small[std::size_t(i)] = glm::vec3(std::sin(float(i)), std::cos(float(i) * 1.3f), 0.5f) * 0.004f;  // 4 mm
+    large[std::size_t(i)] = glm::vec3(std::sin(float(i)), 0.2f, -1.0f) * 0.02f;                     // 20 mm
   }
-  Image img{8, 8, 3, std::vector<unsigned char>(192, 7)};
-  auto p1 = encodePng(img), p2 = encodePng(img);
-  ASSERT_GT(p1.size(), 8u);
-  EXPECT_EQ(p1, p2);
-  EXPECT_EQ(p1[1], 'P');
-  glm::vec2 front = eyeUvOf(glm::vec3(0, 0, 1));
-  EXPECT_NEAR(front.x, 0.5f, 1e-6f);
-  EXPECT_NEAR(front.y, 0.5f, 1e-6f);
-  EXPECT_GT(browMask(glm::vec3(0.3f, 7.55f, 2.0f)), 0.5f);
-  EXPECT_EQ(browMask(glm::vec3(0.0f, 7.55f, 2.0f)), 0.0f);
+  const QuantisedMode a = quantiseMode(small, 5e-5f), b = quantiseMode(large, 5e-5f);
+  EXPECT_EQ(a.bytes, 1);
+  EXPECT_EQ(b.bytes, 2);  // int8 steps of 20/127 mm would exceed 0.05 mm
+  EXPECT_LT(a.maxError, 5e-5f);
+  EXPECT_LT(b.maxError, 1e-6f);
+  EXPECT_NEAR(float(a.q[0 * 3 + 1]) * a.scale, small[0].y, 5e-5f);
 }
 
-TEST(FacegenGlb, SparseRoundTripThroughTinygltf) {
-  GlbBuilder g;
-  std::vector<glm::vec3> pos = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  int pa = g.addVec3(pos, true);
-  int ia = g.addIndices({0, 1, 2});
-  int ta = g.addSparseVec3(3, {2}, {glm::vec3(0, 0.5f, 0)}, true);
-  auto& j = g.doc();
-  j["meshes"] = json::array({{{"primitives", {{{"attributes", {{"POSITION", pa}}}, {"indices", ia}, {"targets", {{{"POSITION", ta}}}}}}},
-                              {"extras", {{"targetNames", {"T"}}}}}});
-  j["nodes"] = json::array({{{"mesh", 0}, {"name", "n"}}});
-  j["scenes"] = json::array({{{"nodes", {0}}}});
-  j["scene"] = 0;
-  std::vector<unsigned char> glb = g.finish();
-  EXPECT_EQ(glb.size() % 4, 0u);
-  std::string js;
-  std::vector<unsigned char> bin;
-  ASSERT_TRUE(splitGlb(glb, js, bin));
-  EXPECT_EQ(g.finish(), glb);
-  tinygltf::Model m;
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromMemory(&m, &err, &warn, glb.data(), static_cast<unsigned>(glb.size()))) << err;
-  const auto& acc = m.accessors[m.meshes[0].primitives[0].targets[0].at("POSITION")];
-  EXPECT_TRUE(acc.sparse.isSparse);
-  EXPECT_EQ(acc.sparse.count, 1);
-  EXPECT_EQ(acc.count, 3u);
-  EXPECT_EQ(m.meshes[0].extras.Get("targetNames").Get(0).Get<std::string>(), "T");
-}
-
-TEST(FacegenProfile, NamesEveryCatalogChannel) {
-  json p = makeProfile();
-  EXPECT_EQ(p["format"], "facsrig-profile/1");
-  for (int au : {1, 2, 4, 5, 6, 7, 9, 10, 11, 12, 13, 14, 15, 16, 20, 38, 41, 42, 43, 44, 46}) {
-    EXPECT_TRUE(p["channels"].contains("AU" + std::to_string(au) + "L")) << au;
-    EXPECT_TRUE(p["channels"].contains("AU" + std::to_string(au) + "R")) << au;
+TEST(FacegenTargets, NodeRotationPlusCounterDeltaIsTheNeckTwist) {
+  std::vector<glm::vec3> p = {{0, -18, 0}, {0, -12, 3}, {0, 5, 8}, {3, 0, 1}};
+  const glm::vec3 pivot(0, -3, -1), axis(0, 1, 0);
+  const auto full = neckRotation(p, pivot, axis, 30.0f, -17.0f, -10.0f);
+  const auto counter = neckCounterRotation(p, pivot, axis, 30.0f, -17.0f, -10.0f);
+  const glm::quat q = glm::angleAxis(glm::radians(30.0f), axis);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const glm::vec3 viaNode = pivot + q * (p[i] + counter[i] - pivot);
+    EXPECT_LT(glm::length(viaNode - (p[i] + full[i])), 1e-4f) << i;
   }
-  for (int au : {17, 18, 22, 23, 24, 25, 26, 27, 28, 39, 45, 51, 52, 53, 54, 55, 56, 57, 58, 61, 62, 63, 64})
-    EXPECT_TRUE(p["channels"].contains("AU" + std::to_string(au))) << au;
-  for (const char* c : {"mouth_L", "mouth_R", "eyelid_L", "eyelid_R", "neck_twist", "neck_tilt"})
-    EXPECT_TRUE(p["idle"].contains(c)) << c;
-  // Curves increase from 0 to 5.
-  auto check = [](const json& c) {
-    double last = -1;
-    for (const auto& pt : c) {
-      EXPECT_GT(pt[0].get<double>(), last);
-      last = pt[0].get<double>();
-    }
-    EXPECT_EQ(c.front()[0].get<double>(), 0.0);
-    EXPECT_EQ(c.back()[0].get<double>(), 5.0);
+  EXPECT_LT(glm::length(full[0]), 1e-6f);  // below the ramp: the neck's cut stays
+  EXPECT_GT(glm::length(full[2]), 1.0f);   // the face turns
+  EXPECT_LT(glm::length(counter[2]), 1e-6f);
+}
+
+TEST(FacegenTargets, NostrilWingMovesOutwardOnItsSideOnly) {
+  std::vector<glm::vec3> p = {{1.5f, 0, 10}, {-1.5f, 0, 10}, {1.5f, 0, 5}, {4, 0, 10}};
+  const auto d = nostrilWing(p, {true, true, true, true}, glm::vec3(1.5f, 0, 10), 0.45f, 0.15f, 1.2f);
+  EXPECT_NEAR(d[0].x, 0.15f, 1e-6f);
+  EXPECT_EQ(d[1], glm::vec3(0.0f));  // the other side
+  EXPECT_EQ(d[2], glm::vec3(0.0f));  // behind the wing
+  EXPECT_LT(d[3].x, 1e-4f);          // far away
+}
+
+TEST(FacegenBake, TexelsGetThePositionTheyMapTo) {
+  // One quad whose uv covers the tile: texel colour = its x position.
+  const ObjMesh m = parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 1 0\nvt 2 0\nvt 2 1\nvt 1 1\nf 1/1 2/2 3/3 4/4\n", "q.obj");
+  const auto n = vertexNormals(m.f, m.v);
+  const Image img = bake(m, n, {0}, 1, 8, 4, false, [](const Texel& t) { return glm::vec4(t.p.x, t.p.y, 0, 1); });
+  ASSERT_EQ(img.px.size(), 8u * 8u * 4u);
+  // Left column ~ x 0, right ~ x 1; the top row is v = 1 (y = 1).
+  EXPECT_LT(img.px[(3 * 8 + 0) * 4], 30);
+  EXPECT_GT(img.px[(3 * 8 + 7) * 4], 220);
+  EXPECT_GT(img.px[(0 * 8 + 3) * 4 + 1], 220);
+  EXPECT_LT(img.px[(7 * 8 + 3) * 4 + 1], 30);
+}
+
+TEST(FacegenBake, BakeIsDeterministic) {
+  const ObjMesh m = parseObj("v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nf 1/1 2/2 3/3\n", "t.obj");
+  const auto n = vertexNormals(m.f, m.v);
+  auto shade = [](const Texel& t) { return glm::vec4(valueNoise(t.p * 7.0f), fbm(t.p, 3), 0.5f, 1.0f); };
+  EXPECT_EQ(encodePng(bake(m, n, {0}, 0, 32, 3, true, shade)), encodePng(bake(m, n, {0}, 0, 32, 3, true, shade)));
+}
+
+TEST(FacegenProfile, MirrorsSideNamesOnly) {
+  EXPECT_EQ(mirrorName("mouthSmile_L"), "mouthSmile_R");
+  EXPECT_EQ(mirrorName("eyeBlink_R"), "eyeBlink_L");
+  EXPECT_EQ(mirrorName("jawOpen"), "jawOpen");
+  const auto p = makeProfile();
+  EXPECT_EQ(p["channels"]["AU12R"]["targets"]["mouthSmile_R"], 1.0);
+  EXPECT_FALSE(p["channels"]["AU12R"]["targets"].contains("mouthSmile_L"));
+}
+
+// The runtime reader of identity.bin and ICT's coefficient JSON.
+TEST(IdentityFile, DrawsAreReproducibleStandardNormals) {
+  EXPECT_EQ(facsrig::model::drawIdentity(7, 100), facsrig::model::drawIdentity(7, 100));
+  EXPECT_NE(facsrig::model::drawIdentity(7, 100), facsrig::model::drawIdentity(8, 100));
+  for (float w : facsrig::model::drawIdentity(0, 100)) EXPECT_EQ(w, 0.0f);
+  double sum = 0, sq = 0;
+  const auto w = facsrig::model::drawIdentity(3, 20000);
+  for (float x : w) sum += x, sq += double(x) * x;
+  EXPECT_NEAR(sum / 20000, 0.0, 0.05);
+  EXPECT_NEAR(sq / 20000, 1.0, 0.05);
+}
+
+TEST(IdentityFile, CoefficientErrorsNameFileAndPlace) {
+  using facsrig::model::parseIdentityCoefficients;
+  auto err = [](const std::string& t) {
+    auto r = parseIdentityCoefficients(t, "me.json", 3);
+    return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : std::string();
   };
-  check(p["curve"]);
-  for (auto& [k, v] : p["channels"].items())
-    if (v.contains("curve")) check(v["curve"]);
-  // The target list knows every target the profile names.
-  auto names = targetNames();
-  for (auto& [k, v] : p["channels"].items()) {
-    if (!v.contains("targets")) continue;
-    for (auto& [t, w] : v["targets"].items()) EXPECT_NE(std::find(names.begin(), names.end(), t), names.end()) << t;
-  }
+  EXPECT_EQ(err("{\"identity_coefficients\": [1, 2]}"), "");
+  EXPECT_EQ(std::get<std::vector<float>>(parseIdentityCoefficients("{\"identity_coefficients\": [1, 2]}", "x", 3))[2], 0.0f);
+  EXPECT_EQ(err("{\"identity_coefficients\": [1, \"a\"]}"), "me.json: /identity_coefficients/1: expected a finite number within +-100");
+  EXPECT_EQ(err("{\"identity_coefficients\": [1, 2, 3, 4]}"), "me.json: /identity_coefficients: 4 coefficients, the head has 3 identity modes");
+  EXPECT_EQ(err("{}"), "me.json: /identity_coefficients: missing");
+  EXPECT_EQ(err("[1"), "me.json: not JSON (byte 3)");
+}
+
+TEST(IdentityFile, TruncatedFilesAreRefusedWithTheOffset) {
+  std::vector<std::uint8_t> b = {'F', 'R', 'I', 'D', 'E', 'N', 'T', '1'};
+  auto u32 = [&](std::uint32_t x) {
+    for (int i = 0; i < 4; ++i) b.push_back(std::uint8_t(x >> (8 * i)));
+  };
+  u32(2), u32(1), u32(3), u32(0);
+  u32(0), u32(1), u32(1);  // render vertex -> ICT vertex
+  u32(1);                  // int8 values
+  const float scale = 0.5f;
+  std::uint32_t sb;
+  std::memcpy(&sb, &scale, 4);
+  u32(sb);
+  for (int i = 0; i < 6; ++i) b.push_back(std::uint8_t(std::int8_t(i - 3)));
+  auto ok = facsrig::model::parseIdentityModes(b, "id.bin");
+  ASSERT_TRUE(std::holds_alternative<facsrig::model::IdentityModes>(ok)) << std::get<std::string>(ok);
+  EXPECT_FLOAT_EQ(float(std::get<facsrig::model::IdentityModes>(ok).q[0][0]) * scale, -1.5f);
+  b.resize(b.size() - 2);
+  auto bad = facsrig::model::parseIdentityModes(b, "id.bin");
+  ASSERT_TRUE(std::holds_alternative<std::string>(bad));
+  EXPECT_EQ(std::get<std::string>(bad), "id.bin: byte 44: file ends inside mode 0");
+  b[0] = 'X';
+  EXPECT_EQ(std::get<std::string>(facsrig::model::parseIdentityModes(b, "id.bin")), "id.bin: byte 0: not a facsrig identity file (FRIDENT1)");
 }

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gltf_loader.hpp"
+#include "identity.hpp"
 #include "offscreen_renderer.hpp"
 #include "test_glb.hpp"
 
@@ -192,7 +193,8 @@ TEST(Render, OpenFacsProfileParses) {
   EXPECT_TRUE(p.supports(*channelByName("AU26")));
 }
 
-// The bundled head (assets/face/face.glb): regions from its eye nodes.
+// The bundled head (assets/face/face.glb): regions from its irises and ICT's
+// landmark vertices (identity.bin maps them to render vertices).
 class DefaultHead : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -202,18 +204,41 @@ class DefaultHead : public ::testing::Test {
     ASSERT_TRUE(std::holds_alternative<model::Model>(m)) << std::get<std::string>(m);
     model_ = std::get<model::Model>(std::move(m));
     profile_ = loadProfileFile(assetsDir() + "/face/profile.json");
-    const render::Camera cam = render::frameBounds(model_.restBounds(), render::CameraView::Front, 1.0f);
-    const auto world = model_.restWorldMatrices();
-    auto project = [&](int node) {
-      const glm::vec4 c = cam.projection * cam.view * world[std::size_t(node)] * glm::vec4(0, 0, 0, 1);
-      return glm::vec2((c.x / c.w * 0.5f + 0.5f) * kSize, (1.0f - (c.y / c.w * 0.5f + 0.5f)) * kSize);
-    };
-    const int l = model_.findNode("eye_L"), r = model_.findNode("eye_R");
-    ASSERT_GE(l, 0);
-    ASSERT_GE(r, 0);
-    eyeL_ = project(l);
-    eyeR_ = project(r);
+    auto id = model::loadIdentityModes(assetsDir() + "/face/identity.bin");
+    ASSERT_TRUE(std::holds_alternative<model::IdentityModes>(id)) << std::get<std::string>(id);
+    topo_ = std::get<model::IdentityModes>(id).topo;
+    cam_ = render::frameBounds(model_.framingBounds(), render::CameraView::Front, 1.0f);
+    glm::vec3 sum[2] = {glm::vec3(0.0f), glm::vec3(0.0f)};
+    int n[2] = {0, 0};
+    const auto& s = model_.meshes[0].streams[0];
+    for (const auto& p : model_.meshes[0].primitives)
+      if (model_.materials[std::size_t(p.material)].name == "iris")
+        for (std::uint32_t v : p.indices) {
+          const int e = s.positions[v].x >= 0 ? 0 : 1;
+          sum[e] += s.positions[v], ++n[e];
+        }
+    ASSERT_GT(n[0], 0);
+    ASSERT_GT(n[1], 0);
+    eyeL_ = project(sum[0] / float(n[0]));
+    eyeR_ = project(sum[1] / float(n[1]));
   }
+  // Pixel (y down) of a point of mesh 0 in its rest pose, for a kSize frame.
+  glm::vec2 project(const glm::vec3& local, int size = kSize) const {
+    const glm::mat4 world = model_.restWorldMatrices()[0];
+    const glm::vec4 c = cam_.projection * cam_.view * world * glm::vec4(local, 1.0f);
+    return glm::vec2((c.x / c.w * 0.5f + 0.5f) * float(size), (1.0f - (c.y / c.w * 0.5f + 0.5f)) * float(size));
+  }
+  // ICT landmark vertex (README index) in the rest pose.
+  glm::vec3 landmark(std::uint32_t ictVertex) const {
+    for (std::size_t i = 0; i < topo_.size(); ++i)
+      if (topo_[i] == ictVertex) return model_.meshes[0].streams[0].positions[i];
+    return glm::vec3(0.0f);
+  }
+  static glm::vec3 rgb(const Image& im, glm::vec2 p) {
+    const std::size_t at = (std::size_t(p.y) * std::size_t(im.width) + std::size_t(p.x)) * 4;
+    return glm::vec3(im.rgba[at], im.rgba[at + 1], im.rgba[at + 2]);
+  }
+  static float luma(glm::vec3 c) { return 0.299f * c.r + 0.587f * c.g + 0.114f * c.b; }
   // Counts pixels that differ inside a box given in interocular distances
   // from the eyes' midpoint (y down).
   int changedIn(const Image& a, const Image& b, float y0, float y1) const {
@@ -228,6 +253,8 @@ class DefaultHead : public ::testing::Test {
   static constexpr int kSize = 256;
   model::Model model_;
   std::optional<RigProfile> profile_;
+  std::vector<std::uint32_t> topo_;
+  render::Camera cam_;
   glm::vec2 eyeL_, eyeR_;
 };
 
@@ -238,7 +265,7 @@ TEST_F(DefaultHead, JawDropChangesTheMouthNotTheForehead) {
   ASSERT_TRUE(r->render(face({{"AU26", 5}}), jaw));
   EXPECT_GT(changedIn(neutral, jaw, 1.0f, 1.8f), 100) << "mouth region";
   // "Not" allows a few pixels of filtering at far-away edges (< 0.5 % of the region).
-  EXPECT_LE(changedIn(neutral, jaw, -1.6f, -0.6f), 12) << "forehead region";
+  EXPECT_LE(changedIn(neutral, jaw, -1.0f, -0.15f), 12) << "forehead and brow region";
 }
 
 TEST_F(DefaultHead, BrowRaisersChangeTheForeheadNotTheMouth) {
@@ -246,8 +273,59 @@ TEST_F(DefaultHead, BrowRaisersChangeTheForeheadNotTheMouth) {
   Image neutral, brows;
   ASSERT_TRUE(r->render(face({}), neutral));
   ASSERT_TRUE(r->render(face({{"AU1", 5}, {"AU2", 5}}), brows));
-  EXPECT_GT(changedIn(neutral, brows, -1.6f, -0.6f), 100) << "forehead region";
+  EXPECT_GT(changedIn(neutral, brows, -1.0f, -0.15f), 100) << "forehead and brow region";
   EXPECT_LE(changedIn(neutral, brows, 1.0f, 1.8f), 12) << "mouth region";
+}
+
+// One check per part: the iris is darker than the sclera beside it, the painted
+// brows darker than the forehead above them, and the teeth show at AU26 5.
+TEST_F(DefaultHead, IrisDarkerThanSclera) {
+  constexpr int size = 512;
+  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  Image im;
+  ASSERT_TRUE(r->render(face({}), im));
+  const float k = float(size) / float(kSize);
+  for (glm::vec2 eye : {eyeL_ * k, eyeR_ * k}) {
+    const float iris = luma(rgb(im, eye + glm::vec2(0.0f, -0.01f * size)));
+    // The sclera beside the iris, on either side: its lightest pixel.
+    float sclera = 0.0f;
+    for (float dx = 0.02f; dx < 0.04f; dx += 0.002f)
+      for (float side : {-1.0f, 1.0f}) sclera = std::max(sclera, luma(rgb(im, eye + glm::vec2(side * dx * size, 0.0f))));
+    EXPECT_LT(iris + 40.0f, sclera) << "at " << eye.x << "," << eye.y;
+  }
+}
+
+TEST_F(DefaultHead, BrowsDarkerThanForehead) {
+  constexpr int size = 512;
+  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  Image im;
+  ASSERT_TRUE(r->render(face({}), im));
+  for (std::uint32_t brow : {493u, 4240u}) {  // landmarks 18 and 23 (brow, between inner end and peak)
+    const glm::vec3 p = landmark(brow);
+    const glm::vec2 b = project(p + glm::vec3(0.0f, -0.002f, 0.0f), size);
+    const glm::vec2 f = project(p + glm::vec3(0.0f, 0.02f, 0.0f), size);
+    EXPECT_LT(luma(rgb(im, b)) + 30.0f, luma(rgb(im, f))) << "brow at " << b.x << "," << b.y;
+  }
+}
+
+TEST_F(DefaultHead, TeethShowWhenTheJawDrops) {
+  constexpr int size = 512;
+  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  Image neutral, open;
+  ASSERT_TRUE(r->render(face({}), neutral));
+  ASSERT_TRUE(r->render(face({{"AU26", 5}}), open));
+  // The mouth box: between the lip corners (landmarks 48, 54), from the upper lip down 3 cm.
+  const glm::vec2 c0 = project(landmark(5708), size), c1 = project(landmark(6213), size);
+  const glm::vec2 top = project(landmark(0), size);
+  // Teeth: pixels the jaw drop changed to light and nearly grey (the interior, lips and
+  // tongue are dark or red).
+  int teeth = 0;
+  for (int y = int(top.y); y < int(top.y + 0.06f * size); ++y)
+    for (int x = int(std::min(c0.x, c1.x)); x < int(std::max(c0.x, c1.x)); ++x) {
+      const glm::vec3 c = rgb(open, glm::vec2(x, y));
+      teeth += differs(neutral, open, x, y, 20) && luma(c) > 120.0f && c.r - c.b < 40.0f;
+    }
+  EXPECT_GT(teeth, 15);
 }
 
 TEST_F(DefaultHead, HeadAndEyeNodesFollowTheEngine) {
