@@ -304,7 +304,7 @@ glm::vec4 occlusionColour(const FaceFrame& f, const Texel& t) {
   const glm::vec3 d = glm::normalize(t.p - f.eyeCentre[e]);
   const float theta = std::acos(std::clamp(glm::dot(d, f.eyeAxis[e]), -1.0f, 1.0f));
   const float irisTheta = std::asin(std::clamp(f.irisRadius[e] / f.eyeRadius[e], 0.0f, 1.0f));
-  float a = 0.7f * smooth(irisTheta * 0.6f, irisTheta * 1.6f, theta);
+  float a = 0.45f * smooth(irisTheta * 0.9f, irisTheta * 1.8f, theta);
   if (d.y > 0.0f) a *= 1.0f + 0.6f * d.y;  // the upper lid shades more
   return glm::vec4(0.02f, 0.01f, 0.01f, std::clamp(a, 0.0f, 0.85f));
 }

@@ -139,7 +139,9 @@ int main(int argc, char** argv) {
       fr.eyeCentre[e] = c;
       fr.eyeAxis[e] = axis;
       fr.eyeRadius[e] = r;
-      fr.irisRadius[e] = ir;
+      // ICT's iris mesh reaches well past the limbus; paint the iris at a human
+      // proportion (11.7 mm of a 24 mm eyeball ~ 0.4 of its radius).
+      fr.irisRadius[e] = std::min(ir, 0.4f * r);
     }
 
     // Generated targets: head pose about the upper neck, nostril wings.
@@ -225,7 +227,9 @@ int main(int argc, char** argv) {
     const int faceTex = texture(bake(m, n0, partFaces[kFace], 0, 1024, 3, true, skin));
     const int headTex = texture(bake(m, n0, partFaces[kHeadNeck], 1, 512, 3, true, skin));
     const int scleraTex = texture(bake(m, n0, partFaces[kScleraL], 0, 512, 3, true, [&](const Texel& t) { return scleraColour(fr, t); }));
+    // One iris texture per eye: the two irises' uv layouts are not mirror images.
     const int irisTex = texture(bake(m, n0, partFaces[kIrisL], 0, 512, 3, true, [&](const Texel& t) { return irisColour(fr, t); }));
+    const int irisTexR = texture(bake(m, n0, partFaces[kIrisR], 0, 512, 3, true, [&](const Texel& t) { return irisColour(fr, t); }));
     const int occlTex = texture(bake(m, n0, partFaces[kOcclusionL], 0, 128, 4, true, [&](const Texel& t) { return occlusionColour(fr, t); }));
     // Lash tips: per strip, 0 at the vertex nearest the eye centre, 1 at the farthest.
     std::vector<float> tip(m.v.size(), 0.0f);
@@ -276,6 +280,7 @@ int main(int argc, char** argv) {
     const int mTeeth = addMat(material("teeth", {0.85f, 0.82f, 0.72f, 1}, 0.3f));
     const int mSclera = addMat(material("sclera", {1, 1, 1, 1}, 0.12f, scleraTex));
     const int mIris = addMat(material("iris", {0.147f, 0.067f, 0.027f, 1}, 0.1f, irisTex));  // brown
+    const int mIrisR = addMat(material("iris", {0.147f, 0.067f, 0.027f, 1}, 0.1f, irisTexR));
     json cornea = material("cornea", {1, 1, 1, 0.04f}, 0.03f);
     cornea["alphaMode"] = "BLEND";
     const int mCornea = addMat(cornea);
@@ -359,7 +364,7 @@ int main(int argc, char** argv) {
       }
     }
     addTris(mIris, lay.triangles[kIrisL]);
-    addTris(mIris, lay.triangles[kIrisR]);
+    addTris(mIrisR, lay.triangles[kIrisR]);
     addTris(mLacrimal, lay.triangles[kLacrimalL]);
     addTris(mLacrimal, lay.triangles[kLacrimalR]);
     addTris(mBlend, lay.triangles[kEyeBlendL]);
