@@ -1,8 +1,11 @@
 #include "lip_gap.hpp"
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "identity.hpp"
 
 namespace facsrig::test {
 namespace {
@@ -50,6 +53,20 @@ std::variant<LipPairs, std::string> loadLipPairs(const std::string& faceDir, con
     auto idx = landmarkIndices(*j);
     if (!idx) return landmarks + ": no list of 68 landmark vertex indices found";
     lips.mesh = meshNamed(m, *j);
+    // Indices in ICT's own topology ("ict") are mapped to render vertices
+    // (split at uv seams) through identity.bin's table.
+    if (j->value("topology", "") == "ict") {
+      auto modes = model::loadIdentityModes(faceDir + "/identity.bin");
+      if (auto* e = std::get_if<std::string>(&modes)) return *e;
+      std::map<std::uint32_t, std::uint32_t> first;
+      const auto& topo = std::get<model::IdentityModes>(modes).topo;
+      for (std::uint32_t i = 0; i < topo.size(); ++i) first.try_emplace(topo[i], i);
+      for (auto& v : *idx) {
+        const auto it = first.find(v);
+        if (it == first.end()) return landmarks + ": ICT vertex " + std::to_string(v) + " not in the model";
+        v = it->second;
+      }
+    }
     lips.pairs = {{(*idx)[61], (*idx)[67]}, {(*idx)[62], (*idx)[66]}, {(*idx)[63], (*idx)[65]}};
   } else if (auto p = readJson(pairsFile)) {
     lips.mesh = meshNamed(m, *p);

@@ -1,6 +1,7 @@
 # The facsrig command: wires sources (API, devices, timelines) and sinks
 # (renderer, recorder) around the core.
 add_library(facsrig_app STATIC
+  appearance_options.cpp
   cmd_run.cpp
   render_setup.cpp
   cmd_render.cpp

@@ -23,9 +23,10 @@ void LiveFrontEnd::addOptions(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--overlay", overlay_, "Start with the overlay (H) shown");
   app.add_option("--screenshot", screenshot_, "Write the window's last frame to this PNG on exit");
+  appearanceOptions_.add(app);
 }
 
-std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::string& who, const std::string& profileSpec) {
+std::optional<int> LiveFrontEnd::prepare(RigRuntime& rig, const std::string& who, const std::string& profileSpec) {
   if (headless_ || !(render::displayAvailable() || std::getenv("SDL_VIDEODRIVER"))) return std::nullopt;
   const std::string path = model_.empty() ? defaultModelPath() : model_;
   auto m = model::loadModel(path);
@@ -38,6 +39,11 @@ std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::strin
     return std::nullopt;
   }
   character_ = std::move(std::get<model::Model>(m));
+  if (auto e = appearanceOptions_.apply(*character_, model_, appearance_)) {
+    std::cerr << who << ": " << *e << "\n";
+    return 1;
+  }
+  addAppearanceCommands(rig.api(), appearance_);
   const render::PoseBinding binding(*character_, rig.profile());
   if (!binding.problems().empty()) {
     // A generic profile (arkit, openfacs) drives what the character has.
@@ -57,7 +63,14 @@ std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::strin
 RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::function<bool()> done) {
   if (!character_) return {};
   return [this, duration, done = std::move(done)](RigRuntime& rig, const sigset_t& signals, std::string* error) {
-    WindowSettings ws{&*character_, aa_, duration, screenshot_, overlay_, done};
+    WindowSettings ws;
+    ws.model = &*character_;
+    ws.antialiasing = aa_;
+    ws.duration = duration;
+    ws.screenshot = screenshot_;
+    ws.overlay = overlay_;
+    ws.done = done;
+    ws.appearance = &appearance_;
     return runLiveWindow(rig, ws, signals, error);
   };
 }

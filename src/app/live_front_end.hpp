@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "appearance_options.hpp"
 #include "model.hpp"
 #include "rig_session.hpp"
 
@@ -19,7 +20,9 @@ class LiveFrontEnd {
   // Loads and checks the character when a window is wanted and possible.
   // An exit code (message printed) when the user's model cannot be shown;
   // `profileSpec` is --profile as given (a generic one drives what is there).
-  std::optional<int> prepare(const RigRuntime& rig, const std::string& who, const std::string& profileSpec);
+  // The identity, skin and eye options apply here, and the API gains the
+  // commands that change them live (applied by the window between frames).
+  std::optional<int> prepare(RigRuntime& rig, const std::string& who, const std::string& profileSpec);
   // The front end to run, or an empty function for headless runs; it stops
   // at `duration` seconds (0: never) or when `done` says so.
   RigSession::FrontEnd frontEnd(double duration, std::function<bool()> done = {});
@@ -30,6 +33,8 @@ class LiveFrontEnd {
   std::string aa_ = "fxaa";
   std::string screenshot_;
   bool overlay_ = false;
+  AppearanceOptions appearanceOptions_;
+  render::AppearanceRuntime appearance_;
   std::optional<model::Model> character_;
 };
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "appearance.hpp"
 #include "model.hpp"
 
 namespace facsrig {
@@ -20,6 +21,7 @@ struct WindowSettings {
   std::string screenshot;         // PNG of the last frame, written on exit
   bool overlay = false;
   std::function<bool()> done;     // closes the window when true (a timeline has ended)
+  render::AppearanceRuntime* appearance = nullptr;  // live identity / skin / eye changes
 };
 
 // Runs until Esc, the window's close button, a signal in `signals`, the

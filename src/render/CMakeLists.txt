@@ -14,6 +14,7 @@ add_library(facsrig_render STATIC
   stage_timer.cpp
   renderer.cpp
   offscreen_renderer.cpp
+  appearance.cpp
 )
 target_include_directories(facsrig_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_image glm::glm
