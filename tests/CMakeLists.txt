@@ -17,6 +17,8 @@ facsrig_test(core_tests
   core/idle_motion_test.cpp
   core/rig_profile_test.cpp
   core/api_test.cpp
+  core/api_hardening_test.cpp
+  core/toolkit_test.cpp
   core/envelope_test.cpp
 )
 target_link_libraries(core_tests PRIVATE facsrig_core)

@@ -7,7 +7,9 @@ add_library(facsrig_core STATIC
   idle_motion.cpp
   envelope.cpp
   au_controller.cpp
-  json_error.cpp
+  parse_error.cpp
+  strict_json.cpp
+  input_file.cpp
   rig_profile.cpp
   log.cpp
   presets.cpp

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "intensity.hpp"
-#include "json_error.hpp"
+#include "strict_json.hpp"
 #include "presets.hpp"
 
 namespace facsrig {
@@ -14,11 +14,19 @@ namespace {
 
 bool isSpeedKey(std::string_view k) { return k == "Speed" || k == "speed"; }
 
-double roundForWire(double v) { return std::round(v * 10000.0) / 10000.0; }
+double roundForWire(double v) { return std::round(v * 10000.0) / 10000.0 + 0.0; }
 
-std::string clip(std::string s, std::size_t n = 200) {
-  if (s.size() > n) s = s.substr(0, n) + "...";
-  return s;
+// Text from a datagram, shortened (control characters are escaped by printable()
+// in ParseError and by the log).
+std::string clip(std::string_view s, std::size_t n = 200) {
+  return s.size() > n ? std::string(s.substr(0, n)) + "..." : std::string(s);
+}
+
+// An id is echoed exactly: a string of at most kMaxIdLength characters, or an
+// integer (a 66-digit number would come back rounded, so it is refused).
+bool validId(const json& id) {
+  if (id.is_string()) return id.get_ref<const std::string&>().size() <= kMaxIdLength;
+  return id.is_number_integer();
 }
 
 }  // namespace
@@ -30,30 +38,30 @@ void Api::addCommand(const std::string& name, std::vector<std::string> keys, Han
 }
 
 std::vector<AuValue> Api::parseAus(const json& aus, const std::string& path, bool (*skip)(std::string_view)) {
-  if (!aus.is_object()) throw ApiError(path + ": must be an object of AU intensities");
+  if (!aus.is_object()) throw ParseError(path, "must be an object of AU intensities");
   std::vector<AuValue> out;
   out.reserve(aus.size() + 8);
   for (const auto& [key, value] : aus.items()) {
     if (skip && skip(key)) continue;
-    const std::string p = jsonPath(path, key);
+    const std::string p = jsonPath(path, printable(key, 24));
     auto ids = resolveAuKey(key);
-    if (!ids) throw ApiError(p + ": unknown AU \"" + clip(key, 24) + "\"");
+    if (!ids) throw ParseError(p, "unknown AU " + quotedText(key, 24));
     auto v = parseIntensity(value);
-    if (auto* err = std::get_if<std::string>(&v)) throw ApiError(p + ": " + *err);
+    if (auto* err = std::get_if<std::string>(&v)) throw ParseError(p, *err);
     for (ChannelId c : *ids) out.push_back({c, std::get<double>(v)});
   }
   return out;
 }
 
 double Api::parseSpeed(const json& v, const std::string& path) {
-  if (!v.is_number() || v.is_boolean()) throw ApiError(path + ": speed must be a number in [0, 1]");
+  if (!v.is_number() || v.is_boolean()) throw ParseError(path, "speed must be a number in [0, 1]");
   const double s = v.get<double>();
-  if (!std::isfinite(s) || s < 0.0 || s > 1.0) throw ApiError(path + ": speed must be a number in [0, 1], got " + clip(v.dump(), 24));
-  return s;
+  if (!std::isfinite(s) || s < 0.0 || s > 1.0) throw ParseError(path, "speed must be a number in [0, 1], got " + clip(v.dump(), 24));
+  return s + 0.0;
 }
 
 bool Api::parseBool(const json& v, const std::string& path) {
-  if (!v.is_boolean()) throw ApiError(path + ": must be true or false");
+  if (!v.is_boolean()) throw ParseError(path, "must be true or false");
   return v.get<bool>();
 }
 
@@ -65,6 +73,8 @@ json Api::channelValues(const std::vector<double>& values, bool all) {
 }
 
 std::string Api::reply(json body, const json* id) {
+  for (const auto& hook : beforeReply_) hook();
+  for (const auto& fields : replyFields_) body.update(fields());
   if (id) body["id"] = *id;
   std::string text = body.dump(-1, ' ', false, json::error_handler_t::replace);
   if (text.size() > kMaxReply) {
@@ -79,11 +89,13 @@ std::optional<std::string> Api::handle(std::string_view datagram) {
   ++stats_.datagrams;
   json msg;
   std::string problem;
+  // Cheap checks first: size, then nesting depth (inside parseJson, before any
+  // allocation), so a costly hostile datagram is dropped in microseconds.
   if (datagram.size() > kMaxDatagram) {
     problem = "datagram larger than 64 KiB";
   } else {
     std::string error;
-    if (!parseJson(datagram, msg, &error)) problem = "not valid JSON: " + error;
+    if (!parseJson(datagram, msg, &error, kMaxDatagramDepth)) problem = "not valid JSON: " + error;
     else if (!msg.is_object()) problem = std::string("message must be a JSON object, got ") + msg.type_name();
   }
   const json* cmd = problem.empty() ? &msg : nullptr;
@@ -103,27 +115,29 @@ std::optional<std::string> Api::handle(std::string_view datagram) {
   // Extended command: always exactly one reply.
   const json* id = nullptr;
   if (auto it = msg.find("id"); it != msg.end()) {
-    if (!(it->is_string() || it->is_number()) || it->dump().size() > 64) {
+    if (!validId(*it)) {
       ++stats_.commandsFailed;
-      return reply({{"ok", false}, {"error", "/id: must be a string or number of at most 64 characters"}}, nullptr);
+      return reply({{"ok", false}, {"error", "/id: must be a string of at most 64 characters or an integer"}}, nullptr);
     }
     id = &*it;
   }
   try {
-    if (!cmd->is_string()) throw ApiError("/cmd: must be a string");
+    if (!cmd->is_string()) throw ParseError("/cmd", "must be a string");
     const auto& name = cmd->get_ref<const std::string&>();
     auto c = commands_.find(name);
-    if (c == commands_.end()) throw ApiError("/cmd: unknown command \"" + clip(name, 32) + "\"");
+    if (c == commands_.end()) throw ParseError("/cmd", "unknown command " + quotedText(name, 32));
+    if (auto pad = msg.find("pad"); pad != msg.end() && !pad->is_string())
+      throw ParseError("/pad", "must be a string (its content is ignored)");
     for (const auto& [key, _] : msg.items()) {
-      if (key == "cmd" || key == "id") continue;
+      if (key == "cmd" || key == "id" || key == "pad") continue;
       if (std::find(c->second.keys.begin(), c->second.keys.end(), key) == c->second.keys.end())
-        throw ApiError(jsonPath("", clip(key, 32)) + ": unknown key for \"" + name + "\"");
+        throw ParseError(jsonPath("", clip(key, 32)), "unknown key for " + quotedText(name, 32));
     }
     json body = c->second.handler(msg);
     body["ok"] = true;
     ++stats_.commandsOk;
     return reply(std::move(body), id);
-  } catch (const ApiError& e) {
+  } catch (const ParseError& e) {
     ++stats_.commandsFailed;
     return reply({{"ok", false}, {"error", clip(e.what())}}, id);
   }
@@ -136,10 +150,10 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
     for (const auto& [key, value] : msg.items())
       if (isSpeedKey(key)) r.speed = parseSpeed(value, jsonPath("", key));
     r.values = parseAus(msg, "", [](std::string_view k) { return isSpeedKey(k); });
-    if (auto err = controller_.check(r); !err.empty()) throw ApiError(err);
+    if (auto err = controller_.check(r); !err.empty()) throw ParseError(err);
     controller_.apply(r);
     ++stats_.legacyApplied;
-  } catch (const ApiError& e) {
+  } catch (const ParseError& e) {
     ++stats_.legacyRejected;
     if (legacyLog_.allow())
       logWarn("api: rejected OpenFACS message (" + std::to_string(legacyLog_.count()) + " so far): " + clip(e.what()));
@@ -150,34 +164,16 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
 void Api::registerCoreCommands() {
   addCommand("set", {"aus", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
     TargetRequest r;
-    if (!m.contains("aus")) throw ApiError("/aus: missing");
+    if (!m.contains("aus")) throw ParseError("/aus", "missing");
     r.values = parseAus(m["aus"], "/aus");
     if (m.contains("speed")) r.speed = parseSpeed(m["speed"], "/speed");
     if (m.contains("merge")) r.merge = parseBool(m["merge"], "/merge");
-    const bool timed = m.contains("onset") || m.contains("apex") || m.contains("offset") || m.contains("easing");
-    if (timed) {
-      TargetRequest::Timing t;
-      auto seconds = [&](const char* key, double& out) {
-        if (!m.contains(key)) return;
-        const json& v = m[key];
-        if (!v.is_number() || v.is_boolean() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0 || v.get<double>() > 3600.0)
-          throw ApiError(std::string("/") + key + ": must be seconds in [0, 3600]");
-        out = v.get<double>();
-      };
-      seconds("onset", t.onset);
-      seconds("apex", t.apex);
-      seconds("offset", t.offset);
-      if (m.contains("easing")) {
-        const json& e = m["easing"];
-        auto easing = e.is_string() ? easingByName(e.get<std::string>()) : std::nullopt;
-        if (!easing) throw ApiError("/easing: must be one of linear, ease-in, ease-out, ease-in-out");
-        t.easing = *easing;
-      }
-      if (r.speed) throw ApiError("/speed: a timed envelope (onset/apex/offset) has no speed");
-      r.envelope = t;
+    if (auto timing = parseTiming(m, "")) {
+      if (r.speed) throw ParseError("/speed", std::string(kTimedHasNoSpeed));
+      r.envelope = timing;
       r.merge = m.contains("merge") ? r.merge : true;  // an envelope touches only its AUs unless told
     }
-    if (auto err = controller_.check(r); !err.empty()) throw ApiError(err);
+    if (auto err = controller_.check(r); !err.empty()) throw ParseError(err);
     controller_.apply(r);
     return json{{"tick", controller_.tickCount()}};
   });
@@ -227,13 +223,13 @@ void Api::registerCoreCommands() {
   });
 
   addCommand("preset", {"name", "intensity", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
-    if (!m.contains("name") || !m["name"].is_string()) throw ApiError("/name: missing preset name (see {\"cmd\":\"presets\"})");
+    if (!m.contains("name") || !m["name"].is_string()) throw ParseError("/name", "missing preset name (see {\"cmd\":\"presets\"})");
     const Preset* p = findPreset(m["name"].get<std::string>());
-    if (!p) throw ApiError("/name: unknown preset \"" + clip(m["name"].get<std::string>(), 32) + "\"");
+    if (!p) throw ParseError("/name", "unknown preset " + quotedText(m["name"].get<std::string>(), 32));
     double intensity = 5.0;
     if (m.contains("intensity")) {
       auto v = parseIntensity(m["intensity"]);
-      if (auto* err = std::get_if<std::string>(&v)) throw ApiError("/intensity: " + *err);
+      if (auto* err = std::get_if<std::string>(&v)) throw ParseError("/intensity", *err);
       intensity = std::get<double>(v);
     }
     json set = m;
@@ -241,8 +237,8 @@ void Api::registerCoreCommands() {
     set.erase("intensity");
     set["aus"] = json::object();
     for (const AuValue& v : presetValues(*p, intensity)) set["aus"][channel(v.channel).name] = v.value;
-    if (!m.contains("speed") && p->speed && !m.contains("onset") && !m.contains("apex") && !m.contains("offset"))
-      set["speed"] = *p->speed;
+    // The preset's own speed, unless the request gives a speed or a timed envelope (easing included).
+    if (!m.contains("speed") && p->speed && !hasTimingKeys(m)) set["speed"] = *p->speed;
     json r = commands_.at("set").handler(set);
     r["preset"] = p->name;
     return r;

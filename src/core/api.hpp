@@ -18,17 +18,15 @@
 #include <vector>
 
 #include "au_controller.hpp"
+#include "limits.hpp"
 #include "log.hpp"
+#include "parse_error.hpp"
 
 namespace facsrig {
 
-inline constexpr std::size_t kMaxDatagram = 65536;
-inline constexpr std::size_t kMaxReply = 4096;  // replies never amplify traffic
-
-// Thrown by command handlers for a request that cannot be applied.
-struct ApiError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+inline constexpr std::size_t kMaxDatagram = kMaxDatagramBytes;
+inline constexpr std::size_t kMaxReply = 4096;
+inline constexpr std::size_t kMaxIdLength = 64;  // characters of a string id
 
 struct ApiStats {
   std::uint64_t datagrams = 0;
@@ -41,21 +39,27 @@ struct ApiStats {
 class Api {
  public:
   // A handler validates the whole request, applies it, and returns the reply
-  // fields ("ok":true is added). It throws ApiError to refuse.
+  // fields ("ok":true is added). It throws ParseError to refuse.
   using Handler = std::function<nlohmann::json(const nlohmann::json& request)>;
 
   explicit Api(AuController& controller);
 
-  // Registers a command; `keys` are the request keys it accepts besides cmd and id.
+  // Registers a command; `keys` are the request keys it accepts besides cmd, id and pad.
   void addCommand(const std::string& name, std::vector<std::string> keys, Handler handler);
 
   // Handles one datagram; returns the reply to send, if any (never more than kMaxReply bytes).
   std::optional<std::string> handle(std::string_view datagram);
 
+  // Runs after a command has been handled and before its reply is made: what
+  // the reply acknowledges is durable by then (the recorder writes its rows).
+  void addBeforeReply(std::function<void()> hook) { beforeReply_.push_back(std::move(hook)); }
+  // Members added to every reply (and so to `get`), e.g. {"recording": "ok"}.
+  void addReplyFields(std::function<nlohmann::json()> fields) { replyFields_.push_back(std::move(fields)); }
+
   const ApiStats& stats() const { return stats_; }
   AuController& controller() { return controller_; }
 
-  // Helpers for command handlers (throw ApiError with the JSON path).
+  // Helpers for command handlers (throw ParseError with the JSON path).
   // {"AU12": 3, "AU6L": "B"} -> channel values.
   // `skip` names keys that are not AUs (OpenFACS's "Speed").
   static std::vector<AuValue> parseAus(const nlohmann::json& aus, const std::string& path,
@@ -78,6 +82,8 @@ class Api {
   std::map<std::string, Command, std::less<>> commands_;
   ApiStats stats_;
   LogLimiter legacyLog_;
+  std::vector<std::function<void()>> beforeReply_;
+  std::vector<std::function<nlohmann::json()>> replyFields_;
 };
 
 }  // namespace facsrig

@@ -20,7 +20,7 @@ std::variant<double, std::string> parseIntensity(const nlohmann::json& value) {
   if (!std::isfinite(v)) return std::string("intensity is not finite");
   if (v < 0.0 || v > kMaxIntensity)
     return "intensity out of range 0-5: " + value.dump();
-  return v;
+  return v + 0.0;  // -0 is stored (and echoed) as 0
 }
 
 std::string intensityLetter(double intensity) {

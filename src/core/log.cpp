@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <mutex>
 
+#include "parse_error.hpp"
+
 namespace facsrig {
 namespace {
 std::atomic<LogLevel> gLevel{LogLevel::Info};
@@ -39,12 +41,15 @@ void setLogSink(std::function<void(LogLevel, std::string_view)> sink) {
 
 void log(LogLevel level, std::string_view message) {
   if (level > gLevel.load()) return;
+  // Every line is one line: text from datagrams and files cannot forge
+  // another one or drive the terminal.
+  const std::string text = printable(message);
   std::lock_guard lock(gMutex);
   if (gSink) {
-    gSink(level, message);
+    gSink(level, text);
     return;
   }
-  std::fprintf(stderr, "facsrig: %s: %.*s\n", label(level), int(message.size()), message.data());
+  std::fprintf(stderr, "facsrig: %s: %.*s\n", label(level), int(text.size()), text.data());
 }
 
 }  // namespace facsrig

@@ -1,4 +1,5 @@
 // Logging with levels and a replaceable sink (stderr by default; tests capture it).
+// Control characters in a message are escaped (printable()): one call, one line.
 #pragma once
 
 #include <cstdint>

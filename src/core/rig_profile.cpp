@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "intensity.hpp"
-#include "json_error.hpp"
+#include "input_file.hpp"
+#include "strict_json.hpp"
 
 namespace facsrig {
 
@@ -30,10 +29,6 @@ double IntensityCurve::operator()(double i) const {
 
 namespace {
 
-struct ProfileError {
-  std::string path, reason;
-};
-
 bool idleChannelByName(std::string_view name, IdleChannel& out) {
   for (std::size_t i = 0; i < kIdleChannelCount; ++i) {
     if (idleChannelName(IdleChannel(i)) == name) {
@@ -45,33 +40,33 @@ bool idleChannelByName(std::string_view name, IdleChannel& out) {
 }
 
 double finiteNumber(const json& v, const std::string& path) {
-  if (!v.is_number() || v.is_boolean()) throw ProfileError{path, std::string("must be a number, got ") + v.type_name()};
+  if (!v.is_number() || v.is_boolean()) throw ParseError{path, std::string("must be a number, got ") + v.type_name()};
   const double d = v.get<double>();
-  if (!std::isfinite(d)) throw ProfileError{path, "must be finite"};
+  if (!std::isfinite(d)) throw ParseError{path, "must be finite"};
   return d;
 }
 
 const json& requireObject(const json& v, const std::string& path) {
-  if (!v.is_object()) throw ProfileError{path, std::string("must be an object, got ") + v.type_name()};
+  if (!v.is_object()) throw ParseError{path, std::string("must be an object, got ") + v.type_name()};
   return v;
 }
 
 glm::vec3 vec3(const json& v, const std::string& path) {
-  if (!v.is_array() || v.size() != 3) throw ProfileError{path, "must be an array of 3 numbers"};
+  if (!v.is_array() || v.size() != 3) throw ParseError{path, "must be an array of 3 numbers"};
   return {float(finiteNumber(v[0], path + "/0")), float(finiteNumber(v[1], path + "/1")),
           float(finiteNumber(v[2], path + "/2"))};
 }
 
 IntensityCurve parseCurve(const json& v, const std::string& path) {
-  if (!v.is_array() || v.size() < 2) throw ProfileError{path, "must be an array of at least 2 [intensity, factor] points"};
+  if (!v.is_array() || v.size() < 2) throw ParseError{path, "must be an array of at least 2 [intensity, factor] points"};
   IntensityCurve c;
   for (std::size_t k = 0; k < v.size(); ++k) {
     const std::string p = path + "/" + std::to_string(k);
-    if (!v[k].is_array() || v[k].size() != 2) throw ProfileError{p, "must be [intensity, factor]"};
+    if (!v[k].is_array() || v[k].size() != 2) throw ParseError{p, "must be [intensity, factor]"};
     const double x = finiteNumber(v[k][0], p + "/0");
     const double y = finiteNumber(v[k][1], p + "/1");
-    if (x < 0.0 || x > kMaxIntensity) throw ProfileError{p + "/0", "intensity must be in 0-5"};
-    if (!c.points.empty() && x <= c.points.back().first) throw ProfileError{p + "/0", "intensities must increase strictly"};
+    if (x < 0.0 || x > kMaxIntensity) throw ParseError{p + "/0", "intensity must be in 0-5"};
+    if (!c.points.empty() && x <= c.points.back().first) throw ParseError{p + "/0", "intensities must increase strictly"};
     c.points.emplace_back(x, y);
   }
   return c;
@@ -103,7 +98,7 @@ class ProfileParser {
     requireObject(v, path);
     for (const auto& [name, w] : v.items()) {
       const std::string p = jsonPath(path, name);
-      if (name.empty()) throw ProfileError{p, "target name is empty"};
+      if (name.empty()) throw ParseError{p, "target name is empty"};
       out.emplace_back(targetIndex(name, p), finiteNumber(w, p));
     }
   }
@@ -111,7 +106,7 @@ class ProfileParser {
   // Walks an array of {"node": ..., ...} objects, checking keys and the node name.
   template <class Fn>
   void forEachNodeEntry(const json& val, const std::string& p, std::initializer_list<const char*> keys, Fn fn) {
-    if (!val.is_array()) throw ProfileError{p, "must be an array"};
+    if (!val.is_array()) throw ParseError{p, "must be an array"};
     for (std::size_t k = 0; k < val.size(); ++k) {
       const std::string q = p + "/" + std::to_string(k);
       const json& r = requireObject(val[k], q);
@@ -120,12 +115,12 @@ class ProfileParser {
         if (std::find_if(keys.begin(), keys.end(), [&](const char* key) { return rk == key; }) == keys.end()) {
           std::string expected;
           for (const char* key : keys) expected += std::string(expected.empty() ? "" : ", ") + key;
-          throw ProfileError{jsonPath(q, rk), "unknown key (expected " + expected + ")"};
+          throw ParseError{jsonPath(q, rk), "unknown key (expected " + expected + ")"};
         }
       }
-      if (!r.contains("node")) throw ProfileError{q, "missing \"node\""};
+      if (!r.contains("node")) throw ParseError{q, "missing \"node\""};
       if (!r["node"].is_string() || r["node"].get_ref<const std::string&>().empty())
-        throw ProfileError{q + "/node", "must be a node name"};
+        throw ParseError{q + "/node", "must be a node name"};
       const std::string name = r["node"].get<std::string>();
       node(name, q + "/node");
       fn(r, q, name);
@@ -152,7 +147,7 @@ class ProfileParser {
           rot.node = node;
           if (r.contains("axis")) {
             rot.axis = vec3(r["axis"], q + "/axis");
-            if (glm::length(rot.axis) < 1e-6f) throw ProfileError{q + "/axis", "must not be zero"};
+            if (glm::length(rot.axis) < 1e-6f) throw ParseError{q + "/axis", "must not be zero"};
             rot.axis = glm::normalize(rot.axis);
           }
           if (r.contains("degrees")) rot.degrees = finiteNumber(r["degrees"], q + "/degrees");
@@ -166,7 +161,7 @@ class ProfileParser {
           m.translate.push_back(tr);
         });
       } else {
-        throw ProfileError{p, idle ? "unknown key (expected targets, negative, center, rotate, translate)"
+        throw ParseError{p, idle ? "unknown key (expected targets, negative, center, rotate, translate)"
                                    : "unknown key (expected targets, rotate, translate, curve)"};
       }
     }
@@ -175,17 +170,17 @@ class ProfileParser {
 
   void parse(const json& root) {
     requireObject(root, "");
-    if (!root.contains("format")) throw ProfileError{"/format", "missing (expected \"facsrig-profile/1\")"};
-    if (root["format"] != "facsrig-profile/1") throw ProfileError{"/format", "must be \"facsrig-profile/1\""};
+    if (!root.contains("format")) throw ParseError{"/format", "missing (expected \"facsrig-profile/1\")"};
+    if (root["format"] != "facsrig-profile/1") throw ParseError{"/format", "must be \"facsrig-profile/1\""};
     p_.channels_.assign(channelCount(), std::nullopt);
     // Ranges first, so they apply whatever the key order.
     std::map<std::string, std::pair<double, double>> ranges;
     if (root.contains("ranges")) {
       for (const auto& [name, r] : requireObject(root["ranges"], "/ranges").items()) {
         const std::string p = jsonPath("/ranges", name);
-        if (!r.is_array() || r.size() != 2) throw ProfileError{p, "must be [min, max]"};
+        if (!r.is_array() || r.size() != 2) throw ParseError{p, "must be [min, max]"};
         const double lo = finiteNumber(r[0], p + "/0"), hi = finiteNumber(r[1], p + "/1");
-        if (lo > hi) throw ProfileError{p, "min is greater than max"};
+        if (lo > hi) throw ParseError{p, "min is greater than max"};
         ranges[name] = {lo, hi};
       }
     }
@@ -193,7 +188,7 @@ class ProfileParser {
     for (const auto& [key, val] : root.items()) {
       if (key == "format" || key == "ranges") continue;
       if (key == "name") {
-        if (!val.is_string()) throw ProfileError{"/name", "must be a string"};
+        if (!val.is_string()) throw ParseError{"/name", "must be a string"};
         p_.name_ = val.get<std::string>();
       } else if (key == "curve") {
         p_.curve_ = parseCurve(val, "/curve");
@@ -201,10 +196,10 @@ class ProfileParser {
         for (const auto& [au, m] : requireObject(val, "/channels").items()) {
           const std::string p = jsonPath("/channels", au);
           auto ids = resolveAuKey(au);
-          if (!ids) throw ProfileError{p, "unknown AU channel (expected e.g. AU12, AU12L, AU26)"};
+          if (!ids) throw ParseError{p, "unknown AU channel (expected e.g. AU12, AU12L, AU26)"};
           ChannelMapping cm = mapping(m, p, false);
           for (ChannelId id : *ids) {
-            if (p_.channels_[id]) throw ProfileError{p, channel(id).name + " is mapped twice"};
+            if (p_.channels_[id]) throw ParseError{p, channel(id).name + " is mapped twice"};
             p_.channels_[id] = cm;
           }
           anyChannel = true;
@@ -214,17 +209,17 @@ class ProfileParser {
           const std::string p = jsonPath("/idle", name);
           IdleChannel c;
           if (!idleChannelByName(name, c))
-            throw ProfileError{p, "unknown idle channel (expected mouth_L, mouth_R, eyelid_L, eyelid_R, neck_twist, neck_tilt)"};
+            throw ParseError{p, "unknown idle channel (expected mouth_L, mouth_R, eyelid_L, eyelid_R, neck_twist, neck_tilt)"};
           p_.idle_[std::size_t(c)] = mapping(m, p, true);
         }
       } else {
-        throw ProfileError{jsonPath("", key), "unknown key (expected format, name, curve, ranges, channels, idle)"};
+        throw ParseError{jsonPath("", key), "unknown key (expected format, name, curve, ranges, channels, idle)"};
       }
     }
-    if (!anyChannel) throw ProfileError{"/channels", "a profile must map at least one AU channel"};
+    if (!anyChannel) throw ParseError{"/channels", "a profile must map at least one AU channel"};
     for (const auto& [name, r] : ranges) {
       auto it = std::find(p_.targets_.begin(), p_.targets_.end(), name);
-      if (it == p_.targets_.end()) throw ProfileError{jsonPath("/ranges", name), "range for a target no channel drives"};
+      if (it == p_.targets_.end()) throw ParseError{jsonPath("/ranges", name), "range for a target no channel drives"};
       p_.ranges_[std::size_t(it - p_.targets_.begin())] = r;
     }
   }
@@ -241,19 +236,17 @@ std::variant<RigProfile, std::string> RigProfile::parse(std::string_view text, c
   p.source_ = source;
   try {
     ProfileParser(p).parse(root);
-  } catch (const ProfileError& e) {
-    return source + ": " + (e.path.empty() ? "/" : e.path) + ": " + e.reason;
+  } catch (const ParseError& e) {
+    return source + ": " + e.what();
   }
   return p;
 }
 
 std::variant<RigProfile, std::string> RigProfile::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return path + ": cannot open file";
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return path + ": read error";
-  return parse(ss.str(), path);
+  std::string error;
+  auto text = readInputFile(path, kMaxProfileBytes, "a rig profile", &error);
+  if (!text) return error;
+  return parse(*text, path);
 }
 
 RigProfile RigProfile::permissive() {

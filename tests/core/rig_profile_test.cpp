@@ -174,5 +174,5 @@ TEST(RigProfileErrors, HugeNumbersAreNotFinite) {
 TEST(RigProfileErrors, MissingFile) {
   auto r = RigProfile::load("/nonexistent/profile.json");
   ASSERT_TRUE(std::holds_alternative<std::string>(r));
-  EXPECT_EQ(std::get<std::string>(r), "/nonexistent/profile.json: cannot open file");
+  EXPECT_EQ(std::get<std::string>(r), "/nonexistent/profile.json: cannot open file: No such file or directory");
 }
