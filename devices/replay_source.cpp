@@ -2,23 +2,18 @@
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "gamepad_controls.hpp"
-#include "json_error.hpp"
+#include "input_file.hpp"
+#include "strict_json.hpp"
 #include "log.hpp"
 
 namespace facsrig {
 namespace {
 
 using nlohmann::json;
-
-struct LineError {
-  std::string field, reason;
-};
 
 std::uint16_t hexId(const json& o, const char* key) {
   if (!o.contains(key)) return 0;
@@ -29,25 +24,25 @@ std::uint16_t hexId(const json& o, const char* key) {
     if (!s.empty() && s.size() <= 4 && s.find_first_not_of("0123456789abcdefABCDEF") == std::string::npos)
       return std::uint16_t(std::stoul(s, nullptr, 16));
   }
-  throw LineError{std::string("/add/") + key, "must be a 16-bit hex id like \"045e\""};
+  throw ParseError{std::string("/add/") + key, "must be a 16-bit hex id like \"045e\""};
 }
 
 std::string str(const json& o, const char* key, const std::string& path) {
   if (!o.contains(key)) return {};
-  if (!o[key].is_string()) throw LineError{path + "/" + key, "must be a string"};
+  if (!o[key].is_string()) throw ParseError{path + "/" + key, "must be a string"};
   return o[key].get<std::string>();
 }
 
 std::vector<std::uint8_t> hexBytes(const json& v) {
-  if (!v.is_string()) throw LineError{"/report", "must be a string of hex bytes, e.g. \"01 7f 00\""};
+  if (!v.is_string()) throw ParseError{"/report", "must be a string of hex bytes, e.g. \"01 7f 00\""};
   std::string digits;
   for (char c : v.get<std::string>()) {
     if (c == ' ' || c == ':') continue;
     if (!std::isxdigit(static_cast<unsigned char>(c)))
-      throw LineError{"/report", std::string("not a hex digit: '") + c + "'"};
+      throw ParseError{"/report", std::string("not a hex digit: '") + c + "'"};
     digits += c;
   }
-  if (digits.empty() || digits.size() % 2) throw LineError{"/report", "needs whole bytes (an even number of hex digits)"};
+  if (digits.empty() || digits.size() % 2) throw ParseError{"/report", "needs whole bytes (an even number of hex digits)"};
   std::vector<std::uint8_t> out;
   for (std::size_t i = 0; i < digits.size(); i += 2) out.push_back(std::uint8_t(std::stoul(digits.substr(i, 2), nullptr, 16)));
   return out;
@@ -76,36 +71,30 @@ std::variant<std::vector<TimedEvent>, std::string> parseReplay(std::string_view 
     std::string err;
     if (!parseJson(line, o, &err)) return where + ": " + err;
     try {
-      if (!o.is_object()) throw LineError{"/", "each line is one JSON object"};
-      for (const auto& [k, _] : o.items())
-        if (k != "t" && k != "device" && k != "add" && k != "remove" && k != "control" && k != "value" && k != "report")
-          throw LineError{"/" + k, "unknown key (t, device, add, remove, control, value, report)"};
+      if (!o.is_object()) throw ParseError{"/", "each line is one JSON object"};
+      checkKeys(o, "", {"t", "device", "add", "remove", "control", "value", "report"});
       TimedEvent te;
-      if (!o.contains("t") || !o["t"].is_number() || !std::isfinite(o["t"].get<double>()) || o["t"].get<double>() < 0)
-        throw LineError{"/t", "missing or not a time in seconds (>= 0)"};
-      te.time = o["t"].get<double>();
-      if (te.time < lastT) throw LineError{"/t", "goes back in time (the previous line was at " + std::to_string(lastT) + " s)"};
+      if (!o.contains("t")) throw ParseError{"/t", "missing: the time in seconds"};
+      te.time = boundedNumber(o["t"], "/t", 0.0, kMaxTimelineSeconds, kTimelineSecondsRule);
+      if (te.time < lastT) throw ParseError{"/t", "goes back in time (the previous line was at " + std::to_string(lastT) + " s)"};
       lastT = te.time;
       if (!o.contains("device") || !o["device"].is_string() || o["device"].get<std::string>().empty())
-        throw LineError{"/device", "missing: the name this file gives the device"};
+        throw ParseError{"/device", "missing: the name this file gives the device"};
       const std::string dev = o["device"].get<std::string>();
       te.event.device = "replay:" + dev;
       const int kinds_given = int(o.contains("add")) + int(o.contains("remove")) + int(o.contains("control")) + int(o.contains("report"));
-      if (kinds_given != 1) throw LineError{"/", "give exactly one of add, remove, control (with value) or report"};
-      if (o.contains("value") && !o.contains("control")) throw LineError{"/value", "goes with \"control\""};
+      if (kinds_given != 1) throw ParseError{"/", "give exactly one of add, remove, control (with value) or report"};
+      if (o.contains("value") && !o.contains("control")) throw ParseError{"/value", "goes with \"control\""};
       if (o.contains("add")) {
         const json& a = o["add"];
-        if (!a.is_object()) throw LineError{"/add", "must be an object (kind, name, vid, pid, ...)"};
-        for (const auto& [k, _] : a.items())
-          if (k != "kind" && k != "name" && k != "vid" && k != "pid" && k != "guid" && k != "serial" && k != "usage_page" && k != "usage" &&
-              k != "manufacturer")
-            throw LineError{"/add/" + k, "unknown key (kind, name, manufacturer, vid, pid, guid, serial, usage_page, usage)"};
-        if (present.count(dev)) throw LineError{"/add", "device \"" + dev + "\" is already plugged in"};
+        if (!a.is_object()) throw ParseError{"/add", "must be an object (kind, name, vid, pid, ...)"};
+        checkKeys(a, "/add", {"kind", "name", "manufacturer", "vid", "pid", "guid", "serial", "usage_page", "usage"});
+        if (present.count(dev)) throw ParseError{"/add", "device \"" + dev + "\" is already plugged in"};
         const std::string kind = str(a, "kind", "/add");
         DeviceInfo& i = te.event.info;
         if (kind == "gamepad") i.kind = DeviceKind::Gamepad;
         else if (kind == "hid") i.kind = DeviceKind::Hid;
-        else throw LineError{"/add/kind", "must be \"gamepad\" or \"hid\""};
+        else throw ParseError{"/add/kind", "must be \"gamepad\" or \"hid\""};
         i.key = te.event.device;
         i.name = str(a, "name", "/add");
         i.manufacturer = str(a, "manufacturer", "/add");
@@ -120,30 +109,30 @@ std::variant<std::vector<TimedEvent>, std::string> parseReplay(std::string_view 
         present.insert(dev);
         kinds[dev] = i.kind;
       } else {
-        if (!present.count(dev)) throw LineError{"/device", "\"" + dev + "\" is not plugged in at this point (add it first)"};
+        if (!present.count(dev)) throw ParseError{"/device", "\"" + dev + "\" is not plugged in at this point (add it first)"};
         if (o.contains("remove")) {
-          if (o["remove"] != true) throw LineError{"/remove", "must be true"};
+          if (o["remove"] != true) throw ParseError{"/remove", "must be true"};
           te.event.type = DeviceEvent::Type::Removed;
           present.erase(dev);
         } else if (o.contains("control")) {
-          if (kinds[dev] != DeviceKind::Gamepad) throw LineError{"/control", "a HID device sends \"report\" lines"};
+          if (kinds[dev] != DeviceKind::Gamepad) throw ParseError{"/control", "a HID device sends \"report\" lines"};
           if (!o["control"].is_string() || !isGamepadControl(o["control"].get<std::string>()))
-            throw LineError{"/control", "not an SDL gamepad control name (leftx, lefty, ..., a, b, dpup, ...)"};
+            throw ParseError{"/control", "not an SDL gamepad control name (leftx, lefty, ..., a, b, dpup, ...)"};
           if (!o.contains("value") || !o["value"].is_number() || !std::isfinite(o["value"].get<double>()) ||
               std::abs(o["value"].get<double>()) > 1.0)
-            throw LineError{"/value", "missing or not a number in -1..1"};
+            throw ParseError{"/value", "missing or not a number in -1..1"};
           te.event.type = DeviceEvent::Type::Control;
           te.event.control = o["control"].get<std::string>();
           te.event.value = o["value"].get<double>();
         } else {
-          if (kinds[dev] != DeviceKind::Hid) throw LineError{"/report", "a gamepad sends \"control\" lines"};
+          if (kinds[dev] != DeviceKind::Hid) throw ParseError{"/report", "a gamepad sends \"control\" lines"};
           te.event.type = DeviceEvent::Type::Report;
           te.event.report = hexBytes(o["report"]);
         }
       }
       out.push_back(std::move(te));
-    } catch (const LineError& e) {
-      return where + ": " + e.field + ": " + e.reason;
+    } catch (const ParseError& e) {
+      return where + ": " + e.what();
     }
     if (eol == text.size()) break;
   }
@@ -151,11 +140,10 @@ std::variant<std::vector<TimedEvent>, std::string> parseReplay(std::string_view 
 }
 
 std::variant<std::unique_ptr<ReplaySource>, std::string> ReplaySource::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return path + ": cannot open file";
-  std::ostringstream s;
-  s << in.rdbuf();
-  auto r = parseReplay(s.str(), path);
+  std::string error;
+  auto text = readInputFile(path, kMaxReplayBytes, "a device replay", &error);
+  if (!text) return error;
+  auto r = parseReplay(*text, path);
   if (auto* e = std::get_if<std::string>(&r)) return *e;
   auto& ev = std::get<std::vector<TimedEvent>>(r);
   if (ev.empty()) return path + ": no events in the file";

@@ -99,6 +99,11 @@ int heatmap(HeatmapSettings& s) {
   config.tickHz = s.engine.tickHz;
   config.seed = s.engine.seedOrRandom();
   config.defaultSpeed = s.engine.defaultSpeed;
+  for (const auto& t : timelines)
+    if (auto e = checkActivationMapSize(t, s.rate, aus.size()); !e.empty()) {
+      std::cerr << "facsrig heatmap: " << e << "\n";
+      return 1;
+    }
   std::vector<ActivationMap> maps;
   for (const auto& t : timelines) maps.push_back(buildActivationMap(t, config, s.rate, aus));
 

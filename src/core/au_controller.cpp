@@ -6,6 +6,8 @@
 
 #include "dynamics.hpp"
 #include "intensity.hpp"
+#include "limits.hpp"
+#include "timing_json.hpp"
 
 namespace facsrig {
 
@@ -36,8 +38,8 @@ std::string AuController::check(const TargetRequest& r) const {
   if (r.envelope) {
     const auto& e = *r.envelope;
     for (double s : {e.onset, e.offset})
-      if (!(std::isfinite(s) && s >= 0.0 && s <= 3600.0)) return "envelope times must be 0-3600 s";
-    if (!std::isfinite(e.apex) || e.apex > 3600.0) return "envelope apex must be at most 3600 s";
+      if (!validEnvelopeSeconds(s)) return "envelope times must be 0-3600 s";
+    if (!std::isfinite(e.apex) || e.apex > kMaxEnvelopeSeconds) return "envelope apex must be at most 3600 s";
   }
   return {};
 }

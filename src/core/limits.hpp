@@ -5,13 +5,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 
 namespace facsrig {
 
 // Timed envelopes (onset, apex, offset), in seconds: an hour.
 inline constexpr double kMaxEnvelopeSeconds = 3600.0;
-// Times in timelines and OpenFace CSVs: a week; anything longer is a unit mistake.
+inline constexpr std::string_view kEnvelopeSecondsRule = "seconds in [0, 3600]";
+// Times in timelines, OpenFace CSVs and device replays: a week; anything
+// longer is a unit mistake (and `play` would run for ever).
 inline constexpr double kMaxTimelineSeconds = 86400.0 * 7;
+inline constexpr std::string_view kTimelineSecondsRule = "seconds in [0, 604800]";
 
 // One UDP datagram, and how deep its JSON may nest (commands nest 2 levels).
 inline constexpr std::size_t kMaxDatagramBytes = 65536;
@@ -25,7 +29,6 @@ inline constexpr std::uint64_t kMaxOpenFaceBytes = std::uint64_t(1) << 30;
 inline constexpr std::uint64_t kMaxProfileBytes = std::uint64_t(16) << 20;
 inline constexpr std::uint64_t kMaxMappingBytes = std::uint64_t(16) << 20;
 inline constexpr std::uint64_t kMaxReplayBytes = std::uint64_t(256) << 20;
-inline constexpr std::uint64_t kMaxModelBytes = std::uint64_t(1) << 31;
 
 // Activation maps simulate the whole timeline and keep every cell (AU rows x
 // time columns): a long timeline at a high rate is refused, not simulated for

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "frame_stepper.hpp"
+#include "limits.hpp"
 
 namespace facsrig {
 
@@ -44,6 +45,18 @@ ActivationMap buildActivationMap(const Timeline& t, ControllerConfig config, dou
     }
   }
   return m;
+}
+
+std::string checkActivationMapSize(const Timeline& t, double columnsPerSecond, std::size_t rows) {
+  const double seconds = t.duration();
+  if (seconds > kMaxMapSeconds)
+    return t.name + ": lasts " + std::to_string(std::llround(seconds)) + " s; an activation map covers at most " +
+           std::to_string(std::llround(kMaxMapSeconds)) + " s";
+  const double cells = std::ceil(seconds * columnsPerSecond) * double(std::max<std::size_t>(rows, 1));
+  if (cells > double(kMaxMapCells))
+    return t.name + ": " + std::to_string(std::llround(cells)) + " map cells (AUs x columns) exceed the limit of " +
+           std::to_string(kMaxMapCells) + "; lower --rate or give fewer --aus";
+  return {};
 }
 
 ActivationMap resampleColumns(const ActivationMap& m, std::size_t columns) {

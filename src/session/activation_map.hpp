@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "au_controller.hpp"
@@ -31,6 +32,10 @@ std::vector<int> defaultMapAus(const std::vector<const Timeline*>& timelines);
 // frame stepper does). A lateral AU's row is the mean of its two sides.
 ActivationMap buildActivationMap(const Timeline& t, ControllerConfig config, double columnsPerSecond,
                                  const std::vector<int>& aus);
+
+// Why a map of `t` would be too costly to build (longer than kMaxMapSeconds,
+// more than kMaxMapCells cells), as "name: reason"; empty when it is not.
+std::string checkActivationMapSize(const Timeline& t, double columnsPerSecond, std::size_t rows);
 
 // Resamples every row to `columns` over the same duration, by linear
 // interpolation between column centres.

@@ -4,7 +4,10 @@
 #include <cctype>
 #include <map>
 
+#include "input_file.hpp"
 #include "intensity.hpp"
+#include "limits.hpp"
+#include "parse_error.hpp"
 #include "text_table.hpp"
 
 namespace facsrig {
@@ -103,7 +106,9 @@ TimelineResult parseOpenFace(std::string_view text, const std::string& name, con
     ++stats.rows;
     double time = 0.0;
     if (!number(*timestamp, time)) return bad;
-    if (time < 0.0) return placeOf(name, line.number, cells[*timestamp].column) + "column timestamp: negative time";
+    if (time < 0.0 || time > kMaxTimelineSeconds)
+      return placeOf(name, line.number, cells[*timestamp].column) + "column timestamp: must be " + std::string(kTimelineSecondsRule) + ", got " +
+             quotedText(cells[*timestamp].text);
     if (time < lastTime)
       return placeOf(name, line.number, cells[*timestamp].column) + "column timestamp: time goes backwards";
     if (faceId) {
@@ -173,7 +178,7 @@ bool looksLikeOpenFace(std::string_view text) {
 TimelineResult readOpenFace(const std::string& path, const OpenFaceOptions& options, OpenFaceStats* stats,
                             std::vector<std::string>* warnings) {
   std::string error;
-  auto text = readTextFile(path, &error);
+  auto text = readInputFile(path, kMaxOpenFaceBytes, "an OpenFace CSV", &error);
   if (!text) return error;
   return parseOpenFace(*text, path, options, stats, warnings);
 }

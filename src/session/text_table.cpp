@@ -1,11 +1,10 @@
 #include "text_table.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <sstream>
+
+#include "input_file.hpp"
+#include "limits.hpp"
 
 namespace facsrig {
 
@@ -55,18 +54,7 @@ std::optional<double> parseNumber(std::string_view cell) {
 }
 
 std::optional<std::string> readTextFile(const std::string& path, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (error) *error = path + ": cannot open: " + std::strerror(errno);
-    return std::nullopt;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) {
-    if (error) *error = path + ": read error";
-    return std::nullopt;
-  }
-  return std::move(s).str();
+  return readInputFile(path, kMaxOpenFaceBytes, "a timeline or OpenFace CSV", error);
 }
 
 std::string placeOf(const std::string& name, std::size_t line, std::size_t column) {

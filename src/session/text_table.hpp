@@ -31,7 +31,8 @@ std::string_view trim(std::string_view s);
 // A strict number: the whole cell, finite. Nothing for anything else ("1.5x", "", "nan").
 std::optional<double> parseNumber(std::string_view cell);
 
-// Reads a whole file; nothing (with *error = "path: reason") when it cannot.
+// Reads a whole timeline or OpenFace file (bounded, regular files only:
+// readInputFile); nothing (with *error = "path: reason") when it cannot.
 std::optional<std::string> readTextFile(const std::string& path, std::string* error);
 
 // "path:line:column: " for messages.

@@ -7,7 +7,9 @@
 
 #include "api.hpp"
 #include "intensity.hpp"
-#include "json_error.hpp"
+#include "input_file.hpp"
+#include "strict_json.hpp"
+#include "timing_json.hpp"
 #include "text_table.hpp"
 
 namespace facsrig {
@@ -30,8 +32,6 @@ std::uint64_t tickOf(double seconds, int tickHz) {
 
 namespace {
 
-constexpr double kMaxTime = 86400.0 * 7;  // a week: anything longer is a unit mistake
-
 enum class Column { Time, Au, Speed, Onset, Apex, Offset, Easing, Source };
 
 struct ColumnSpec {
@@ -40,12 +40,7 @@ struct ColumnSpec {
   std::vector<ChannelId> channels;  // for AU columns
 };
 
-std::string quoted(std::string_view s) {
-  std::string out = "\"";
-  out.append(s.substr(0, 40));
-  if (s.size() > 40) out += "...";
-  return out + "\"";
-}
+std::string quoted(std::string_view s) { return quotedText(s, 40); }
 
 std::optional<Column> knownColumn(std::string_view n) {
   std::string lower(n);
@@ -97,7 +92,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
     if (!n) return at + "not a number: " + quoted(cell.text);
     switch (col.kind) {
       case Column::Time:
-        if (*n < 0.0 || *n > kMaxTime) return at + "time must be 0 to 604800 seconds, got " + quoted(cell.text);
+        if (*n < 0.0 || *n > kMaxTimelineSeconds) return at + "time must be 0 to 604800 seconds, got " + quoted(cell.text);
         row.time = *n;
         break;
       case Column::Speed:
@@ -107,7 +102,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
       case Column::Onset:
       case Column::Apex:
       case Column::Offset:
-        if (*n < 0.0 || *n > 3600.0) return at + "must be seconds in [0, 3600], got " + quoted(cell.text);
+        if (!validEnvelopeSeconds(*n)) return at + "must be " + std::string(kEnvelopeSecondsRule) + ", got " + quoted(cell.text);
         (col.kind == Column::Onset ? timing.onset : col.kind == Column::Apex ? timing.apex : timing.offset) = *n;
         timed = true;
         break;
@@ -192,14 +187,34 @@ TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, 
   return t;
 }
 
+namespace {
+
+TimelineRow parseJsonRow(const json& r, const std::string& path, std::size_t index) {
+  if (!r.is_object()) throw ParseError(path, "must be an object");
+  checkKeys(r, path, {"time", "aus", "speed", "onset", "apex", "offset", "easing", "source"});
+  TimelineRow row;
+  row.line = index + 1;
+  if (!r.contains("time")) throw ParseError(path + "/time", "missing or not " + std::string(kTimelineSecondsRule));
+  row.time = boundedNumber(r["time"], path + "/time", 0.0, kMaxTimelineSeconds, kTimelineSecondsRule);
+  if (r.contains("aus")) row.values = Api::parseAus(r["aus"], path + "/aus");
+  if (r.contains("speed")) row.speed = Api::parseSpeed(r["speed"], path + "/speed");
+  row.envelope = parseTiming(r, path);
+  if (row.envelope && row.speed) throw ParseError(path + "/speed", std::string(kTimedHasNoSpeed));
+  return row;
+}
+
+}  // namespace
+
 TimelineResult parseTimelineJson(std::string_view text, const std::string& name) {
   json doc;
   std::string error;
   if (!parseJson(text, doc, &error)) return name + ": " + error;
   if (!doc.is_object()) return name + ": the top level must be an object with \"rows\"";
-  for (const auto& [key, _] : doc.items())
-    if (key != "rows" && key != "description" && key != "format")
-      return name + ": " + jsonPath("", key) + ": unknown key (rows, description, format)";
+  try {
+    checkKeys(doc, "", {"rows", "description", "format"});
+  } catch (const ParseError& e) {
+    return name + ": " + e.what();
+  }
   if (!doc.contains("rows") || !doc["rows"].is_array()) return name + ": /rows: missing or not an array";
   Timeline t;
   t.name = name;
@@ -209,39 +224,10 @@ TimelineResult parseTimelineJson(std::string_view text, const std::string& name)
     const std::string path = jsonPath("/rows", std::to_string(i));
     const json& r = rows[i];
     try {
-      if (!r.is_object()) throw ApiError(path + ": must be an object");
-      for (const auto& [key, _] : r.items())
-        if (key != "time" && key != "aus" && key != "speed" && key != "onset" && key != "apex" && key != "offset" &&
-            key != "easing" && key != "source")
-          throw ApiError(jsonPath(path, key) + ": unknown key (time, aus, speed, onset, apex, offset, easing, source)");
-      TimelineRow row;
-      row.line = i + 1;
-      if (!r.contains("time") || !r["time"].is_number() || r["time"].is_boolean() || !(r["time"].get<double>() >= 0.0) ||
-          r["time"].get<double>() > kMaxTime)
-        throw ApiError(path + "/time: missing or not seconds in [0, 604800]");
-      row.time = r["time"].get<double>();
-      if (r.contains("aus")) row.values = Api::parseAus(r["aus"], path + "/aus");
-      if (r.contains("speed")) row.speed = Api::parseSpeed(r["speed"], path + "/speed");
-      if (r.contains("onset") || r.contains("apex") || r.contains("offset") || r.contains("easing")) {
-        if (row.speed) throw ApiError(path + "/speed: a timed envelope (onset/apex/offset) has no speed");
-        TargetRequest::Timing timing;
-        for (const char* key : {"onset", "apex", "offset"}) {
-          if (!r.contains(key)) continue;
-          const json& v = r[key];
-          if (!v.is_number() || v.is_boolean() || !(v.get<double>() >= 0.0) || v.get<double>() > 3600.0)
-            throw ApiError(path + "/" + key + ": must be seconds in [0, 3600]");
-          (key[0] == 'o' ? (key[1] == 'n' ? timing.onset : timing.offset) : timing.apex) = v.get<double>();
-        }
-        if (r.contains("easing")) {
-          auto e = r["easing"].is_string() ? easingByName(r["easing"].get<std::string>()) : std::nullopt;
-          if (!e) throw ApiError(path + "/easing: must be one of linear, ease-in, ease-out, ease-in-out");
-          timing.easing = *e;
-        }
-        row.envelope = timing;
-      }
-      if (!t.rows.empty() && row.time < t.rows.back().time) throw ApiError(path + "/time: time goes backwards");
-      t.rows.push_back(std::move(row));
-    } catch (const ApiError& e) {
+      t.rows.push_back(parseJsonRow(r, path, i));
+      if (t.rows.size() > 1 && t.rows.back().time < t.rows[t.rows.size() - 2].time)
+        throw ParseError(path + "/time", "time goes backwards");
+    } catch (const ParseError& e) {
       return name + ": " + e.what();
     }
   }
@@ -250,7 +236,7 @@ TimelineResult parseTimelineJson(std::string_view text, const std::string& name)
 
 TimelineResult readTimelineFile(const std::string& path, std::vector<std::string>* warnings) {
   std::string error;
-  auto text = readTextFile(path, &error);
+  auto text = readInputFile(path, kMaxTimelineBytes, "a timeline", &error);
   if (!text) return error;
   const auto first = text->find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (*text)[first] == '{') return parseTimelineJson(*text, path);

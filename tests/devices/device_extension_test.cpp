@@ -52,5 +52,5 @@ TEST(DeviceExtension, ABadMappingRefusesToStart) {
   RigRuntime rig(o, RigProfile::permissive());
   std::string err;
   EXPECT_FALSE(ext->attach(rig, &err));
-  EXPECT_EQ(err, "/nonexistent/map.json: cannot open file");
+  EXPECT_EQ(err, "/nonexistent/map.json: cannot open file: No such file or directory");
 }

@@ -33,7 +33,7 @@ TEST(Replay, ErrorsNameTheFileLineAndField) {
   EXPECT_EQ(replayError(R"({"t": 0, "device": "box", "add": {"kind": "hid"}})" "\n" R"({"t": 0, "device": "box", "report": "01 2"})"),
             "take.jsonl:2: /report: needs whole bytes (an even number of hex digits)");
   EXPECT_EQ(replayError(R"({"t": 0, "device": "box", "add": {"kind": "hid", "colour": 1}})"),
-            "take.jsonl:1: /add/colour: unknown key (kind, name, manufacturer, vid, pid, guid, serial, usage_page, usage)");
+            "take.jsonl:1: /add/colour: unknown key (expected kind, name, manufacturer, vid, pid, guid, serial, usage_page, usage)");
   EXPECT_EQ(replayError(R"({"t": 0, "device": "box", "add": {"kind": "hid"}, "remove": true})"),
             "take.jsonl:1: /: give exactly one of add, remove, control (with value) or report");
 }

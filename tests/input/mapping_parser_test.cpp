@@ -116,7 +116,7 @@ TEST(MappingFiles, TransformValuesAreRangeChecked) {
 TEST(MappingFiles, MissingFileIsNamed) {
   auto m = loadMapping("/nonexistent/map.json");
   ASSERT_TRUE(std::holds_alternative<std::string>(m));
-  EXPECT_EQ(std::get<std::string>(m), "/nonexistent/map.json: cannot open file");
+  EXPECT_EQ(std::get<std::string>(m), "/nonexistent/map.json: cannot open file: No such file or directory");
 }
 
 TEST(MappingFiles, MatchingPrefersTheMostSpecific) {
