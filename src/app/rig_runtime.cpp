@@ -95,14 +95,12 @@ void RigRuntime::loop() {
   auto next = Clock::now() + period;
   std::uint64_t lateTicks = 0;
   while (running_) {
-    // Serve the API until the next tick is due; each poll is bounded so a
-    // flood of datagrams cannot hold the tick back.
-    for (;;) {
-      const auto now = Clock::now();
-      if (now >= next) break;
-      const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(next - now).count();
+    // Serve the API until the next tick is due: the wait is to the absolute
+    // deadline (no rounding to milliseconds, no spinning) and the drain stops
+    // at it, so a flood of datagrams cannot hold the tick back.
+    while (Clock::now() < next) {
       if (options_.udp && server_.isOpen()) {
-        if (server_.wait(int(std::max<long>(ms, 0)))) server_.poll(handler, 1024);
+        if (server_.waitUntil(next)) server_.poll(handler, next);
       } else {
         std::this_thread::sleep_until(next);
       }

@@ -45,11 +45,47 @@ std::optional<Endpoint> parseEndpoint(std::string_view text, std::string* error)
   return e;
 }
 
-bool isLoopback(const std::string& host) {
-  if (host == "localhost" || host == "::1") return true;
-  in_addr a{};
-  if (inet_pton(AF_INET, host.c_str(), &a) == 1) return (ntohl(a.s_addr) >> 24) == 127;
+namespace {
+
+bool loopback4(const in_addr& a) { return (ntohl(a.s_addr) >> 24) == 127; }
+
+bool loopback6(const in6_addr& a) {
+  if (IN6_IS_ADDR_LOOPBACK(&a)) return true;
+  if (!IN6_IS_ADDR_V4MAPPED(&a)) return false;
+  in_addr v4{};
+  std::memcpy(&v4, &a.s6_addr[12], 4);
+  return loopback4(v4);
+}
+
+bool loopbackSource(const sockaddr_storage& from) {
+  if (from.ss_family == AF_INET) return loopback4(reinterpret_cast<const sockaddr_in*>(&from)->sin_addr);
+  if (from.ss_family == AF_INET6) return loopback6(reinterpret_cast<const sockaddr_in6*>(&from)->sin6_addr);
   return false;
+}
+
+// Sent instead of a reply that would amplify an off-host request.
+constexpr std::string_view kWithheld = R"({"ok":false,"error":"reply withheld: larger than 3x the request; pad it"})";
+
+}  // namespace
+
+bool isLoopback(const std::string& host) {
+  if (host == "localhost") return true;
+  in_addr a{};
+  if (inet_pton(AF_INET, host.c_str(), &a) == 1) return loopback4(a);
+  in6_addr a6{};
+  if (inet_pton(AF_INET6, host.c_str(), &a6) == 1) return loopback6(a6);
+  return false;
+}
+
+std::optional<std::string_view> limitReply(std::string_view reply, std::size_t requestSize, bool fromThisHost) {
+  if (fromThisHost || reply.size() <= kReplyAmplification * requestSize) return reply;
+  if (kWithheld.size() <= kReplyAmplification * requestSize) return kWithheld;
+  return std::nullopt;
+}
+
+timespec timeoutFor(std::chrono::nanoseconds remaining) {
+  if (remaining.count() <= 0) return timespec{0, 0};
+  return timespec{time_t(remaining.count() / 1'000'000'000), long(remaining.count() % 1'000'000'000)};
 }
 
 UdpServer::~UdpServer() { close(); }
@@ -98,8 +134,12 @@ bool UdpServer::open(const Endpoint& at, std::string* error) {
 }
 
 std::size_t UdpServer::poll(const Handler& handler, std::size_t budget) {
+  return poll(handler, Clock::time_point::max(), budget);
+}
+
+std::size_t UdpServer::poll(const Handler& handler, Clock::time_point deadline, std::size_t budget) {
   std::size_t handled = 0;
-  while (fd_ >= 0 && handled < budget) {
+  while (fd_ >= 0 && handled < budget && (handled == 0 || Clock::now() < deadline)) {
     sockaddr_storage from{};
     socklen_t fromLen = sizeof from;
     // One byte more than the API accepts, so oversize datagrams are detected
@@ -117,13 +157,21 @@ std::size_t UdpServer::poll(const Handler& handler, std::size_t budget) {
     if (std::size_t(n) > buffer_.size()) ++truncated_;
     const std::size_t len = std::min<std::size_t>(std::size_t(n), buffer_.size());
     std::optional<std::string> reply = handler(std::string_view(buffer_.data(), len));
-    if (reply) {
-      if (::sendto(fd_, reply->data(), reply->size(), MSG_DONTWAIT,
-                   reinterpret_cast<sockaddr*>(&from), fromLen) < 0)
-        ++replyDrops_;
-    }
+    if (!reply) continue;
+    const auto out = limitReply(*reply, len, loopbackSource(from));
+    if (!out || out->size() != reply->size()) ++withheld_;
+    if (!out) continue;
+    if (::sendto(fd_, out->data(), out->size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), fromLen) < 0)
+      ++replyDrops_;
   }
   return handled;
+}
+
+bool UdpServer::waitUntil(Clock::time_point deadline) const {
+  if (fd_ < 0) return false;
+  pollfd p{fd_, POLLIN, 0};
+  const timespec ts = timeoutFor(std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - Clock::now()));
+  return ::ppoll(&p, 1, &ts, nullptr) > 0;
 }
 
 bool UdpServer::wait(int timeoutMs) const {
