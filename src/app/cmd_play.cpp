@@ -12,6 +12,7 @@
 #include "rig_runtime.hpp"
 #include "run_extension.hpp"
 #include "run_options.hpp"
+#include "stop_signals.hpp"
 #include "text_table.hpp"
 #include "timeline_player.hpp"
 
@@ -88,11 +89,7 @@ int play(PlaySettings& s) {
   o.listen = *endpoint;
   o.idle = !s.noIdle;
 
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  const sigset_t signals = blockStopSignals();
 
   RigRuntime rig(o, std::move(std::get<RigProfile>(profile)));
   // A scripted stimulus must play completely or not at all; a human performance

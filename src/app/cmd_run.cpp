@@ -15,6 +15,7 @@
 #include "rig_runtime.hpp"
 #include "run_extension.hpp"
 #include "run_options.hpp"
+#include "stop_signals.hpp"
 
 namespace facsrig {
 namespace {
@@ -54,11 +55,7 @@ int runRig(RunSettings& s) {
 
   // Signals are taken synchronously by this thread (sigwait), so the
   // simulation thread never sees them.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  const sigset_t signals = blockStopSignals();
 
   RigRuntime rig(o, std::move(std::get<RigProfile>(profile)));
   if (!rig.open(&error)) {
@@ -112,12 +109,16 @@ int runRig(RunSettings& s) {
     }
   }
   rig.stop();
-  for (auto& e : s.extensions) e->detach();
+  int status = 0;
+  for (auto& e : s.extensions) {
+    e->detach();
+    status = std::max(status, e->exitStatus());
+  }
   const ApiStats st = rig.apiStats();
   logInfo("stopped after " + std::to_string(rig.latest().tick) + " ticks; datagrams " + std::to_string(st.datagrams) +
           " (OpenFACS applied " + std::to_string(st.legacyApplied) + ", rejected " + std::to_string(st.legacyRejected) +
           "; commands ok " + std::to_string(st.commandsOk) + ", failed " + std::to_string(st.commandsFailed) + ")");
-  return 0;
+  return status;
 }
 
 }  // namespace

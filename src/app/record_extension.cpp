@@ -1,5 +1,8 @@
 // `--record FILE`: the recorder as a run extension. Every change of AU
 // targets, from any source, goes to FILE as a timeline (src/session/recorder.hpp).
+#include <signal.h>
+#include <unistd.h>
+
 #include <memory>
 
 #include "log.hpp"
@@ -17,6 +20,11 @@ class RecordExtension : public RunExtension {
                    "Record every AU target change (UDP, devices, timelines) to FILE, a CSV timeline for `facsrig play`; "
                    "flushed every tick, never overwrites")
         ->type_name("FILE");
+    app.add_option("--record-fail", onFail_,
+                   "When the recording fails (disk full): keep running (warn: every reply and the log say so) "
+                   "or stop the rig (exit status 1)")
+        ->check(CLI::IsMember({"warn", "stop"}))
+        ->capture_default_str();
   }
 
   bool attach(RigRuntime& rig, std::string* error) override {
@@ -27,11 +35,22 @@ class RecordExtension : public RunExtension {
     rig_ = &rig;
     Recorder* r = recorder_.get();
     face.addObserver([r](const TargetChange& c) { r->observe(c); });
-    rig.addTickHook([r](AuController& c) { r->flush(c.tickCount()); });
+    // Written before the reply acknowledges it (kill -9 loses nothing acknowledged).
+    rig.api().addBeforeReply([r, &face] { r->flush(face.tickCount()); });
+    rig.api().addReplyFields([r] { return nlohmann::json{{"recording", r->state()}}; });
+    rig.addTickHook([this, r, &rig](AuController& c) {
+      if (r->flush(c.tickCount()) || reported_) return;
+      reported_ = true;
+      rig.setStatus("record", "FAILED: " + r->error());
+      // The main thread sigwaits for SIGTERM: the rig stops as on kill.
+      if (onFail_ == "stop") ::kill(::getpid(), SIGTERM);
+    });
     rig.setStatus("record", path_);
     logInfo("recording AU target changes to " + path_);
     return true;
   }
+
+  int exitStatus() const override { return recorder_ && recorder_->failed() ? 1 : 0; }
 
   void detach() override {
     if (!recorder_) return;
@@ -42,6 +61,8 @@ class RecordExtension : public RunExtension {
 
  private:
   std::string path_;
+  std::string onFail_ = "warn";
+  bool reported_ = false;
   std::unique_ptr<Recorder> recorder_;
   RigRuntime* rig_ = nullptr;
 };

@@ -21,6 +21,8 @@ class RunExtension {
   virtual bool attach(RigRuntime& rig, std::string* error) = 0;
   // Called after the simulation thread has stopped.
   virtual void detach() {}
+  // Non-zero when the feature failed (a recording that could not be written).
+  virtual int exitStatus() const { return 0; }
 };
 
 // The extensions compiled into this binary, in the order they attach.

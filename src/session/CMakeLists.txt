@@ -14,6 +14,7 @@ add_library(facsrig_session STATIC
   activation_map_image.cpp
   frame_sink.cpp
   progress_bar.cpp
+  stop_signals.cpp
 )
 target_include_directories(facsrig_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsrig_session PUBLIC facsrig_core facsrig_image)

@@ -83,7 +83,8 @@ Recorder::~Recorder() {
 bool Recorder::check(bool ok) {
   if (!ok && error_.empty()) {
     error_ = path_ + ": write failed: " + std::strerror(errno);
-    logError("recorder: " + error_);
+    lastReminder_ = lastTick_;
+    logError("recorder: RECORDING FAILED, changes are no longer recorded: " + error_);
   }
   return ok;
 }
@@ -94,7 +95,7 @@ bool Recorder::fits(const Row& row, const TargetChange& c) const {
 }
 
 void Recorder::observe(const TargetChange& c) {
-  if (!file_ || c.channel >= channelCount()) return;
+  if (!file_ || failed() || c.channel >= channelCount()) return;
   lastTick_ = std::max(lastTick_, c.tick);
   if (pending_.empty() || !fits(pending_.back(), c))
     pending_.push_back(Row{c.tick, c.source, c.speed, c.envelope, std::vector<std::optional<double>>(channelCount())});
@@ -127,7 +128,16 @@ void Recorder::writeRow(const Row& row) {
 bool Recorder::flush(std::uint64_t controllerTick) {
   if (!file_) return false;
   lastTick_ = std::max(lastTick_, controllerTick);
-  for (const Row& r : pending_) writeRow(r);
+  if (failed()) {
+    pending_.clear();
+    if (controllerTick >= lastReminder_ + 5 * std::uint64_t(tickHz_)) {
+      lastReminder_ = controllerTick;
+      logError("recorder: RECORDING FAILED, changes are not being recorded: " + error_);
+    }
+    return false;
+  }
+  for (const Row& r : pending_)
+    if (!failed()) writeRow(r);
   pending_.clear();
   if (!dirty_) return error_.empty();
   bool ok = check(std::fflush(file_) == 0);
@@ -142,6 +152,12 @@ bool Recorder::flush(std::uint64_t controllerTick) {
 
 bool Recorder::close(std::uint64_t endTick) {
   if (!file_) return error_.empty();
+  if (failed()) {  // keep the valid prefix; an end row after a gap would lie
+    pending_.clear();
+    std::fclose(file_);
+    file_ = nullptr;
+    return false;
+  }
   for (const Row& r : pending_) writeRow(r);
   pending_.clear();
   // A blank row marks the end, so playback lasts as long as the session did.

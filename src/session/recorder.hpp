@@ -5,10 +5,15 @@
 // Registered as an AuController observer; all calls come from the simulation
 // thread. Changes are grouped into rows (same tick, source, speed, envelope;
 // a channel at most once per row, so order is kept) and written at the next
-// flush(), which the runtime calls every tick: each tick with changes is
-// written and flushed to the kernel, and fdatasync'd at most once a second,
-// so a crash or kill loses at most the last second. The file starts with
-// kRecordingMarker so a reader treats an unterminated last line as a cut row.
+// flush(). The runtime flushes before every API reply and every tick, so a
+// change is in the kernel (survives kill -9) before it is acknowledged;
+// fdatasync runs at most once a second of ticks (and at close), so a power
+// loss loses at most the last second. The file starts with kRecordingMarker
+// so a reader treats an unterminated last line as a cut row.
+//
+// A failed write (full disk, file-size limit) is sticky and loud: nothing
+// more is written (the file stays a valid prefix), state() says "failed: ..."
+// for replies and the window, and the log repeats it every 5 seconds.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +47,9 @@ class Recorder {
   std::uint64_t rowsWritten() const { return rows_; }
   const std::string& path() const { return path_; }
   const std::string& error() const { return error_; }  // the first write error, if any
+  bool failed() const { return !error_.empty(); }
+  // "ok", or "failed: path: write failed: No space left on device".
+  std::string state() const { return failed() ? "failed: " + error_ : "ok"; }
 
  private:
   Recorder(std::FILE* f, std::string path, int tickHz, std::uint64_t startTick);
@@ -59,7 +67,7 @@ class Recorder {
   std::FILE* file_;
   std::string path_;
   int tickHz_;
-  std::uint64_t startTick_, lastSync_, lastTick_;
+  std::uint64_t startTick_, lastSync_, lastTick_, lastReminder_ = 0;
   std::vector<Row> pending_;
   std::uint64_t rows_ = 0;
   bool dirty_ = false;
