@@ -9,4 +9,4 @@ add_library(facsrig_model STATIC
   gltf_loader.cpp
 )
 target_include_directories(facsrig_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
+target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE facsrig_input_text TinyGLTF::TinyGLTF PkgConfig::STB)

@@ -3,25 +3,58 @@
 #include <stb_image.h>
 #include <tiny_gltf.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
+
+#include "input_file.hpp"
+#include "strict_json.hpp"
 
 namespace facsrig::model {
 namespace {
 
 namespace tg = tinygltf;
 
-struct LoadError {
-  std::string where, reason;
+[[noreturn]] void fail(const std::string& where, const std::string& reason) { throw ParseError(where, reason); }
+
+// File access for tinygltf (buffer and image uris): regular files only, within
+// what is left of the byte budget (a uri naming a directory, a FIFO or
+// /dev/zero is an error, not an abort or a hang), and no shell-style path
+// expansion (tinygltf's default runs wordexp on the uri).
+struct FileAccess {
+  std::uint64_t budget;
 };
 
-[[noreturn]] void fail(const std::string& where, const std::string& reason) { throw LoadError{where, reason}; }
+bool fileExists(const std::string& path, void*) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+std::string expandPath(const std::string& path, void*) { return path; }
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  auto* access = static_cast<FileAccess*>(user);
+  std::string error;
+  auto text = readInputFile(path, access->budget, "the buffers and images of a glTF file", &error);
+  if (!text) {
+    if (err) *err += error + "\n";
+    return false;
+  }
+  access->budget -= text->size();
+  out->assign(text->begin(), text->end());
+  return true;
+}
+
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "writing is not supported\n";
+  return false;
+}
 
 std::string idx(const std::string& base, std::size_t i) { return base + "/" + std::to_string(i); }
 
@@ -147,11 +180,41 @@ class Converter {
       fail("/meshes", std::to_string(g_.meshes.size()) + " meshes exceed the limit of " + std::to_string(limits_.maxMeshes));
     if (g_.nodes.size() > limits_.maxNodes)
       fail("/nodes", std::to_string(g_.nodes.size()) + " nodes exceed the limit of " + std::to_string(limits_.maxNodes));
+    checkBudget();
     textures(m);
     materials(m);
     for (std::size_t i = 0; i < g_.meshes.size(); ++i) m.meshes.push_back(mesh(i, m));
     nodes(m);
     return m;
+  }
+
+  // What decoding will cost, from the declared counts alone and before any of
+  // it: a few kilobytes of sparse accessors can claim gigabytes of vertices.
+  // Every accessor element read is counted (a shared accessor once per use),
+  // which bounds both the memory and the time of the decode.
+  void checkBudget() const {
+    std::uint64_t bytes = 0;
+    auto add = [&](int accessor) {
+      if (accessor < 0 || std::size_t(accessor) >= g_.accessors.size()) return;  // reported when read
+      const tg::Accessor& a = g_.accessors[std::size_t(accessor)];
+      bytes += std::uint64_t(a.count) * std::uint64_t(std::max(componentCount(a.type), 1)) * 4;
+    };
+    for (const tg::Mesh& gm : g_.meshes) {
+      std::set<std::vector<int>> seen;
+      for (const tg::Primitive& gp : gm.primitives) {
+        std::vector<int> key;
+        for (const auto& [name, index] : gp.attributes) key.push_back(index);
+        for (const auto& t : gp.targets)
+          for (const auto& [name, index] : t) key.push_back(index);
+        if (!seen.insert(key).second) continue;  // one vertex stream per distinct set
+        for (int k : key) add(k);
+        add(gp.indices);
+        if (gp.indices >= 0) add(gp.indices);  // the triangle list is as large again
+      }
+    }
+    if (bytes > limits_.maxDecodedBytes)
+      fail("/meshes", "decoding needs " + std::to_string(bytes >> 20) + " MiB (declared accessor counts), more than the budget of " +
+                          std::to_string(limits_.maxDecodedBytes >> 20) + " MiB");
   }
 
  private:
@@ -612,13 +675,22 @@ class Converter {
         n.children.push_back(child);
       }
     }
-    // Cycles: walking up from any node must reach a root within nodes.size() steps.
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-      int p = m.nodes[i].parent;
-      for (std::size_t steps = 0; p >= 0; ++steps) {
-        if (steps > m.nodes.size()) fail(idx("/nodes", i), "node hierarchy has a cycle");
-        p = m.nodes[std::size_t(p)].parent;
+    // Every node has at most one parent (checked above), so the hierarchy is
+    // a forest exactly when a walk down from the parentless nodes visits
+    // every node; one not reached is on a cycle. Linear, without recursion.
+    {
+      std::vector<bool> seen(m.nodes.size(), false);
+      std::vector<int> stack;
+      for (std::size_t i = 0; i < m.nodes.size(); ++i)
+        if (m.nodes[i].parent < 0) stack.push_back(int(i));
+      while (!stack.empty()) {
+        const int n = stack.back();
+        stack.pop_back();
+        seen[std::size_t(n)] = true;
+        for (int c : m.nodes[std::size_t(n)].children) stack.push_back(c);
       }
+      for (std::size_t i = 0; i < m.nodes.size(); ++i)
+        if (!seen[i]) fail(idx("/nodes", i), "node hierarchy has a cycle");
     }
     for (std::size_t i = 0; i < m.nodes.size(); ++i)
       if (m.nodes[i].parent < 0) m.roots.push_back(int(i));
@@ -649,10 +721,15 @@ class Converter {
     }
   }
 
+  // Whether the tree under `n` shows a mesh (iterative: chains are 65,536 deep).
   static bool reaches(const Model& m, int n) {
-    if (m.nodes[std::size_t(n)].mesh >= 0) return true;
-    for (int c : m.nodes[std::size_t(n)].children)
-      if (reaches(m, c)) return true;
+    std::vector<int> stack{n};
+    while (!stack.empty()) {
+      const Node& node = m.nodes[std::size_t(stack.back())];
+      stack.pop_back();
+      if (node.mesh >= 0) return true;
+      stack.insert(stack.end(), node.children.begin(), node.children.end());
+    }
     return false;
   }
 
@@ -694,6 +771,8 @@ std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint
   tg::TinyGLTF loader;
   ImageLoaderContext ctx{limits.maxTextureSize};
   loader.SetImageLoader(&loadImage, &ctx);
+  FileAccess access{limits.maxFileBytes};
+  loader.SetFsCallbacks(tg::FsCallbacks{&fileExists, &expandPath, &readWholeFile, &refuseWrite, &access});
   tg::Model g;
   std::string err, warn;
   bool ok = false;
@@ -701,6 +780,9 @@ std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint
   if (glb) {
     const std::string e = checkGlb(bytes);
     if (!e.empty()) return name + ": " + e;
+    // tinygltf recurses into nested JSON: check the depth before it sees the text.
+    const std::string_view json(reinterpret_cast<const char*>(bytes.data()) + 20, le32(&bytes[12]));
+    if (auto deep = jsonDepthError(json, limits.maxJsonDepth); !deep.empty()) return name + ": JSON chunk: " + deep;
     ok = loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir);
   } else {
     std::size_t first = 0;
@@ -708,20 +790,21 @@ std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint
     if (first == bytes.size() || bytes[first] != '{')
       return name + ": not a glTF file (neither a GLB header nor a JSON object)";
     const std::string text(bytes.begin(), bytes.end());
+    if (auto deep = jsonDepthError(text, limits.maxJsonDepth); !deep.empty()) return name + ": " + deep;
     ok = loader.LoadASCIIFromString(&g, &err, &warn, text.c_str(), unsigned(text.size()), baseDir);
   }
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     for (auto& c : err)
       if (c == '\n') c = ';';
-    return name + ": not valid glTF 2.0: " + (err.empty() ? "parse failed" : err);
+    return name + ": not valid glTF 2.0: " + (err.empty() ? "parse failed" : printable(err, 400));
   }
   try {
     Model m = Converter(g, limits).run();
     m.source = name;
     return m;
-  } catch (const LoadError& e) {
-    return name + ": " + e.where + ": " + e.reason;
+  } catch (const ParseError& e) {
+    return name + ": " + e.what();
   } catch (const std::bad_alloc&) {
     return name + ": out of memory while loading";
   } catch (const std::exception& e) {
@@ -730,18 +813,12 @@ std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint
 }
 
 std::variant<Model, std::string> loadModel(const std::string& path, const LoadLimits& limits) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return path + ": no such file";
-  if (fs::is_directory(path, ec)) return path + ": is a directory, not a glTF file";
-  const auto size = fs::file_size(path, ec);
-  if (ec) return path + ": cannot read (" + ec.message() + ")";
-  if (size > limits.maxFileBytes) return path + ": " + std::to_string(size) + " bytes is larger than the limit";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return path + ": cannot open file";
-  std::vector<std::uint8_t> bytes(size);
-  if (size && !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size))) return path + ": read error";
-  std::string base = fs::path(path).parent_path().string();
+  std::string error;
+  auto text = readInputFile(path, limits.maxFileBytes, "a glTF model", &error);
+  if (!text) return error;
+  const std::vector<std::uint8_t> bytes(text->begin(), text->end());
+  text.reset();
+  std::string base = std::filesystem::path(path).parent_path().string();
   if (base.empty()) base = ".";
   return loadModelFromMemory(bytes, path, base, limits);
 }

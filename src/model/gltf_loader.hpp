@@ -19,7 +19,11 @@ struct LoadLimits {
   std::size_t maxNodes = 1u << 16;
   std::size_t maxMeshes = 4096;
   int maxTextureSize = 8192;            // pixels per side
-  std::size_t maxFileBytes = std::size_t(1) << 31;
+  // The file, and again its external buffers and images together (the bundled
+  // head is 8.5 MB; a 2 GB sparse file is refused, not read).
+  std::size_t maxFileBytes = std::size_t(512) << 20;
+  std::uint64_t maxDecodedBytes = std::uint64_t(1) << 30;  // every accessor element decoded, from declared counts
+  int maxJsonDepth = 64;                 // nesting of the JSON (tinygltf recurses)
 };
 
 std::variant<Model, std::string> loadModel(const std::string& path, const LoadLimits& limits = {});

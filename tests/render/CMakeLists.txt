@@ -2,6 +2,7 @@
 add_executable(render_tests
   test_glb.cpp
   model_test.cpp
+  gltf_hardening_test.cpp
   render_test.cpp
   cli_test.cpp
 )

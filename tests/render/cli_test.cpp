@@ -78,7 +78,7 @@ TEST(RenderCli, BadInputsFailWithClearMessages) {
   const std::string out = tempDir() + "/never.png";
   CliResult missing = facsrig("render --model /nonexistent.glb --profile arkit --out " + out);
   EXPECT_EQ(missing.status, 1);
-  EXPECT_NE(missing.output.find("/nonexistent.glb: no such file"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent.glb: cannot open file: No such file or directory"), std::string::npos) << missing.output;
 
   const std::string junk = tempDir() + "/junk.glb";
   writeFile(junk, {'g', 'l', 'T', 'F', 2, 0, 0, 0, 200, 0, 0, 0});
@@ -121,7 +121,7 @@ TEST(InspectCli, ListsTargetsNodesAndDrivableAus) {
 
   CliResult bad = facsrig("inspect /nonexistent.glb");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.output.find("no such file"), std::string::npos);
+  EXPECT_NE(bad.output.find("cannot open file: No such file"), std::string::npos);
 }
 
 // The live window through SDL's offscreen video driver (EGL, no X server):

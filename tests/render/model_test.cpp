@@ -80,7 +80,7 @@ TEST(GltfLoader, ReadsTextGltfWithExternalBuffer) {
 TEST(GltfLoader, MissingFileNotGltfAndNoMeshAreNamed) {
   auto missing = loadModel("/nonexistent/face.glb");
   ASSERT_TRUE(std::holds_alternative<std::string>(missing));
-  EXPECT_NE(std::get<std::string>(missing).find("/nonexistent/face.glb: no such file"), std::string::npos);
+  EXPECT_NE(std::get<std::string>(missing).find("/nonexistent/face.glb: cannot open file: No such file or directory"), std::string::npos);
 
   const std::string text = "hello, I am not a model";
   EXPECT_NE(error({text.begin(), text.end()}).find("bad.glb: not a glTF file"), std::string::npos);
