@@ -12,3 +12,8 @@ target_link_libraries(session_bench PRIVATE facsrig_session benchmark::benchmark
 # Offline rendering throughput of a timeline on OSMesa (the bundled head).
 add_executable(timeline_render_bench timeline_render_bench.cpp)
 target_link_libraries(timeline_render_bench PRIVATE facsrig_app benchmark::benchmark)
+
+# The UDP service under floods and slow-rate load: tick rate and `get` latency (issue 15).
+add_executable(udp_flood_bench udp_flood_bench.cpp)
+target_link_libraries(udp_flood_bench PRIVATE facsrig_app)
+target_include_directories(udp_flood_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -25,6 +25,7 @@ target_link_libraries(core_tests PRIVATE facsrig_core)
 
 facsrig_test(net_tests
   net/udp_api_test.cpp
+  net/udp_hardening_test.cpp
   net/cli_test.cpp
 )
 target_link_libraries(net_tests PRIVATE facsrig_app)

@@ -9,6 +9,7 @@
 
 #include "input_file.hpp"
 #include "strict_json.hpp"
+#include "timing_json.hpp"
 
 using namespace facsrig;
 using nlohmann::json;

@@ -8,6 +8,7 @@ facsrig_test(session_tests
   activation_map_test.cpp
   frame_output_test.cpp
   cli_session_test.cpp
+  hardening_cli_test.cpp
 )
 target_link_libraries(session_tests PRIVATE facsrig_session facsrig_app)
 target_include_directories(session_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
