@@ -4,6 +4,7 @@
 
 #include "intensity.hpp"
 #include "strict_json.hpp"
+#include "timing_json.hpp"
 #include "presets.hpp"
 
 namespace facsrig {

@@ -10,7 +10,6 @@
 #include <string>
 #include <string_view>
 
-#include "au_controller.hpp"
 #include "limits.hpp"
 #include "parse_error.hpp"
 
@@ -44,15 +43,5 @@ std::string jsonPath(const std::string& parent, std::size_t index);
 void checkKeys(const nlohmann::json& o, const std::string& path, std::initializer_list<std::string_view> allowed);
 // A finite JSON number (not a boolean) in [lo, hi]; else "must be <rule>".
 double boundedNumber(const nlohmann::json& v, const std::string& path, double lo, double hi, std::string_view rule);
-// Seconds of an envelope phase: the rule and the check, shared by the CSV parser.
-inline constexpr std::string_view kEnvelopeSecondsRule = "seconds in [0, 3600]";
-bool validEnvelopeSeconds(double s);
-
-// The envelope keys of an object ("onset", "apex", "offset", "easing"):
-// nothing when none is present, else the timing, checked. `path` is the object's.
-bool hasTimingKeys(const nlohmann::json& o);
-std::optional<TargetRequest::Timing> parseTiming(const nlohmann::json& o, const std::string& path);
-inline constexpr std::string_view kTimedHasNoSpeed = "a timed envelope (onset/apex/offset/easing) has no speed";
-inline constexpr std::string_view kEasingRule = "must be one of linear, ease-in, ease-out, ease-in-out";
 
 }  // namespace facsrig
