@@ -32,14 +32,14 @@ struct Load {
 
 std::string nestedPreset() {
   std::string d = R"({"cmd":"preset","name":"openfacs-surprise","intensity":)";
-  const std::size_t depth = (kMaxDatagram - d.size() - 1) / 2;
+  const std::size_t depth = (65400 - d.size() - 1) / 2;  // 64 KB: the largest UDP payload is 65,507 bytes
   return d + std::string(depth, '[') + std::string(depth, ']') + "}";
 }
 
 // 64 KB that nest only two levels: passes the depth scan, costs a full parse.
 std::string wideSet() {
   std::string d = R"({"cmd":"set","aus":{)";
-  for (int i = 0; d.size() < kMaxDatagram - 40; ++i) d += "\"AU12_" + std::to_string(i) + "\":1,";
+  for (int i = 0; d.size() < 65400 - 40; ++i) d += "\"AU12_" + std::to_string(i) + "\":1,";
   d.back() = '}';
   return d + "}";
 }

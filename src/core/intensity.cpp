@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "parse_error.hpp"
+
 namespace facsrig {
 
 std::variant<double, std::string> parseIntensity(const nlohmann::json& value) {
@@ -10,8 +12,7 @@ std::variant<double, std::string> parseIntensity(const nlohmann::json& value) {
     const auto& s = value.get_ref<const std::string&>();
     if (s.size() == 1 && s[0] >= 'A' && s[0] <= 'E') return double(s[0] - 'A' + 1);
     if (s.size() == 1 && s[0] >= 'a' && s[0] <= 'e') return double(s[0] - 'a' + 1);
-    return std::string("intensity must be a number 0-5 or a letter A-E, got \"") +
-           s.substr(0, 16) + "\"";
+    return "intensity must be a number 0-5 or a letter A-E, got " + quotedText(s, 16);
   }
   if (value.is_boolean() || !value.is_number())
     return std::string("intensity must be a number 0-5 or a letter A-E, got ") +

@@ -99,7 +99,7 @@ TimelineResult parseOpenFace(std::string_view text, const std::string& name, con
       auto v = parseNumber(cells[c].text);
       if (!v)
         bad = placeOf(name, line.number, cells[c].column) + "column " + std::string(header[c].text) +
-              ": not a number: \"" + std::string(cells[c].text.substr(0, 40)) + "\"";
+              ": not a number: " + quotedText(cells[c].text);
       out = v.value_or(0.0);
       return v.has_value();
     };

@@ -11,7 +11,7 @@ function(facsrig_fuzz name)
 endfunction()
 
 facsrig_fuzz(api_fuzz facsrig_core)
-facsrig_fuzz(gltf_fuzz facsrig_model)
+facsrig_fuzz(gltf_fuzz facsrig_model facsrig_core)
 facsrig_fuzz(timeline_fuzz facsrig_session)
 facsrig_fuzz(openface_fuzz facsrig_session)
 facsrig_fuzz(profile_fuzz facsrig_core)

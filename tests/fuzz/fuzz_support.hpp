@@ -2,6 +2,7 @@
 // parser keeps (an error is one printable line naming the input).
 #pragma once
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
@@ -20,9 +21,11 @@ inline void quietLog() {
 
 // An error must name the input and be a single line without control characters.
 inline void checkError(const std::string& error, std::string_view name) {
-  if (error.rfind(std::string(name), 0) != 0) std::abort();
-  for (char c : error)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) std::abort();
+  bool bad = error.rfind(std::string(name), 0) != 0;
+  for (char c : error) bad = bad || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  if (!bad) return;
+  std::fprintf(stderr, "bad error message: [%s]\n", error.c_str());
+  std::abort();
 }
 
 }  // namespace facsrig::fuzz

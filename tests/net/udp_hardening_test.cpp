@@ -20,7 +20,7 @@ namespace {
 // A datagram as costly as the hostile pass sent: a preset with 64 KB of nesting.
 std::string nestedPreset() {
   std::string d = R"({"cmd":"preset","name":"openfacs-surprise","intensity":)";
-  const std::size_t depth = (kMaxDatagram - d.size() - 1) / 2;
+  const std::size_t depth = (65400 - d.size() - 1) / 2;  // 64 KB: the largest UDP payload is 65,507 bytes
   return d + std::string(depth, '[') + std::string(depth, ']') + "}";
 }
 
