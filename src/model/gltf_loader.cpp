@@ -194,9 +194,12 @@ class Converter {
   // which bounds both the memory and the time of the decode.
   void checkBudget() const {
     std::uint64_t bytes = 0;
-    auto add = [&](int accessor) {
+    auto add = [&](int accessor, std::size_t maxCount) {
       if (accessor < 0 || std::size_t(accessor) >= g_.accessors.size()) return;  // reported when read
       const tg::Accessor& a = g_.accessors[std::size_t(accessor)];
+      if (a.count > maxCount)  // the message accessorView gives
+        fail("/accessors/" + std::to_string(accessor) + "/count",
+             std::to_string(a.count) + " elements exceed the limit of " + std::to_string(maxCount));
       bytes += std::uint64_t(a.count) * std::uint64_t(std::max(componentCount(a.type), 1)) * 4;
     };
     for (const tg::Mesh& gm : g_.meshes) {
@@ -207,9 +210,9 @@ class Converter {
         for (const auto& t : gp.targets)
           for (const auto& [name, index] : t) key.push_back(index);
         if (!seen.insert(key).second) continue;  // one vertex stream per distinct set
-        for (int k : key) add(k);
-        add(gp.indices);
-        if (gp.indices >= 0) add(gp.indices);  // the triangle list is as large again
+        for (int k : key) add(k, limits_.maxVertices);
+        add(gp.indices, limits_.maxIndices);
+        add(gp.indices, limits_.maxIndices);  // the triangle list is as large again
       }
     }
     if (bytes > limits_.maxDecodedBytes)

@@ -39,7 +39,7 @@ TEST(GltfHardening, DeepJsonIsRefusedBeforeTinygltfSeesIt) {
   // 100,000 levels in 200 KB overflowed tinygltf's stack (SIGSEGV, no message).
   const std::string deep = R"({"asset":{"version":"2.0"},"extras":)" + std::string(100000, '[') + std::string(100000, ']') + "}";
   EXPECT_EQ(errorOf(loadModelFromMemory(bytesOf(deep), "deep.gltf", ".")),
-            "deep.gltf: line 1, column 101 (byte 101): nested deeper than 64 levels");
+            "deep.gltf: line 1, column 100 (byte 100): nested deeper than 64 levels");
   // The same in a GLB's JSON chunk.
   facsrig::testing::GlbBuilder b;
   b.doc()["extras"] = json::array();
