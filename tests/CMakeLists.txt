@@ -6,6 +6,8 @@ facsrig_test(core_tests
   core/idle_motion_test.cpp
   core/rig_profile_test.cpp
   core/api_test.cpp
+  core/api_hardening_test.cpp
+  core/toolkit_test.cpp
   core/envelope_test.cpp
   core/source_registry_test.cpp
   core/borrow_test.cpp
@@ -15,6 +17,7 @@ target_link_libraries(core_tests PRIVATE facsrig_core)
 
 facsrig_test(net_tests BINARY
   net/udp_api_test.cpp
+  net/udp_hardening_test.cpp
   net/cli_test.cpp
   LIBS facsrig_runtime facsrig_plugins
 )

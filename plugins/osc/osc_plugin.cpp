@@ -46,7 +46,7 @@ std::string precheck(const json& cmd, const AuController& c) {
         if (!known) return "/" + key + ": unknown idle behaviour (blink, mouth, eyelids, neck, all)";
       }
     }
-  } catch (const ApiError& e) {
+  } catch (const ParseError& e) {
     return e.what();
   }
   return {};

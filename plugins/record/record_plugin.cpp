@@ -1,6 +1,9 @@
 // `--record FILE`: the recorder as a plug-in. Every change of AU targets,
 // from any source, goes to FILE as a timeline (src/session/recorder.hpp),
 // each row naming its source.
+#include <signal.h>
+#include <unistd.h>
+
 #include <memory>
 
 #include "log.hpp"
@@ -18,6 +21,11 @@ class RecordPlugin : public Plugin {
                    "Record every AU target change (UDP, devices, timelines) to FILE, a CSV timeline for `facsrig play`; "
                    "flushed every tick, never overwrites")
         ->type_name("FILE");
+    app.add_option("--record-fail", onFail_,
+                   "When the recording fails (disk full): keep running (warn: every reply and the log say so) "
+                   "or stop the rig (exit status 1)")
+        ->check(CLI::IsMember({"warn", "stop"}))
+        ->capture_default_str();
   }
 
   bool attach(RigRuntime& rig, std::string* error) override {
@@ -29,11 +37,22 @@ class RecordPlugin : public Plugin {
     Recorder* r = recorder_.get();
     r->setSourceNames([&rig](SourceId id) { return rig.sourceName(id); });
     face.addObserver([r](const TargetChange& c) { r->observe(c); });
-    rig.addFrameObserver([r](const FaceState& f) { r->flush(f.tick); });
+    // Written before the reply acknowledges it (kill -9 loses nothing acknowledged).
+    rig.api().addBeforeReply([r, &face] { r->flush(face.tickCount()); });
+    rig.api().addReplyFields([r] { return nlohmann::json{{"recording", r->state()}}; });
+    rig.addTickHook([this, r, &rig](AuController& c) {
+      if (r->flush(c.tickCount()) || reported_) return;
+      reported_ = true;
+      rig.setStatus("record", "FAILED: " + r->error());
+      // The main thread sigwaits for SIGTERM: the rig stops as on kill.
+      if (onFail_ == "stop") ::kill(::getpid(), SIGTERM);
+    });
     rig.setStatus("record", path_);
     logInfo("recording AU target changes to " + path_);
     return true;
   }
+
+  int exitStatus() const override { return recorder_ && recorder_->failed() ? 1 : 0; }
 
   void detach() override {
     if (!recorder_) return;
@@ -44,6 +63,8 @@ class RecordPlugin : public Plugin {
 
  private:
   std::string path_;
+  std::string onFail_ = "warn";
+  bool reported_ = false;
   std::unique_ptr<Recorder> recorder_;
   RigRuntime* rig_ = nullptr;
 };

@@ -14,7 +14,7 @@ namespace facsrig::speech {
 
 struct SayStop {};
 
-// Throws ApiError with the JSON path for a bad request.
+// Throws ParseError with the JSON path for a bad request.
 std::variant<SayRequest, SayStop> parseSayCommand(const nlohmann::json& m, const std::string& defaultVoice);
 
 }  // namespace facsrig::speech

@@ -78,7 +78,7 @@ class SpeechPlugin : public Plugin {
     std::string error;
     const auto t0 = std::chrono::steady_clock::now();
     auto clip = makeClip(std::get<SayRequest>(parsed), *table_, &error);
-    if (!clip) throw ApiError(error);
+    if (!clip) throw ParseError(error);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     player_.start(clip, c);
     playing_ = !silent_ && audio_.play(clip->utterance.samples, clip->utterance.sampleRate);

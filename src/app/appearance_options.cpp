@@ -47,18 +47,18 @@ std::optional<std::string> AppearanceOptions::apply(model::Model& m, const std::
 void addAppearanceCommands(Api& api, render::AppearanceRuntime& rt) {
   using nlohmann::json;
   api.addCommand("identity", {"index", "file"}, [&rt](const json& m) {
-    if (!rt.hasIdentities()) throw ApiError("identity: this model has no identity modes (identity.bin)");
+    if (!rt.hasIdentities()) throw ParseError("identity: this model has no identity modes (identity.bin)");
     render::AppearanceChange c;
     if (m.contains("index")) {
-      if (!m["index"].is_number_unsigned()) throw ApiError("/index: expected a whole number >= 0");
+      if (!m["index"].is_number_unsigned()) throw ParseError("/index: expected a whole number >= 0");
       c.identity = model::drawIdentity(m["index"].get<std::uint64_t>(), rt.modes());
     } else if (m.contains("file")) {
-      if (!m["file"].is_string()) throw ApiError("/file: expected a file name");
+      if (!m["file"].is_string()) throw ParseError("/file: expected a file name");
       auto w = model::loadIdentityCoefficients(m["file"].get<std::string>(), rt.modes());
-      if (auto* e = std::get_if<std::string>(&w)) throw ApiError("/file: " + *e);
+      if (auto* e = std::get_if<std::string>(&w)) throw ParseError("/file: " + *e);
       c.identity = std::get<std::vector<float>>(w);
     } else {
-      throw ApiError("identity: give \"index\" or \"file\"");
+      throw ParseError("identity: give \"index\" or \"file\"");
     }
     rt.post(std::move(c));
     return json::object();
@@ -67,12 +67,12 @@ void addAppearanceCommands(Api& api, render::AppearanceRuntime& rt) {
     render::AppearanceChange c;
     if (m.contains("skin")) {
       if (!m["skin"].is_number_integer() || !render::monkSkinTone(m["skin"].get<int>()))
-        throw ApiError("/skin: expected a Monk skin tone 1..10");
+        throw ParseError("/skin: expected a Monk skin tone 1..10");
       c.skin = render::monkSkinTone(m["skin"].get<int>());
     }
     if (m.contains("eyes")) {
       if (!m["eyes"].is_string() || !render::irisColour(m["eyes"].get<std::string>()))
-        throw ApiError(std::string("/eyes: expected ") + render::eyeColourNames());
+        throw ParseError(std::string("/eyes: expected ") + render::eyeColourNames());
       c.eyes = render::irisColour(m["eyes"].get<std::string>());
     }
     rt.post(std::move(c));

@@ -101,6 +101,7 @@ int play(PlaySettings& s) {
           std::to_string(rig.latest().tick) + " ticks, " + std::to_string(player->rowsApplied()) + " of " +
           std::to_string(rows) + " rows applied" +
           (player->refused().empty() ? "" : ", " + std::to_string(player->refused().size()) + " refused"));
+  if (session.exitStatus() != 0) return session.exitStatus();
   return done->load() || s.hold ? 0 : 130;
 }
 

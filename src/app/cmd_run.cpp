@@ -19,7 +19,7 @@ int runRig(RunSettings& s) {
   if (auto code = s.window.prepare(s.session.rig(), "facsrig", s.session.engine().profile)) return *code;
   if (auto code = s.session.open()) return *code;
   s.session.run(s.window.frontEnd(s.session.duration()));
-  return 0;
+  return s.session.exitStatus();
 }
 
 }  // namespace

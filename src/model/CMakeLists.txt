@@ -10,4 +10,4 @@ add_library(facsrig_model STATIC
   identity.cpp
 )
 target_include_directories(facsrig_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF PkgConfig::STB)
+target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json facsrig_input_text TinyGLTF::TinyGLTF PkgConfig::STB)

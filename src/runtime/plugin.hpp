@@ -29,6 +29,9 @@ class Plugin {
   // Return false with a message in *error to refuse to start (bad option, file).
   virtual bool attach(RigRuntime& rig, std::string* error) = 0;
   virtual void detach() {}
+  // Non-zero when the feature failed while running (a recording that could
+  // not be written): the command exits with the largest status.
+  virtual int exitStatus() const { return 0; }
 };
 
 // Every plug-in compiled into this binary, in the order they attach

@@ -1,11 +1,13 @@
 #include "rig_session.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <ctime>
 #include <iostream>
 
 #include "log.hpp"
+#include "stop_signals.hpp"
 
 namespace facsrig {
 
@@ -29,13 +31,7 @@ void RigSession::addOptions(CLI::App& app) {
 }
 
 const sigset_t& RigSession::stopSignals() {
-  static const sigset_t set = [] {
-    sigset_t s;
-    sigemptyset(&s);
-    sigaddset(&s, SIGINT);
-    sigaddset(&s, SIGTERM);
-    return s;
-  }();
+  static const sigset_t set = blockStopSignals();
   return set;
 }
 
@@ -113,7 +109,10 @@ bool RigSession::run(const FrontEnd& frontEnd, const std::function<bool()>& done
     interrupted = waitForStop(duration_, done);
   }
   rig_->stop();
-  for (auto& p : plugins_) p->detach();
+  for (auto& p : plugins_) {
+    p->detach();
+    exitStatus_ = std::max(exitStatus_, p->exitStatus());
+  }
   attached_ = false;
   const ApiStats st = rig_->apiStats();
   logInfo("stopped after " + std::to_string(rig_->latest().tick) + " ticks; datagrams " + std::to_string(st.datagrams) +

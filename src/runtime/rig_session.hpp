@@ -52,6 +52,8 @@ class RigSession {
   const std::string& who() const { return who_; }
   // The signals that stop the rig, blocked on every thread (taken by sigwait).
   static const sigset_t& stopSignals();
+  // After run(): the largest plug-in exit status (1: a recording failed).
+  int exitStatus() const { return exitStatus_; }
 
  private:
   std::string who_;
@@ -62,6 +64,7 @@ class RigSession {
   std::vector<std::unique_ptr<Plugin>> plugins_;
   std::unique_ptr<RigRuntime> rig_;
   bool attached_ = false;
+  int exitStatus_ = 0;
 };
 
 }  // namespace facsrig

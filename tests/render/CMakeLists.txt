@@ -3,6 +3,7 @@
 facsrig_test(render_tests BINARY
   test_glb.cpp
   model_test.cpp
+  gltf_hardening_test.cpp
   render_test.cpp
   cli_test.cpp
   LIBS facsrig_render facsrig_model nlohmann_json::nlohmann_json

@@ -8,6 +8,7 @@ facsrig_test(session_tests BINARY
   activation_map_test.cpp
   frame_output_test.cpp
   cli_session_test.cpp
+  hardening_cli_test.cpp
 )
 target_link_libraries(session_tests PRIVATE facsrig_session facsrig_runtime facsrig_plugins)
 target_compile_definitions(session_tests PRIVATE FACSRIG_SESSION_DATA="${PROJECT_SOURCE_DIR}/tests/data/session"
