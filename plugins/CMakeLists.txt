@@ -17,6 +17,7 @@ endfunction()
 add_subdirectory(record)
 add_subdirectory(devices)
 add_subdirectory(template)
+add_subdirectory(panel)
 
 # The table links every plug-in; the app and tests link the table.
 get_property(plugin_targets GLOBAL PROPERTY FACSRIG_PLUGINS)

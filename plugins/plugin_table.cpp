@@ -4,6 +4,7 @@
 #include "plugin.hpp"
 
 #include "devices/device_plugin.hpp"
+#include "panel/panel_plugin.hpp"
 #include "record/record_plugin.hpp"
 
 namespace facsrig {
@@ -12,6 +13,7 @@ std::vector<std::unique_ptr<Plugin>> makePlugins() {
   std::vector<std::unique_ptr<Plugin>> list;
   list.push_back(makeRecordPlugin());  // first, so it sees every change
   list.push_back(makeDevicePlugin());
+  list.push_back(makePanelPlugin());
   return list;
 }
 

@@ -1,8 +1,11 @@
 #include "live_window.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 
+#include "camera_orbit.hpp"
 #include "log.hpp"
 #include "pose_binding.hpp"
 #include "renderer.hpp"
@@ -34,6 +37,38 @@ void postHotkey(RigRuntime& rig, char key) {
   }
 }
 
+void writeScreenshot(render::Renderer& renderer, int w, int h, const std::string& path) {
+  Image shot;
+  shot.width = w;
+  shot.height = h;
+  renderer.readPixels(0, w, h, shot.rgba);
+  std::string err;
+  if (writePng(shot, path, &err)) logInfo("window: screenshot " + path);
+  else logError("window: " + err);
+}
+
+// The face's camera for this frame: the front ends' view, orbit and zoom,
+// framed into the part of the window they leave free.
+render::Camera faceCamera(const model::Bounds& bounds, const WindowFrame& f) {
+  const int faceWidth = std::max(1, f.width - f.faceLeft);
+  const auto view = render::cameraViewByName(f.cameraView).value_or(render::CameraView::Front);
+  render::Camera c = render::frameBounds(bounds, view, float(faceWidth) / float(f.height));
+  if (f.orbitYaw != 0.0f || f.orbitPitch != 0.0f || f.zoom != 1.0f)
+    c = render::orbitCamera(c, bounds.center(), f.orbitYaw, f.orbitPitch, f.zoom);
+  return render::placeInRegion(c, f.faceLeft, faceWidth, f.width);
+}
+
+// Opens the plug-ins' front ends (the panel); one that cannot open is left out.
+std::vector<WindowFrontEnd*> openFrontEnds(RigRuntime& rig, render::SdlWindow& window) {
+  std::vector<WindowFrontEnd*> open;
+  for (const auto& f : rig.windowFrontEnds()) {
+    std::string err;
+    if (f->open(window.sdlWindow(), window.glContext(), &err)) open.push_back(f.get());
+    else logError("window: " + err);
+  }
+  return open;
+}
+
 }  // namespace
 
 bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& signals, std::string* error) {
@@ -60,11 +95,17 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
   auto fpsStart = start;
   int fpsFrames = 0;
   double fps = 0.0;
-  int lastW = 0, lastH = 0;
-  render::Camera camera;
+  std::vector<WindowFrontEnd*> frontEnds = openFrontEnds(rig, *window);
+  std::uint64_t frames = 0;
+  const std::uint64_t firstTick = rig.latest().tick;
   bool quit = false;
   while (!quit) {
-    for (const auto& e : window->pollEvents()) {
+    auto consume = [&](const SDL_Event& e) {
+      bool used = false;
+      for (auto* f : frontEnds) used = f->event(e) || used;
+      return used;
+    };
+    for (const auto& e : window->pollEvents(consume)) {
       if (e.type == render::WindowEvent::Type::Quit || e.key == "Escape") quit = true;
       else if (e.key == "F11" || e.key == "Alt+Return") window->toggleFullscreen();
       else if (e.key == "h" || e.key == "H") overlay = !overlay;
@@ -79,33 +120,29 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
     rig.profile().evaluate(state, rigPose);
     binding.apply(rigPose, pose);
     renderer->setPose(pose);
-    int w = 0, h = 0;
-    window->drawableSize(w, h);
-    if (w <= 0 || h <= 0) continue;
-    if (w != lastW || h != lastH) {
-      camera = render::frameBounds(bounds, render::CameraView::Front, float(w) / float(h));
-      lastW = w;
-      lastH = h;
-    }
+    WindowFrame frame;
+    window->drawableSize(frame.width, frame.height);
+    window->windowSize(frame.windowWidth, frame.windowHeight);
+    frame.fps = fps;
+    if (frame.width <= 0 || frame.height <= 0) continue;
+    for (auto* f : frontEnds) f->layout(frame);
+    frame.faceLeft = std::clamp(frame.faceLeft, 0, frame.width - 1);
+    const int w = frame.width, h = frame.height;
     std::string drawError;
-    if (!renderer->draw(camera, w, h, 0, aa, &drawError)) {
+    if (!renderer->draw(faceCamera(bounds, frame), w, h, 0, aa, &drawError)) {
       *error = "window: " + drawError;
+      for (auto* f : frontEnds) f->close();
       return false;
     }
     if (overlay) {
       const Image o = drawOverlay(state, {fps, rig.status()}, h >= 1400 ? 3 : h >= 800 ? 2 : 1);
-      renderer->drawOverlay(o.rgba.data(), o.width, o.height, 8, 8, w, h, 0);
+      renderer->drawOverlay(o.rgba.data(), o.width, o.height, frame.faceLeft + 8, 8, w, h, 0);
     }
-    if (quit && !s.screenshot.empty()) {
-      Image shot;
-      shot.width = w;
-      shot.height = h;
-      renderer->readPixels(0, w, h, shot.rgba);
-      std::string err;
-      if (writePng(shot, s.screenshot, &err)) logInfo("window: screenshot " + s.screenshot);
-      else logError("window: " + err);
-    }
+    for (auto* f : frontEnds) f->draw(frame);
+    if (!frame.screenshot.empty()) writeScreenshot(*renderer, w, h, frame.screenshot);
+    if (quit && !s.screenshot.empty()) writeScreenshot(*renderer, w, h, s.screenshot);
     window->swap();  // vsync paces the loop
+    ++frames;
     ++fpsFrames;
     const double since = std::chrono::duration<double>(Clock::now() - fpsStart).count();
     if (since >= 0.5) {
@@ -114,6 +151,14 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
       fpsStart = Clock::now();
     }
   }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const std::uint64_t ticks = rig.latest().tick - firstTick;
+  char line[160];
+  std::snprintf(line, sizeof line, "window: %llu frames in %.1f s (%.1f fps), %llu ticks (%.1f per s)",
+                static_cast<unsigned long long>(frames), seconds, seconds > 0 ? frames / seconds : 0.0,
+                static_cast<unsigned long long>(ticks), seconds > 0 ? ticks / seconds : 0.0);
+  logInfo(line);
+  for (auto* f : frontEnds) f->close();
   renderer.reset();
   return true;
 }

@@ -133,6 +133,7 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
   try {
     TargetRequest r;
     r.merge = false;  // OpenFACS: an AU not named is 0
+    r.source = source_;
     for (const auto& [key, value] : msg.items())
       if (isSpeedKey(key)) r.speed = parseSpeed(value, jsonPath("", key));
     r.values = parseAus(msg, "", [](std::string_view k) { return isSpeedKey(k); });
@@ -147,9 +148,19 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
   return std::nullopt;
 }
 
+std::optional<std::string> Api::handleAs(std::string_view datagram, SourceId source) {
+  struct Restore {
+    SourceId& s;
+    ~Restore() { s = kApiSource; }
+  } restore{source_};
+  source_ = source;
+  return handle(datagram);
+}
+
 void Api::registerCoreCommands() {
   addCommand("set", {"aus", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
     TargetRequest r;
+    r.source = source_;
     if (!m.contains("aus")) throw ApiError("/aus: missing");
     r.values = parseAus(m["aus"], "/aus");
     if (m.contains("speed")) r.speed = parseSpeed(m["speed"], "/speed");
@@ -216,7 +227,7 @@ void Api::registerCoreCommands() {
   addCommand("reset", {"speed"}, [this](const json& m) {
     std::optional<double> speed;
     if (m.contains("speed")) speed = parseSpeed(m["speed"], "/speed");
-    controller_.reset(speed);
+    controller_.reset(speed, source_);
     return json{{"tick", controller_.tickCount()}};
   });
 

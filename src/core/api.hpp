@@ -51,6 +51,9 @@ class Api {
 
   // Handles one datagram; returns the reply to send, if any (never more than kMaxReply bytes).
   std::optional<std::string> handle(std::string_view datagram);
+  // The same, with the changes owned by `source` (the control panel's named
+  // source) instead of the API's, so owner tracking and recordings show who.
+  std::optional<std::string> handleAs(std::string_view datagram, SourceId source);
 
   const ApiStats& stats() const { return stats_; }
   AuController& controller() { return controller_; }
@@ -78,6 +81,7 @@ class Api {
   std::map<std::string, Command, std::less<>> commands_;
   ApiStats stats_;
   LogLimiter legacyLog_;
+  SourceId source_ = kApiSource;  // the owner of what the command being handled changes
 };
 
 }  // namespace facsrig

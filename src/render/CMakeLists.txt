@@ -9,6 +9,7 @@ add_library(facsrig_render STATIC
   sdl_window.cpp
   shaders.cpp
   camera.cpp
+  camera_orbit.cpp
   pose_binding.cpp
   morph_blender.cpp
   renderer.cpp

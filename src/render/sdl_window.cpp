@@ -66,12 +66,15 @@ void SdlWindow::toggleFullscreen() {
   SDL_SetWindowFullscreen(window_, fullscreen_ ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0);
 }
 
-std::vector<WindowEvent> SdlWindow::pollEvents() {
+void SdlWindow::windowSize(int& width, int& height) const { SDL_GetWindowSize(window_, &width, &height); }
+
+std::vector<WindowEvent> SdlWindow::pollEvents(const std::function<bool(const SDL_Event&)>& consume) {
   std::vector<WindowEvent> out;
   SDL_PumpEvents();
   SDL_Event e;
   // SDL_QUIT .. the last mouse event: application, window, keyboard, mouse.
   while (SDL_PeepEvents(&e, 1, SDL_GETEVENT, SDL_QUIT, SDL_MOUSEWHEEL) > 0) {
+    if (consume && consume(e)) continue;
     if (e.type == SDL_QUIT) out.push_back({WindowEvent::Type::Quit, {}});
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE)
       out.push_back({WindowEvent::Type::Quit, {}});

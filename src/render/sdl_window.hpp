@@ -4,6 +4,7 @@
 // SDL's queue; joystick and controller events stay for the input devices.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "gl_context.hpp"
 
 struct SDL_Window;
+union SDL_Event;
 
 namespace facsrig::render {
 
@@ -37,7 +39,13 @@ class SdlWindow : public GlContext {
   void drawableSize(int& width, int& height) const;
   void swap();
   void toggleFullscreen();
-  std::vector<WindowEvent> pollEvents();
+  // `consume` sees every window, keyboard and mouse event first (a front
+  // end such as the panel); the events it returns true for are not translated.
+  std::vector<WindowEvent> pollEvents(const std::function<bool(const SDL_Event&)>& consume = {});
+  // For front ends that draw with their own SDL/OpenGL code (Dear ImGui).
+  SDL_Window* sdlWindow() const { return window_; }
+  void* glContext() const { return context_; }
+  void windowSize(int& width, int& height) const;
   std::string version() const;
 
  private:

@@ -24,6 +24,7 @@
 #include "rig_profile.hpp"
 #include "source_registry.hpp"
 #include "udp_server.hpp"
+#include "window_front_end.hpp"
 
 namespace facsrig {
 
@@ -54,6 +55,10 @@ class RigRuntime {
   // Called on the simulation thread after every tick's state is published
   // (stream outputs, the recorder). Only before start().
   void addFrameObserver(std::function<void(const FaceState&)> observer);
+  // Shown by the live window, on the main thread (the control panel). Only
+  // before start(); the window reads them when it opens.
+  void addWindowFrontEnd(std::shared_ptr<WindowFrontEnd> frontEnd) { windowFrontEnds_.push_back(std::move(frontEnd)); }
+  const std::vector<std::shared_ptr<WindowFrontEnd>>& windowFrontEnds() const { return windowFrontEnds_; }
 
   // The SourceId for a named source ("gamepad:...", "osc:...", "timeline:...");
   // the same name gets the same id. Any thread.
@@ -94,6 +99,7 @@ class RigRuntime {
   std::vector<std::function<void(AuController&)>> posted_;
   std::vector<std::function<void(AuController&)>> hooks_;
   std::vector<std::function<void(const FaceState&)>> frameObservers_;
+  std::vector<std::shared_ptr<WindowFrontEnd>> windowFrontEnds_;
   FaceState frame_;  // the simulation thread's copy of what it published
   SourceRegistry sources_;
 

@@ -1,0 +1,157 @@
+#include "panel_link.hpp"
+
+#include <algorithm>
+
+#include "recorder.hpp"
+#include "rig_runtime.hpp"
+#include "timeline_player.hpp"
+
+namespace facsrig {
+
+PanelLink::PanelLink(RigRuntime& rig) : rig_(rig), source_(rig.registerSource("panel")) {
+  AuController& face = rig.controllerForSetup();
+  face.addObserver([this](const TargetChange& c) {
+    if (recorder_) recorder_->observe(c);
+  });
+  rig.addFrameObserver([this](const FaceState& f) {
+    if (!recorder_) return;
+    recorder_->flush(f.tick);
+    std::lock_guard lock(mutex_);
+    status_.recordRows = recorder_->rowsWritten();
+  });
+  rig.addTickHook([this](AuController& c) { stepPlayback(c); });
+}
+
+PanelLink::~PanelLink() {
+  // The rig has stopped: close a recording still running at the last tick.
+  if (recorder_) recorder_->close(rig_.latest().tick);
+}
+
+void PanelLink::setError(const std::string& e) {
+  if (errorLog_.allow()) logWarn("panel: " + e);
+  std::lock_guard lock(mutex_);
+  status_.lastError = e;
+}
+
+void PanelLink::send(const nlohmann::json& command) {
+  {
+    std::lock_guard lock(mutex_);
+    ++status_.commands;
+  }
+  rig_.post([this, text = command.dump()](AuController&) {
+    const auto reply = rig_.api().handleAs(text, source_);
+    if (!reply) return;
+    const auto r = nlohmann::json::parse(*reply, nullptr, false);
+    if (r.is_object() && r.value("ok", false) == false) setError(r.value("error", std::string("refused")) + " (" + text.substr(0, 80) + ")");
+  });
+}
+
+void PanelLink::startRecording(const std::string& path) {
+  rig_.post([this, path](AuController& c) {
+    if (recorder_) return;
+    std::string error;
+    recorder_ = Recorder::create(path, c.config().tickHz, c.tickCount(), &error);
+    if (!recorder_) return setError(error);
+    recorder_->setSourceNames([this](SourceId id) { return rig_.sourceName(id); });
+    logInfo("panel: recording AU target changes to " + path);
+    std::lock_guard lock(mutex_);
+    status_.recording = true;
+    status_.recordPath = path;
+    status_.recordRows = 0;
+    status_.recordResult.clear();
+  });
+}
+
+void PanelLink::stopRecording() {
+  rig_.post([this](AuController& c) {
+    if (!recorder_) return;
+    const bool ok = recorder_->close(c.tickCount());
+    const std::string result = ok ? "recorded " + std::to_string(recorder_->rowsWritten()) + " rows to " + recorder_->path()
+                                  : "recording " + recorder_->path() + " is incomplete: " + recorder_->error();
+    logInfo("panel: " + result);
+    recorder_.reset();
+    std::lock_guard lock(mutex_);
+    status_.recording = false;
+    status_.recordResult = result;
+  });
+}
+
+void PanelLink::play(const Timeline& timeline) {
+  // Built here, on the main thread: the simulation thread only swaps it in.
+  auto shared = std::make_shared<const Timeline>(timeline);
+  const int hz = rig_.controllerForSetup().config().tickHz;  // fixed at construction
+  auto player = std::make_shared<TimelinePlayer>(*shared, hz, rig_.registerSource("timeline:" + timeline.name));
+  rig_.post([this, shared, player](AuController& c) mutable {
+    timeline_ = std::move(shared);
+    player_ = std::make_unique<TimelinePlayer>(std::move(*player));
+    player_->start(c.tickCount());
+    paused_ = false;
+    std::lock_guard lock(mutex_);
+    status_.loaded = true;
+    status_.playing = true;
+    status_.duration = timeline_->duration();
+    status_.position = 0.0;
+  });
+}
+
+void PanelLink::pause(bool paused) {
+  rig_.post([this, paused](AuController& c) {
+    if (!player_ || paused == paused_) return;
+    const std::uint64_t now = c.tickCount();
+    if (paused) pausedAt_ = now - player_->startTick().value_or(now);
+    else player_->start(now - pausedAt_);  // the rows not yet played keep their times
+    paused_ = paused;
+    std::lock_guard lock(mutex_);
+    status_.playing = !paused;
+  });
+}
+
+void PanelLink::seek(double seconds) {
+  rig_.post([this, seconds](AuController& c) {
+    if (!timeline_) return;
+    const int hz = c.config().tickHz;
+    const std::uint64_t at = tickOf(std::max(0.0, std::min(seconds, timeline_->duration())), hz);
+    // A fresh player replays every row up to the new place, so targets are as
+    // if it had played there (backwards too). Rare: on the scrub's release.
+    player_ = std::make_unique<TimelinePlayer>(*timeline_, hz, rig_.registerSource("timeline:" + timeline_->name));
+    const std::uint64_t now = c.tickCount();
+    player_->start(now >= at ? now - at : 0);
+    player_->step(c);
+    pausedAt_ = at;
+    std::lock_guard lock(mutex_);
+    status_.position = double(at) / hz;
+  });
+}
+
+void PanelLink::stopPlayback() {
+  rig_.post([this](AuController& c) {
+    if (player_) c.release(rig_.registerSource("timeline:" + timeline_->name));
+    player_.reset();
+    timeline_.reset();
+    std::lock_guard lock(mutex_);
+    status_.loaded = status_.playing = false;
+    status_.position = status_.duration = 0.0;
+  });
+}
+
+void PanelLink::stepPlayback(AuController& c) {
+  if (!player_ || paused_) return;
+  player_->step(c);
+  const int hz = c.config().tickHz;
+  const std::uint64_t now = c.tickCount(), start = player_->startTick().value_or(now);
+  const bool done = player_->finished(now);
+  std::lock_guard lock(mutex_);
+  status_.position = std::min(double(now - start) / hz, status_.duration);
+  if (done) {
+    status_.playing = false;
+    paused_ = true;
+    pausedAt_ = now - start;
+  }
+}
+
+PanelLink::Status PanelLink::status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+}  // namespace facsrig

@@ -1,0 +1,13 @@
+// The control panel (F1 in the live window, --panel to start with it open):
+// pose, blend and record the face by pointing and clicking (docs/panel.md).
+#pragma once
+
+#include <memory>
+
+#include "plugin.hpp"
+
+namespace facsrig {
+
+std::unique_ptr<Plugin> makePanelPlugin();
+
+}  // namespace facsrig

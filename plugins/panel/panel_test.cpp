@@ -1,0 +1,280 @@
+// The panel driven with synthetic SDL mouse and keyboard events on a real
+// window (SDL's offscreen driver, llvmpipe) over a real RigRuntime: what the
+// clicks do is checked in the engine, through the same `get` a UDP script uses.
+#include <SDL.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <future>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+#include "au_catalog.hpp"
+#include "panel_front_end.hpp"
+#include "panel_plugin.hpp"
+#include "performance.hpp"
+#include "presets.hpp"
+#include "rig_runtime.hpp"
+#include "sdl_window.hpp"
+#include "timeline_player.hpp"
+
+namespace facsrig {
+namespace {
+
+namespace fs = std::filesystem;
+
+RuntimeOptions quiet() {
+  RuntimeOptions o;
+  o.udp = false;
+  o.idle = false;
+  o.controller.seed = 1;
+  return o;
+}
+
+class PanelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("facsrig-panel-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    plugin_ = makePanelPlugin();
+    plugin_->addOptions(app_);
+    const std::string d = dir_.string();
+    const char* argv[] = {"facsrig", "--panel", "--panel-dir", d.c_str()};
+    app_.parse(4, argv);
+    std::string error;
+    ASSERT_TRUE(plugin_->attach(rig_, &error)) << error;
+    ASSERT_EQ(rig_.windowFrontEnds().size(), 1u);
+    panel_ = dynamic_cast<PanelFrontEnd*>(rig_.windowFrontEnds()[0].get());
+    ASSERT_NE(panel_, nullptr);
+    render::SdlWindow::Options wo;
+    wo.width = 1280;
+    wo.height = 720;
+    wo.hidden = true;
+    window_ = render::SdlWindow::create(wo, &error);
+    ASSERT_TRUE(window_) << error;
+    ASSERT_TRUE(panel_->open(window_->sdlWindow(), window_->glContext(), &error)) << error;
+    rig_.start();
+    frames(2);
+  }
+
+  void TearDown() override {
+    rig_.stop();
+    if (panel_) panel_->close();
+    window_.reset();
+    plugin_->detach();
+    fs::remove_all(dir_);
+  }
+
+  // One window frame as the live window runs it (without the face).
+  void frame() {
+    window_->pollEvents([&](const SDL_Event& e) { return panel_->event(e); });
+    WindowFrame f;
+    window_->drawableSize(f.width, f.height);
+    window_->windowSize(f.windowWidth, f.windowHeight);
+    panel_->layout(f);
+    window_->gl().ClearColor(0.2f, 0.2f, 0.2f, 1.0f);
+    window_->gl().Clear(GL_COLOR_BUFFER_BIT);
+    panel_->draw(f);
+    window_->swap();
+  }
+  void frames(int n) {
+    for (int i = 0; i < n; ++i) frame();
+  }
+
+  void push(SDL_Event e) { ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError(); }
+  void move(float x, float y) {
+    SDL_Event e{};
+    e.type = SDL_MOUSEMOTION;
+    e.motion.windowID = SDL_GetWindowID(window_->sdlWindow());
+    e.motion.x = int(x);
+    e.motion.y = int(y);
+    push(e);
+  }
+  void button(bool down, float x, float y) {
+    SDL_Event e{};
+    e.type = down ? SDL_MOUSEBUTTONDOWN : SDL_MOUSEBUTTONUP;
+    e.button.windowID = SDL_GetWindowID(window_->sdlWindow());
+    e.button.button = SDL_BUTTON_LEFT;
+    e.button.state = down ? SDL_PRESSED : SDL_RELEASED;
+    e.button.clicks = 1;
+    e.button.x = int(x);
+    e.button.y = int(y);
+    push(e);
+  }
+  void type(const char* text) {
+    SDL_Event e{};
+    e.type = SDL_TEXTINPUT;
+    e.text.windowID = SDL_GetWindowID(window_->sdlWindow());
+    std::snprintf(e.text.text, sizeof e.text.text, "%s", text);
+    push(e);
+  }
+
+  WidgetRect widget(const std::string& id) {
+    auto r = panel_->view().widgets().find(id);
+    EXPECT_TRUE(r) << "no widget " << id;
+    if (!r) return {};
+    EXPECT_LT(r->y1, 720.0f) << id << " is below the window";
+    return *r;
+  }
+  void click(const std::string& id) {
+    const WidgetRect r = widget(id);
+    move(r.x(0.5f), r.centerY());
+    frame();
+    button(true, r.x(0.5f), r.centerY());
+    frame();
+    button(false, r.x(0.5f), r.centerY());
+    frames(2);
+  }
+  // Presses at `from` and drags to `to` (fractions of the slider's width).
+  void drag(const std::string& id, float from, float to) {
+    const WidgetRect r = widget(id);
+    const float y = r.centerY();
+    move(r.x(from), y);
+    frame();
+    button(true, r.x(from), y);
+    frame();
+    for (int i = 1; i <= 4; ++i) {
+      move(r.x(from + (to - from) * float(i) / 4.0f), y);
+      frame();
+    }
+    button(false, r.x(to), y);
+    frames(2);
+  }
+  void search(const char* text) {
+    click("search");
+    type(text);
+    frames(2);
+  }
+
+  // Waits (drawing frames) until `ok` holds for the published face.
+  bool waitFor(const std::function<bool(const FaceState&)>& ok) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < end) {
+      if (ok(rig_.latest())) return true;
+      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
+
+  // `get` through the API, as a UDP script would ask.
+  nlohmann::json get() {
+    std::promise<std::string> reply;
+    rig_.post([&](AuController&) { reply.set_value(*rig_.api().handle(R"({"cmd":"get"})")); });
+    return nlohmann::json::parse(reply.get_future().get());
+  }
+
+  double target(const char* name) { return rig_.latest().target[*channelByName(name)]; }
+
+  fs::path dir_;
+  CLI::App app_;
+  RigRuntime rig_{quiet(), RigProfile::permissive()};
+  std::unique_ptr<Plugin> plugin_;
+  PanelFrontEnd* panel_ = nullptr;
+  std::unique_ptr<render::SdlWindow> window_;
+};
+
+TEST_F(PanelTest, DraggingTheAu12SliderSetsAu12AsThePanel) {
+  search("au12");
+  drag("AU12", 0.1f, 0.6f);
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] > 0.0; }));
+  const double l = target("AU12L"), r = target("AU12R");
+  EXPECT_NEAR(l, 3.0, 0.5);  // 60% along 0-5
+  EXPECT_DOUBLE_EQ(l, r);    // linked
+  EXPECT_DOUBLE_EQ(target("AU1L"), 0.0);
+  const auto g = get();
+  EXPECT_NEAR(g["target"]["AU12L"].get<double>(), l, 1e-3);
+  const ChannelId au12l = *channelByName("AU12L");
+  rig_.stop();
+  EXPECT_EQ(rig_.sourceName(rig_.controllerForSetup().owner(au12l)), "panel");
+}
+
+TEST_F(PanelTest, SplitSlidersMoveOneSide) {
+  search("au12");
+  click("AU12:split");
+  drag("AU12L", 0.0f, 0.9f);
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] > 4.0; }));
+  EXPECT_DOUBLE_EQ(target("AU12R"), 0.0);
+}
+
+TEST_F(PanelTest, APresetButtonAppliesThePreset) {
+  search("no such au");  // the AU list folds away, the presets move up
+  click("preset:surprise");
+  const auto want = presetValues(*findPreset("surprise"));
+  ASSERT_TRUE(waitFor([&](const FaceState& f) { return f.target[want.front().channel] == want.front().value; }));
+  for (const AuValue& v : want) EXPECT_DOUBLE_EQ(target(channel(v.channel).name.c_str()), v.value) << channel(v.channel).name;
+  EXPECT_DOUBLE_EQ(target("AU12L"), 0.0);
+}
+
+TEST_F(PanelTest, IdleTogglesAndResetGoThroughTheApi) {
+  search("no such au");
+  click("idle:blink");
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return !f.idleEnabled[0]; }));
+  EXPECT_FALSE(get()["idle"]["blink"].get<bool>());
+  click("preset:happiness");
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] == 5.0; }));
+  click("reset");
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] == 0.0; }));
+}
+
+fs::path csvIn(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".csv") return e.path();
+  return {};
+}
+
+TEST_F(PanelTest, RecordAndStopWritesATimelineThatReplaysToTheSameTargets) {
+  search("au12");
+  click("record");
+  ASSERT_TRUE(waitFor([&](const FaceState&) { return !csvIn(dir_).empty(); }));
+  const fs::path file = csvIn(dir_);
+  drag("AU12", 0.1f, 0.7f);
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] > 0.0; }));
+  click("search:clear");
+  search("zz");
+  click("preset:sadness");
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU15L")] == 5.0; }));
+  const std::vector<double> final = rig_.latest().target;
+  click("record");  // now "stop"
+  // The stop is posted: wait for the file to be closed (its blank end row).
+  std::variant<Performance, std::string> loaded;
+  ASSERT_TRUE(waitFor([&](const FaceState&) {
+    loaded = loadPerformance(file.string(), PerformanceKind::Timeline);
+    auto* p = std::get_if<Performance>(&loaded);
+    return p && p->warnings.empty() && p->timeline.rows.size() >= 3 && p->timeline.rows.back().values.empty();
+  })) << (std::holds_alternative<std::string>(loaded) ? std::get<std::string>(loaded) : "no end row");
+  AuController replay(ControllerConfig{});
+  replay.idle().setAllEnabled(false);
+  TimelinePlayer player(std::get<Performance>(loaded).timeline, replay.config().tickHz);
+  while (!player.finished(replay.tickCount())) {
+    player.step(replay);
+    replay.tick();
+  }
+  const FaceState s = replay.snapshot();
+  for (const Channel& c : channels()) EXPECT_NEAR(s.target[c.id], final[c.id], 1e-3) << c.name;
+}
+
+TEST_F(PanelTest, F1HidesThePanelAndGivesTheFaceTheWindow) {
+  WindowFrame f;
+  window_->drawableSize(f.width, f.height);
+  window_->windowSize(f.windowWidth, f.windowHeight);
+  panel_->layout(f);
+  EXPECT_GT(f.faceLeft, 0);
+  SDL_Event e{};
+  e.type = SDL_KEYDOWN;
+  e.key.keysym.sym = SDLK_F1;
+  e.key.keysym.scancode = SDL_SCANCODE_F1;
+  push(e);
+  frame();
+  EXPECT_FALSE(panel_->shown());
+  WindowFrame g = f;
+  g.faceLeft = 0;
+  panel_->layout(g);
+  EXPECT_EQ(g.faceLeft, 0);
+}
+
+}  // namespace
+}  // namespace facsrig

@@ -1,0 +1,37 @@
+#include "camera_orbit.hpp"
+
+#include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace facsrig::render {
+
+Camera orbitCamera(const Camera& camera, const glm::vec3& center, float yawDegrees, float pitchDegrees, float zoom) {
+  const float pitch = std::clamp(pitchDegrees, -80.0f, 80.0f);
+  glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(yawDegrees), glm::vec3(0, 1, 0));
+  turn = glm::rotate(turn, glm::radians(pitch), camera.right);  // pitch about the framed right axis, then yaw
+  Camera c = camera;
+  const glm::vec3 offset = glm::vec3(turn * glm::vec4(camera.position - center, 0.0f));
+  c.position = center + offset / std::clamp(zoom, 0.2f, 10.0f);
+  c.up = glm::normalize(glm::vec3(turn * glm::vec4(camera.up, 0.0f)));
+  c.view = glm::lookAt(c.position, center, c.up);
+  c.forward = glm::normalize(center - c.position);
+  c.right = glm::normalize(glm::cross(c.forward, c.up));
+  c.up = glm::cross(c.right, c.forward);
+  return c;
+}
+
+Camera placeInRegion(const Camera& camera, int left, int regionWidth, int fullWidth) {
+  if (fullWidth <= 0 || regionWidth >= fullWidth) return camera;
+  const float s = float(regionWidth) / float(fullWidth);
+  // Region NDC x in [-1, 1] -> window NDC [2 left / W - 1, 2 (left + w) / W - 1].
+  const float t = (2.0f * float(left) + float(regionWidth)) / float(fullWidth) - 1.0f;
+  glm::mat4 fit(1.0f);
+  fit[0][0] = s;
+  fit[3][0] = t;  // times clip w: a shift after the perspective divide
+  Camera c = camera;
+  c.projection = fit * camera.projection;
+  return c;
+}
+
+}  // namespace facsrig::render
