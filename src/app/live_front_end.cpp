@@ -1,5 +1,6 @@
 #include "live_front_end.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +22,14 @@ void LiveFrontEnd::addOptions(CLI::App& app) {
       ->check(CLI::IsMember({"none", "fxaa", "msaa"}))
       ->capture_default_str();
   app.add_flag("--overlay", overlay_, "Start with the overlay (H) shown");
+  app.add_option("--window-size", size_, "The window's first size, WxH points (default 960x960)")
+      ->check([](const std::string& v) {
+        int w = 0, h = 0;
+        char end = 0;
+        return std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &end) == 2 && w >= 64 && h >= 64 && w <= 16384 && h <= 16384
+                   ? std::string()
+                   : std::string("must be WxH, 64-16384 each (1280x720)");
+      });
   app.add_option("--screenshot", screenshot_, "Write the window's last frame to this PNG on exit");
 }
 
@@ -48,7 +57,9 @@ std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::strin
 RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::function<bool()> done) {
   if (!character_) return {};
   return [this, duration, done = std::move(done)](RigRuntime& rig, const sigset_t& signals, std::string* error) {
-    WindowSettings ws{&*character_, aa_, duration, screenshot_, overlay_, done};
+    WindowSettings ws{&*character_, aa_, duration, screenshot_, overlay_};
+    std::sscanf(size_.c_str(), "%dx%d", &ws.width, &ws.height);
+    ws.done = done;
     return runLiveWindow(rig, ws, signals, error);
   };
 }

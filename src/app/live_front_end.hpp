@@ -29,6 +29,7 @@ class LiveFrontEnd {
   std::string aa_ = "fxaa";
   std::string screenshot_;
   bool overlay_ = false;
+  std::string size_ = "960x960";
   std::optional<model::Model> character_;
 };
 

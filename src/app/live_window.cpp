@@ -58,6 +58,16 @@ render::Camera faceCamera(const model::Bounds& bounds, const WindowFrame& f) {
   return render::placeInRegion(c, f.faceLeft, faceWidth, f.width);
 }
 
+// The window's frame rate and the simulation's tick rate over the run: the
+// figure that shows a front end (the panel) neither slows the window nor stalls ticks.
+void logRate(std::uint64_t frames, std::uint64_t ticks, double seconds) {
+  char line[160];
+  std::snprintf(line, sizeof line, "window: %llu frames in %.1f s (%.1f fps), %llu ticks (%.1f per s)",
+                static_cast<unsigned long long>(frames), seconds, seconds > 0 ? frames / seconds : 0.0,
+                static_cast<unsigned long long>(ticks), seconds > 0 ? ticks / seconds : 0.0);
+  logInfo(line);
+}
+
 // Opens the plug-ins' front ends (the panel); one that cannot open is left out.
 std::vector<WindowFrontEnd*> openFrontEnds(RigRuntime& rig, render::SdlWindow& window) {
   std::vector<WindowFrontEnd*> open;
@@ -75,6 +85,8 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
   auto aa = render::antialiasingByName(s.antialiasing).value_or(render::Antialiasing::Fxaa);
   render::SdlWindow::Options wo;
   wo.title = "facsrig - " + rig.profile().source();
+  wo.width = s.width;
+  wo.height = s.height;
   auto window = render::SdlWindow::create(wo, error);
   if (!window) return false;
   auto created = render::Renderer::create(window->gl(), *s.model);
@@ -151,13 +163,7 @@ bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& sig
       fpsStart = Clock::now();
     }
   }
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const std::uint64_t ticks = rig.latest().tick - firstTick;
-  char line[160];
-  std::snprintf(line, sizeof line, "window: %llu frames in %.1f s (%.1f fps), %llu ticks (%.1f per s)",
-                static_cast<unsigned long long>(frames), seconds, seconds > 0 ? frames / seconds : 0.0,
-                static_cast<unsigned long long>(ticks), seconds > 0 ? ticks / seconds : 0.0);
-  logInfo(line);
+  logRate(frames, rig.latest().tick - firstTick, std::chrono::duration<double>(Clock::now() - start).count());
   for (auto* f : frontEnds) f->close();
   renderer.reset();
   return true;

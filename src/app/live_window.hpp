@@ -19,6 +19,7 @@ struct WindowSettings {
   double duration = 0.0;          // s; 0 = until closed or interrupted
   std::string screenshot;         // PNG of the last frame, written on exit
   bool overlay = false;
+  int width = 960, height = 960;  // the window's first size, in points
   std::function<bool()> done;     // closes the window when true (a timeline has ended)
 };
 
