@@ -57,9 +57,8 @@ std::optional<int> LiveFrontEnd::prepare(const RigRuntime& rig, const std::strin
 RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::function<bool()> done) {
   if (!character_) return {};
   return [this, duration, done = std::move(done)](RigRuntime& rig, const sigset_t& signals, std::string* error) {
-    WindowSettings ws{&*character_, aa_, duration, screenshot_, overlay_};
+    WindowSettings ws{&*character_, aa_, duration, screenshot_, overlay_, 960, 960, done};
     std::sscanf(size_.c_str(), "%dx%d", &ws.width, &ws.height);
-    ws.done = done;
     return runLiveWindow(rig, ws, signals, error);
   };
 }
