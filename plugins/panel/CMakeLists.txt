@@ -11,3 +11,8 @@ if(FACSRIG_TESTS)
     LIBS facsrig_plugin_panel facsrig_render
     ENV SDL_VIDEODRIVER=offscreen ASAN_OPTIONS=detect_leaks=0)
 endif()
+if(FACSRIG_TESTS)
+  facsrig_test(panel_cli_tests BINARY panel_cli_test.cpp
+    LIBS facsrig_image
+    ENV ASAN_OPTIONS=detect_leaks=0)
+endif()

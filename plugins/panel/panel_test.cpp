@@ -211,9 +211,10 @@ TEST_F(PanelTest, APresetButtonAppliesThePreset) {
 
 TEST_F(PanelTest, IdleTogglesAndResetGoThroughTheApi) {
   search("no such au");
+  const bool before = rig_.latest().idleEnabled[0];  // blink
   click("idle:blink");
-  ASSERT_TRUE(waitFor([](const FaceState& f) { return !f.idleEnabled[0]; }));
-  EXPECT_FALSE(get()["idle"]["blink"].get<bool>());
+  ASSERT_TRUE(waitFor([&](const FaceState& f) { return f.idleEnabled[0] != before; }));
+  EXPECT_EQ(get()["idle"]["blink"].get<bool>(), !before);
   click("preset:happiness");
   ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] == 5.0; }));
   click("reset");
