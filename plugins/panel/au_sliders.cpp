@@ -88,7 +88,7 @@ bool PanelView::drawChannelSlider(const std::string& id, const std::string& labe
   char format[32];
   const std::string letter = intensityLetter(v);
   std::snprintf(format, sizeof format, "%s %%.2f %s", label.c_str(), letter.empty() ? "" : letter.c_str());
-  ImGui::SetNextItemWidth(-40.0f);
+  ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - 2.6f * ImGui::GetFontSize()));
   const bool changed = ImGui::SliderFloat(("##" + id).c_str(), &v, 0.0f, 5.0f, format, ImGuiSliderFlags_AlwaysClamp);
   widgets_.noteLastItem(id);
   markSlider(mean(face.current, ids));
@@ -98,23 +98,31 @@ bool PanelView::drawChannelSlider(const std::string& id, const std::string& labe
   return changed;
 }
 
+// One line per AU: number, FACS name, slider, L/R; a split AU gets a second
+// line for its right side.
 void PanelView::drawAuRow(const AuInfo& au, const FaceState& face) {
   const std::string name = "AU" + std::to_string(au.code);
+  const float x0 = ImGui::GetCursorPosX(), em = ImGui::GetFontSize();
   ImGui::PushID(au.code);
+  ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted(name.c_str());
-  ImGui::SameLine(ImGui::GetFontSize() * 3.2f);
-  ImGui::TextDisabled("%.*s", int(au.name.size()), au.name.data());
+  ImGui::SameLine(x0 + 3.0f * em);
+  ImGui::TextDisabled("%.*s", int(std::min<std::size_t>(au.name.size(), 17)), au.name.data());
+  ImGui::SameLine(x0 + 12.5f * em);
   bool& split = split_[au.code];
+  if (au.lateral && split) {
+    drawChannelSlider(name + "L", "L", channelsOf(au.code, Side::Left), face);
+  } else {
+    drawChannelSlider(name, "", channelsOf(au.code, Side::Both), face);
+  }
   if (au.lateral) {
-    ImGui::SameLine(ImGui::GetContentRegionAvail().x - 30.0f);
+    ImGui::SameLine();
     if (ImGui::SmallButton(split ? "link" : "L/R")) split = !split;
     widgets_.noteLastItem(name + ":split");
   }
   if (au.lateral && split) {
-    drawChannelSlider(name + "L", "L", channelsOf(au.code, Side::Left), face);
+    ImGui::SetCursorPosX(x0 + 12.5f * em);
     drawChannelSlider(name + "R", "R", channelsOf(au.code, Side::Right), face);
-  } else {
-    drawChannelSlider(name, "", channelsOf(au.code, Side::Both), face);
   }
   ImGui::PopID();
 }
