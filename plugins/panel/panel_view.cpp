@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <algorithm>
 #include <filesystem>
 
 #include "rig_runtime.hpp"
@@ -56,15 +57,34 @@ float PanelView::draw(const WindowFrame& frame, float width) {
   if (ImGui::CollapsingHeader("Expression", ImGuiTreeNodeFlags_DefaultOpen)) drawExpressions(face);
   if (ImGui::CollapsingHeader("Camera and capture", ImGuiTreeNodeFlags_DefaultOpen)) drawCamera();
   if (ImGui::CollapsingHeader("Record and play", ImGuiTreeNodeFlags_DefaultOpen)) drawSession(face);
-  if (ImGui::CollapsingHeader("Head")) {
-    // The identity, skin tone (1-10) and iris pickers go here when the new
-    // head lands (branch `face`: --identity, --skin, --eyes and its API command).
-    ImGui::TextWrapped("Identity, skin tone and iris colour pickers come with the new head.");
-  }
+  if (ImGui::CollapsingHeader("Head")) drawHead();
   if (ImGui::CollapsingHeader("Devices", ImGuiTreeNodeFlags_DefaultOpen)) drawDevices();
   const float used = ImGui::GetWindowWidth();
   ImGui::End();
   return used;
+}
+
+// The new head's identity, Monk skin tone and iris colour, through the API
+// commands `identity` and `appearance` (branch `face`); a build without them
+// refuses the command and the panel shows why.
+void PanelView::drawHead() {
+  ImGui::SetNextItemWidth(120.0f);
+  ImGui::InputInt("identity", &identity_);
+  identity_ = std::max(0, identity_);
+  ImGui::SameLine();
+  if (ImGui::Button("apply##identity")) link_.send({{"cmd", "identity"}, {"index", identity_}});
+  widgets_.noteLastItem("identity");
+  ImGui::SliderInt("skin (Monk 1-10)", &skin_, 1, 10);
+  if (ImGui::IsItemDeactivatedAfterEdit()) link_.send({{"cmd", "appearance"}, {"skin", skin_}});  // on release
+  static constexpr const char* kEyes[] = {"brown", "hazel", "green", "blue", "grey"};
+  for (const char* e : kEyes) {
+    if (e != kEyes[0]) ImGui::SameLine();
+    if (ImGui::RadioButton(e, eyes_ == e)) {
+      eyes_ = e;
+      link_.send({{"cmd", "appearance"}, {"eyes", eyes_}});
+    }
+  }
+  ImGui::TextDisabled("0 = the generic face; N >= 1 a reproducible random one");
 }
 
 void PanelView::drawDevices() {

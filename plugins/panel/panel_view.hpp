@@ -72,6 +72,7 @@ class PanelView {
   void drawSession(const FaceState& face);
   void drawPlayback();
   void drawDevices();
+  void drawHead();
   void sendTargets(const std::vector<ChannelId>& channels, double value);
   void saveFace(const FaceState& face, bool asRow);
   std::string newPath(const std::string& stem, const std::string& ext) const;
@@ -89,7 +90,9 @@ class PanelView {
   std::optional<Performance> performance_;
   std::string message_;        // the last file message (opened, saved, refused)
   float scrub_ = 0.0f;
-  bool frozen_ = false;       // as the panel last set it (FaceState does not carry it)
+  bool frozen_ = false;
+  int identity_ = 0, skin_ = 5;
+  std::string eyes_;       // as the panel last set it (FaceState does not carry it)
 };
 
 }  // namespace facsrig
