@@ -8,9 +8,11 @@
 #include <future>
 #include <filesystem>
 #include <functional>
+#include <glm/geometric.hpp>
 #include <thread>
 
 #include "au_catalog.hpp"
+#include "camera_orbit.hpp"
 #include "panel_front_end.hpp"
 #include "panel_plugin.hpp"
 #include "performance.hpp"
@@ -275,6 +277,24 @@ TEST_F(PanelTest, F1HidesThePanelAndGivesTheFaceTheWindow) {
   g.faceLeft = 0;
   panel_->layout(g);
   EXPECT_EQ(g.faceLeft, 0);
+}
+
+// The face beside the panel: the framed centre lands in the middle of the
+// free region, and a 90 degree orbit looks from the side at the same distance.
+TEST(PanelCamera, FramesTheFaceInTheFreeRegionAndOrbitsAroundIt) {
+  model::Bounds b;
+  b.add({-1, -1, -1});
+  b.add({1, 1, 1});
+  const render::Camera framed = render::frameBounds(b, render::CameraView::Front, 800.0f / 720.0f);
+  const render::Camera placed = render::placeInRegion(framed, 480, 800, 1280);
+  const glm::vec4 clip = placed.projection * placed.view * glm::vec4(b.center(), 1.0f);
+  const float ndcX = clip.x / clip.w;
+  EXPECT_NEAR((ndcX + 1.0f) * 0.5f * 1280.0f, 480.0f + 400.0f, 1.0f);
+  const render::Camera side = render::orbitCamera(framed, b.center(), 90.0f, 0.0f, 1.0f);
+  EXPECT_NEAR(glm::length(side.position - b.center()), glm::length(framed.position - b.center()), 1e-3);
+  EXPECT_NEAR(std::abs(side.forward.x), 1.0f, 0.01f);
+  const render::Camera near = render::orbitCamera(framed, b.center(), 0.0f, 0.0f, 2.0f);
+  EXPECT_NEAR(glm::length(near.position - b.center()) * 2.0f, glm::length(framed.position - b.center()), 1e-3);
 }
 
 }  // namespace
