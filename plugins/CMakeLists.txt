@@ -22,6 +22,7 @@ add_subdirectory(streams)
 add_subdirectory(osc)
 add_subdirectory(vmc)
 add_subdirectory(livelink)
+add_subdirectory(panel)
 
 # The table links every plug-in; the app and tests link the table.
 get_property(plugin_targets GLOBAL PROPERTY FACSRIG_PLUGINS)

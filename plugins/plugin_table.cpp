@@ -6,6 +6,7 @@
 #include "devices/device_plugin.hpp"
 #include "livelink/livelink_plugin.hpp"
 #include "osc/osc_plugin.hpp"
+#include "panel/panel_plugin.hpp"
 #include "record/record_plugin.hpp"
 #include "speech/speech_plugin.hpp"
 #include "vmc/vmc_plugin.hpp"
@@ -20,6 +21,7 @@ std::vector<std::unique_ptr<Plugin>> makePlugins() {
   list.push_back(makeOscPlugin());
   list.push_back(makeVmcPlugin());
   list.push_back(makeLiveLinkPlugin());
+  list.push_back(makePanelPlugin());
   return list;
 }
 

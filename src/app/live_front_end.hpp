@@ -33,6 +33,7 @@ class LiveFrontEnd {
   std::string aa_ = "fxaa";
   std::string screenshot_;
   bool overlay_ = false;
+  std::string size_ = "960x960";
   AppearanceOptions appearanceOptions_;
   render::AppearanceRuntime appearance_;
   std::optional<model::Model> character_;

@@ -150,12 +150,17 @@ json Api::run(const json& msg) {
   return body;
 }
 
+namespace {
+// What a command changes is owned by `source` while it runs, then by the API again.
+struct SourceScope {
+  SourceScope(SourceId& slot, SourceId source) : slot_(slot) { slot_ = source; }
+  ~SourceScope() { slot_ = kApiSource; }
+  SourceId& slot_;
+};
+}  // namespace
+
 json Api::command(const json& request, SourceId source) {
-  struct Restore {
-    SourceId& s;
-    ~Restore() { s = kApiSource; }
-  } restore{source_};
-  source_ = source;
+  const SourceScope scope(source_, source);
   try {
     if (!request.is_object() || !request.contains("cmd")) throw ParseError("/cmd: missing");
     json body = run(request);
@@ -171,6 +176,7 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
   try {
     TargetRequest r;
     r.merge = false;  // OpenFACS: an AU not named is 0
+    r.source = source_;
     for (const auto& [key, value] : msg.items())
       if (isSpeedKey(key)) r.speed = parseSpeed(value, jsonPath("", key));
     r.values = parseAus(msg, "", [](std::string_view k) { return isSpeedKey(k); });
@@ -183,6 +189,11 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
       logWarn("api: rejected OpenFACS message (" + std::to_string(legacyLog_.count()) + " so far): " + clip(e.what()));
   }
   return std::nullopt;
+}
+
+std::optional<std::string> Api::handleAs(std::string_view datagram, SourceId source) {
+  const SourceScope scope(source_, source);
+  return handle(datagram);
 }
 
 void Api::registerCoreCommands() {

@@ -49,6 +49,9 @@ class Api {
 
   // Handles one datagram; returns the reply to send, if any (never more than kMaxReply bytes).
   std::optional<std::string> handle(std::string_view datagram);
+  // The same, with the changes owned by `source` (the control panel's named
+  // source) instead of the API's, so owner tracking and recordings show who.
+  std::optional<std::string> handleAs(std::string_view datagram, SourceId source);
 
   // Runs one extended command already parsed (the OSC address space enters
   // here), as `source`: the same keys, checks and handlers as a datagram.
