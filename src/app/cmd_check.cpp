@@ -13,7 +13,7 @@
 
 #include "commands.hpp"
 #include "gltf_loader.hpp"
-#include "json_error.hpp"
+#include "strict_json.hpp"
 #include "mapping.hpp"
 #include "mapping_engine.hpp"
 #include "openface.hpp"
