@@ -34,15 +34,9 @@ void printNode(const model::Model& m, int n, int depth, std::ostream& out) {
   for (int c : node.children) printNode(m, c, depth + 1, out);
 }
 
-int runInspect(const InspectSettings& s) {
-  auto loaded = model::loadModel(s.model);
-  if (auto* e = std::get_if<std::string>(&loaded)) {
-    std::cerr << "facsrig inspect: " << *e << "\n";
-    return 1;
-  }
-  const model::Model& m = std::get<model::Model>(loaded);
-  std::ostream& out = std::cout;
-  out << "model " << s.model << ": " << m.meshes.size() << " meshes, " << m.vertexCount() << " vertices, "
+// Counts, bounds, meshes with their materials.
+void printSummary(const model::Model& m, const std::string& path, std::ostream& out) {
+  out << "model " << path << ": " << m.meshes.size() << " meshes, " << m.vertexCount() << " vertices, "
       << m.triangleCount() << " triangles, " << m.nodes.size() << " nodes, " << m.materials.size() << " materials, "
       << m.textures.size() << " textures\n";
   const model::Bounds b = m.restBounds();
@@ -62,6 +56,10 @@ int runInspect(const InspectSettings& s) {
     for (const auto& n : mats) out << " " << n;
     out << "\n";
   }
+}
+
+// Morph targets with the number of vertices each moves, and wrinkle maps.
+void printTargets(const model::Model& m, std::ostream& out) {
   out << "\nmorph targets (vertices moved)\n";
   for (const auto& mesh : m.meshes) {
     if (mesh.targetNames.empty()) continue;
@@ -78,6 +76,9 @@ int runInspect(const InspectSettings& s) {
       out << "\n";
     }
   }
+}
+
+void printNodesAndMaterials(const model::Model& m, std::ostream& out) {
   out << "\nnodes\n";
   for (int r : m.roots) printNode(m, r, 0, out);
   out << "\nmaterials\n";
@@ -85,60 +86,58 @@ int runInspect(const InspectSettings& s) {
     out << "  " << (mat.name.empty() ? "(unnamed)" : mat.name) << ": " << alphaName(mat.alphaMode)
         << (mat.baseColorTexture >= 0 ? ", base colour texture" : "") << (mat.normalTexture >= 0 ? ", normal map" : "")
         << ", roughness " << mat.roughness << (mat.doubleSided ? ", double-sided" : "") << "\n";
+}
 
-  auto profile = loadProfile(s.profile);
-  if (auto* e = std::get_if<std::string>(&profile)) {
-    std::cerr << "facsrig inspect: " << *e << "\n";
-    return 1;
-  }
-  const RigProfile& p = std::get<RigProfile>(profile);
-  const render::PoseBinding binding(m, p);
-  out << "\nprofile " << p.source() << (p.name().empty() ? "" : " (" + p.name() + ")") << "\n";
+// Which channels the profile can drive on this model, in four lists; the
+// partial and impossible ones name what is missing.
+struct Driveability {
   std::vector<std::string> can, partly, cannot, absent;
+};
+
+Driveability driveability(const RigProfile& p, const render::PoseBinding& binding) {
+  Driveability d;
+  const auto& targets = p.targetNames();
+  const auto& nodes = p.nodeNames();
   for (ChannelId c = 0; c < channelCount(); ++c) {
     const std::string& name = channel(c).name;
     const auto& mapping = p.mapping(c);
     if (!mapping) {
-      absent.push_back(name);
+      d.absent.push_back(name);
       continue;
     }
     std::size_t total = 0, bound = 0;
-    std::vector<std::string> missing;
-    const auto& targets = p.targetNames();
-    const auto& nodes = p.nodeNames();
+    std::string missing;
     for (const auto& [t, w] : mapping->targets) {
       ++total;
       if (binding.targetBound(t)) ++bound;
-      else missing.push_back(targets[t]);
+      else missing += " " + targets[t];
     }
     auto node = [&](const std::string& n) {
       ++total;
       const auto idx = std::size_t(std::find(nodes.begin(), nodes.end(), n) - nodes.begin());
       if (idx < nodes.size() && binding.nodeBound(idx)) ++bound;
-      else missing.push_back("node " + n);
+      else missing += " node " + n;
     };
     for (const auto& r : mapping->rotate) node(r.node);
     for (const auto& t : mapping->translate) node(t.node);
-    if (total > 0 && bound == total) can.push_back(name);
-    else if (bound > 0) {
-      std::string m2 = name + " (missing";
-      for (const auto& x : missing) m2 += " " + x;
-      partly.push_back(m2 + ")");
-    } else {
-      std::string m2 = name + " (missing";
-      for (const auto& x : missing) m2 += " " + x;
-      cannot.push_back(m2 + ")");
-    }
+    if (total > 0 && bound == total) d.can.push_back(name);
+    else (bound > 0 ? d.partly : d.cannot).push_back(name + " (missing" + missing + ")");
   }
+  return d;
+}
+
+void printProfile(const RigProfile& p, const render::PoseBinding& binding, std::ostream& out) {
+  out << "\nprofile " << p.source() << (p.name().empty() ? "" : " (" + p.name() + ")") << "\n";
+  const Driveability d = driveability(p, binding);
   auto list = [&](const char* title, const std::vector<std::string>& v, bool wrap) {
     out << "  " << title << " (" << v.size() << "):";
     for (std::size_t i = 0; i < v.size(); ++i) out << ((wrap || i % 12 == 0) ? "\n    " : " ") << v[i];
     out << "\n";
   };
-  list("can drive", can, false);
-  if (!partly.empty()) list("can partly drive", partly, true);
-  if (!cannot.empty()) list("cannot drive (targets or nodes missing)", cannot, true);
-  list("not in the profile", absent, false);
+  list("can drive", d.can, false);
+  if (!d.partly.empty()) list("can partly drive", d.partly, true);
+  if (!d.cannot.empty()) list("cannot drive (targets or nodes missing)", d.cannot, true);
+  list("not in the profile", d.absent, false);
   if (!binding.problems().empty()) {
     out << "  profile problems with this model:\n";
     for (const auto& pr : binding.problems()) out << "    " << pr << "\n";
@@ -153,6 +152,25 @@ int runInspect(const InspectSettings& s) {
       out << "    " << p.targetNames()[t] << " = " << mt << "\n";
     }
   }
+}
+
+int runInspect(const InspectSettings& s) {
+  auto loaded = model::loadModel(s.model);
+  if (auto* e = std::get_if<std::string>(&loaded)) {
+    std::cerr << "facsrig inspect: " << *e << "\n";
+    return 1;
+  }
+  const model::Model& m = std::get<model::Model>(loaded);
+  printSummary(m, s.model, std::cout);
+  printTargets(m, std::cout);
+  printNodesAndMaterials(m, std::cout);
+  auto profile = loadProfile(s.profile);
+  if (auto* e = std::get_if<std::string>(&profile)) {
+    std::cerr << "facsrig inspect: " << *e << "\n";
+    return 1;
+  }
+  const RigProfile& p = std::get<RigProfile>(profile);
+  printProfile(p, render::PoseBinding(m, p), std::cout);
   return 0;
 }
 

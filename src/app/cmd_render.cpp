@@ -53,125 +53,96 @@ FaceState stillState(const std::vector<AuValue>& values) {
   return f;
 }
 
-int runRender(RenderSettings& s) {
-  if (!s.engine.applyLogLevel()) return 2;
-  render::OffscreenOptions o;
+int fail(int status, const std::string& message) {
+  std::cerr << "facsrig render: " << message << "\n";
+  return status;
+}
+
+// --size, --camera, --aa and --aus into renderer options and AU values; an
+// exit status when one of them is wrong.
+std::optional<int> readOptions(const RenderSettings& s, render::OffscreenOptions& o, std::vector<AuValue>& aus) {
   std::string error;
-  if (!parseSize(s.size, o.width, o.height, &error)) {
-    std::cerr << "facsrig render: --size " << error << "\n";
-    return 2;
-  }
+  if (!parseSize(s.size, o.width, o.height, &error)) return fail(2, "--size " + error);
   auto view = render::cameraViewByName(s.camera);
-  if (!view) {
-    std::cerr << "facsrig render: --camera '" << s.camera << "': expected front, three-quarter or profile\n";
-    return 2;
-  }
+  if (!view) return fail(2, "--camera '" + s.camera + "': expected front, three-quarter or profile");
   o.camera = *view;
   auto aa = render::antialiasingByName(s.aa);
-  if (!aa) {
-    std::cerr << "facsrig render: --aa '" << s.aa << "': expected none, fxaa or msaa\n";
-    return 2;
-  }
+  if (!aa) return fail(2, "--aa '" + s.aa + "': expected none, fxaa or msaa");
   o.antialiasing = *aa;
   o.allowMissing = s.allowMissing;
   auto values = parseAuList(s.aus);
-  if (auto* e = std::get_if<std::string>(&values)) {
-    std::cerr << "facsrig render: --aus " << *e << "\n";
-    return 2;
-  }
-  if (s.out.empty() && (s.timeline.video.empty() || !(s.timeline.active() || s.say.active()))) {
-    std::cerr << "facsrig render: --out is required (a .png file, or a directory with --frames)\n";
-    return 2;
-  }
+  if (auto* e = std::get_if<std::string>(&values)) return fail(2, "--aus " + *e);
+  aus = std::get<std::vector<AuValue>>(values);
+  if (s.out.empty() && (s.timeline.video.empty() || !(s.timeline.active() || s.say.active())))
+    return fail(2, "--out is required (a .png file, or a directory with --frames)");
+  return std::nullopt;
+}
+
+// The character with its appearance and profile, checked against the AUs
+// asked for. A generic profile drives what the character has, said once; any
+// other profile's missing targets are an error that names the way out.
+struct PreparedRenderer {
+  std::unique_ptr<render::OffscreenRenderer> renderer;
+  RigProfile profile;
+};
+std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, render::OffscreenOptions o,
+                                                   const std::vector<AuValue>& aus) {
   auto loaded = loadCharacter(s.model, s.engine.profile);
-  if (auto* e = std::get_if<std::string>(&loaded)) {
-    std::cerr << "facsrig render: " << *e << "\n";
-    return 1;
-  }
+  if (auto* e = std::get_if<std::string>(&loaded)) return fail(1, *e);
   auto& character = std::get<LoadedCharacter>(loaded);
   render::AppearanceRuntime appearance;
-  if (auto e = s.appearance.apply(character.model, s.model, appearance)) {
-    std::cerr << "facsrig render: " << *e << "\n";
-    return 1;
-  }
-  const auto& aus = std::get<std::vector<AuValue>>(values);
+  if (auto e = s.appearance.apply(character.model, s.model, appearance)) return fail(1, *e);
   for (const AuValue& v : aus)
-    if (!character.profile.supports(v.channel)) {
-      std::cerr << "facsrig render: --aus: " << channel(v.channel).name << " is not driven by the profile "
-                << character.profile.source() << "\n";
-      return 1;
-    }
+    if (!character.profile.supports(v.channel))
+      return fail(1, "--aus: " + std::string(channel(v.channel).name) + " is not driven by the profile " +
+                         character.profile.source());
   RigProfile profile = character.profile;
-  // A generic profile drives what the character has, said once; any other
-  // profile's missing targets are an error that names the way out.
   const bool generic = isGenericProfile(s.engine.profile);
   if (const render::PoseBinding pre(character.model, character.profile); !pre.problems().empty()) {
     const ProfileCoverage cov = profileCoverage(pre, character.profile);
-    if (generic && cov.nothing() && !s.allowMissing) {
-      std::cerr << "facsrig render: " << nothingBoundMessage(pre.problems(), s.engine.profile, character.model.source) << "\n";
-      return 1;
-    }
+    if (generic && cov.nothing() && !s.allowMissing)
+      return fail(1, nothingBoundMessage(pre.problems(), s.engine.profile, character.model.source));
     if (generic) {
       o.allowMissing = true;
       logInfo("render: " + coverageSummary(cov, s.engine.profile, character.model.source));
     } else if (!s.allowMissing) {
-      std::cerr << "facsrig render: " << bindingProblemsMessage(pre.problems()) << "\n";
-      return 1;
+      return fail(1, bindingProblemsMessage(pre.problems()));
     }
   }
   auto created = render::OffscreenRenderer::create(std::move(character.model), std::move(character.profile), o);
-  if (auto* e = std::get_if<std::string>(&created)) {
-    std::cerr << "facsrig render: " << *e << "\n";
-    return 1;
-  }
-  auto& renderer = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
+  if (auto* e = std::get_if<std::string>(&created)) return fail(1, *e);
+  auto renderer = std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(created));
   if (!generic)
-    for (const auto& p : renderer.binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
+    for (const auto& p : renderer->binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
+  return PreparedRenderer{std::move(renderer), std::move(profile)};
+}
 
-  if (s.say.active()) {
-    if (s.timeline.active()) {
-      std::cerr << "facsrig render: give --say or --timeline/--openface, not both\n";
-      return 2;
-    }
-    const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
-    return renderSpeechJob(s.say, aus, cc, !s.noIdle, s.fps, s.out, s.timeline.video, renderer);
+// One PNG of the AUs at target; with --idle, as the face looks one second
+// into a run with this seed.
+int renderStill(const RenderSettings& s, const std::vector<AuValue>& aus, const RigProfile& profile,
+                render::OffscreenRenderer& renderer) {
+  FaceState state = stillState(aus);
+  if (s.idle) {
+    ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), 1.0};
+    AuController c(cc);
+    c.setSupported(profile.supportedChannels());
+    c.apply(TargetRequest{aus, 1.0, false, kApiSource, std::nullopt});
+    for (int t = 0; t < s.engine.tickHz; ++t) c.tick();
+    state = c.snapshot();
   }
-  if (s.timeline.active()) {
-    const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
-    s.timeline.maxFrames = s.frames;  // --frames caps a timeline's frames
-    return renderTimelineJob(s.timeline, cc, !s.noIdle, s.fps, s.out, renderer);
-  }
-  if (!s.timeline.video.empty()) {
-    std::cerr << "facsrig render: --video needs --timeline or --openface\n";
-    return 2;
-  }
-
   Image image;
-  if (s.frames <= 0) {
-    FaceState state = stillState(aus);
-    if (s.idle) {
-      // Idle shown as it looks one second into a run with this seed.
-      ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), 1.0};
-      AuController c(cc);
-      c.setSupported(profile.supportedChannels());
-      c.apply(TargetRequest{aus, 1.0, false, kApiSource, std::nullopt});
-      for (int t = 0; t < s.engine.tickHz; ++t) c.tick();
-      state = c.snapshot();
-    }
-    if (!renderer.render(state, image, &error)) {
-      std::cerr << "facsrig render: " << error << "\n";
-      return 1;
-    }
-    if (!writePng(image, s.out, &error)) {
-      std::cerr << "facsrig render: " << error << "\n";
-      return 1;
-    }
-    logInfo("render: wrote " + s.out + " (" + s.size + ", " + std::string(render::cameraViewName(o.camera)) + ")");
-    return 0;
-  }
+  std::string error;
+  if (!renderer.render(state, image, &error)) return fail(1, error);
+  if (!writePng(image, s.out, &error)) return fail(1, error);
+  logInfo("render: wrote " + s.out + " (" + s.size + ", " +
+          std::string(render::cameraViewName(*render::cameraViewByName(s.camera))) + ")");
+  return 0;
+}
 
-  // A sequence: the engine runs at its tick rate; frames sample it at --fps
-  // (the frame stepper and PNG sink of --timeline).
+// A sequence: the engine runs at its tick rate; frames sample it at --fps
+// (the frame stepper and PNG sink of --timeline).
+int renderSequence(const RenderSettings& s, const std::vector<AuValue>& aus, const RigProfile& profile,
+                   render::OffscreenRenderer& renderer) {
   const std::uint64_t seed = s.engine.seedOrRandom();
   ControllerConfig cc{s.engine.tickHz, seed, s.engine.defaultSpeed};
   AuController c(cc);
@@ -185,20 +156,38 @@ int runRender(RenderSettings& s) {
   if (s.speed) c.apply(TargetRequest{aus, *s.speed, false, kApiSource, std::nullopt});
   TimelinePlayer nothing(Timeline{}, s.engine.tickHz);
   FrameStepper frames(c, nothing, s.fps, std::uint64_t(s.frames));
+  std::string error;
   auto sink = makePngDirectorySink(s.out, frames.frames(), &error);
-  if (!sink) {
-    std::cerr << "facsrig render: " << error << "\n";
-    return 1;
-  }
+  if (!sink) return fail(1, error);
   ProgressBar progress(std::cerr, frames.frames(), "frames", stderrIsTerminal());
   const FrameRenderer draw = [&](const FaceState& st, Image& img, std::string* e) { return renderer.render(st, img, e); };
-  if (!renderTimeline(frames, draw, *sink, &progress, nullptr, &error)) {
-    std::cerr << "facsrig render: " << error << "\n";
-    return 1;
-  }
+  if (!renderTimeline(frames, draw, *sink, &progress, nullptr, &error)) return fail(1, error);
   logInfo("render: wrote " + std::to_string(s.frames) + " frames to " + s.out + " at " + std::to_string(s.fps) +
           " fps, seed " + std::to_string(seed) + (idle ? "" : ", idle off"));
   return 0;
+}
+
+int runRender(RenderSettings& s) {
+  if (!s.engine.applyLogLevel()) return 2;
+  render::OffscreenOptions o;
+  std::vector<AuValue> aus;
+  if (auto status = readOptions(s, o, aus)) return *status;
+  auto created = createRenderer(s, o, aus);
+  if (auto* status = std::get_if<int>(&created)) return *status;
+  auto& [rendererPtr, profile] = std::get<PreparedRenderer>(created);
+  render::OffscreenRenderer& renderer = *rendererPtr;
+
+  const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
+  if (s.say.active()) {
+    if (s.timeline.active()) return fail(2, "give --say or --timeline/--openface, not both");
+    return renderSpeechJob(s.say, aus, cc, !s.noIdle, s.fps, s.out, s.timeline.video, renderer);
+  }
+  if (s.timeline.active()) {
+    s.timeline.maxFrames = s.frames;  // --frames caps a timeline's frames
+    return renderTimelineJob(s.timeline, cc, !s.noIdle, s.fps, s.out, renderer);
+  }
+  if (!s.timeline.video.empty()) return fail(2, "--video needs --timeline or --openface");
+  return s.frames <= 0 ? renderStill(s, aus, profile, renderer) : renderSequence(s, aus, profile, renderer);
 }
 
 }  // namespace
