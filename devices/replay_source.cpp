@@ -48,13 +48,94 @@ std::vector<std::uint8_t> hexBytes(const json& v) {
   return out;
 }
 
+// Reads a replay's lines in order, keeping what the file has said so far:
+// which devices are plugged in, their kinds, the last time. Throws ParseError.
+class ReplayReader {
+ public:
+  TimedEvent line(const json& o) {
+    if (!o.is_object()) throw ParseError{"/", "each line is one JSON object"};
+    checkKeys(o, "", {"t", "device", "add", "remove", "control", "value", "report"});
+    TimedEvent te;
+    if (!o.contains("t")) throw ParseError{"/t", "missing: the time in seconds"};
+    te.time = boundedNumber(o["t"], "/t", 0.0, kMaxTimelineSeconds, kTimelineSecondsRule);
+    if (te.time < lastT_)
+      throw ParseError{"/t", "goes back in time (the previous line was at " + std::to_string(lastT_) + " s)"};
+    lastT_ = te.time;
+    if (!o.contains("device") || !o["device"].is_string() || o["device"].get<std::string>().empty())
+      throw ParseError{"/device", "missing: the name this file gives the device"};
+    const std::string dev = o["device"].get<std::string>();
+    te.event.device = "replay:" + dev;
+    const int given = int(o.contains("add")) + int(o.contains("remove")) + int(o.contains("control")) +
+                      int(o.contains("report"));
+    if (given != 1) throw ParseError{"/", "give exactly one of add, remove, control (with value) or report"};
+    if (o.contains("value") && !o.contains("control")) throw ParseError{"/value", "goes with \"control\""};
+    if (o.contains("add")) {
+      added(o["add"], dev, te);
+      return te;
+    }
+    if (!present_.count(dev))
+      throw ParseError{"/device", "\"" + dev + "\" is not plugged in at this point (add it first)"};
+    if (o.contains("remove")) {
+      if (o["remove"] != true) throw ParseError{"/remove", "must be true"};
+      te.event.type = DeviceEvent::Type::Removed;
+      present_.erase(dev);
+    } else if (o.contains("control")) {
+      control(o, dev, te);
+    } else {
+      if (kinds_[dev] != DeviceKind::Hid) throw ParseError{"/report", "a gamepad sends \"control\" lines"};
+      te.event.type = DeviceEvent::Type::Report;
+      te.event.report = hexBytes(o["report"]);
+    }
+    return te;
+  }
+
+ private:
+  void added(const json& a, const std::string& dev, TimedEvent& te) {
+    if (!a.is_object()) throw ParseError{"/add", "must be an object (kind, name, vid, pid, ...)"};
+    checkKeys(a, "/add", {"kind", "name", "manufacturer", "vid", "pid", "guid", "serial", "usage_page", "usage"});
+    if (present_.count(dev)) throw ParseError{"/add", "device \"" + dev + "\" is already plugged in"};
+    const std::string kind = str(a, "kind", "/add");
+    DeviceInfo& i = te.event.info;
+    if (kind == "gamepad") i.kind = DeviceKind::Gamepad;
+    else if (kind == "hid") i.kind = DeviceKind::Hid;
+    else throw ParseError{"/add/kind", "must be \"gamepad\" or \"hid\""};
+    i.key = te.event.device;
+    i.name = str(a, "name", "/add");
+    i.manufacturer = str(a, "manufacturer", "/add");
+    i.guid = str(a, "guid", "/add");
+    i.serial = str(a, "serial", "/add");
+    i.path = "replay:" + dev;
+    i.vendorId = hexId(a, "vid");
+    i.productId = hexId(a, "pid");
+    i.usagePage = hexId(a, "usage_page");
+    i.usage = hexId(a, "usage");
+    te.event.type = DeviceEvent::Type::Added;
+    present_.insert(dev);
+    kinds_[dev] = i.kind;
+  }
+
+  void control(const json& o, const std::string& dev, TimedEvent& te) {
+    if (kinds_[dev] != DeviceKind::Gamepad) throw ParseError{"/control", "a HID device sends \"report\" lines"};
+    if (!o["control"].is_string() || !isGamepadControl(o["control"].get<std::string>()))
+      throw ParseError{"/control", "not an SDL gamepad control name (leftx, lefty, ..., a, b, dpup, ...)"};
+    if (!o.contains("value") || !o["value"].is_number() || !std::isfinite(o["value"].get<double>()) ||
+        std::abs(o["value"].get<double>()) > 1.0)
+      throw ParseError{"/value", "missing or not a number in -1..1"};
+    te.event.type = DeviceEvent::Type::Control;
+    te.event.control = o["control"].get<std::string>();
+    te.event.value = o["value"].get<double>();
+  }
+
+  std::set<std::string> present_;
+  std::map<std::string, DeviceKind> kinds_;
+  double lastT_ = 0.0;
+};
+
 }  // namespace
 
 std::variant<std::vector<TimedEvent>, std::string> parseReplay(std::string_view text, const std::string& source) {
   std::vector<TimedEvent> out;
-  std::set<std::string> present;
-  std::map<std::string, DeviceKind> kinds;
-  double lastT = 0.0;
+  ReplayReader reader;
   std::size_t lineNo = 0, pos = 0;
   while (pos <= text.size()) {
     const std::size_t eol = std::min(text.find('\n', pos), text.size());
@@ -62,77 +143,16 @@ std::variant<std::vector<TimedEvent>, std::string> parseReplay(std::string_view 
     pos = eol + 1;
     ++lineNo;
     const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos || line[first] == '#') {
-      if (eol == text.size()) break;
-      continue;
-    }
-    const std::string where = source + ":" + std::to_string(lineNo);
-    json o;
-    std::string err;
-    if (!parseJson(line, o, &err)) return where + ": " + err;
-    try {
-      if (!o.is_object()) throw ParseError{"/", "each line is one JSON object"};
-      checkKeys(o, "", {"t", "device", "add", "remove", "control", "value", "report"});
-      TimedEvent te;
-      if (!o.contains("t")) throw ParseError{"/t", "missing: the time in seconds"};
-      te.time = boundedNumber(o["t"], "/t", 0.0, kMaxTimelineSeconds, kTimelineSecondsRule);
-      if (te.time < lastT) throw ParseError{"/t", "goes back in time (the previous line was at " + std::to_string(lastT) + " s)"};
-      lastT = te.time;
-      if (!o.contains("device") || !o["device"].is_string() || o["device"].get<std::string>().empty())
-        throw ParseError{"/device", "missing: the name this file gives the device"};
-      const std::string dev = o["device"].get<std::string>();
-      te.event.device = "replay:" + dev;
-      const int kinds_given = int(o.contains("add")) + int(o.contains("remove")) + int(o.contains("control")) + int(o.contains("report"));
-      if (kinds_given != 1) throw ParseError{"/", "give exactly one of add, remove, control (with value) or report"};
-      if (o.contains("value") && !o.contains("control")) throw ParseError{"/value", "goes with \"control\""};
-      if (o.contains("add")) {
-        const json& a = o["add"];
-        if (!a.is_object()) throw ParseError{"/add", "must be an object (kind, name, vid, pid, ...)"};
-        checkKeys(a, "/add", {"kind", "name", "manufacturer", "vid", "pid", "guid", "serial", "usage_page", "usage"});
-        if (present.count(dev)) throw ParseError{"/add", "device \"" + dev + "\" is already plugged in"};
-        const std::string kind = str(a, "kind", "/add");
-        DeviceInfo& i = te.event.info;
-        if (kind == "gamepad") i.kind = DeviceKind::Gamepad;
-        else if (kind == "hid") i.kind = DeviceKind::Hid;
-        else throw ParseError{"/add/kind", "must be \"gamepad\" or \"hid\""};
-        i.key = te.event.device;
-        i.name = str(a, "name", "/add");
-        i.manufacturer = str(a, "manufacturer", "/add");
-        i.guid = str(a, "guid", "/add");
-        i.serial = str(a, "serial", "/add");
-        i.path = "replay:" + dev;
-        i.vendorId = hexId(a, "vid");
-        i.productId = hexId(a, "pid");
-        i.usagePage = hexId(a, "usage_page");
-        i.usage = hexId(a, "usage");
-        te.event.type = DeviceEvent::Type::Added;
-        present.insert(dev);
-        kinds[dev] = i.kind;
-      } else {
-        if (!present.count(dev)) throw ParseError{"/device", "\"" + dev + "\" is not plugged in at this point (add it first)"};
-        if (o.contains("remove")) {
-          if (o["remove"] != true) throw ParseError{"/remove", "must be true"};
-          te.event.type = DeviceEvent::Type::Removed;
-          present.erase(dev);
-        } else if (o.contains("control")) {
-          if (kinds[dev] != DeviceKind::Gamepad) throw ParseError{"/control", "a HID device sends \"report\" lines"};
-          if (!o["control"].is_string() || !isGamepadControl(o["control"].get<std::string>()))
-            throw ParseError{"/control", "not an SDL gamepad control name (leftx, lefty, ..., a, b, dpup, ...)"};
-          if (!o.contains("value") || !o["value"].is_number() || !std::isfinite(o["value"].get<double>()) ||
-              std::abs(o["value"].get<double>()) > 1.0)
-            throw ParseError{"/value", "missing or not a number in -1..1"};
-          te.event.type = DeviceEvent::Type::Control;
-          te.event.control = o["control"].get<std::string>();
-          te.event.value = o["value"].get<double>();
-        } else {
-          if (kinds[dev] != DeviceKind::Hid) throw ParseError{"/report", "a gamepad sends \"control\" lines"};
-          te.event.type = DeviceEvent::Type::Report;
-          te.event.report = hexBytes(o["report"]);
-        }
+    if (first != std::string_view::npos && line[first] != '#') {
+      const std::string where = source + ":" + std::to_string(lineNo);
+      json o;
+      std::string err;
+      if (!parseJson(line, o, &err)) return where + ": " + err;
+      try {
+        out.push_back(reader.line(o));
+      } catch (const ParseError& e) {
+        return where + ": " + e.what();
       }
-      out.push_back(std::move(te));
-    } catch (const ParseError& e) {
-      return where + ": " + e.what();
     }
     if (eol == text.size()) break;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <variant>
 
 #include "input_file.hpp"
 #include "intensity.hpp"
@@ -32,6 +33,117 @@ std::optional<std::pair<int, char>> auColumnName(std::string_view n) {
   return std::pair{int(*code), kind};
 }
 
+// The columns an OpenFace header names: time, tracking quality, face, AUs.
+struct OpenFaceHeader {
+  const TextLine* line = nullptr;
+  std::vector<TextCell> cells;
+  std::optional<std::size_t> timestamp, success, confidence, faceId;
+  std::map<int, AuColumn> aus;
+};
+
+// The header and its AU columns: intensities where OpenFace gives them,
+// presence otherwise; an error message when the file is not OpenFace's.
+std::variant<OpenFaceHeader, std::string> readHeader(const TextLine& line, const std::string& name,
+                                                     std::vector<std::string>* warnings) {
+  OpenFaceHeader h;
+  h.line = &line;
+  h.cells = splitCells(line.text);
+  std::map<std::string, std::size_t, std::less<>> byName;
+  for (std::size_t c = 0; c < h.cells.size(); ++c) byName.emplace(std::string(h.cells[c].text), c);
+  auto find = [&](std::string_view n) -> std::optional<std::size_t> {
+    auto it = byName.find(n);
+    return it == byName.end() ? std::nullopt : std::optional(it->second);
+  };
+  h.timestamp = find("timestamp");
+  if (!h.timestamp) return placeOf(name, line.number) + "no \"timestamp\" column: is this an OpenFace 2.x output CSV?";
+  h.success = find("success");
+  h.confidence = find("confidence");
+  h.faceId = find("face_id");
+  for (std::size_t c = 0; c < h.cells.size(); ++c) {
+    auto au = auColumnName(h.cells[c].text);
+    if (!au) continue;
+    auto ids = resolveAuKey("AU" + std::to_string(au->first));
+    if (!ids) {
+      if (warnings) warnings->push_back(placeOf(name, line.number, h.cells[c].column) + "column " +
+                                        std::string(h.cells[c].text) + ": AU unknown to facsrig; ignored");
+      continue;
+    }
+    if (au->second == 'r')
+      h.aus[au->first] = AuColumn{c, std::string(h.cells[c].text), *ids, false};
+    else if (!h.aus.count(au->first))
+      h.aus[au->first] = AuColumn{c, std::string(h.cells[c].text), *ids, true};
+  }
+  if (h.aus.empty()) return placeOf(name, line.number) + "no AU columns (AUxx_r or AUxx_c) in the header";
+  return h;
+}
+
+// What became of one data line.
+enum class RowFate { used, otherFace, failed, lowConfidence };
+
+// Reads one data line into a timeline row, or says why it is skipped; an
+// error message for a line that is wrong.
+class RowReader {
+ public:
+  RowReader(const OpenFaceHeader& h, const std::string& name, const OpenFaceOptions& options)
+      : h_(h), name_(name), options_(options) {}
+
+  std::variant<RowFate, std::string> read(const TextLine& line, const std::vector<TextCell>& cells, TimelineRow& row) {
+    line_ = &line;
+    cells_ = &cells;
+    double time = 0.0;
+    if (!number(*h_.timestamp, time)) return bad_;
+    const std::size_t tc = cells[*h_.timestamp].column;
+    if (time < 0.0 || time > kMaxTimelineSeconds)
+      return placeOf(name_, line.number, tc) + "column timestamp: must be " + std::string(kTimelineSecondsRule) +
+             ", got " + quotedText(cells[*h_.timestamp].text);
+    if (time < lastTime_) return placeOf(name_, line.number, tc) + "column timestamp: time goes backwards";
+    if (h_.faceId) {
+      double face = 0.0;
+      if (!number(*h_.faceId, face)) return bad_;
+      if (!firstFace_) firstFace_ = face;
+      if (face != *firstFace_) return RowFate::otherFace;
+    }
+    lastTime_ = time;
+    double quality = 0.0;
+    if (h_.success && !number(*h_.success, quality)) return bad_;
+    if (h_.success && quality == 0.0) return RowFate::failed;
+    if (h_.confidence && !number(*h_.confidence, quality)) return bad_;
+    if (h_.confidence && quality < options_.minConfidence) return RowFate::lowConfidence;
+    row.time = time;
+    row.line = line.number;
+    row.speed = options_.speed;
+    for (const auto& [_, col] : h_.aus) {
+      double v = 0.0;
+      if (!number(col.index, v)) return bad_;
+      const double value =
+          col.presence ? (v >= 0.5 ? options_.presenceIntensity : 0.0) : std::clamp(v, 0.0, kMaxIntensity);
+      for (ChannelId c : col.channels) row.values.push_back({c, value});
+    }
+    return RowFate::used;
+  }
+
+  double lastTime() const { return lastTime_; }
+
+ private:
+  bool number(std::size_t c, double& out) {
+    auto v = parseNumber((*cells_)[c].text);
+    if (!v)
+      bad_ = placeOf(name_, line_->number, (*cells_)[c].column) + "column " + std::string(h_.cells[c].text) +
+             ": not a number: " + quotedText((*cells_)[c].text);
+    out = v.value_or(0.0);
+    return v.has_value();
+  }
+
+  const OpenFaceHeader& h_;
+  const std::string& name_;
+  const OpenFaceOptions& options_;
+  const TextLine* line_ = nullptr;
+  const std::vector<TextCell>* cells_ = nullptr;
+  std::string bad_;
+  std::optional<double> firstFace_;
+  double lastTime_ = -1.0;
+};
+
 }  // namespace
 
 TimelineResult parseOpenFace(std::string_view text, const std::string& name, const OpenFaceOptions& options,
@@ -43,117 +155,42 @@ TimelineResult parseOpenFace(std::string_view text, const std::string& name, con
   std::size_t i = 0;
   while (i < lines.size() && trim(lines[i].text).empty()) ++i;
   if (i == lines.size()) return name + ": empty file (expected an OpenFace CSV header)";
-  const TextLine& headerLine = lines[i];
-  const std::vector<TextCell> header = splitCells(headerLine.text);
+  auto header = readHeader(lines[i], name, warnings);
+  if (auto* e = std::get_if<std::string>(&header)) return *e;
+  const OpenFaceHeader& h = std::get<OpenFaceHeader>(header);
+  for (const auto& [_, col] : h.aus) stats.aus.push_back(col.name);
 
-  std::map<std::string, std::size_t, std::less<>> byName;
-  for (std::size_t c = 0; c < header.size(); ++c) byName.emplace(std::string(header[c].text), c);
-  auto find = [&](std::string_view n) -> std::optional<std::size_t> {
-    auto it = byName.find(n);
-    return it == byName.end() ? std::nullopt : std::optional(it->second);
-  };
-  const auto timestamp = find("timestamp");
-  if (!timestamp)
-    return placeOf(name, headerLine.number) + "no \"timestamp\" column: is this an OpenFace 2.x output CSV?";
-  const auto success = find("success"), confidence = find("confidence"), faceId = find("face_id");
-
-  // AU columns: intensities where OpenFace gives them, presence otherwise.
-  std::map<int, AuColumn> aus;
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    auto au = auColumnName(header[c].text);
-    if (!au) continue;
-    auto ids = resolveAuKey("AU" + std::to_string(au->first));
-    if (!ids) {
-      if (warnings) warnings->push_back(placeOf(name, headerLine.number, header[c].column) + "column " +
-                                        std::string(header[c].text) + ": AU unknown to facsrig; ignored");
-      continue;
-    }
-    auto it = aus.find(au->first);
-    if (au->second == 'r') {
-      aus[au->first] = AuColumn{c, std::string(header[c].text), *ids, false};
-    } else if (it == aus.end()) {
-      aus[au->first] = AuColumn{c, std::string(header[c].text), *ids, true};
-    }
-  }
-  if (aus.empty()) return placeOf(name, headerLine.number) + "no AU columns (AUxx_r or AUxx_c) in the header";
-  for (const auto& [_, col] : aus) stats.aus.push_back(col.name);
-
-  std::optional<double> firstFace;
-  double lastTime = -1.0;
+  RowReader reader(h, name, options);
   for (++i; i < lines.size(); ++i) {
     const TextLine& line = lines[i];
     if (trim(line.text).empty()) continue;
     const std::vector<TextCell> cells = splitCells(line.text);
-    if (cells.size() != header.size()) {
+    if (cells.size() != h.cells.size()) {
       if (i + 1 == lines.size() && !line.terminated) {
         if (warnings)
           warnings->push_back(placeOf(name, line.number) + "damaged last line (cut short, " +
-                              std::to_string(cells.size()) + " of " + std::to_string(header.size()) + " fields); skipped");
+                              std::to_string(cells.size()) + " of " + std::to_string(h.cells.size()) +
+                              " fields); skipped");
         break;
       }
       return placeOf(name, line.number) + std::to_string(cells.size()) + " fields, but the header (line " +
-             std::to_string(headerLine.number) + ") has " + std::to_string(header.size());
+             std::to_string(h.line->number) + ") has " + std::to_string(h.cells.size());
     }
-    std::string bad;
-    auto number = [&](std::size_t c, double& out) {
-      auto v = parseNumber(cells[c].text);
-      if (!v)
-        bad = placeOf(name, line.number, cells[c].column) + "column " + std::string(header[c].text) +
-              ": not a number: " + quotedText(cells[c].text);
-      out = v.value_or(0.0);
-      return v.has_value();
-    };
     ++stats.rows;
-    double time = 0.0;
-    if (!number(*timestamp, time)) return bad;
-    if (time < 0.0 || time > kMaxTimelineSeconds)
-      return placeOf(name, line.number, cells[*timestamp].column) + "column timestamp: must be " + std::string(kTimelineSecondsRule) + ", got " +
-             quotedText(cells[*timestamp].text);
-    if (time < lastTime)
-      return placeOf(name, line.number, cells[*timestamp].column) + "column timestamp: time goes backwards";
-    if (faceId) {
-      double face = 0.0;
-      if (!number(*faceId, face)) return bad;
-      if (!firstFace) firstFace = face;
-      if (face != *firstFace) {
-        ++stats.otherFaces;
-        continue;
-      }
-    }
-    lastTime = time;
-    if (success) {
-      double ok = 0.0;
-      if (!number(*success, ok)) return bad;
-      if (ok == 0.0) {
-        ++stats.failed;
-        continue;
-      }
-    }
-    if (confidence) {
-      double conf = 0.0;
-      if (!number(*confidence, conf)) return bad;
-      if (conf < options.minConfidence) {
-        ++stats.lowConfidence;
-        continue;
-      }
-    }
     TimelineRow row;
-    row.time = time;
-    row.line = line.number;
-    row.speed = options.speed;
-    for (const auto& [_, col] : aus) {
-      double v = 0.0;
-      if (!number(col.index, v)) return bad;
-      const double value = col.presence ? (v >= 0.5 ? options.presenceIntensity : 0.0) : std::clamp(v, 0.0, kMaxIntensity);
-      for (ChannelId c : col.channels) row.values.push_back({c, value});
+    auto fate = reader.read(line, cells, row);
+    if (auto* e = std::get_if<std::string>(&fate)) return *e;
+    switch (std::get<RowFate>(fate)) {
+      case RowFate::used: t.rows.push_back(std::move(row)); ++stats.used; break;
+      case RowFate::otherFace: ++stats.otherFaces; break;
+      case RowFate::failed: ++stats.failed; break;
+      case RowFate::lowConfidence: ++stats.lowConfidence; break;
     }
-    t.rows.push_back(std::move(row));
-    ++stats.used;
   }
   // The performance lasts until its last frame, even when that frame was not usable.
-  if (lastTime > t.duration()) {
+  if (reader.lastTime() > t.duration()) {
     TimelineRow end;
-    end.time = lastTime;
+    end.time = reader.lastTime();
     end.line = lines.back().number;
     t.rows.push_back(end);
   }
