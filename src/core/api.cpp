@@ -197,100 +197,111 @@ std::optional<std::string> Api::handleAs(std::string_view datagram, SourceId sou
 }
 
 void Api::registerCoreCommands() {
-  addCommand("set", {"aus", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
-    TargetRequest r;
-    r.source = source_;
-    if (!m.contains("aus")) throw ParseError("/aus", "missing");
-    r.values = parseAus(m["aus"], "/aus");
-    if (m.contains("speed")) r.speed = parseSpeed(m["speed"], "/speed");
-    if (m.contains("merge")) r.merge = parseBool(m["merge"], "/merge");
-    if (auto timing = parseTiming(m, "")) {
-      if (r.speed) throw ParseError("/speed", std::string(kTimedHasNoSpeed));
-      r.envelope = timing;
-      r.merge = m.contains("merge") ? r.merge : true;  // an envelope touches only its AUs unless told
-    }
-    if (auto err = controller_.check(r); !err.empty()) throw ParseError(err);
-    controller_.apply(r);
-    return json{{"tick", controller_.tickCount()}};
-  });
+  addCommand("set", {"aus", "speed", "merge", "onset", "apex", "offset", "easing"},
+             [this](const json& m) { return setCommand(m); });
+  addCommand("get", {"all"}, [this](const json& m) { return getCommand(m); });
+  addCommand("idle", {"blink", "mouth", "eyelids", "neck", "all"}, [this](const json& m) { return idleCommand(m); });
+  addCommand("reset", {"speed"}, [this](const json& m) { return resetCommand(m); });
+  addCommand("freeze", {"on"}, [this](const json& m) { return freezeCommand(m); });
+  addCommand("preset", {"name", "intensity", "speed", "merge", "onset", "apex", "offset", "easing"},
+             [this](const json& m) { return presetCommand(m); });
+  addCommand("presets", {}, [this](const json& m) { return presetsCommand(m); });
+  addCommand("help", {}, [this](const json& m) { return helpCommand(m); });
+}
 
-  addCommand("get", {"all"}, [this](const json& m) {
-    const bool all = m.contains("all") && parseBool(m["all"], "/all");
-    FaceState s = controller_.snapshot();
-    json idle = json::object();
-    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b)
-      idle[std::string(idleBehaviourName(IdleBehaviour(b)))] = s.idleEnabled[b];
-    return json{{"tick", s.tick},
-                {"target", channelValues(s.target, all)},
-                {"current", channelValues(s.current, all)},
-                {"idle", idle},
-                {"frozen", controller_.frozen()}};
-  });
+json Api::setCommand(const json& m) {
+  TargetRequest r;
+  r.source = source_;
+  if (!m.contains("aus")) throw ParseError("/aus", "missing");
+  r.values = parseAus(m["aus"], "/aus");
+  if (m.contains("speed")) r.speed = parseSpeed(m["speed"], "/speed");
+  if (m.contains("merge")) r.merge = parseBool(m["merge"], "/merge");
+  if (auto timing = parseTiming(m, "")) {
+    if (r.speed) throw ParseError("/speed", std::string(kTimedHasNoSpeed));
+    r.envelope = timing;
+    r.merge = m.contains("merge") ? r.merge : true;  // an envelope touches only its AUs unless told
+  }
+  if (auto err = controller_.check(r); !err.empty()) throw ParseError(err);
+  controller_.apply(r);
+  return json{{"tick", controller_.tickCount()}};
+}
 
-  addCommand("idle", {"blink", "mouth", "eyelids", "neck", "all"}, [this](const json& m) {
-    // Validate everything first, then apply.
-    std::vector<std::pair<IdleBehaviour, bool>> changes;
-    if (m.contains("all")) {
-      const bool on = parseBool(m["all"], "/all");
-      for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) changes.emplace_back(IdleBehaviour(b), on);
-    }
-    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) {
-      const std::string key(idleBehaviourName(IdleBehaviour(b)));
-      if (m.contains(key)) changes.emplace_back(IdleBehaviour(b), parseBool(m[key], "/" + key));
-    }
-    for (auto [b, on] : changes) controller_.idle().setEnabled(b, on);
-    json idle = json::object();
-    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b)
-      idle[std::string(idleBehaviourName(IdleBehaviour(b)))] = controller_.idle().enabled(IdleBehaviour(b));
-    return json{{"idle", idle}};
-  });
+json Api::getCommand(const json& m) {
+  const bool all = m.contains("all") && parseBool(m["all"], "/all");
+  FaceState s = controller_.snapshot();
+  json idle = json::object();
+  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b)
+    idle[std::string(idleBehaviourName(IdleBehaviour(b)))] = s.idleEnabled[b];
+  return json{{"tick", s.tick},
+              {"target", channelValues(s.target, all)},
+              {"current", channelValues(s.current, all)},
+              {"idle", idle},
+              {"frozen", controller_.frozen()}};
+}
 
-  addCommand("reset", {"speed"}, [this](const json& m) {
-    std::optional<double> speed;
-    if (m.contains("speed")) speed = parseSpeed(m["speed"], "/speed");
-    controller_.reset(speed, source_);
-    return json{{"tick", controller_.tickCount()}};
-  });
+json Api::idleCommand(const json& m) {
+  // Validate everything first, then apply.
+  std::vector<std::pair<IdleBehaviour, bool>> changes;
+  if (m.contains("all")) {
+    const bool on = parseBool(m["all"], "/all");
+    for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) changes.emplace_back(IdleBehaviour(b), on);
+  }
+  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) {
+    const std::string key(idleBehaviourName(IdleBehaviour(b)));
+    if (m.contains(key)) changes.emplace_back(IdleBehaviour(b), parseBool(m[key], "/" + key));
+  }
+  for (auto [b, on] : changes) controller_.idle().setEnabled(b, on);
+  json idle = json::object();
+  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b)
+    idle[std::string(idleBehaviourName(IdleBehaviour(b)))] = controller_.idle().enabled(IdleBehaviour(b));
+  return json{{"idle", idle}};
+}
 
-  addCommand("freeze", {"on"}, [this](const json& m) {
-    const bool on = m.contains("on") ? parseBool(m["on"], "/on") : true;
-    controller_.setFrozen(on);
-    return json{{"frozen", on}};
-  });
+json Api::resetCommand(const json& m) {
+  std::optional<double> speed;
+  if (m.contains("speed")) speed = parseSpeed(m["speed"], "/speed");
+  controller_.reset(speed, source_);
+  return json{{"tick", controller_.tickCount()}};
+}
 
-  addCommand("preset", {"name", "intensity", "speed", "merge", "onset", "apex", "offset", "easing"}, [this](const json& m) {
-    if (!m.contains("name") || !m["name"].is_string()) throw ParseError("/name", "missing preset name (see {\"cmd\":\"presets\"})");
-    const Preset* p = findPreset(m["name"].get<std::string>());
-    if (!p) throw ParseError("/name", "unknown preset " + quotedText(m["name"].get<std::string>(), 32));
-    double intensity = 5.0;
-    if (m.contains("intensity")) {
-      auto v = parseIntensity(m["intensity"]);
-      if (auto* err = std::get_if<std::string>(&v)) throw ParseError("/intensity", *err);
-      intensity = std::get<double>(v);
-    }
-    json set = m;
-    set.erase("name");
-    set.erase("intensity");
-    set["aus"] = json::object();
-    for (const AuValue& v : presetValues(*p, intensity)) set["aus"][channel(v.channel).name] = v.value;
-    // The preset's own speed, unless the request gives a speed or a timed envelope (easing included).
-    if (!m.contains("speed") && p->speed && !hasTimingKeys(m)) set["speed"] = *p->speed;
-    json r = commands_.at("set").handler(set);
-    r["preset"] = p->name;
-    return r;
-  });
+json Api::freezeCommand(const json& m) {
+  const bool on = m.contains("on") ? parseBool(m["on"], "/on") : true;
+  controller_.setFrozen(on);
+  return json{{"frozen", on}};
+}
 
-  addCommand("presets", {}, [](const json&) {
-    json list = json::array();
-    for (const Preset& p : presets()) list.push_back({{"name", p.name}, {"aus", p.description}});
-    return json{{"presets", list}};
-  });
+json Api::presetCommand(const json& m) {
+  if (!m.contains("name") || !m["name"].is_string()) throw ParseError("/name", "missing preset name (see {\"cmd\":\"presets\"})");
+  const Preset* p = findPreset(m["name"].get<std::string>());
+  if (!p) throw ParseError("/name", "unknown preset " + quotedText(m["name"].get<std::string>(), 32));
+  double intensity = 5.0;
+  if (m.contains("intensity")) {
+    auto v = parseIntensity(m["intensity"]);
+    if (auto* err = std::get_if<std::string>(&v)) throw ParseError("/intensity", *err);
+    intensity = std::get<double>(v);
+  }
+  json set = m;
+  set.erase("name");
+  set.erase("intensity");
+  set["aus"] = json::object();
+  for (const AuValue& v : presetValues(*p, intensity)) set["aus"][channel(v.channel).name] = v.value;
+  // The preset's own speed, unless the request gives a speed or a timed envelope (easing included).
+  if (!m.contains("speed") && p->speed && !hasTimingKeys(m)) set["speed"] = *p->speed;
+  json r = commands_.at("set").handler(set);
+  r["preset"] = p->name;
+  return r;
+}
 
-  addCommand("help", {}, [this](const json&) {
-    json names = json::array();
-    for (const auto& [name, _] : commands_) names.push_back(name);
-    return json{{"commands", names}, {"version", FACSRIG_VERSION}};
-  });
+json Api::presetsCommand(const json&) {
+  json list = json::array();
+  for (const Preset& p : presets()) list.push_back({{"name", p.name}, {"aus", p.description}});
+  return json{{"presets", list}};
+}
+
+json Api::helpCommand(const json&) {
+  json names = json::array();
+  for (const auto& [name, _] : commands_) names.push_back(name);
+  return json{{"commands", names}, {"version", FACSRIG_VERSION}};
 }
 
 }  // namespace facsrig

@@ -85,6 +85,15 @@ class Api {
   nlohmann::json run(const nlohmann::json& msg);  // throws ParseError
   std::string reply(nlohmann::json body, const nlohmann::json* id);
   void registerCoreCommands();
+  // The core commands, one handler each (registered in registerCoreCommands).
+  nlohmann::json setCommand(const nlohmann::json& request);
+  nlohmann::json getCommand(const nlohmann::json& request);
+  nlohmann::json idleCommand(const nlohmann::json& request);
+  nlohmann::json resetCommand(const nlohmann::json& request);
+  nlohmann::json freezeCommand(const nlohmann::json& request);
+  nlohmann::json presetCommand(const nlohmann::json& request);
+  nlohmann::json presetsCommand(const nlohmann::json& request);
+  nlohmann::json helpCommand(const nlohmann::json& request);
 
   AuController& controller_;
   std::map<std::string, Command, std::less<>> commands_;
