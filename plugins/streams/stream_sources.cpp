@@ -16,10 +16,18 @@ std::optional<SourceId> StreamSources::heard(const std::string& peer, Clock::tim
     ++refused_;
     return std::nullopt;
   }
-  const SourceId id = rig_.registerSource(prefix_ + ":" + peer);
+  const SourceId id = rig_.registerSource(sourceName(peer));
   senders_.push_back({peer, id, now});
   logInfo(prefix_ + ": " + peer + " started sending");
   return id;
+}
+
+std::string StreamSources::sourceName(const std::string& peer) {
+  if (named_.count(peer) || named_.size() < kMaxNames) {
+    named_.insert(peer);
+    return prefix_ + ":" + peer;
+  }
+  return prefix_ + ":others";
 }
 
 void StreamSources::releaseSilent(AuController& c, Clock::time_point now) {

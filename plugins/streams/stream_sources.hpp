@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ class StreamSources {
   using Clock = std::chrono::steady_clock;
   static constexpr auto kSilence = std::chrono::seconds(1);
   static constexpr std::size_t kMaxSenders = 64;
+  // Distinct sender names one stream registers; a sender that keeps changing
+  // its port would otherwise name a new source per packet. Past the bound,
+  // new senders share the name "<prefix>:others".
+  static constexpr std::size_t kMaxNames = 256;
 
   // `prefix` is the protocol: "osc", "vmc", "livelink".
   StreamSources(RigRuntime& rig, std::string prefix) : rig_(rig), prefix_(std::move(prefix)) {}
@@ -42,7 +47,10 @@ class StreamSources {
   };
   RigRuntime& rig_;
   std::string prefix_;
+  std::string sourceName(const std::string& peer);
+
   std::vector<Sender> senders_;
+  std::set<std::string> named_;  // peers given a name of their own
   std::uint64_t refused_ = 0;
 };
 

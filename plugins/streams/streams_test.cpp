@@ -127,6 +127,28 @@ TEST(StreamSources, NamesSendersAndReleasesTheSilentOnes) {
   setLogSink(nullptr);
 }
 
+TEST(StreamSources, ASenderCyclingPortsNamesABoundedNumberOfSources) {
+  setLogSink([](LogLevel, std::string_view) {});
+  RuntimeOptions o;
+  o.udp = false;
+  RigRuntime rig(o, RigProfile::permissive());
+  StreamSources sources(rig, "osc");
+  AuController& c = rig.controllerForSetup();
+  auto t = StreamSources::Clock::now();
+  const std::size_t before = rig.sourceCount();
+  for (int port = 1; port <= 2000; ++port) {
+    ASSERT_TRUE(sources.heard("127.0.0.1:" + std::to_string(port), t));
+    t += StreamSources::kSilence;  // each falls silent before the next appears
+    sources.releaseSilent(c, t);
+  }
+  EXPECT_EQ(rig.sourceCount(), before + StreamSources::kMaxNames + 1);  // + "osc:others"
+  const auto late = sources.heard("127.0.0.1:4000", t);
+  ASSERT_TRUE(late);
+  EXPECT_EQ(rig.sourceName(*late), "osc:others");
+  EXPECT_EQ(rig.sourceName(*sources.heard("127.0.0.1:1", t)), "osc:127.0.0.1:1");  // named before: keeps its name
+  setLogSink(nullptr);
+}
+
 TEST(HeadPose, AnglesQuaternionsAndAusAgree) {
   const HeadAngles a{20, -12, 8};
   const HeadAngles b = headAngles(headQuat(a));

@@ -13,6 +13,10 @@ SourceId SourceRegistry::registerSource(std::string_view name) {
   std::lock_guard lock(mutex_);
   const auto it = std::find(names_.begin(), names_.end(), clean);
   if (it != names_.end()) return SourceId(it - names_.begin());
+  if (names_.size() + 1 >= kMaxSources) {
+    if (names_.size() + 1 == kMaxSources) names_.push_back("other");
+    return SourceId(kMaxSources - 1);
+  }
   names_.push_back(std::move(clean));
   return SourceId(names_.size() - 1);
 }

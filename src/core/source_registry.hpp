@@ -17,6 +17,10 @@ namespace facsrig {
 
 class SourceRegistry {
  public:
+  // Names are never forgotten (a recording may name them at any time), so
+  // their number is bounded: past kMaxSources, new names share one id, "other".
+  static constexpr std::size_t kMaxSources = 4096;
+
   SourceRegistry();  // "api" is kApiSource (0)
 
   // The id for `name`, registering it on first use. Names are cleaned for

@@ -64,6 +64,7 @@ class RigRuntime {
   // the same name gets the same id. Any thread.
   SourceId registerSource(std::string_view name) { return sources_.registerSource(name); }
   std::string sourceName(SourceId id) const { return sources_.name(id); }
+  std::size_t sourceCount() const { return sources_.size(); }
   const SourceRegistry& sources() const { return sources_; }
 
   // The latest published state (copy); blocks only for the copy.

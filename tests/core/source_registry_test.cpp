@@ -27,5 +27,19 @@ TEST(SourceRegistry, NamesAreCleanedForCsvAndLogs) {
   EXPECT_EQ(r.name(r.registerSource(std::string(500, 'x'))).size(), 200u);
 }
 
+TEST(SourceRegistry, NewNamesPastTheBoundShareOneId) {
+  SourceRegistry r;
+  const SourceId early = r.registerSource("sdl:pad");
+  for (std::size_t k = r.size(); k + 1 < SourceRegistry::kMaxSources; ++k) r.registerSource("osc:host:" + std::to_string(k));
+  EXPECT_EQ(r.size(), SourceRegistry::kMaxSources - 1);
+  const SourceId a = r.registerSource("osc:host:a"), b = r.registerSource("osc:host:b");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(r.name(a), "other");
+  EXPECT_EQ(r.size(), SourceRegistry::kMaxSources);
+  EXPECT_EQ(r.registerSource("sdl:pad"), early);  // known names keep their ids
+  for (int k = 0; k < 1000; ++k) r.registerSource("osc:flood:" + std::to_string(k));
+  EXPECT_EQ(r.size(), SourceRegistry::kMaxSources);
+}
+
 }  // namespace
 }  // namespace facsrig
