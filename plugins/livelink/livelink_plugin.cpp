@@ -6,14 +6,11 @@
 #include "head_pose.hpp"
 #include "livelink_packet.hpp"
 #include "rig_runtime.hpp"
-#include "stream_endpoint.hpp"
-#include "stream_sources.hpp"
-#include "udp_sender.hpp"
+#include "stream_input.hpp"
 
 namespace facsrig {
 namespace {
 
-constexpr std::size_t kPacketsPerTick = 256;  // bounded work per tick; one solve per tick
 constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 class LiveLinkPlugin : public Plugin {
@@ -38,42 +35,30 @@ class LiveLinkPlugin : public Plugin {
 
   void detach() override {
     if (!in_.empty())
-      logInfo("livelink: " + std::to_string(frames_) + " frames, " + std::to_string(bad_.total()) + " refused");
+      logInfo("livelink: " + std::to_string(frames_) + " frames, " + std::to_string(input_.refused()) + " refused");
     if (!out_.empty())
       logInfo("livelink-out: " + std::to_string(sender_.sent()) + " packets sent, " + std::to_string(sender_.dropped()) + " dropped");
   }
 
  private:
   bool attachInput(RigRuntime& rig, std::string* error) {
-    auto at = parseStreamEndpoint("--livelink", in_, error);
-    if (!at) return false;
-    std::string why;
-    if (!server_.open(*at, &why)) {
-      *error = "--livelink " + in_ + ": " + why;
-      return false;
-    }
-    sources_ = std::make_unique<StreamSources>(rig, "livelink");
-    rig.addTickHook([this](AuController& c) {
-      server_.poll([&](std::string_view packet) { return onPacket(packet); }, kPacketsPerTick);
+    auto onPacket = [this](std::string_view packet, const std::string& peer, AuController&) {
+      return onFrame(packet, peer);
+    };
+    auto onTick = [this](AuController& c) {
       if (latestSource_) applyLatest(c);
-      sources_->releaseSilent(c);
-    });
-    rig.setStatus("livelink", at->host + ":" + std::to_string(server_.port()));
-    return true;
+    };
+    return input_.open(rig, "--livelink", in_, onPacket, onTick, error);
   }
 
-  std::optional<std::string> onPacket(std::string_view packet) {
-    const std::string peer = server_.peer();
+  std::optional<std::string> onFrame(std::string_view packet, const std::string& peer) {
     std::string why;
     if (!parseLiveLink(packet, frame_, &why)) {
-      bad_.count(peer, why);
+      input_.refuse(peer, why);
       return std::nullopt;
     }
-    const auto source = sources_->heard(peer);
-    if (!source) {
-      bad_.count(peer, "too many senders");
-      return std::nullopt;
-    }
+    const auto source = input_.heard(peer);
+    if (!source) return std::nullopt;
     latest_ = frame_;  // only the newest frame of a tick is solved
     latestSource_ = source;
     ++frames_;
@@ -95,19 +80,10 @@ class LiveLinkPlugin : public Plugin {
   }
 
   bool attachOutput(RigRuntime& rig, std::string* error) {
-    auto to = parseStreamEndpoint("--livelink-out", out_, error);
-    if (!to) return false;
-    std::string why;
-    if (!sender_.open(*to, &why)) {
-      *error = "--livelink-out " + out_ + ": " + why;
-      return false;
-    }
     out_frame_.deviceId = "facsrig";
     out_frame_.subject = "facsrig";
     out_frame_.fps = rig.controllerForSetup().config().tickHz;
-    rig.addFrameObserver([this](const FaceState& f) { sendFace(f); });
-    rig.setStatus("livelink-out", to->host + ":" + std::to_string(to->port));
-    return true;
+    return openStreamOutput(rig, "--livelink-out", out_, sender_, [this](const FaceState& f) { sendFace(f); }, error);
   }
 
   void sendFace(const FaceState& f) {
@@ -126,10 +102,8 @@ class LiveLinkPlugin : public Plugin {
   std::string in_, out_;
   ArkitInput arkit_;
   std::array<std::optional<std::size_t>, kLiveLinkShapes> targetOf_{};
-  UdpServer server_;
+  StreamInput input_{"livelink"};
   UdpSender sender_;
-  std::unique_ptr<StreamSources> sources_;
-  BadPackets bad_{"livelink"};
   LiveLinkFrame frame_, latest_, out_frame_;
   std::optional<SourceId> latestSource_;
   std::vector<double> weights_;

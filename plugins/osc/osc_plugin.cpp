@@ -7,16 +7,13 @@
 #include "osc_address_space.hpp"
 #include "presets.hpp"
 #include "rig_runtime.hpp"
-#include "stream_endpoint.hpp"
-#include "stream_sources.hpp"
-#include "udp_sender.hpp"
+#include "stream_input.hpp"
 
 namespace facsrig {
 namespace {
 
 using nlohmann::json;
 
-constexpr std::size_t kPacketsPerTick = 256;  // bounded work per tick; the rest waits in the socket
 constexpr double kChangeThreshold = 5e-4;     // OSC out: smaller moves are not sent
 
 // The API applies one command at a time; a bundle must apply whole, so every
@@ -71,49 +68,29 @@ class OscPlugin : public Plugin {
   void detach() override {
     if (!in_.empty())
       logInfo("osc: " + std::to_string(packets_) + " packets, " + std::to_string(applied_) + " commands applied, " +
-              std::to_string(bad_.total()) + " refused");
+              std::to_string(input_.refused()) + " refused");
     if (!out_.empty())
       logInfo("osc-out: " + std::to_string(sender_.sent()) + " bundles sent, " + std::to_string(sender_.dropped()) + " dropped");
   }
 
  private:
   bool attachInput(RigRuntime& rig, std::string* error) {
-    auto at = parseStreamEndpoint("--osc", in_, error);
-    if (!at) return false;
-    std::string why;
-    if (!server_.open(*at, &why)) {
-      *error = "--osc " + in_ + ": " + why;
-      return false;
-    }
-    sources_ = std::make_unique<StreamSources>(rig, "osc");
-    rig.addTickHook([this](AuController& c) {
-      server_.poll([&](std::string_view packet) { return onPacket(packet, c); }, kPacketsPerTick);
-      sources_->releaseSilent(c);
-    });
-    rig.setStatus("osc", "in " + at->host + ":" + std::to_string(server_.port()));
-    return true;
+    auto onPacket = [this](std::string_view packet, const std::string& peer, AuController& c) {
+      return onCommands(packet, peer, c);
+    };
+    return input_.open(rig, "--osc", in_, onPacket, nullptr, error);
   }
 
   bool attachOutput(RigRuntime& rig, std::string* error) {
-    auto to = parseStreamEndpoint("--osc-out", out_, error);
-    if (!to) return false;
-    std::string why;
-    if (!sender_.open(*to, &why)) {
-      *error = "--osc-out " + out_ + ": " + why;
-      return false;
-    }
     sent_.assign(channelCount(), NAN);
-    rig.addFrameObserver([this](const FaceState& f) { sendChanges(f); });
-    rig.setStatus("osc-out", to->host + ":" + std::to_string(to->port));
-    return true;
+    return openStreamOutput(rig, "--osc-out", out_, sender_, [this](const FaceState& f) { sendChanges(f); }, error);
   }
 
-  std::optional<std::string> onPacket(std::string_view packet, AuController& c) {
+  std::optional<std::string> onCommands(std::string_view packet, const std::string& peer, AuController& c) {
     ++packets_;
-    const std::string peer = server_.peer();
     std::string why;
     if (!decodeOsc(packet, messages_, &why)) {
-      bad_.count(peer, why);
+      input_.refuse(peer, why);
       return std::nullopt;
     }
     std::vector<json> commands;
@@ -121,20 +98,17 @@ class OscPlugin : public Plugin {
       auto cmd = oscToCommand(m, &why);
       if (cmd) why = precheck(*cmd, c);
       if (!cmd || !why.empty()) {
-        bad_.count(peer, (cmd ? m.path + ": " : std::string()) + why + (messages_.size() > 1 ? " (whole bundle refused)" : ""));
+        input_.refuse(peer, (cmd ? m.path + ": " : std::string()) + why + (messages_.size() > 1 ? " (whole bundle refused)" : ""));
         return std::nullopt;
       }
       commands.push_back(std::move(*cmd));
     }
-    const auto source = sources_->heard(peer);
-    if (!source) {
-      bad_.count(peer, "too many senders");
-      return std::nullopt;
-    }
+    const auto source = input_.heard(peer);
+    if (!source) return std::nullopt;
     std::vector<OscMessage> replies;
     for (const json& cmd : commands) {
       const json reply = rig_->api().command(cmd, *source);
-      if (!reply.value("ok", false)) bad_.count(peer, reply.value("error", std::string("refused")));
+      if (!reply.value("ok", false)) input_.refuse(peer, reply.value("error", std::string("refused")));
       else ++applied_;
       if (cmd["cmd"] == "get") replies = oscReply(reply);
     }
@@ -155,10 +129,8 @@ class OscPlugin : public Plugin {
 
   std::string in_, out_;
   RigRuntime* rig_ = nullptr;
-  UdpServer server_;
+  StreamInput input_{"osc"};
   UdpSender sender_;
-  std::unique_ptr<StreamSources> sources_;
-  BadPackets bad_{"osc"};
   std::vector<OscMessage> messages_;
   std::vector<double> sent_;
   std::uint64_t packets_ = 0, applied_ = 0;

@@ -5,6 +5,7 @@ pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 add_library(facsrig_streams STATIC
   stream_endpoint.cpp
   stream_sources.cpp
+  stream_input.cpp
   osc_codec.cpp
   udp_sender.cpp
   head_pose.cpp

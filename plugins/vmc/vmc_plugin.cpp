@@ -4,15 +4,11 @@
 
 #include "head_pose.hpp"
 #include "rig_runtime.hpp"
-#include "stream_endpoint.hpp"
-#include "stream_sources.hpp"
-#include "udp_sender.hpp"
+#include "stream_input.hpp"
 #include "vmc_receiver.hpp"
 
 namespace facsrig {
 namespace {
-
-constexpr std::size_t kPacketsPerTick = 256;  // bounded work per tick; one solve per tick
 
 // VRM "perfect sync" spells ARKit names with a capital: BrowInnerUp.
 std::string perfectSyncName(std::string name) {
@@ -40,61 +36,40 @@ class VmcPlugin : public Plugin {
   void detach() override {
     if (receiver_)
       logInfo("vmc-in: " + std::to_string(packets_) + " packets, " + std::to_string(receiver_->frames()) + " frames, " +
-              std::to_string(bad_.total()) + " refused, " + std::to_string(receiver_->unknownNames()) + " unknown names");
+              std::to_string(input_.refused()) + " refused, " + std::to_string(receiver_->unknownNames()) + " unknown names");
     if (!out_.empty())
       logInfo("vmc-out: " + std::to_string(sender_.sent()) + " bundles sent, " + std::to_string(sender_.dropped()) + " dropped");
   }
 
  private:
   bool attachInput(RigRuntime& rig, std::string* error) {
-    auto at = parseStreamEndpoint("--vmc-in", in_, error);
-    if (!at) return false;
-    std::string why;
-    if (!server_.open(*at, &why)) {
-      *error = "--vmc-in " + in_ + ": " + why;
-      return false;
-    }
-    sources_ = std::make_unique<StreamSources>(rig, "vmc");
     receiver_ = std::make_unique<VmcReceiver>(arkit_);
-    rig.addTickHook([this](AuController& c) {
-      server_.poll([&](std::string_view packet) { return onPacket(packet, c); }, kPacketsPerTick);
+    auto onPacket = [this](std::string_view packet, const std::string& peer, AuController& c) {
+      return onBundle(packet, peer, c);
+    };
+    auto onTick = [this](AuController& c) {
       if (auto r = receiver_->frame(c)) c.apply(*r);
-      sources_->releaseSilent(c);
-    });
-    rig.setStatus("vmc-in", at->host + ":" + std::to_string(server_.port()));
-    return true;
+    };
+    return input_.open(rig, "--vmc-in", in_, onPacket, onTick, error);
   }
 
-  std::optional<std::string> onPacket(std::string_view packet, AuController& c) {
+  std::optional<std::string> onBundle(std::string_view packet, const std::string& peer, AuController& c) {
     ++packets_;
-    const std::string peer = server_.peer();
     std::string why;
     if (!decodeOsc(packet, messages_, &why) || !(why = VmcReceiver::check(messages_)).empty()) {
-      bad_.count(peer, why);
+      input_.refuse(peer, why);
       return std::nullopt;
     }
-    const auto source = sources_->heard(peer);
-    if (!source) {
-      bad_.count(peer, "too many senders");
-      return std::nullopt;
-    }
+    const auto source = input_.heard(peer);
+    if (!source) return std::nullopt;
     for (const TargetRequest& r : receiver_->take(messages_, *source, c)) c.apply(r);
     return std::nullopt;
   }
 
   bool attachOutput(RigRuntime& rig, std::string* error) {
-    auto to = parseStreamEndpoint("--vmc-out", out_, error);
-    if (!to) return false;
-    std::string why;
-    if (!sender_.open(*to, &why)) {
-      *error = "--vmc-out " + out_ + ": " + why;
-      return false;
-    }
     for (const std::string& n : arkit_.profile().targetNames()) names_.push_back(perfectSyncName(n));
     tickHz_ = rig.controllerForSetup().config().tickHz;
-    rig.addFrameObserver([this](const FaceState& f) { sendFace(f); });
-    rig.setStatus("vmc-out", to->host + ":" + std::to_string(to->port));
-    return true;
+    return openStreamOutput(rig, "--vmc-out", out_, sender_, [this](const FaceState& f) { sendFace(f); }, error);
   }
 
   void sendFace(const FaceState& f) {
@@ -114,11 +89,9 @@ class VmcPlugin : public Plugin {
 
   std::string in_, out_;
   ArkitInput arkit_;
-  UdpServer server_;
+  StreamInput input_{"vmc"};
   UdpSender sender_;
-  std::unique_ptr<StreamSources> sources_;
   std::unique_ptr<VmcReceiver> receiver_;
-  BadPackets bad_{"vmc-in"};
   std::vector<OscMessage> messages_, bundle_;
   std::vector<std::string> names_;
   RigPose pose_;
