@@ -29,7 +29,7 @@ target_link_libraries(png_bench PRIVATE facsrig_app benchmark::benchmark PkgConf
 # messages/s, the ARKit solve, output rates.
 add_executable(streams_bench streams_bench.cpp)
 target_link_libraries(streams_bench PRIVATE facsrig_plugin_osc facsrig_plugin_vmc facsrig_plugin_livelink benchmark::benchmark)
-target_include_directories(streams_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${PROJECT_SOURCE_DIR}/plugins/streams)
+target_include_directories(streams_bench PRIVATE ${PROJECT_SOURCE_DIR}/plugins ${PROJECT_SOURCE_DIR}/plugins/streams ${PROJECT_SOURCE_DIR}/tests)
 
 # The UDP service under floods and slow-rate load: tick rate and `get` latency.
 add_executable(udp_flood_bench udp_flood_bench.cpp)

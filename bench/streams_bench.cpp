@@ -16,6 +16,7 @@
 #include "osc_codec.hpp"
 #include "rig_runtime.hpp"
 #include "stream_test_support.hpp"
+#include "support/plugin_rig.hpp"
 #include "vmc/vmc_plugin.hpp"
 #include "../tests/net/udp_client.hpp"
 
@@ -23,27 +24,16 @@ namespace facsrig {
 namespace {
 
 struct StreamRig {
-  std::unique_ptr<Plugin> plugin;
-  std::unique_ptr<RigRuntime> rig;
-  StreamRig(std::unique_ptr<Plugin> p, std::vector<std::string> args) : plugin(std::move(p)) {
+  test::PluginRig plugged;
+  RigRuntime* rig = nullptr;
+  StreamRig(std::unique_ptr<Plugin> p, std::vector<std::string> args) : plugged(std::move(p)) {
     setLogSink([](LogLevel, std::string_view) {});
-    CLI::App app;
-    plugin->addOptions(app);
-    args.insert(args.begin(), "facsrig");
-    std::vector<const char*> argv;
-    for (auto& a : args) argv.push_back(a.c_str());
-    app.parse(int(argv.size()), const_cast<char**>(argv.data()));
-    RuntimeOptions o;
-    o.udp = false;
-    o.idle = false;
-    rig = std::make_unique<RigRuntime>(o, RigProfile::permissive());
     std::string error;
-    if (!plugin->attach(*rig, &error)) std::abort();
-    rig->start();
+    if (!plugged.start(args, &error)) std::abort();
+    rig = &plugged.rig();
   }
   ~StreamRig() {
-    rig->stop();
-    plugin->detach();
+    plugged.stop();
     setLogSink(nullptr);
   }
   bool waitTarget(ChannelId c, double v) {

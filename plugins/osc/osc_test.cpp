@@ -9,14 +9,15 @@
 #include "osc_codec.hpp"
 #include "osc_plugin.hpp"
 #include "stream_test_support.hpp"
+#include "support/plugin_rig.hpp"
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {
 namespace {
 
 struct OscRig : ::testing::Test {
-  std::unique_ptr<Plugin> plugin = makeOscPlugin();
-  std::unique_ptr<RigRuntime> rig;
+  test::PluginRig plugged{makeOscPlugin()};
+  RigRuntime* rig = nullptr;
   std::mutex logMutex;
   std::vector<std::string> warnings;
   std::uint16_t port = 0;
@@ -26,24 +27,13 @@ struct OscRig : ::testing::Test {
       std::lock_guard lock(logMutex);
       if (level == LogLevel::Warn) warnings.emplace_back(m);
     });
-    CLI::App app;
-    plugin->addOptions(app);
-    args.insert(args.begin(), "facsrig");
-    std::vector<const char*> argv;
-    for (auto& a : args) argv.push_back(a.c_str());
-    app.parse(int(argv.size()), const_cast<char**>(argv.data()));
-    RuntimeOptions o;
-    o.udp = false;
-    o.idle = false;
-    rig = std::make_unique<RigRuntime>(o, RigProfile::permissive());
     std::string error;
-    ASSERT_TRUE(plugin->attach(*rig, &error)) << error;
-    rig->start();
+    ASSERT_TRUE(plugged.start(args, &error)) << error;
+    rig = &plugged.rig();
     port = test::statusPort(*rig, "osc");
   }
   void TearDown() override {
-    if (rig) rig->stop();
-    plugin->detach();
+    plugged.stop();
     setLogSink(nullptr);
   }
   double target(const char* ch) { return rig->latest().target[*channelByName(ch)]; }

@@ -6,17 +6,12 @@
 
 #include "au_catalog.hpp"
 #include "rig_runtime.hpp"
+#include "support/plugin_rig.hpp"
 
 namespace facsrig {
 namespace {
 
-RuntimeOptions quiet() {
-  RuntimeOptions o;
-  o.udp = false;
-  o.idle = false;
-  o.controller.seed = 1;
-  return o;
-}
+RuntimeOptions quiet() { return test::quietRuntimeOptions(); }
 
 TEST(TemplatePlugin, SetsTargetsAsItsOwnSourceAndObservesFrames) {
   CLI::App app;

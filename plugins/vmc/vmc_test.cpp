@@ -9,6 +9,7 @@
 #include "au_catalog.hpp"
 #include "osc_codec.hpp"
 #include "stream_test_support.hpp"
+#include "support/plugin_rig.hpp"
 #include "vmc_plugin.hpp"
 #include "vrm_presets.hpp"
 #include "../../tests/net/udp_client.hpp"
@@ -19,8 +20,8 @@ namespace {
 using nlohmann::json;
 
 struct VmcRig : ::testing::Test {
-  std::unique_ptr<Plugin> plugin = makeVmcPlugin();
-  std::unique_ptr<RigRuntime> rig;
+  test::PluginRig plugged{makeVmcPlugin()};
+  RigRuntime* rig = nullptr;
   std::mutex logMutex;
   std::vector<std::string> warnings;
   std::uint16_t port = 0;
@@ -30,24 +31,13 @@ struct VmcRig : ::testing::Test {
       std::lock_guard lock(logMutex);
       if (level == LogLevel::Warn) warnings.emplace_back(m);
     });
-    CLI::App app;
-    plugin->addOptions(app);
-    args.insert(args.begin(), "facsrig");
-    std::vector<const char*> argv;
-    for (auto& a : args) argv.push_back(a.c_str());
-    app.parse(int(argv.size()), const_cast<char**>(argv.data()));
-    RuntimeOptions o;
-    o.udp = false;
-    o.idle = false;
-    rig = std::make_unique<RigRuntime>(o, RigProfile::permissive());
     std::string error;
-    ASSERT_TRUE(plugin->attach(*rig, &error)) << error;
-    rig->start();
+    ASSERT_TRUE(plugged.start(args, &error)) << error;
+    rig = &plugged.rig();
     port = test::statusPort(*rig, "vmc-in");
   }
   void TearDown() override {
-    if (rig) rig->stop();
-    plugin->detach();
+    plugged.stop();
     setLogSink(nullptr);
   }
   double target(const char* ch) { return rig->latest().target[*channelByName(ch)]; }
