@@ -8,39 +8,16 @@
 #include "osc_address_space.hpp"
 #include "osc_codec.hpp"
 #include "osc_plugin.hpp"
+#include "stream_plugin_test.hpp"
 #include "stream_test_support.hpp"
-#include "support/plugin_rig.hpp"
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {
 namespace {
 
-struct OscRig : ::testing::Test {
-  test::PluginRig plugged{makeOscPlugin()};
-  RigRuntime* rig = nullptr;
-  std::mutex logMutex;
-  std::vector<std::string> warnings;
-  std::uint16_t port = 0;
-
-  void start(std::vector<std::string> args) {
-    setLogSink([this](LogLevel level, std::string_view m) {
-      std::lock_guard lock(logMutex);
-      if (level == LogLevel::Warn) warnings.emplace_back(m);
-    });
-    std::string error;
-    ASSERT_TRUE(plugged.start(args, &error)) << error;
-    rig = &plugged.rig();
-    port = test::statusPort(*rig, "osc");
-  }
-  void TearDown() override {
-    plugged.stop();
-    setLogSink(nullptr);
-  }
+struct OscRig : test::StreamPluginTest {
+  OscRig() : StreamPluginTest(makeOscPlugin(), "osc") {}
   double target(const char* ch) { return rig->latest().target[*channelByName(ch)]; }
-  std::size_t warningCount() {
-    std::lock_guard lock(logMutex);
-    return warnings.size();
-  }
   std::string python(const std::string& body) {
     return test::runPython("import liblo, sys, json\nt = liblo.Address('127.0.0.1', " + std::to_string(port) + ", liblo.UDP)\n" + body);
   }

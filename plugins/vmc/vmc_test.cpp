@@ -8,8 +8,8 @@
 
 #include "au_catalog.hpp"
 #include "osc_codec.hpp"
+#include "stream_plugin_test.hpp"
 #include "stream_test_support.hpp"
-#include "support/plugin_rig.hpp"
 #include "vmc_plugin.hpp"
 #include "vrm_presets.hpp"
 #include "../../tests/net/udp_client.hpp"
@@ -19,27 +19,8 @@ namespace {
 
 using nlohmann::json;
 
-struct VmcRig : ::testing::Test {
-  test::PluginRig plugged{makeVmcPlugin()};
-  RigRuntime* rig = nullptr;
-  std::mutex logMutex;
-  std::vector<std::string> warnings;
-  std::uint16_t port = 0;
-
-  void start(std::vector<std::string> args) {
-    setLogSink([this](LogLevel level, std::string_view m) {
-      std::lock_guard lock(logMutex);
-      if (level == LogLevel::Warn) warnings.emplace_back(m);
-    });
-    std::string error;
-    ASSERT_TRUE(plugged.start(args, &error)) << error;
-    rig = &plugged.rig();
-    port = test::statusPort(*rig, "vmc-in");
-  }
-  void TearDown() override {
-    plugged.stop();
-    setLogSink(nullptr);
-  }
+struct VmcRig : test::StreamPluginTest {
+  VmcRig() : StreamPluginTest(makeVmcPlugin(), "vmc-in") {}
   double target(const char* ch) { return rig->latest().target[*channelByName(ch)]; }
   std::string python(const std::string& body) {
     return test::runPython("import liblo, math\nt = liblo.Address('127.0.0.1', " + std::to_string(port) +
