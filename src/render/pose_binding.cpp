@@ -1,9 +1,10 @@
 #include "pose_binding.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <set>
+
+#include "arkit_retarget.hpp"
 
 namespace facsrig::render {
 
@@ -15,16 +16,8 @@ ModelPose restPose(const model::Model& m) {
   return p;
 }
 
-std::string canonicalTargetName(std::string_view name) {
-  std::string s;
-  for (char c : name) s += char(std::tolower(static_cast<unsigned char>(c)));
-  auto ends = [&](std::string_view suffix) {
-    return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends("_l")) s.replace(s.size() - 2, 2, "left");
-  else if (ends("_r")) s.replace(s.size() - 2, 2, "right");
-  return s;
-}
+// The ARKit spelling rule core uses to read streams (eyeBlink_L = eyeBlinkLeft).
+std::string canonicalTargetName(std::string_view name) { return arkitKey(name); }
 
 PoseBinding::PoseBinding(const model::Model& model, const RigProfile& profile) : model_(model) {
   std::map<std::string, std::vector<Slot>> exact, canonical;
