@@ -57,8 +57,13 @@ void SdlGamepadSource::poll(double, std::vector<DeviceEvent>& out) {
   SDL_GameControllerUpdate();
   // Headless nobody drains SDL's queue; drop joystick events so it cannot fill up.
   if (!SDL_WasInit(SDL_INIT_VIDEO)) SDL_FlushEvents(SDL_JOYAXISMOTION, SDL_CONTROLLERSENSORUPDATE);
+  closeDetached(out);
+  openAttached(out);
+  reportChanges(out);
+}
 
-  // Gone: closed handles report detached.
+// Gone: closed handles report detached.
+void SdlGamepadSource::closeDetached(std::vector<DeviceEvent>& out) {
   for (auto it = open_.begin(); it != open_.end();) {
     if (SDL_GameControllerGetAttached(it->second.pad)) {
       ++it;
@@ -71,7 +76,10 @@ void SdlGamepadSource::poll(double, std::vector<DeviceEvent>& out) {
     SDL_GameControllerClose(it->second.pad);
     it = open_.erase(it);
   }
-  // New: any joystick index whose instance we have not opened.
+}
+
+// New: any joystick index whose instance we have not opened.
+void SdlGamepadSource::openAttached(std::vector<DeviceEvent>& out) {
   const int n = SDL_NumJoysticks();
   for (int i = 0; i < n; ++i) {
     const SDL_JoystickID id = SDL_JoystickGetDeviceInstanceID(i);
@@ -90,55 +98,57 @@ void SdlGamepadSource::poll(double, std::vector<DeviceEvent>& out) {
       logWarn(std::string("devices: cannot open game controller ") + std::to_string(i) + ": " + SDL_GetError());
       continue;
     }
-    DeviceInfo info;
-    info.kind = DeviceKind::Gamepad;
-    const char* nm = SDL_GameControllerName(pad);
-    info.name = nm ? nm : "";
-    info.vendorId = SDL_GameControllerGetVendor(pad);
-    info.productId = SDL_GameControllerGetProduct(pad);
-    if (const char* s = SDL_GameControllerGetSerial(pad)) info.serial = s;
-    if (const char* p = SDL_GameControllerPath(pad)) info.path = p;
-    char guid[33];
-    SDL_JoystickGetGUIDString(SDL_JoystickGetGUID(SDL_GameControllerGetJoystick(pad)), guid, sizeof guid);
-    info.guid = guid;
-    // Stable across replug: the GUID and serial, plus which of identical pads this is.
-    std::string base = "sdl:" + info.guid + (info.serial.empty() ? "" : ":" + info.serial);
-    std::set<std::string> taken;
-    for (auto& [_, o] : open_) taken.insert(o.key);
-    std::string key = base;
-    for (int k = 2; taken.count(key); ++k) key = base + "#" + std::to_string(k);
-    info.key = key;
-    Open o{pad, key, std::vector<double>(std::size_t(SDL_CONTROLLER_AXIS_MAX) + std::size_t(SDL_CONTROLLER_BUTTON_MAX), 0.0)};
     DeviceEvent e;
     e.type = DeviceEvent::Type::Added;
-    e.device = key;
-    e.info = std::move(info);
+    e.info = describe(pad);
+    e.device = e.info.key;
+    Open o{pad, e.info.key,
+           std::vector<double>(std::size_t(SDL_CONTROLLER_AXIS_MAX) + std::size_t(SDL_CONTROLLER_BUTTON_MAX), 0.0)};
     out.push_back(std::move(e));
     open_.emplace(id, std::move(o));
   }
-  // Changed controls.
+}
+
+// What a pad says of itself, and its key: stable across replug (the GUID and
+// serial), plus which of identical pads this is.
+DeviceInfo SdlGamepadSource::describe(_SDL_GameController* pad) const {
+  DeviceInfo info;
+  info.kind = DeviceKind::Gamepad;
+  const char* nm = SDL_GameControllerName(pad);
+  info.name = nm ? nm : "";
+  info.vendorId = SDL_GameControllerGetVendor(pad);
+  info.productId = SDL_GameControllerGetProduct(pad);
+  if (const char* s = SDL_GameControllerGetSerial(pad)) info.serial = s;
+  if (const char* p = SDL_GameControllerPath(pad)) info.path = p;
+  char guid[33];
+  SDL_JoystickGetGUIDString(SDL_JoystickGetGUID(SDL_GameControllerGetJoystick(pad)), guid, sizeof guid);
+  info.guid = guid;
+  const std::string base = "sdl:" + info.guid + (info.serial.empty() ? "" : ":" + info.serial);
+  std::set<std::string> taken;
+  for (auto& [_, o] : open_) taken.insert(o.key);
+  info.key = base;
+  for (int k = 2; taken.count(info.key); ++k) info.key = base + "#" + std::to_string(k);
+  return info;
+}
+
+// Changed controls, axes then buttons.
+void SdlGamepadSource::reportChanges(std::vector<DeviceEvent>& out) {
+  auto report = [&](Open& o, std::size_t slot, double v, const char* control) {
+    if (v == o.values[slot]) return;
+    o.values[slot] = v;
+    DeviceEvent e;
+    e.device = o.key;
+    e.control = control;
+    e.value = v;
+    out.push_back(std::move(e));
+  };
   for (auto& [_, o] : open_) {
-    for (int a = 0; a < SDL_CONTROLLER_AXIS_MAX; ++a) {
-      const double v = axisValue(o.pad, a);
-      if (v == o.values[std::size_t(a)]) continue;
-      o.values[std::size_t(a)] = v;
-      DeviceEvent e;
-      e.device = o.key;
-      e.control = SDL_GameControllerGetStringForAxis(SDL_GameControllerAxis(a));
-      e.value = v;
-      out.push_back(std::move(e));
-    }
-    for (int b = 0; b < SDL_CONTROLLER_BUTTON_MAX; ++b) {
-      const double v = SDL_GameControllerGetButton(o.pad, SDL_GameControllerButton(b)) ? 1.0 : 0.0;
-      auto& last = o.values[std::size_t(SDL_CONTROLLER_AXIS_MAX + b)];
-      if (v == last) continue;
-      last = v;
-      DeviceEvent e;
-      e.device = o.key;
-      e.control = SDL_GameControllerGetStringForButton(SDL_GameControllerButton(b));
-      e.value = v;
-      out.push_back(std::move(e));
-    }
+    for (int a = 0; a < SDL_CONTROLLER_AXIS_MAX; ++a)
+      report(o, std::size_t(a), axisValue(o.pad, a), SDL_GameControllerGetStringForAxis(SDL_GameControllerAxis(a)));
+    for (int b = 0; b < SDL_CONTROLLER_BUTTON_MAX; ++b)
+      report(o, std::size_t(SDL_CONTROLLER_AXIS_MAX + b),
+             SDL_GameControllerGetButton(o.pad, SDL_GameControllerButton(b)) ? 1.0 : 0.0,
+             SDL_GameControllerGetStringForButton(SDL_GameControllerButton(b)));
   }
 }
 

@@ -39,6 +39,10 @@ class SdlGamepadSource : public DeviceSource {
 
  private:
   SdlGamepadSource() = default;
+  void closeDetached(std::vector<DeviceEvent>& out);
+  void openAttached(std::vector<DeviceEvent>& out);
+  DeviceInfo describe(_SDL_GameController* pad) const;
+  void reportChanges(std::vector<DeviceEvent>& out);
   struct Open {
     _SDL_GameController* pad;
     std::string key;

@@ -219,6 +219,19 @@ void MappingEngine::tick(AuController& c) {
   const Bank& b = bank();
   BankState& s = banks_[bank_];
   for (ChannelId ch : s.channels) out_[ch] = 0.0, live_[ch] = false;
+  driveBindings(b, s, c);
+  driveWheels(b, s);
+  driveModify(b, s);
+  // Frozen: the face holds; the device picks channels up again afterwards.
+  if (c.frozen()) {
+    forgetWrites();
+    return;
+  }
+  sendChanged(s, c);
+}
+
+// Direct bindings: each control's shaped value between its drives' rest and full.
+void MappingEngine::driveBindings(const Bank& b, BankState& s, const AuController& c) {
   for (std::size_t i = 0; i < b.bindings.size(); ++i) {
     const Binding& x = b.bindings[i];
     const std::size_t control = s.bindingControl[i];
@@ -227,6 +240,11 @@ void MappingEngine::tick(AuController& c) {
     const double m = shapeTick(x.shaping, s.binding[i], controlValue(x, control), tickHz_);
     for (const AuDrive& d : x.drives) out_[d.channel] += d.atRest + (d.atFull - d.atRest) * m, live_[d.channel] = true;
   }
+}
+
+// Emotion wheels: the stick's angle blends the two neighbouring emotions, its
+// distance from the centre scales them.
+void MappingEngine::driveWheels(const Bank& b, BankState& s) {
   for (std::size_t i = 0; i < b.wheels.size(); ++i) {
     const Wheel& w = b.wheels[i];
     if (!known_[s.wheelControls[i].first] || !known_[s.wheelControls[i].second]) continue;
@@ -253,22 +271,24 @@ void MappingEngine::tick(AuController& c) {
     for (const AuValue& v : a.levels) out_[v.channel] += scale * (1.0 - t) * v.value;
     for (const AuValue& v : bpt.levels) out_[v.channel] += scale * t * v.value;
   }
-  if (b.modify && (!b.modify->intensity || known_[s.intensityControl])) {
-    for (const std::string& e : b.modify->emotions)
-      for (const AuValue& v : presetValues(*findPreset(e), 5.0)) live_[v.channel] = true;
-    double factor = 1.0;
-    if (b.modify->intensity) {
-      const Binding& ib = *b.modify->intensity;
-      factor = shapeTick(ib.shaping, s.intensity, controlValue(ib, s.intensityControl), tickHz_);
-    }
-    for (const AuValue& v : presetValues(*findPreset(emotion_), 5.0)) out_[v.channel] += factor * v.value;
-  }
+}
 
-  // Frozen: the face holds; the device picks channels up again afterwards.
-  if (c.frozen()) {
-    forgetWrites();
-    return;
+// Emotion-modify mode: the chosen emotion at the intensity control's level.
+void MappingEngine::driveModify(const Bank& b, BankState& s) {
+  if (!b.modify || (b.modify->intensity && !known_[s.intensityControl])) return;
+  for (const std::string& e : b.modify->emotions)
+    for (const AuValue& v : presetValues(*findPreset(e), 5.0)) live_[v.channel] = true;
+  double factor = 1.0;
+  if (b.modify->intensity) {
+    const Binding& ib = *b.modify->intensity;
+    factor = shapeTick(ib.shaping, s.intensity, controlValue(ib, s.intensityControl), tickHz_);
   }
+  for (const AuValue& v : presetValues(*findPreset(emotion_), 5.0)) out_[v.channel] += factor * v.value;
+}
+
+// Writes the channels whose value changed, taking over softly: a channel
+// someone else wrote is taken again once the controls reach or cross its target.
+void MappingEngine::sendChanged(const BankState& s, AuController& c) {
   request_.values.clear();
   for (ChannelId ch : s.channels) {
     if (!c.supported(ch) || !live_[ch]) continue;
@@ -279,7 +299,6 @@ void MappingEngine::tick(AuController& c) {
     if (engaged_[ch] && (c.owner(ch) != source_ || std::abs(c.target(ch) - lastSent_[ch]) > 1e-9))
       engaged_[ch] = false;  // someone else wrote it since
     if (!engaged_[ch]) {
-      // Soft takeover: the controls take the channel once they reach or cross its target.
       const double t = c.target(ch);
       if (!(t >= std::min(prev, v) - kPickup && t <= std::max(prev, v) + kPickup)) continue;
       engaged_[ch] = true;

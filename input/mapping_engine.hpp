@@ -96,6 +96,11 @@ class MappingEngine {
     std::vector<ChannelId> channels;                   // every channel the bank can write
   };
   std::vector<BankState> banks_;
+  // One tick's steps: what each kind of control drives, then what is sent.
+  void driveBindings(const Bank& b, BankState& s, const AuController& c);
+  void driveWheels(const Bank& b, BankState& s);
+  void driveModify(const Bank& b, BankState& s);
+  void sendChanged(const BankState& s, AuController& c);
   // Per HID report layout: its fields and their control indices.
   std::vector<std::vector<std::pair<const HidField*, std::size_t>>> reportFields_;
 

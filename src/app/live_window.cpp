@@ -79,96 +79,154 @@ std::vector<WindowFrontEnd*> openFrontEnds(RigRuntime& rig, render::SdlWindow& w
   return open;
 }
 
-}  // namespace
-
-bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& signals, std::string* error) {
-  auto aa = render::antialiasingByName(s.antialiasing).value_or(render::Antialiasing::Fxaa);
-  render::SdlWindow::Options wo;
-  wo.title = "facsrig - " + rig.profile().source();
-  wo.width = s.width;
-  wo.height = s.height;
-  auto window = render::SdlWindow::create(wo, error);
-  if (!window) return false;
-  auto created = render::Renderer::create(window->gl(), *s.model);
-  if (auto* e = std::get_if<std::string>(&created)) {
-    *error = *e;
-    return false;
-  }
-  auto renderer = std::move(std::get<std::unique_ptr<render::Renderer>>(created));
-  const render::PoseBinding binding(*s.model, rig.profile());
-  logInfo("window: " + window->version() + "; H shows the overlay, F11 fullscreen, Esc quits");
-
-  const model::Bounds bounds = s.model->framingBounds();
-  RigPose rigPose;
-  render::ModelPose pose = render::restPose(*s.model);
-  bool overlay = s.overlay;
+// Frames per second over half-second windows, for the overlay and the panel.
+class FpsMeter {
+ public:
   using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  auto fpsStart = start;
-  int fpsFrames = 0;
-  double fps = 0.0;
-  std::vector<WindowFrontEnd*> frontEnds = openFrontEnds(rig, *window);
-  std::uint64_t frames = 0;
-  const std::uint64_t firstTick = rig.latest().tick;
-  bool quit = false;
-  while (!quit) {
+  void frame() {
+    ++frames_;
+    const double since = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (since >= 0.5) {
+      fps_ = frames_ / since;
+      frames_ = 0;
+      start_ = Clock::now();
+    }
+  }
+  double fps() const { return fps_; }
+
+ private:
+  Clock::time_point start_ = Clock::now();
+  int frames_ = 0;
+  double fps_ = 0.0;
+};
+
+// The window's loop on the main thread: input, the latest face, the front
+// ends, the overlay, then swap (vsync paces it).
+class LiveWindow {
+ public:
+  using Clock = std::chrono::steady_clock;
+  LiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& signals)
+      : rig_(rig), s_(s), signals_(signals), binding_(*s.model, rig.profile()) {}
+
+  bool open(std::string* error) {
+    render::SdlWindow::Options wo;
+    wo.title = "facsrig - " + rig_.profile().source();
+    wo.width = s_.width;
+    wo.height = s_.height;
+    window_ = render::SdlWindow::create(wo, error);
+    if (!window_) return false;
+    auto created = render::Renderer::create(window_->gl(), *s_.model);
+    if (auto* e = std::get_if<std::string>(&created)) {
+      *error = *e;
+      return false;
+    }
+    renderer_ = std::move(std::get<std::unique_ptr<render::Renderer>>(created));
+    logInfo("window: " + window_->version() + "; H shows the overlay, F11 fullscreen, Esc quits");
+    bounds_ = s_.model->framingBounds();  // the first identity's: the camera stays put when it changes
+    pose_ = render::restPose(*s_.model);
+    overlay_ = s_.overlay;
+    frontEnds_ = openFrontEnds(rig_, *window_);
+    return true;
+  }
+
+  bool run(std::string* error) {
+    const auto start = Clock::now();
+    std::uint64_t frames = 0;
+    const std::uint64_t firstTick = rig_.latest().tick;
+    bool quit = false;
+    bool ok = true;
+    while (!quit && ok) {
+      quit = handleInput() || stopAsked(start);
+      bool drawn = false;
+      ok = drawFrame(quit, drawn, error);
+      if (drawn) ++frames;
+    }
+    if (ok) logRate(frames, rig_.latest().tick - firstTick, std::chrono::duration<double>(Clock::now() - start).count());
+    for (auto* f : frontEnds_) f->close();
+    renderer_.reset();
+    return ok;
+  }
+
+ private:
+  // Window events (front ends first: they may consume them); true to quit.
+  bool handleInput() {
     auto consume = [&](const SDL_Event& e) {
       bool used = false;
-      for (auto* f : frontEnds) used = f->event(e) || used;
+      for (auto* f : frontEnds_) used = f->event(e) || used;
       return used;
     };
-    for (const auto& e : window->pollEvents(consume)) {
+    bool quit = false;
+    for (const auto& e : window_->pollEvents(consume)) {
       if (e.type == render::WindowEvent::Type::Quit || e.key == "Escape") quit = true;
-      else if (e.key == "F11" || e.key == "Alt+Return") window->toggleFullscreen();
-      else if (e.key == "h" || e.key == "H") overlay = !overlay;
-      else if (e.key.size() == 1) postHotkey(rig, e.key[0]);
+      else if (e.key == "F11" || e.key == "Alt+Return") window_->toggleFullscreen();
+      else if (e.key == "h" || e.key == "H") overlay_ = !overlay_;
+      else if (e.key.size() == 1) postHotkey(rig_, e.key[0]);
     }
-    timespec zero{0, 0};
-    if (sigtimedwait(&signals, nullptr, &zero) > 0) quit = true;
-    if (s.duration > 0.0 && std::chrono::duration<double>(Clock::now() - start).count() >= s.duration) quit = true;
-    if (s.done && s.done()) quit = true;
+    return quit;
+  }
 
-    const FaceState state = rig.latest();
-    rig.profile().evaluate(state, rigPose);
-    binding.apply(rigPose, pose);
+  // A stop signal, the duration, or the caller's condition (a timeline ended).
+  bool stopAsked(Clock::time_point start) const {
+    timespec zero{0, 0};
+    if (sigtimedwait(&signals_, nullptr, &zero) > 0) return true;
+    if (s_.duration > 0.0 && std::chrono::duration<double>(Clock::now() - start).count() >= s_.duration) return true;
+    return s_.done && s_.done();
+  }
+
+  // One frame; `drawn` is false when the window has no area (minimised).
+  bool drawFrame(bool last, bool& drawn, std::string* error) {
+    const FaceState state = rig_.latest();
+    rig_.profile().evaluate(state, rigPose_);
+    binding_.apply(rigPose_, pose_);
     // A new identity is baked here, between frames, never in the tick loop.
-    if (s.appearance && s.appearance->update(*s.model)) renderer->restChanged();
-    renderer->setPose(pose);
+    if (s_.appearance && s_.appearance->update(*s_.model)) renderer_->restChanged();
+    renderer_->setPose(pose_);
     WindowFrame frame;
-    window->drawableSize(frame.width, frame.height);
-    window->windowSize(frame.windowWidth, frame.windowHeight);
-    frame.fps = fps;
-    if (frame.width <= 0 || frame.height <= 0) continue;
-    for (auto* f : frontEnds) f->layout(frame);
+    window_->drawableSize(frame.width, frame.height);
+    window_->windowSize(frame.windowWidth, frame.windowHeight);
+    frame.fps = fps_.fps();
+    if (frame.width <= 0 || frame.height <= 0) return true;
+    for (auto* f : frontEnds_) f->layout(frame);
     frame.faceLeft = std::clamp(frame.faceLeft, 0, frame.width - 1);
     const int w = frame.width, h = frame.height;
     std::string drawError;
-    if (!renderer->draw(faceCamera(bounds, frame), w, h, 0, aa, &drawError)) {
+    if (!renderer_->draw(faceCamera(bounds_, frame), w, h, 0, aa_, &drawError)) {
       *error = "window: " + drawError;
-      for (auto* f : frontEnds) f->close();
       return false;
     }
-    if (overlay) {
-      const Image o = drawOverlay(state, {fps, rig.status()}, h >= 1400 ? 3 : h >= 800 ? 2 : 1);
-      renderer->drawOverlay(o.rgba.data(), o.width, o.height, frame.faceLeft + 8, 8, w, h, 0);
+    if (overlay_) {
+      const Image o = drawOverlay(state, {fps_.fps(), rig_.status()}, h >= 1400 ? 3 : h >= 800 ? 2 : 1);
+      renderer_->drawOverlay(o.rgba.data(), o.width, o.height, frame.faceLeft + 8, 8, w, h, 0);
     }
-    for (auto* f : frontEnds) f->draw(frame);
-    if (!frame.screenshot.empty()) writeScreenshot(*renderer, w, h, frame.screenshot);
-    if (quit && !s.screenshot.empty()) writeScreenshot(*renderer, w, h, s.screenshot);
-    window->swap();  // vsync paces the loop
-    ++frames;
-    ++fpsFrames;
-    const double since = std::chrono::duration<double>(Clock::now() - fpsStart).count();
-    if (since >= 0.5) {
-      fps = fpsFrames / since;
-      fpsFrames = 0;
-      fpsStart = Clock::now();
-    }
+    for (auto* f : frontEnds_) f->draw(frame);
+    if (!frame.screenshot.empty()) writeScreenshot(*renderer_, w, h, frame.screenshot);
+    if (last && !s_.screenshot.empty()) writeScreenshot(*renderer_, w, h, s_.screenshot);
+    window_->swap();  // vsync paces the loop
+    fps_.frame();
+    drawn = true;
+    return true;
   }
-  logRate(frames, rig.latest().tick - firstTick, std::chrono::duration<double>(Clock::now() - start).count());
-  for (auto* f : frontEnds) f->close();
-  renderer.reset();
-  return true;
+
+  RigRuntime& rig_;
+  const WindowSettings& s_;
+  const sigset_t& signals_;
+  const render::PoseBinding binding_;
+  const render::Antialiasing aa_ = render::antialiasingByName(s_.antialiasing).value_or(render::Antialiasing::Fxaa);
+  std::unique_ptr<render::SdlWindow> window_;
+  std::unique_ptr<render::Renderer> renderer_;
+  model::Bounds bounds_;
+  RigPose rigPose_;
+  render::ModelPose pose_;
+  bool overlay_ = false;
+  FpsMeter fps_;
+  std::vector<WindowFrontEnd*> frontEnds_;
+};
+
+}  // namespace
+
+bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& signals, std::string* error) {
+  LiveWindow window(rig, s, signals);
+  return window.open(error) && window.run(error);
 }
 
 }  // namespace facsrig
