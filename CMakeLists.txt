@@ -48,6 +48,12 @@ endif()
 # The source tree's assets, for tests (the facsrig binary finds its data itself: src/runtime/assets.hpp).
 set(FACSRIG_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+# One include root: a header is named by its module, "core/log.hpp",
+# "render/renderer.hpp" (under src/), "input/mapping.hpp", "devices/...",
+# "plugins/osc/osc_plugin.hpp" (at the top). tools/check-layers checks the
+# direction of every include.
+set(FACSRIG_INCLUDE_ROOTS ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_subdirectory(src/image)
 add_subdirectory(src/core)
 add_subdirectory(src/model)

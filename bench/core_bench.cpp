@@ -4,10 +4,10 @@
 
 #include <cstring>
 
-#include "api.hpp"
+#include "core/api.hpp"
 #include "support/openfacs_messages.hpp"
-#include "rig_profile.hpp"
-#include "rig_runtime.hpp"
+#include "core/rig_profile.hpp"
+#include "runtime/rig_runtime.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

@@ -12,13 +12,13 @@
 #include <mutex>
 #include <thread>
 
-#include "device_hub.hpp"
-#include "hid_source.hpp"
-#include "log.hpp"
-#include "mapping.hpp"
-#include "mock_device_source.hpp"
-#include "mock_hid_backend.hpp"
-#include "rig_runtime.hpp"
+#include "input/device_hub.hpp"
+#include "devices/hid_source.hpp"
+#include "core/log.hpp"
+#include "input/mapping.hpp"
+#include "devices/testing/mock_device_source.hpp"
+#include "devices/testing/mock_hid_backend.hpp"
+#include "runtime/rig_runtime.hpp"
 
 using namespace facsrig;
 

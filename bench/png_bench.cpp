@@ -6,9 +6,9 @@
 
 #include <memory>
 
-#include "offscreen_renderer.hpp"
-#include "png_encoder.hpp"
-#include "render_setup.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "image/png_encoder.hpp"
+#include "app/render_setup.hpp"
 
 using namespace facsrig;
 

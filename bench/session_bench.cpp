@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <string>
 
-#include "activation_map.hpp"
-#include "frame_stepper.hpp"
-#include "openface.hpp"
-#include "recorder.hpp"
+#include "session/activation_map.hpp"
+#include "session/frame_stepper.hpp"
+#include "session/openface.hpp"
+#include "session/recorder.hpp"
 
 using namespace facsrig;
 

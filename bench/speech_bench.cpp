@@ -4,8 +4,8 @@
 // the coarticulated mouth. Run: build/bench/speech_bench
 #include <benchmark/benchmark.h>
 
-#include "assets.hpp"
-#include "speech_clip.hpp"
+#include "runtime/assets.hpp"
+#include "plugins/speech/speech_clip.hpp"
 
 using namespace facsrig;
 using namespace facsrig::speech;

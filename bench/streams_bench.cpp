@@ -8,16 +8,16 @@
 #include <cmath>
 #include <thread>
 
-#include "arkit_input.hpp"
-#include "au_catalog.hpp"
-#include "livelink/livelink_packet.hpp"
-#include "livelink/livelink_plugin.hpp"
-#include "osc/osc_plugin.hpp"
-#include "osc_codec.hpp"
-#include "rig_runtime.hpp"
-#include "stream_test_support.hpp"
+#include "plugins/streams/arkit_input.hpp"
+#include "core/au_catalog.hpp"
+#include "plugins/livelink/livelink_packet.hpp"
+#include "plugins/livelink/livelink_plugin.hpp"
+#include "plugins/osc/osc_plugin.hpp"
+#include "plugins/streams/osc_codec.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "plugins/streams/stream_test_support.hpp"
 #include "support/plugin_rig.hpp"
-#include "vmc/vmc_plugin.hpp"
+#include "plugins/vmc/vmc_plugin.hpp"
 #include "../tests/net/udp_client.hpp"
 
 namespace facsrig {

@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "frame_stepper.hpp"
-#include "offscreen_renderer.hpp"
-#include "render_setup.hpp"
-#include "timeline_render.hpp"
+#include "session/frame_stepper.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "app/render_setup.hpp"
+#include "session/timeline_render.hpp"
 
 using namespace facsrig;
 

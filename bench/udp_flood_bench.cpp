@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "net/udp_client.hpp"
-#include "rig_runtime.hpp"
+#include "runtime/rig_runtime.hpp"
 
 using namespace facsrig;
 using Clock = std::chrono::steady_clock;

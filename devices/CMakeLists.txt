@@ -14,9 +14,9 @@ add_library(facsrig_devices STATIC
   replay_source.cpp
   device_recorder.cpp
 )
-target_include_directories(facsrig_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_devices PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_devices PUBLIC facsrig_input PRIVATE SDL2::SDL2 PkgConfig::HIDAPI PkgConfig::LIBUSB)
 
 add_library(facsrig_devices_testing STATIC testing/mock_hid_backend.cpp)
-target_include_directories(facsrig_devices_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+target_include_directories(facsrig_devices_testing PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_devices_testing PUBLIC facsrig_devices)

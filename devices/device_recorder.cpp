@@ -1,4 +1,4 @@
-#include "device_recorder.hpp"
+#include "devices/device_recorder.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

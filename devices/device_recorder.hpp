@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "device_event.hpp"
+#include "input/device_event.hpp"
 
 namespace facsrig {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "device_event.hpp"
+#include "input/device_event.hpp"
 
 namespace facsrig {
 

@@ -1,8 +1,8 @@
-#include "hid_source.hpp"
+#include "devices/hid_source.hpp"
 
 #include <cstdio>
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

@@ -11,7 +11,7 @@
 #include <set>
 #include <string>
 
-#include "hid_backend.hpp"
+#include "devices/hid_backend.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "hidapi_backend.hpp"
+#include "devices/hidapi_backend.hpp"
 
 #include <hidapi.h>
 

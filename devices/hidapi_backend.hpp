@@ -1,7 +1,7 @@
 // HidBackend over hidapi (one backend per binary: this build links hidapi-hidraw).
 #pragma once
 
-#include "hid_backend.hpp"
+#include "devices/hid_backend.hpp"
 
 namespace facsrig {
 

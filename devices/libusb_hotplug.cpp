@@ -1,4 +1,4 @@
-#include "libusb_hotplug.hpp"
+#include "devices/libusb_hotplug.hpp"
 
 #include <libusb.h>
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "hid_backend.hpp"
+#include "devices/hid_backend.hpp"
 
 struct libusb_context;
 

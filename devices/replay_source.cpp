@@ -1,14 +1,14 @@
-#include "replay_source.hpp"
+#include "devices/replay_source.hpp"
 
 #include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
 
-#include "gamepad_controls.hpp"
-#include "input_file.hpp"
-#include "strict_json.hpp"
-#include "log.hpp"
+#include "input/gamepad_controls.hpp"
+#include "core/input_file.hpp"
+#include "core/strict_json.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 namespace {

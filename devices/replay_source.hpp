@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "device_event.hpp"
+#include "input/device_event.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "sdl_gamepad_source.hpp"
+#include "devices/sdl_gamepad_source.hpp"
 
 #include <SDL.h>
 
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <set>
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "device_event.hpp"
+#include "input/device_event.hpp"
 
 struct _SDL_GameController;
 

@@ -11,5 +11,5 @@ add_library(facsrig_input STATIC
   device_hub.cpp
   report_learner.cpp
 )
-target_include_directories(facsrig_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_input PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_input PUBLIC facsrig_core)

@@ -1,6 +1,6 @@
-#include "device_hub.hpp"
+#include "input/device_hub.hpp"
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

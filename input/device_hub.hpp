@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "device_event.hpp"
-#include "mapping.hpp"
-#include "mapping_engine.hpp"
+#include "input/device_event.hpp"
+#include "input/mapping.hpp"
+#include "input/mapping_engine.hpp"
 
 namespace facsrig {
 

@@ -2,7 +2,7 @@
 #include <cctype>
 #include <cstdio>
 
-#include "mapping.hpp"
+#include "input/mapping.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "gamepad_controls.hpp"
+#include "input/gamepad_controls.hpp"
 
 #include <algorithm>
 #include <array>

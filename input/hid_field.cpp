@@ -1,4 +1,4 @@
-#include "hid_field.hpp"
+#include "input/hid_field.hpp"
 
 #include <algorithm>
 

@@ -10,11 +10,11 @@
 #include <variant>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "device_event.hpp"
-#include "hid_field.hpp"
-#include "idle_motion.hpp"
-#include "shaping.hpp"
+#include "core/au_controller.hpp"
+#include "input/device_event.hpp"
+#include "input/hid_field.hpp"
+#include "core/idle_motion.hpp"
+#include "input/shaping.hpp"
 
 namespace facsrig {
 

@@ -1,12 +1,12 @@
-#include "mapping_engine.hpp"
+#include "input/mapping_engine.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "gamepad_controls.hpp"
-#include "intensity.hpp"
-#include "presets.hpp"
+#include "input/gamepad_controls.hpp"
+#include "core/intensity.hpp"
+#include "core/presets.hpp"
 
 namespace facsrig {
 namespace {

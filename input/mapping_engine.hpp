@@ -17,8 +17,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "mapping.hpp"
+#include "core/au_controller.hpp"
+#include "input/mapping.hpp"
 
 namespace facsrig {
 

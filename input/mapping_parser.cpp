@@ -10,11 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gamepad_controls.hpp"
-#include "input_file.hpp"
-#include "strict_json.hpp"
-#include "mapping.hpp"
-#include "presets.hpp"
+#include "input/gamepad_controls.hpp"
+#include "core/input_file.hpp"
+#include "core/strict_json.hpp"
+#include "input/mapping.hpp"
+#include "core/presets.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,4 +1,4 @@
-#include "report_learner.hpp"
+#include "input/report_learner.hpp"
 
 #include <bit>
 #include <cstdio>

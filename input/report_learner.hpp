@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hid_field.hpp"
+#include "input/hid_field.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "shaping.hpp"
+#include "input/shaping.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,15 +1,15 @@
 // The one table of plug-ins, in the order they attach (as SDL lists its
 // joystick drivers). A new input or output is a folder under plugins/ and
 // one line here.
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
-#include "devices/device_plugin.hpp"
-#include "livelink/livelink_plugin.hpp"
-#include "osc/osc_plugin.hpp"
-#include "panel/panel_plugin.hpp"
-#include "record/record_plugin.hpp"
-#include "speech/speech_plugin.hpp"
-#include "vmc/vmc_plugin.hpp"
+#include "plugins/devices/device_plugin.hpp"
+#include "plugins/livelink/livelink_plugin.hpp"
+#include "plugins/osc/osc_plugin.hpp"
+#include "plugins/panel/panel_plugin.hpp"
+#include "plugins/record/record_plugin.hpp"
+#include "plugins/speech/speech_plugin.hpp"
+#include "plugins/vmc/vmc_plugin.hpp"
 
 namespace facsrig {
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "device_event.hpp"
+#include "input/device_event.hpp"
 
 namespace facsrig {
 

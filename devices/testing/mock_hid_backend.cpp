@@ -1,4 +1,4 @@
-#include "mock_hid_backend.hpp"
+#include "devices/testing/mock_hid_backend.hpp"
 
 #include <algorithm>
 

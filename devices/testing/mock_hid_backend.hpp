@@ -6,7 +6,7 @@
 #include <map>
 #include <memory>
 
-#include "hid_backend.hpp"
+#include "devices/hid_backend.hpp"
 
 namespace facsrig {
 

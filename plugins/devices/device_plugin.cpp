@@ -1,17 +1,17 @@
-#include "device_plugin.hpp"
+#include "plugins/devices/device_plugin.hpp"
 
 #include <algorithm>
 
-#include "device_hub.hpp"
-#include "device_recorder.hpp"
-#include "hid_source.hpp"
-#include "hidapi_backend.hpp"
-#include "libusb_hotplug.hpp"
-#include "log.hpp"
-#include "mapping_files.hpp"
-#include "replay_source.hpp"
-#include "rig_runtime.hpp"
-#include "sdl_gamepad_source.hpp"
+#include "input/device_hub.hpp"
+#include "devices/device_recorder.hpp"
+#include "devices/hid_source.hpp"
+#include "devices/hidapi_backend.hpp"
+#include "devices/libusb_hotplug.hpp"
+#include "core/log.hpp"
+#include "plugins/devices/mapping_files.hpp"
+#include "devices/replay_source.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "devices/sdl_gamepad_source.hpp"
 
 namespace facsrig {
 namespace {

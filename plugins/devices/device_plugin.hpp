@@ -2,7 +2,7 @@
 // --no-devices, --gamecontrollerdb.
 #pragma once
 
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
 namespace facsrig {
 std::unique_ptr<Plugin> makeDevicePlugin();

@@ -1,6 +1,6 @@
-#include "mapping_files.hpp"
+#include "plugins/devices/mapping_files.hpp"
 
-#include "assets.hpp"
+#include "runtime/assets.hpp"
 
 namespace facsrig {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mapping.hpp"
+#include "input/mapping.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "livelink_packet.hpp"
+#include "plugins/livelink/livelink_packet.hpp"
 
 #include <bit>
 #include <cmath>

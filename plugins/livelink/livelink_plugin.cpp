@@ -1,12 +1,12 @@
-#include "livelink_plugin.hpp"
+#include "plugins/livelink/livelink_plugin.hpp"
 
 #include <cmath>
 
-#include "arkit_input.hpp"
-#include "head_pose.hpp"
-#include "livelink_packet.hpp"
-#include "rig_runtime.hpp"
-#include "stream_input.hpp"
+#include "plugins/streams/arkit_input.hpp"
+#include "plugins/streams/head_pose.hpp"
+#include "plugins/livelink/livelink_packet.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "plugins/streams/stream_input.hpp"
 
 namespace facsrig {
 namespace {

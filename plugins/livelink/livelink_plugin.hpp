@@ -4,7 +4,7 @@
 // "facsrig"), e.g. to Unreal's Live Link for a MetaHuman. docs/streams.md.
 #pragma once
 
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
 namespace facsrig {
 std::unique_ptr<Plugin> makeLiveLinkPlugin();

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <mutex>
 
-#include "au_catalog.hpp"
-#include "livelink_packet.hpp"
-#include "livelink_plugin.hpp"
-#include "stream_test_support.hpp"
+#include "core/au_catalog.hpp"
+#include "plugins/livelink/livelink_packet.hpp"
+#include "plugins/livelink/livelink_plugin.hpp"
+#include "plugins/streams/stream_test_support.hpp"
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {

@@ -1,4 +1,4 @@
-#include "osc_address_space.hpp"
+#include "plugins/osc/osc_address_space.hpp"
 
 #include <string_view>
 

@@ -15,7 +15,7 @@
 #include <optional>
 #include <string>
 
-#include "osc_codec.hpp"
+#include "plugins/streams/osc_codec.hpp"
 
 namespace facsrig {
 

@@ -1,13 +1,13 @@
-#include "osc_plugin.hpp"
+#include "plugins/osc/osc_plugin.hpp"
 
 #include <cmath>
 
-#include "au_catalog.hpp"
-#include "intensity.hpp"
-#include "osc_address_space.hpp"
-#include "presets.hpp"
-#include "rig_runtime.hpp"
-#include "stream_input.hpp"
+#include "core/au_catalog.hpp"
+#include "core/intensity.hpp"
+#include "plugins/osc/osc_address_space.hpp"
+#include "core/presets.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "plugins/streams/stream_input.hpp"
 
 namespace facsrig {
 namespace {

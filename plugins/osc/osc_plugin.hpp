@@ -4,7 +4,7 @@
 // docs/streams.md.
 #pragma once
 
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
 namespace facsrig {
 std::unique_ptr<Plugin> makeOscPlugin();

@@ -4,12 +4,12 @@
 
 #include <mutex>
 
-#include "au_catalog.hpp"
-#include "osc_address_space.hpp"
-#include "osc_codec.hpp"
-#include "osc_plugin.hpp"
-#include "stream_plugin_test.hpp"
-#include "stream_test_support.hpp"
+#include "core/au_catalog.hpp"
+#include "plugins/osc/osc_address_space.hpp"
+#include "plugins/streams/osc_codec.hpp"
+#include "plugins/osc/osc_plugin.hpp"
+#include "plugins/streams/stream_plugin_test.hpp"
+#include "plugins/streams/stream_test_support.hpp"
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {

@@ -10,9 +10,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "au_catalog.hpp"
-#include "intensity.hpp"
-#include "panel_view.hpp"
+#include "core/au_catalog.hpp"
+#include "core/intensity.hpp"
+#include "plugins/panel/panel_view.hpp"
 
 namespace facsrig {
 namespace {

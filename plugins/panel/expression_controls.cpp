@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "idle_motion.hpp"
-#include "panel_view.hpp"
-#include "presets.hpp"
+#include "core/idle_motion.hpp"
+#include "plugins/panel/panel_view.hpp"
+#include "core/presets.hpp"
 
 namespace facsrig {
 

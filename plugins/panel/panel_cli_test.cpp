@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "image.hpp"
+#include "image/image.hpp"
 #include "support/run_command.hpp"
 
 namespace facsrig {

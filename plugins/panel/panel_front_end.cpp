@@ -1,4 +1,4 @@
-#include "panel_front_end.hpp"
+#include "plugins/panel/panel_front_end.hpp"
 
 #include <SDL.h>
 #include <backends/imgui_impl_opengl3.h>

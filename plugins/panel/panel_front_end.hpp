@@ -10,8 +10,8 @@
 #include <memory>
 #include <optional>
 
-#include "panel_view.hpp"
-#include "window_front_end.hpp"
+#include "plugins/panel/panel_view.hpp"
+#include "runtime/window_front_end.hpp"
 
 struct ImGuiContext;
 

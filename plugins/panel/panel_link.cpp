@@ -1,10 +1,10 @@
-#include "panel_link.hpp"
+#include "plugins/panel/panel_link.hpp"
 
 #include <algorithm>
 
-#include "recorder.hpp"
-#include "rig_runtime.hpp"
-#include "timeline_player.hpp"
+#include "session/recorder.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "session/timeline_player.hpp"
 
 namespace facsrig {
 

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "au_controller.hpp"
-#include "log.hpp"
-#include "timeline.hpp"
+#include "core/au_controller.hpp"
+#include "core/log.hpp"
+#include "session/timeline.hpp"
 
 namespace facsrig {
 

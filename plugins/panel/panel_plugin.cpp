@@ -1,13 +1,13 @@
 // The panel as a plug-in: its options, the link into the engine (the "panel"
 // source) and the window front end. Without a window it costs one idle tick
 // hook and nothing else.
-#include "panel_plugin.hpp"
+#include "plugins/panel/panel_plugin.hpp"
 
 #include <filesystem>
 
-#include "panel_front_end.hpp"
-#include "panel_link.hpp"
-#include "rig_runtime.hpp"
+#include "plugins/panel/panel_front_end.hpp"
+#include "plugins/panel/panel_link.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig {
 namespace {

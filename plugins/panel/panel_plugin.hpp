@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
 namespace facsrig {
 

@@ -11,15 +11,15 @@
 #include <glm/geometric.hpp>
 #include <thread>
 
-#include "au_catalog.hpp"
-#include "camera_orbit.hpp"
-#include "panel_front_end.hpp"
-#include "panel_plugin.hpp"
-#include "performance.hpp"
-#include "presets.hpp"
-#include "rig_runtime.hpp"
-#include "sdl_window.hpp"
-#include "timeline_player.hpp"
+#include "core/au_catalog.hpp"
+#include "render/camera_orbit.hpp"
+#include "plugins/panel/panel_front_end.hpp"
+#include "plugins/panel/panel_plugin.hpp"
+#include "session/performance.hpp"
+#include "core/presets.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "render/sdl_window.hpp"
+#include "session/timeline_player.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,4 +1,4 @@
-#include "panel_view.hpp"
+#include "plugins/panel/panel_view.hpp"
 
 #include <imgui.h>
 
@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "rig_runtime.hpp"
-#include "window_front_end.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "runtime/window_front_end.hpp"
 
 namespace facsrig {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "panel_link.hpp"
-#include "performance.hpp"
+#include "core/au_controller.hpp"
+#include "plugins/panel/panel_link.hpp"
+#include "session/performance.hpp"
 
 namespace facsrig {
 

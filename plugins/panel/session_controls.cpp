@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "au_catalog.hpp"
-#include "panel_view.hpp"
-#include "rig_runtime.hpp"
+#include "core/au_catalog.hpp"
+#include "plugins/panel/panel_view.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig {
 namespace {

@@ -6,10 +6,10 @@
 
 #include <memory>
 
-#include "log.hpp"
-#include "recorder.hpp"
-#include "record_plugin.hpp"
-#include "rig_runtime.hpp"
+#include "core/log.hpp"
+#include "session/recorder.hpp"
+#include "plugins/record/record_plugin.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig {
 namespace {

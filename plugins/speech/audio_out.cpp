@@ -1,4 +1,4 @@
-#include "audio_out.hpp"
+#include "plugins/speech/audio_out.hpp"
 
 #include <SDL.h>
 

@@ -1,4 +1,4 @@
-#include "coarticulation.hpp"
+#include "plugins/speech/coarticulation.hpp"
 
 #include <algorithm>
 #include <cmath>

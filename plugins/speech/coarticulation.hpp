@@ -10,8 +10,8 @@
 
 #include <vector>
 
-#include "espeak_synth.hpp"
-#include "viseme_table.hpp"
+#include "plugins/speech/espeak_synth.hpp"
+#include "plugins/speech/viseme_table.hpp"
 
 namespace facsrig::speech {
 

@@ -1,7 +1,7 @@
 // Dominance-function coarticulation on hand-made segments (no espeak-ng):
 // strong bilabials reach closure, the targets are reached in long segments,
 // rounding starts before a rounded vowel, and the curve is smooth.
-#include "coarticulation.hpp"
+#include "plugins/speech/coarticulation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "espeak_synth.hpp"
+#include "plugins/speech/espeak_synth.hpp"
 
 #include <espeak-ng/speak_lib.h>
 

@@ -1,6 +1,6 @@
 // The real espeak-ng: audio and timed IPA phonemes; bad requests refused
 // before synthesis, an unknown voice by espeak-ng itself.
-#include "espeak_synth.hpp"
+#include "plugins/speech/espeak_synth.hpp"
 
 #include <gtest/gtest.h>
 

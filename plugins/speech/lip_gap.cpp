@@ -1,11 +1,11 @@
-#include "lip_gap.hpp"
+#include "plugins/speech/lip_gap.hpp"
 
 #include <filesystem>
 #include <map>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "identity.hpp"
+#include "model/identity.hpp"
 
 namespace facsrig::test {
 namespace {

@@ -12,11 +12,11 @@
 #include <variant>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "model.hpp"
-#include "morph_blender.hpp"
-#include "pose_binding.hpp"
-#include "rig_profile.hpp"
+#include "core/au_controller.hpp"
+#include "model/model.hpp"
+#include "render/morph_blender.hpp"
+#include "render/pose_binding.hpp"
+#include "core/rig_profile.hpp"
 
 namespace facsrig::test {
 

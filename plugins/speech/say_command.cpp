@@ -1,6 +1,6 @@
-#include "say_command.hpp"
+#include "plugins/speech/say_command.hpp"
 
-#include "api.hpp"
+#include "core/api.hpp"
 
 namespace facsrig::speech {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <variant>
 
-#include "espeak_synth.hpp"
+#include "plugins/speech/espeak_synth.hpp"
 
 namespace facsrig::speech {
 

@@ -1,4 +1,4 @@
-#include "speech_clip.hpp"
+#include "plugins/speech/speech_clip.hpp"
 
 #include <algorithm>
 

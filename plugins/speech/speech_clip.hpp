@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "coarticulation.hpp"
-#include "espeak_synth.hpp"
-#include "viseme_table.hpp"
+#include "plugins/speech/coarticulation.hpp"
+#include "plugins/speech/espeak_synth.hpp"
+#include "plugins/speech/viseme_table.hpp"
 
 namespace facsrig::speech {
 

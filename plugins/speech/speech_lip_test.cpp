@@ -7,9 +7,9 @@
 #include <cmath>
 #include <iostream>
 
-#include "gltf_loader.hpp"
-#include "lip_gap.hpp"
-#include "speech_player.hpp"
+#include "model/gltf_loader.hpp"
+#include "plugins/speech/lip_gap.hpp"
+#include "plugins/speech/speech_player.hpp"
 
 namespace facsrig::speech {
 namespace {

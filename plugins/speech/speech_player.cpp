@@ -1,4 +1,4 @@
-#include "speech_player.hpp"
+#include "plugins/speech/speech_player.hpp"
 
 namespace facsrig::speech {
 

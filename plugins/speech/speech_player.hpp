@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "au_controller.hpp"
-#include "speech_clip.hpp"
+#include "core/au_controller.hpp"
+#include "plugins/speech/speech_clip.hpp"
 
 namespace facsrig::speech {
 

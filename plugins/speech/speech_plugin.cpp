@@ -1,15 +1,15 @@
-#include "speech_plugin.hpp"
+#include "plugins/speech/speech_plugin.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <memory>
 
-#include "assets.hpp"
-#include "audio_out.hpp"
-#include "log.hpp"
-#include "rig_runtime.hpp"
-#include "say_command.hpp"
-#include "speech_player.hpp"
+#include "runtime/assets.hpp"
+#include "plugins/speech/audio_out.hpp"
+#include "core/log.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "plugins/speech/say_command.hpp"
+#include "plugins/speech/speech_player.hpp"
 
 namespace facsrig {
 namespace {

@@ -4,7 +4,7 @@
 // source "speech" borrowing the lower-face channels (docs/speech.md).
 #pragma once
 
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
 namespace facsrig {
 std::unique_ptr<Plugin> makeSpeechPlugin();

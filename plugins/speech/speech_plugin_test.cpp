@@ -2,7 +2,7 @@
 // replies with the duration and phoneme count and moves the mouth as the
 // source "speech"; "stop" gives the mouth back; bad requests are refused
 // with a reason and leave the face alone. Audio uses SDL's dummy driver.
-#include "speech_plugin.hpp"
+#include "plugins/speech/speech_plugin.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "net/udp_client.hpp"
-#include "rig_runtime.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,4 +1,4 @@
-#include "speech_render.hpp"
+#include "plugins/speech/speech_render.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -8,13 +8,13 @@
 #include <filesystem>
 #include <iostream>
 
-#include "assets.hpp"
-#include "frame_sink.hpp"
-#include "frame_stepper.hpp"
-#include "log.hpp"
-#include "offscreen_renderer.hpp"
-#include "speech_player.hpp"
-#include "wav_file.hpp"
+#include "runtime/assets.hpp"
+#include "session/frame_sink.hpp"
+#include "session/frame_stepper.hpp"
+#include "core/log.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "plugins/speech/speech_player.hpp"
+#include "plugins/speech/wav_file.hpp"
 
 extern char** environ;
 

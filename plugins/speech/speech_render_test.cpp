@@ -10,7 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "espeak_synth.hpp"
+#include "plugins/speech/espeak_synth.hpp"
 #include "support/run_command.hpp"
 
 namespace facsrig {

@@ -1,11 +1,11 @@
-#include "viseme_table.hpp"
+#include "plugins/speech/viseme_table.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
 
-#include "intensity.hpp"
+#include "core/intensity.hpp"
 
 namespace facsrig::speech {
 namespace {

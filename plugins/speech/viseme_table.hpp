@@ -14,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-#include "au_catalog.hpp"
+#include "core/au_catalog.hpp"
 
 namespace facsrig::speech {
 

@@ -1,6 +1,6 @@
 // The shipped viseme table loads, maps espeak-ng's IPA to visemes, and a
 // broken table is refused with the file and JSON pointer of the problem.
-#include "viseme_table.hpp"
+#include "plugins/speech/viseme_table.hpp"
 
 #include <gtest/gtest.h>
 

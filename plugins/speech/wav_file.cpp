@@ -1,4 +1,4 @@
-#include "wav_file.hpp"
+#include "plugins/speech/wav_file.hpp"
 
 #include <cstring>
 #include <fstream>

@@ -11,7 +11,7 @@ add_library(facsrig_streams STATIC
   head_pose.cpp
   arkit_input.cpp
 )
-target_include_directories(facsrig_streams PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_streams PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_streams PUBLIC facsrig_runtime PkgConfig::LIBLO)
 if(FACSRIG_TESTS)
   facsrig_test(streams_tests streams_test.cpp LIBS facsrig_streams)

@@ -1,8 +1,8 @@
-#include "arkit_input.hpp"
+#include "plugins/streams/arkit_input.hpp"
 
 #include <algorithm>
 
-#include "assets.hpp"
+#include "runtime/assets.hpp"
 
 namespace facsrig {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "arkit_retarget.hpp"
+#include "core/arkit_retarget.hpp"
 
 namespace facsrig {
 

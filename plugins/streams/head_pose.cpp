@@ -1,12 +1,12 @@
-#include "head_pose.hpp"
+#include "plugins/streams/head_pose.hpp"
 
 #include <algorithm>
 #include <cmath>
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/euler_angles.hpp>
 
-#include "au_catalog.hpp"
-#include "intensity.hpp"
+#include "core/au_catalog.hpp"
+#include "core/intensity.hpp"
 
 namespace facsrig {
 namespace {

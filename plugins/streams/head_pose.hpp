@@ -9,7 +9,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <vector>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "osc_codec.hpp"
+#include "plugins/streams/osc_codec.hpp"
 
 #include <lo/lo.h>
 

@@ -1,9 +1,9 @@
-#include "stream_endpoint.hpp"
+#include "plugins/streams/stream_endpoint.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

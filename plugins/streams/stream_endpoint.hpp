@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "udp_server.hpp"
+#include "net/udp_server.hpp"
 
 namespace facsrig {
 

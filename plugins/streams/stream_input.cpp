@@ -1,7 +1,7 @@
-#include "stream_input.hpp"
+#include "plugins/streams/stream_input.hpp"
 
-#include "rig_runtime.hpp"
-#include "stream_endpoint.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "plugins/streams/stream_endpoint.hpp"
 
 namespace facsrig {
 

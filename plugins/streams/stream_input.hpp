@@ -18,9 +18,9 @@
 #include <string>
 #include <string_view>
 
-#include "stream_sources.hpp"
-#include "udp_sender.hpp"
-#include "udp_server.hpp"
+#include "plugins/streams/stream_sources.hpp"
+#include "plugins/streams/udp_sender.hpp"
+#include "net/udp_server.hpp"
 
 namespace facsrig {
 

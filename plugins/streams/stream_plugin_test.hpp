@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "stream_test_support.hpp"
+#include "plugins/streams/stream_test_support.hpp"
 #include "support/plugin_rig.hpp"
 
 namespace facsrig::test {

@@ -1,8 +1,8 @@
-#include "stream_sources.hpp"
+#include "plugins/streams/stream_sources.hpp"
 
 #include <algorithm>
 
-#include "rig_runtime.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig {
 

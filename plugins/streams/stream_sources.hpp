@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "log.hpp"
+#include "core/au_controller.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "rig_runtime.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig::test {
 

@@ -7,12 +7,12 @@
 
 #include <cstring>
 
-#include "au_catalog.hpp"
-#include "head_pose.hpp"
-#include "osc_codec.hpp"
-#include "stream_endpoint.hpp"
-#include "rig_runtime.hpp"
-#include "stream_sources.hpp"
+#include "core/au_catalog.hpp"
+#include "plugins/streams/head_pose.hpp"
+#include "plugins/streams/osc_codec.hpp"
+#include "plugins/streams/stream_endpoint.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "plugins/streams/stream_sources.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,4 +1,4 @@
-#include "udp_sender.hpp"
+#include "plugins/streams/udp_sender.hpp"
 
 #include <netdb.h>
 #include <sys/socket.h>

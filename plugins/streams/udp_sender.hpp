@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "udp_server.hpp"
+#include "net/udp_server.hpp"
 
 namespace facsrig {
 

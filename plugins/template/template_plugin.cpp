@@ -6,14 +6,14 @@
 //   status: a line for the window overlay; detach: a one-line summary.
 // To make a new plug-in: copy the folder, rename, fill in, add one line to
 // plugins/plugin_table.cpp and one add_subdirectory to plugins/CMakeLists.txt.
-#include "template_plugin.hpp"
+#include "plugins/template/template_plugin.hpp"
 
 #include <memory>
 
-#include "au_catalog.hpp"
-#include "au_list.hpp"
-#include "log.hpp"
-#include "rig_runtime.hpp"
+#include "core/au_catalog.hpp"
+#include "core/au_list.hpp"
+#include "core/log.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig {
 namespace {

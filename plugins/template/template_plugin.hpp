@@ -2,7 +2,7 @@
 // See docs/architecture.md, "Adding an input" and "Adding an output".
 #pragma once
 
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
 namespace facsrig {
 std::unique_ptr<Plugin> makeTemplatePlugin();

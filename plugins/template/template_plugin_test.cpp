@@ -1,11 +1,11 @@
 // The template plug-in on a real RigRuntime (no socket): its option parses,
 // its input sets targets as the named source, its output sees published frames.
-#include "template_plugin.hpp"
+#include "plugins/template/template_plugin.hpp"
 
 #include <gtest/gtest.h>
 
-#include "au_catalog.hpp"
-#include "rig_runtime.hpp"
+#include "core/au_catalog.hpp"
+#include "runtime/rig_runtime.hpp"
 #include "support/plugin_rig.hpp"
 
 namespace facsrig {

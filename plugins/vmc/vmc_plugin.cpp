@@ -1,11 +1,11 @@
-#include "vmc_plugin.hpp"
+#include "plugins/vmc/vmc_plugin.hpp"
 
 #include <cctype>
 
-#include "head_pose.hpp"
-#include "rig_runtime.hpp"
-#include "stream_input.hpp"
-#include "vmc_receiver.hpp"
+#include "plugins/streams/head_pose.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "plugins/streams/stream_input.hpp"
+#include "plugins/vmc/vmc_receiver.hpp"
 
 namespace facsrig {
 namespace {

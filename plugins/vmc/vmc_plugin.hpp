@@ -6,7 +6,7 @@
 // docs/streams.md.
 #pragma once
 
-#include "plugin.hpp"
+#include "runtime/plugin.hpp"
 
 namespace facsrig {
 std::unique_ptr<Plugin> makeVmcPlugin();

@@ -1,9 +1,9 @@
-#include "vmc_receiver.hpp"
+#include "plugins/vmc/vmc_receiver.hpp"
 
 #include <algorithm>
 
-#include "head_pose.hpp"
-#include "vrm_presets.hpp"
+#include "plugins/streams/head_pose.hpp"
+#include "plugins/vmc/vrm_presets.hpp"
 
 namespace facsrig {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "arkit_input.hpp"
-#include "osc_codec.hpp"
+#include "plugins/streams/arkit_input.hpp"
+#include "plugins/streams/osc_codec.hpp"
 
 namespace facsrig {
 

@@ -6,12 +6,12 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
-#include "au_catalog.hpp"
-#include "osc_codec.hpp"
-#include "stream_plugin_test.hpp"
-#include "stream_test_support.hpp"
-#include "vmc_plugin.hpp"
-#include "vrm_presets.hpp"
+#include "core/au_catalog.hpp"
+#include "plugins/streams/osc_codec.hpp"
+#include "plugins/streams/stream_plugin_test.hpp"
+#include "plugins/streams/stream_test_support.hpp"
+#include "plugins/vmc/vmc_plugin.hpp"
+#include "plugins/vmc/vrm_presets.hpp"
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {

@@ -1,10 +1,10 @@
-#include "vrm_presets.hpp"
+#include "plugins/vmc/vrm_presets.hpp"
 
 #include <cctype>
 #include <map>
 #include <string>
 
-#include "au_catalog.hpp"
+#include "core/au_catalog.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,9 +1,9 @@
-#include "appearance_options.hpp"
+#include "app/appearance_options.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "render_setup.hpp"
+#include "app/render_setup.hpp"
 
 namespace facsrig {
 

@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "api.hpp"
-#include "appearance.hpp"
-#include "model.hpp"
+#include "core/api.hpp"
+#include "render/appearance.hpp"
+#include "model/model.hpp"
 
 namespace facsrig {
 

@@ -11,12 +11,12 @@
 #include <iostream>
 #include <memory>
 
-#include "au_list.hpp"
-#include "commands.hpp"
-#include "offscreen_renderer.hpp"
-#include "png_encoder.hpp"
-#include "render_setup.hpp"
-#include "run_options.hpp"
+#include "core/au_list.hpp"
+#include "app/commands.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "image/png_encoder.hpp"
+#include "app/render_setup.hpp"
+#include "runtime/run_options.hpp"
 
 namespace facsrig {
 namespace {

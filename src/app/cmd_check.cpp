@@ -11,17 +11,17 @@
 #include <memory>
 #include <sstream>
 
-#include "commands.hpp"
-#include "gltf_loader.hpp"
-#include "strict_json.hpp"
-#include "mapping.hpp"
-#include "mapping_engine.hpp"
-#include "openface.hpp"
-#include "pose_binding.hpp"
-#include "profile_coverage.hpp"
-#include "replay_source.hpp"
-#include "run_options.hpp"
-#include "timeline.hpp"
+#include "app/commands.hpp"
+#include "model/gltf_loader.hpp"
+#include "core/strict_json.hpp"
+#include "input/mapping.hpp"
+#include "input/mapping_engine.hpp"
+#include "session/openface.hpp"
+#include "render/pose_binding.hpp"
+#include "app/profile_coverage.hpp"
+#include "devices/replay_source.hpp"
+#include "runtime/run_options.hpp"
+#include "session/timeline.hpp"
 
 namespace facsrig {
 namespace {

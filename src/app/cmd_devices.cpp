@@ -3,11 +3,11 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
-#include "hidapi_backend.hpp"
-#include "mapping_files.hpp"
-#include "replay_source.hpp"
-#include "sdl_gamepad_source.hpp"
+#include "app/commands.hpp"
+#include "devices/hidapi_backend.hpp"
+#include "plugins/devices/mapping_files.hpp"
+#include "devices/replay_source.hpp"
+#include "devices/sdl_gamepad_source.hpp"
 
 namespace facsrig {
 namespace {

@@ -7,12 +7,12 @@
 #include <iostream>
 #include <memory>
 
-#include "activation_map_image.hpp"
-#include "commands.hpp"
-#include "log.hpp"
-#include "performance.hpp"
-#include "run_options.hpp"
-#include "text_table.hpp"
+#include "session/activation_map_image.hpp"
+#include "app/commands.hpp"
+#include "core/log.hpp"
+#include "session/performance.hpp"
+#include "runtime/run_options.hpp"
+#include "session/text_table.hpp"
 
 namespace facsrig {
 namespace {

@@ -6,11 +6,11 @@
 #include <memory>
 #include <thread>
 
-#include "commands.hpp"
-#include "hid_learn.hpp"
-#include "hidapi_backend.hpp"
-#include "mapping.hpp"
-#include "report_learner.hpp"
+#include "app/commands.hpp"
+#include "app/hid_learn.hpp"
+#include "devices/hidapi_backend.hpp"
+#include "input/mapping.hpp"
+#include "input/report_learner.hpp"
 
 namespace facsrig {
 namespace {

@@ -7,11 +7,11 @@
 #include <set>
 #include <sstream>
 
-#include "commands.hpp"
-#include "gltf_loader.hpp"
-#include "pose_binding.hpp"
-#include "render_setup.hpp"
-#include "run_options.hpp"
+#include "app/commands.hpp"
+#include "model/gltf_loader.hpp"
+#include "render/pose_binding.hpp"
+#include "app/render_setup.hpp"
+#include "runtime/run_options.hpp"
 
 namespace facsrig {
 namespace {

@@ -6,12 +6,12 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
-#include "log.hpp"
-#include "performance.hpp"
-#include "live_front_end.hpp"
-#include "rig_session.hpp"
-#include "timeline_player.hpp"
+#include "app/commands.hpp"
+#include "core/log.hpp"
+#include "session/performance.hpp"
+#include "app/live_front_end.hpp"
+#include "runtime/rig_session.hpp"
+#include "session/timeline_player.hpp"
 
 namespace facsrig {
 namespace {

@@ -6,20 +6,20 @@
 #include <iostream>
 #include <memory>
 
-#include "au_list.hpp"
-#include "appearance_options.hpp"
-#include "commands.hpp"
-#include "frame_stepper.hpp"
-#include "log.hpp"
-#include "offscreen_renderer.hpp"
-#include "pose_binding.hpp"
-#include "profile_coverage.hpp"
-#include "progress_bar.hpp"
-#include "render_setup.hpp"
-#include "render_timeline.hpp"
-#include "run_options.hpp"
-#include "speech_render.hpp"
-#include "timeline_render.hpp"
+#include "core/au_list.hpp"
+#include "app/appearance_options.hpp"
+#include "app/commands.hpp"
+#include "session/frame_stepper.hpp"
+#include "core/log.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "render/pose_binding.hpp"
+#include "app/profile_coverage.hpp"
+#include "session/progress_bar.hpp"
+#include "app/render_setup.hpp"
+#include "app/render_timeline.hpp"
+#include "runtime/run_options.hpp"
+#include "plugins/speech/speech_render.hpp"
+#include "session/timeline_render.hpp"
 
 namespace facsrig {
 namespace {

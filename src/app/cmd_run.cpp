@@ -2,9 +2,9 @@
 // until interrupted, with the window where there is a display.
 #include <memory>
 
-#include "commands.hpp"
-#include "live_front_end.hpp"
-#include "rig_session.hpp"
+#include "app/commands.hpp"
+#include "app/live_front_end.hpp"
+#include "runtime/rig_session.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,4 +1,4 @@
-#include "help_text.hpp"
+#include "app/help_text.hpp"
 
 #include <filesystem>
 #include <map>

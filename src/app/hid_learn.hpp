@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "hid_backend.hpp"
+#include "devices/hid_backend.hpp"
 
 namespace facsrig {
 

@@ -1,18 +1,18 @@
-#include "live_front_end.hpp"
+#include "app/live_front_end.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
-#include "assets.hpp"
-#include "gltf_loader.hpp"
-#include "live_window.hpp"
-#include "log.hpp"
-#include "pose_binding.hpp"
-#include "profile_coverage.hpp"
-#include "render_setup.hpp"
-#include "sdl_window.hpp"
+#include "runtime/assets.hpp"
+#include "model/gltf_loader.hpp"
+#include "app/live_window.hpp"
+#include "core/log.hpp"
+#include "render/pose_binding.hpp"
+#include "app/profile_coverage.hpp"
+#include "app/render_setup.hpp"
+#include "render/sdl_window.hpp"
 
 namespace facsrig {
 

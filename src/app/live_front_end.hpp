@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "appearance_options.hpp"
-#include "model.hpp"
-#include "rig_session.hpp"
+#include "app/appearance_options.hpp"
+#include "model/model.hpp"
+#include "runtime/rig_session.hpp"
 
 namespace facsrig {
 

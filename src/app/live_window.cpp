@@ -1,17 +1,17 @@
-#include "live_window.hpp"
+#include "app/live_window.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 
-#include "camera_orbit.hpp"
-#include "log.hpp"
-#include "pose_binding.hpp"
-#include "renderer.hpp"
-#include "rig_runtime.hpp"
-#include "sdl_window.hpp"
-#include "window_overlay.hpp"
+#include "render/camera_orbit.hpp"
+#include "core/log.hpp"
+#include "render/pose_binding.hpp"
+#include "render/renderer.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "render/sdl_window.hpp"
+#include "app/window_overlay.hpp"
 
 namespace facsrig {
 

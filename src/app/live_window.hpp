@@ -7,8 +7,8 @@
 #include <functional>
 #include <string>
 
-#include "appearance.hpp"
-#include "model.hpp"
+#include "render/appearance.hpp"
+#include "model/model.hpp"
 
 namespace facsrig {
 

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <vector>
 
-#include "assets.hpp"
-#include "commands.hpp"
-#include "help_text.hpp"
+#include "runtime/assets.hpp"
+#include "app/commands.hpp"
+#include "app/help_text.hpp"
 
 int main(int argc, char** argv) {
   // glibc heap trimming halves llvmpipe throughput (page faults from brk).

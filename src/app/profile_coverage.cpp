@@ -1,4 +1,4 @@
-#include "profile_coverage.hpp"
+#include "app/profile_coverage.hpp"
 
 namespace facsrig {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "pose_binding.hpp"
+#include "render/pose_binding.hpp"
 
 namespace facsrig {
 

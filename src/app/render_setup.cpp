@@ -1,8 +1,8 @@
-#include "render_setup.hpp"
+#include "app/render_setup.hpp"
 
-#include "assets.hpp"
-#include "gltf_loader.hpp"
-#include "run_options.hpp"
+#include "runtime/assets.hpp"
+#include "model/gltf_loader.hpp"
+#include "runtime/run_options.hpp"
 
 namespace facsrig {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <variant>
 
-#include "model.hpp"
-#include "rig_profile.hpp"
+#include "model/model.hpp"
+#include "core/rig_profile.hpp"
 
 namespace facsrig {
 

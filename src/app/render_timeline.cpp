@@ -1,14 +1,14 @@
-#include "render_timeline.hpp"
+#include "app/render_timeline.hpp"
 
 #include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
-#include "log.hpp"
-#include "offscreen_renderer.hpp"
-#include "performance.hpp"
-#include "timeline_render.hpp"
+#include "core/log.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "session/performance.hpp"
+#include "session/timeline_render.hpp"
 
 namespace facsrig {
 

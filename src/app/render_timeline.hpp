@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "window_overlay.hpp"
+#include "app/window_overlay.hpp"
 
 #include <algorithm>
 #include <cstdio>

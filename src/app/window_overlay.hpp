@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "image.hpp"
+#include "core/au_controller.hpp"
+#include "image/image.hpp"
 
 namespace facsrig {
 

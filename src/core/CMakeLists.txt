@@ -6,7 +6,7 @@ add_library(facsrig_input_text STATIC
   strict_json.cpp
   input_file.cpp
 )
-target_include_directories(facsrig_input_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_input_text PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_input_text PUBLIC nlohmann_json::nlohmann_json)
 
 # The core: AU catalog, controller, dynamics, idle motion, rig profile, API.
@@ -27,6 +27,6 @@ add_library(facsrig_core STATIC
   source_registry.cpp
   arkit_retarget.cpp
 )
-target_include_directories(facsrig_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_core PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_core PUBLIC facsrig_input_text nlohmann_json::nlohmann_json glm::glm)
 target_compile_definitions(facsrig_core PUBLIC FACSRIG_VERSION="${PROJECT_VERSION}")

@@ -1,11 +1,11 @@
-#include "api.hpp"
+#include "core/api.hpp"
 
 #include <cmath>
 
-#include "intensity.hpp"
-#include "strict_json.hpp"
-#include "timing_json.hpp"
-#include "presets.hpp"
+#include "core/intensity.hpp"
+#include "core/strict_json.hpp"
+#include "core/timing_json.hpp"
+#include "core/presets.hpp"
 
 namespace facsrig {
 

@@ -17,10 +17,10 @@
 #include <string_view>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "limits.hpp"
-#include "log.hpp"
-#include "parse_error.hpp"
+#include "core/au_controller.hpp"
+#include "core/limits.hpp"
+#include "core/log.hpp"
+#include "core/parse_error.hpp"
 
 namespace facsrig {
 

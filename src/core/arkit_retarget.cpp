@@ -1,10 +1,10 @@
-#include "arkit_retarget.hpp"
+#include "core/arkit_retarget.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
-#include "intensity.hpp"
+#include "core/intensity.hpp"
 
 namespace facsrig {
 namespace {

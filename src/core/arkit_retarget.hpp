@@ -19,8 +19,8 @@
 #include <string_view>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "rig_profile.hpp"
+#include "core/au_controller.hpp"
+#include "core/rig_profile.hpp"
 
 namespace facsrig {
 

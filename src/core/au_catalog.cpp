@@ -1,4 +1,4 @@
-#include "au_catalog.hpp"
+#include "core/au_catalog.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,13 +1,13 @@
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "dynamics.hpp"
-#include "intensity.hpp"
-#include "limits.hpp"
-#include "timing_json.hpp"
+#include "core/dynamics.hpp"
+#include "core/intensity.hpp"
+#include "core/limits.hpp"
+#include "core/timing_json.hpp"
 
 namespace facsrig {
 

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "au_catalog.hpp"
-#include "envelope.hpp"
-#include "idle_motion.hpp"
+#include "core/au_catalog.hpp"
+#include "core/envelope.hpp"
+#include "core/idle_motion.hpp"
 
 namespace facsrig {
 

@@ -1,9 +1,9 @@
-#include "au_list.hpp"
+#include "core/au_list.hpp"
 
 #include <charconv>
 #include <nlohmann/json.hpp>
 
-#include "intensity.hpp"
+#include "core/intensity.hpp"
 
 namespace facsrig {
 

@@ -5,7 +5,7 @@
 #include <variant>
 #include <vector>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "idle_motion.hpp"
+#include "core/idle_motion.hpp"
 
 #include <algorithm>
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "random.hpp"
+#include "core/random.hpp"
 
 namespace facsrig {
 

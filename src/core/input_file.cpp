@@ -1,4 +1,4 @@
-#include "input_file.hpp"
+#include "core/input_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "parse_error.hpp"
+#include "core/parse_error.hpp"
 
 namespace facsrig {
 

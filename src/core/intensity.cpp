@@ -1,9 +1,9 @@
-#include "intensity.hpp"
+#include "core/intensity.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "parse_error.hpp"
+#include "core/parse_error.hpp"
 
 namespace facsrig {
 

@@ -1,10 +1,10 @@
-#include "log.hpp"
+#include "core/log.hpp"
 
 #include <atomic>
 #include <cstdio>
 #include <mutex>
 
-#include "parse_error.hpp"
+#include "core/parse_error.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,4 +1,4 @@
-#include "parse_error.hpp"
+#include "core/parse_error.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "presets.hpp"
+#include "core/presets.hpp"
 
 #include <algorithm>
 

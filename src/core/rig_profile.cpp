@@ -1,13 +1,13 @@
-#include "rig_profile.hpp"
+#include "core/rig_profile.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
-#include "intensity.hpp"
-#include "input_file.hpp"
-#include "strict_json.hpp"
+#include "core/intensity.hpp"
+#include "core/input_file.hpp"
+#include "core/strict_json.hpp"
 
 namespace facsrig {
 

@@ -13,9 +13,9 @@
 #include <variant>
 #include <vector>
 
-#include "au_catalog.hpp"
-#include "au_controller.hpp"
-#include "idle_motion.hpp"
+#include "core/au_catalog.hpp"
+#include "core/au_controller.hpp"
+#include "core/idle_motion.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "source_registry.hpp"
+#include "core/source_registry.hpp"
 
 #include <algorithm>
 

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 namespace facsrig {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include "limits.hpp"
-#include "parse_error.hpp"
+#include "core/limits.hpp"
+#include "core/parse_error.hpp"
 
 namespace facsrig {
 

@@ -1,9 +1,9 @@
-#include "timing_json.hpp"
+#include "core/timing_json.hpp"
 
 #include <cmath>
 
-#include "limits.hpp"
-#include "strict_json.hpp"
+#include "core/limits.hpp"
+#include "core/strict_json.hpp"
 
 namespace facsrig {
 

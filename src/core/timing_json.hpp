@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "au_controller.hpp"
-#include "limits.hpp"
+#include "core/au_controller.hpp"
+#include "core/limits.hpp"
 
 namespace facsrig {
 

@@ -13,5 +13,5 @@ add_library(facsrig_image STATIC
   image.cpp
   png_encoder.cpp
 )
-target_include_directories(facsrig_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_image PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_image PRIVATE PkgConfig::STB PkgConfig::SPNG)

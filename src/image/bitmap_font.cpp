@@ -1,4 +1,4 @@
-#include "bitmap_font.hpp"
+#include "image/bitmap_font.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,6 +1,6 @@
-#include "image.hpp"
+#include "image/image.hpp"
 
-#include "png_encoder.hpp"
+#include "image/png_encoder.hpp"
 
 #include <stb_image.h>
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "bitmap_font.hpp"
+#include "image/bitmap_font.hpp"
 
 namespace facsrig {
 

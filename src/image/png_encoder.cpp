@@ -1,4 +1,4 @@
-#include "png_encoder.hpp"
+#include "image/png_encoder.hpp"
 
 #include <spng.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "image.hpp"
+#include "image/image.hpp"
 
 namespace facsrig {
 

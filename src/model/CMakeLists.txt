@@ -9,5 +9,5 @@ add_library(facsrig_model STATIC
   gltf_loader.cpp
   identity.cpp
 )
-target_include_directories(facsrig_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_model PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_model PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json facsrig_input_text TinyGLTF::TinyGLTF PkgConfig::STB)

@@ -1,4 +1,4 @@
-#include "gltf_loader.hpp"
+#include "model/gltf_loader.hpp"
 
 #include <stb_image.h>
 #include <tiny_gltf.h>
@@ -13,8 +13,8 @@
 #include <map>
 #include <set>
 
-#include "input_file.hpp"
-#include "strict_json.hpp"
+#include "core/input_file.hpp"
+#include "core/strict_json.hpp"
 
 namespace facsrig::model {
 namespace {

@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "model.hpp"
+#include "model/model.hpp"
 
 namespace facsrig::model {
 

@@ -1,4 +1,4 @@
-#include "identity.hpp"
+#include "model/identity.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include <variant>
 #include <vector>
 
-#include "model.hpp"
+#include "model/model.hpp"
 
 namespace facsrig::model {
 

@@ -1,4 +1,4 @@
-#include "model.hpp"
+#include "model/model.hpp"
 
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,4 +1,4 @@
-#include "udp_server.hpp"
+#include "net/udp_server.hpp"
 
 #include <arpa/inet.h>
 #include <fcntl.h>

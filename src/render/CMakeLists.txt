@@ -17,7 +17,7 @@ add_library(facsrig_render STATIC
   offscreen_renderer.cpp
   appearance.cpp
 )
-target_include_directories(facsrig_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_render PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_image glm::glm
                       PRIVATE SDL2::SDL2 ${CMAKE_DL_LIBS})
 target_include_directories(facsrig_render PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -1,4 +1,4 @@
-#include "appearance.hpp"
+#include "render/appearance.hpp"
 
 #include <cmath>
 

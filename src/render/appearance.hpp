@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "identity.hpp"
-#include "model.hpp"
+#include "model/identity.hpp"
+#include "model/model.hpp"
 
 namespace facsrig::render {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "model.hpp"
+#include "model/model.hpp"
 
 namespace facsrig::render {
 

@@ -1,4 +1,4 @@
-#include "camera_orbit.hpp"
+#include "render/camera_orbit.hpp"
 
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>

@@ -4,7 +4,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "camera.hpp"
+#include "render/camera.hpp"
 
 namespace facsrig::render {
 

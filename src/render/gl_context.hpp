@@ -2,7 +2,7 @@
 // it. Two providers: OsMesaContext (offscreen, CPU) and SdlWindow (a window).
 #pragma once
 
-#include "gl_api.hpp"
+#include "render/gl_api.hpp"
 
 namespace facsrig::render {
 

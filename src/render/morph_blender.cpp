@@ -1,4 +1,4 @@
-#include "morph_blender.hpp"
+#include "render/morph_blender.hpp"
 
 #include <algorithm>
 

@@ -7,7 +7,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "model.hpp"
+#include "model/model.hpp"
 
 namespace facsrig::render {
 

@@ -1,4 +1,4 @@
-#include "offscreen_renderer.hpp"
+#include "render/offscreen_renderer.hpp"
 
 namespace facsrig::render {
 

@@ -8,14 +8,14 @@
 #include <string>
 #include <variant>
 
-#include "au_controller.hpp"
-#include "camera.hpp"
-#include "image.hpp"
-#include "model.hpp"
-#include "osmesa_context.hpp"
-#include "pose_binding.hpp"
-#include "renderer.hpp"
-#include "rig_profile.hpp"
+#include "core/au_controller.hpp"
+#include "render/camera.hpp"
+#include "image/image.hpp"
+#include "model/model.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/pose_binding.hpp"
+#include "render/renderer.hpp"
+#include "core/rig_profile.hpp"
 
 namespace facsrig::render {
 

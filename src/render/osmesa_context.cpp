@@ -1,4 +1,4 @@
-#include "osmesa_context.hpp"
+#include "render/osmesa_context.hpp"
 
 // osmesa.h pulls in GL/gl.h; only this file sees it, the rest of the
 // renderer uses glcorearb.h typedefs and the loaded table.

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "gl_context.hpp"
+#include "render/gl_context.hpp"
 
 namespace facsrig::render {
 

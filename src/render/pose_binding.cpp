@@ -1,10 +1,10 @@
-#include "pose_binding.hpp"
+#include "render/pose_binding.hpp"
 
 #include <algorithm>
 #include <map>
 #include <set>
 
-#include "arkit_retarget.hpp"
+#include "core/arkit_retarget.hpp"
 
 namespace facsrig::render {
 

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "model.hpp"
-#include "rig_profile.hpp"
+#include "model/model.hpp"
+#include "core/rig_profile.hpp"
 
 namespace facsrig::render {
 

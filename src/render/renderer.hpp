@@ -13,12 +13,12 @@
 #include <variant>
 #include <vector>
 
-#include "camera.hpp"
-#include "gl_api.hpp"
-#include "model.hpp"
-#include "morph_blender.hpp"
-#include "pose_binding.hpp"
-#include "stage_timer.hpp"
+#include "render/camera.hpp"
+#include "render/gl_api.hpp"
+#include "model/model.hpp"
+#include "render/morph_blender.hpp"
+#include "render/pose_binding.hpp"
+#include "render/stage_timer.hpp"
 
 namespace facsrig::render {
 

@@ -1,4 +1,4 @@
-#include "sdl_window.hpp"
+#include "render/sdl_window.hpp"
 
 #include <SDL.h>
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "gl_context.hpp"
+#include "render/gl_context.hpp"
 
 struct SDL_Window;
 union SDL_Event;

@@ -1,4 +1,4 @@
-#include "stage_timer.hpp"
+#include "render/stage_timer.hpp"
 
 namespace facsrig::render {
 

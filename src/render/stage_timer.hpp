@@ -9,7 +9,7 @@
 #include <chrono>
 #include <string_view>
 
-#include "gl_api.hpp"
+#include "render/gl_api.hpp"
 
 namespace facsrig::render {
 

@@ -8,5 +8,5 @@ add_library(facsrig_runtime STATIC
   rig_session.cpp
   stop_signals.cpp
 )
-target_include_directories(facsrig_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_runtime PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_runtime PUBLIC facsrig_core facsrig_net CLI11::CLI11 Threads::Threads)

@@ -1,4 +1,4 @@
-#include "assets.hpp"
+#include "runtime/assets.hpp"
 
 #include <cstdlib>
 #include <filesystem>

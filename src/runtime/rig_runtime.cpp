@@ -1,9 +1,9 @@
-#include "rig_runtime.hpp"
+#include "runtime/rig_runtime.hpp"
 
 #include <chrono>
 #include <stdexcept>
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

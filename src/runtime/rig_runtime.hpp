@@ -19,12 +19,12 @@
 #include <thread>
 #include <vector>
 
-#include "api.hpp"
-#include "au_controller.hpp"
-#include "rig_profile.hpp"
-#include "source_registry.hpp"
-#include "udp_server.hpp"
-#include "window_front_end.hpp"
+#include "core/api.hpp"
+#include "core/au_controller.hpp"
+#include "core/rig_profile.hpp"
+#include "core/source_registry.hpp"
+#include "net/udp_server.hpp"
+#include "runtime/window_front_end.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "rig_session.hpp"
+#include "runtime/rig_session.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -6,8 +6,8 @@
 #include <ctime>
 #include <iostream>
 
-#include "log.hpp"
-#include "stop_signals.hpp"
+#include "core/log.hpp"
+#include "runtime/stop_signals.hpp"
 
 namespace facsrig {
 

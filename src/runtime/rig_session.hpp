@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "plugin.hpp"
-#include "rig_runtime.hpp"
-#include "run_options.hpp"
+#include "runtime/plugin.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "runtime/run_options.hpp"
 
 namespace facsrig {
 

@@ -1,11 +1,11 @@
-#include "run_options.hpp"
+#include "runtime/run_options.hpp"
 
 #include <filesystem>
 #include <iostream>
 #include <random>
 
-#include "assets.hpp"
-#include "log.hpp"
+#include "runtime/assets.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "rig_profile.hpp"
+#include "core/rig_profile.hpp"
 
 namespace facsrig {
 

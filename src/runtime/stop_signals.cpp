@@ -1,4 +1,4 @@
-#include "stop_signals.hpp"
+#include "runtime/stop_signals.hpp"
 
 #include <pthread.h>
 

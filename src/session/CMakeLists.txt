@@ -17,5 +17,5 @@ add_library(facsrig_session STATIC
   png_directory_sink.cpp
   progress_bar.cpp
 )
-target_include_directories(facsrig_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(facsrig_session PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_session PUBLIC facsrig_core facsrig_image Threads::Threads)

@@ -1,11 +1,11 @@
-#include "activation_map.hpp"
+#include "session/activation_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include "frame_stepper.hpp"
-#include "limits.hpp"
+#include "session/frame_stepper.hpp"
+#include "core/limits.hpp"
 
 namespace facsrig {
 

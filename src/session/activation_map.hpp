@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "au_controller.hpp"
-#include "timeline.hpp"
+#include "core/au_controller.hpp"
+#include "session/timeline.hpp"
 
 namespace facsrig {
 

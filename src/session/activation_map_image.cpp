@@ -1,4 +1,4 @@
-#include "activation_map_image.hpp"
+#include "session/activation_map_image.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "activation_map.hpp"
-#include "image.hpp"
+#include "session/activation_map.hpp"
+#include "image/image.hpp"
 
 namespace facsrig {
 

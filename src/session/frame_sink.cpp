@@ -1,4 +1,4 @@
-#include "frame_sink.hpp"
+#include "session/frame_sink.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "png_directory_sink.hpp"
+#include "session/png_directory_sink.hpp"
 
 namespace facsrig {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "image.hpp"
+#include "image/image.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "frame_stepper.hpp"
+#include "session/frame_stepper.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "timeline_player.hpp"
+#include "session/timeline_player.hpp"
 
 namespace facsrig {
 

@@ -1,15 +1,15 @@
-#include "openface.hpp"
+#include "session/openface.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <map>
 #include <variant>
 
-#include "input_file.hpp"
-#include "intensity.hpp"
-#include "limits.hpp"
-#include "parse_error.hpp"
-#include "text_table.hpp"
+#include "core/input_file.hpp"
+#include "core/intensity.hpp"
+#include "core/limits.hpp"
+#include "core/parse_error.hpp"
+#include "session/text_table.hpp"
 
 namespace facsrig {
 

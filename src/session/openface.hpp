@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "timeline.hpp"
+#include "session/timeline.hpp"
 
 namespace facsrig {
 

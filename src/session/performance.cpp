@@ -1,8 +1,8 @@
-#include "performance.hpp"
+#include "session/performance.hpp"
 
 #include <cstdio>
 
-#include "text_table.hpp"
+#include "session/text_table.hpp"
 
 namespace facsrig {
 

@@ -7,8 +7,8 @@
 #include <variant>
 #include <vector>
 
-#include "openface.hpp"
-#include "timeline.hpp"
+#include "session/openface.hpp"
+#include "session/timeline.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "png_directory_sink.hpp"
+#include "session/png_directory_sink.hpp"
 
 #include <filesystem>
 

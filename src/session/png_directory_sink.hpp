@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "frame_sink.hpp"
+#include "session/frame_sink.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "recorder.hpp"
+#include "session/recorder.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,8 +10,8 @@
 #include <cstring>
 #include <ctime>
 
-#include "log.hpp"
-#include "timeline.hpp"
+#include "core/log.hpp"
+#include "session/timeline.hpp"
 
 namespace facsrig {
 

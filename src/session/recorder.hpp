@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 namespace facsrig {
 

@@ -1,10 +1,10 @@
-#include "text_table.hpp"
+#include "session/text_table.hpp"
 
 #include <charconv>
 #include <cmath>
 
-#include "input_file.hpp"
-#include "limits.hpp"
+#include "core/input_file.hpp"
+#include "core/limits.hpp"
 
 namespace facsrig {
 

@@ -1,16 +1,16 @@
-#include "timeline.hpp"
+#include "session/timeline.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <set>
 
-#include "api.hpp"
-#include "intensity.hpp"
-#include "input_file.hpp"
-#include "strict_json.hpp"
-#include "timing_json.hpp"
-#include "text_table.hpp"
+#include "core/api.hpp"
+#include "core/intensity.hpp"
+#include "core/input_file.hpp"
+#include "core/strict_json.hpp"
+#include "core/timing_json.hpp"
+#include "session/text_table.hpp"
 
 namespace facsrig {
 

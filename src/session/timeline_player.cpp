@@ -1,6 +1,6 @@
-#include "timeline_player.hpp"
+#include "session/timeline_player.hpp"
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig {
 

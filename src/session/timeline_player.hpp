@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "timeline.hpp"
+#include "session/timeline.hpp"
 
 namespace facsrig {
 

@@ -1,4 +1,4 @@
-#include "timeline_render.hpp"
+#include "session/timeline_render.hpp"
 
 #include <chrono>
 

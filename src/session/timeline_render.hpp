@@ -7,9 +7,9 @@
 #include <functional>
 #include <string>
 
-#include "frame_sink.hpp"
-#include "frame_stepper.hpp"
-#include "progress_bar.hpp"
+#include "session/frame_sink.hpp"
+#include "session/frame_stepper.hpp"
+#include "session/progress_bar.hpp"
 
 namespace facsrig {
 

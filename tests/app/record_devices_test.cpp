@@ -6,10 +6,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "devices/device_plugin.hpp"
-#include "device_recorder.hpp"
-#include "replay_source.hpp"
-#include "rig_runtime.hpp"
+#include "plugins/devices/device_plugin.hpp"
+#include "devices/device_recorder.hpp"
+#include "devices/replay_source.hpp"
+#include "runtime/rig_runtime.hpp"
 #include "support/run_command.hpp"
 #include "test_glb.hpp"
 

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "device_hub.hpp"
-#include "replay_source.hpp"
+#include "input/device_hub.hpp"
+#include "devices/replay_source.hpp"
 #include "support/run_command.hpp"
 #include "test_glb.hpp"
 

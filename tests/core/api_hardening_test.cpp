@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "api.hpp"
+#include "core/api.hpp"
 
 using namespace facsrig;
 using nlohmann::json;

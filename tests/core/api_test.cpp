@@ -1,4 +1,4 @@
-#include "api.hpp"
+#include "core/api.hpp"
 #include "support/openfacs_messages.hpp"
 
 #include <gtest/gtest.h>

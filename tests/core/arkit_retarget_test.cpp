@@ -1,7 +1,7 @@
 // ARKit -> AU retargeting on the bundled ARKit profile: every single AU at
 // 1-5 goes through the profile to ARKit weights and back within 0.1, except
 // the channels the profile makes indistinguishable (listed as aliases).
-#include "arkit_retarget.hpp"
+#include "core/arkit_retarget.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "au_catalog.hpp"
+#include "core/au_catalog.hpp"
 
 namespace facsrig {
 namespace {

@@ -1,11 +1,11 @@
-#include "au_catalog.hpp"
+#include "core/au_catalog.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "intensity.hpp"
+#include "core/intensity.hpp"
 
 using namespace facsrig;
 

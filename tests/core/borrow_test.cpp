@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 namespace facsrig {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "au_controller.hpp"
-#include "dynamics.hpp"
+#include "core/au_controller.hpp"
+#include "core/dynamics.hpp"
 
 using namespace facsrig;
 

@@ -1,10 +1,10 @@
-#include "envelope.hpp"
+#include "core/envelope.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 using namespace facsrig;
 

@@ -1,11 +1,11 @@
-#include "idle_motion.hpp"
+#include "core/idle_motion.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 
-#include "au_controller.hpp"
+#include "core/au_controller.hpp"
 
 using namespace facsrig;
 

@@ -1,4 +1,4 @@
-#include "rig_profile.hpp"
+#include "core/rig_profile.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "input_file.hpp"
-#include "strict_json.hpp"
-#include "timing_json.hpp"
+#include "core/input_file.hpp"
+#include "core/strict_json.hpp"
+#include "core/timing_json.hpp"
 
 using namespace facsrig;
 using nlohmann::json;

@@ -5,8 +5,8 @@
 
 #include <chrono>
 
-#include "devices/device_plugin.hpp"
-#include "rig_runtime.hpp"
+#include "plugins/devices/device_plugin.hpp"
+#include "runtime/rig_runtime.hpp"
 
 using namespace facsrig;
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "hid_learn.hpp"
-#include "mapping.hpp"
-#include "mock_hid_backend.hpp"
+#include "app/hid_learn.hpp"
+#include "input/mapping.hpp"
+#include "devices/testing/mock_hid_backend.hpp"
 
 using namespace facsrig;
 

@@ -2,9 +2,9 @@
 // map; unplug releases, a hot-plug notice reopens; bad reports are counted.
 #include <gtest/gtest.h>
 
-#include "device_hub.hpp"
-#include "hid_source.hpp"
-#include "mock_hid_backend.hpp"
+#include "input/device_hub.hpp"
+#include "devices/hid_source.hpp"
+#include "devices/testing/mock_hid_backend.hpp"
 #include "test_mappings.hpp"
 
 using namespace facsrig;

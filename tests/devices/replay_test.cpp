@@ -2,8 +2,8 @@
 // on simulation time through the same hub the devices use.
 #include <gtest/gtest.h>
 
-#include "device_hub.hpp"
-#include "replay_source.hpp"
+#include "input/device_hub.hpp"
+#include "devices/replay_source.hpp"
 #include "test_mappings.hpp"
 
 using namespace facsrig;

@@ -3,9 +3,9 @@
 #include <SDL.h>
 #include <gtest/gtest.h>
 
-#include "device_hub.hpp"
-#include "gamepad_controls.hpp"
-#include "sdl_gamepad_source.hpp"
+#include "input/device_hub.hpp"
+#include "input/gamepad_controls.hpp"
+#include "devices/sdl_gamepad_source.hpp"
 #include "test_mappings.hpp"
 
 using namespace facsrig;

@@ -1,11 +1,9 @@
 # Tests of the default head: generator pieces (synthetic inputs, no ICT data) and the committed asset.
 find_package(TinyGLTF REQUIRED)
-include(GoogleTest)
 
-add_executable(face_tests test_generator.cpp test_asset.cpp)
-target_link_libraries(face_tests PRIVATE facegen_lib facsrig_render facsrig_model facsrig_core TinyGLTF::TinyGLTF GTest::gtest_main)
+facsrig_test(face_tests SOURCES test_generator.cpp test_asset.cpp
+  LIBS facegen_lib facsrig_render facsrig_model facsrig_core TinyGLTF::TinyGLTF)
 target_compile_definitions(face_tests PRIVATE FACE_ASSET_DIR="${FACSRIG_SOURCE_ASSETS}/face")
-gtest_discover_tests(face_tests DISCOVERY_TIMEOUT 60)
 
 # The generator's command line: a missing input is reported with its file name.
 add_test(NAME face.generator_missing_input COMMAND facegen ${CMAKE_CURRENT_BINARY_DIR}/no-such-dir ${CMAKE_CURRENT_BINARY_DIR})

@@ -12,12 +12,12 @@
 #include <set>
 #include <tiny_gltf.h>
 
-#include "au_catalog.hpp"
-#include "gltf_loader.hpp"
-#include "identity.hpp"
-#include "morph_blender.hpp"
-#include "pose_binding.hpp"
-#include "rig_profile.hpp"
+#include "core/au_catalog.hpp"
+#include "model/gltf_loader.hpp"
+#include "model/identity.hpp"
+#include "render/morph_blender.hpp"
+#include "render/pose_binding.hpp"
+#include "core/rig_profile.hpp"
 
 using namespace facsrig;
 

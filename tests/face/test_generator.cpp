@@ -7,7 +7,7 @@
 #include "bake.hpp"
 #include "glb.hpp"
 #include "ict.hpp"
-#include "identity.hpp"
+#include "model/identity.hpp"
 #include "obj.hpp"
 #include "profile.hpp"
 #include "targets.hpp"

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "api.hpp"
-#include "intensity.hpp"
+#include "core/api.hpp"
+#include "core/intensity.hpp"
 
 using namespace facsrig;
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "log.hpp"
+#include "core/log.hpp"
 
 namespace facsrig::fuzz {
 

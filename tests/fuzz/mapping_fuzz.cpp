@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "mapping.hpp"
+#include "input/mapping.hpp"
 
 using namespace facsrig;
 

@@ -5,8 +5,8 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "limits.hpp"
-#include "openface.hpp"
+#include "core/limits.hpp"
+#include "session/openface.hpp"
 
 using namespace facsrig;
 

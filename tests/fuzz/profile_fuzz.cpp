@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "rig_profile.hpp"
+#include "core/rig_profile.hpp"
 
 using namespace facsrig;
 

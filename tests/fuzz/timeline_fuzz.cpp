@@ -6,8 +6,8 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "limits.hpp"
-#include "timeline.hpp"
+#include "core/limits.hpp"
+#include "session/timeline.hpp"
 
 using namespace facsrig;
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "bitmap_font.hpp"
-#include "image.hpp"
+#include "image/bitmap_font.hpp"
+#include "image/image.hpp"
 
 namespace facsrig {
 namespace {

@@ -2,8 +2,8 @@
 // the AU targets under the shipped maps and small maps written here.
 #include <gtest/gtest.h>
 
-#include "device_hub.hpp"
-#include "mapping_engine.hpp"
+#include "input/device_hub.hpp"
+#include "input/mapping_engine.hpp"
 #include "test_mappings.hpp"
 
 using namespace facsrig;

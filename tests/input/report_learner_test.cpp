@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "report_learner.hpp"
+#include "input/report_learner.hpp"
 #include "test_mappings.hpp"
 
 using namespace facsrig;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "shaping.hpp"
+#include "input/shaping.hpp"
 
 using namespace facsrig;
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "mapping.hpp"
+#include "input/mapping.hpp"
 
 namespace facsrig::test {
 

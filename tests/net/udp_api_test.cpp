@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "rig_runtime.hpp"
+#include "runtime/rig_runtime.hpp"
 #include "support/openfacs_messages.hpp"
 #include "udp_client.hpp"
 

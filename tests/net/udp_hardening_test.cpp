@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "rig_runtime.hpp"
+#include "runtime/rig_runtime.hpp"
 #include "udp_client.hpp"
-#include "udp_server.hpp"
+#include "net/udp_server.hpp"
 
 using namespace facsrig;
 using nlohmann::json;

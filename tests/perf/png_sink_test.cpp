@@ -7,9 +7,9 @@
 
 #include <filesystem>
 
-#include "frame_sink.hpp"
-#include "png_directory_sink.hpp"
-#include "png_encoder.hpp"
+#include "session/frame_sink.hpp"
+#include "session/png_directory_sink.hpp"
+#include "image/png_encoder.hpp"
 
 namespace facsrig::testing {
 namespace {
@@ -88,7 +88,9 @@ TEST(PngDirectorySink, StopsAtTheFirstFileItCannotWrite) {
   ASSERT_TRUE(sink) << error;
   bool refused = false;
   for (int f = 0; f < 10 && !refused; ++f) refused = !sink->write(pattern(16, 16, f), &error);
-  if (refused) EXPECT_NE(error.find("frame_000003.png"), std::string::npos) << error;
+  if (refused) {
+    EXPECT_NE(error.find("frame_000003.png"), std::string::npos) << error;
+  }
   std::string finishError;
   EXPECT_FALSE(sink->finish(&finishError));
   EXPECT_NE(finishError.find("frame_000003.png: cannot write"), std::string::npos) << finishError;

@@ -5,9 +5,9 @@
 
 #include <cstdlib>
 
-#include "gltf_loader.hpp"
-#include "offscreen_renderer.hpp"
-#include "stage_timer.hpp"
+#include "model/gltf_loader.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "render/stage_timer.hpp"
 
 namespace facsrig::testing {
 namespace {

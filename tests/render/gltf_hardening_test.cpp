@@ -7,7 +7,7 @@
 #include <fstream>
 #include <variant>
 
-#include "gltf_loader.hpp"
+#include "model/gltf_loader.hpp"
 #include "test_glb.hpp"
 
 using namespace facsrig;

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <random>
 
-#include "gltf_loader.hpp"
+#include "model/gltf_loader.hpp"
 #include "test_glb.hpp"
 
 namespace facsrig::testing {

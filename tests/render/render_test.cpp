@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "gltf_loader.hpp"
-#include "identity.hpp"
-#include "offscreen_renderer.hpp"
+#include "model/gltf_loader.hpp"
+#include "model/identity.hpp"
+#include "render/offscreen_renderer.hpp"
 #include "test_glb.hpp"
 
 namespace facsrig::testing {

@@ -1,13 +1,13 @@
 // Activation maps (heat maps) and their 2-D correlation.
-#include "activation_map.hpp"
+#include "session/activation_map.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "activation_map_image.hpp"
-#include "openface.hpp"
+#include "session/activation_map_image.hpp"
+#include "session/openface.hpp"
 
 using namespace facsrig;
 

@@ -17,11 +17,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "frame_sink.hpp"
-#include "image.hpp"
+#include "session/frame_sink.hpp"
+#include "image/image.hpp"
 #include "net/udp_client.hpp"
-#include "text_table.hpp"
-#include "timeline.hpp"
+#include "session/text_table.hpp"
+#include "session/timeline.hpp"
 
 namespace fs = std::filesystem;
 

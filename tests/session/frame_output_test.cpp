@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "frame_sink.hpp"
-#include "progress_bar.hpp"
-#include "timeline_render.hpp"
+#include "session/frame_sink.hpp"
+#include "session/progress_bar.hpp"
+#include "session/timeline_render.hpp"
 
 using namespace facsrig;
 namespace fs = std::filesystem;

@@ -18,7 +18,7 @@
 
 #include "net/udp_client.hpp"
 #include "support/run_command.hpp"
-#include "timeline.hpp"
+#include "session/timeline.hpp"
 
 namespace fs = std::filesystem;
 using facsrig::test::Result;

@@ -1,9 +1,9 @@
 // OpenFace 2.x CSV replay: messy headers, failed and low-confidence frames.
-#include "openface.hpp"
+#include "session/openface.hpp"
 
 #include <gtest/gtest.h>
 
-#include "timeline_player.hpp"
+#include "session/timeline_player.hpp"
 
 using namespace facsrig;
 

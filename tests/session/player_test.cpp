@@ -1,11 +1,11 @@
 // The timeline player on the fixed tick, and offline frame stepping.
-#include "timeline_player.hpp"
+#include "session/timeline_player.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "frame_stepper.hpp"
+#include "session/frame_stepper.hpp"
 
 using namespace facsrig;
 

@@ -1,6 +1,6 @@
 // Recording: a live session (real UDP API plus a device-like source) replays
 // to the same targets at the same ticks; a killed recording reads back.
-#include "recorder.hpp"
+#include "session/recorder.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,9 +11,9 @@
 #include <mutex>
 
 #include "net/udp_client.hpp"
-#include "rig_runtime.hpp"
-#include "text_table.hpp"
-#include "timeline_player.hpp"
+#include "runtime/rig_runtime.hpp"
+#include "session/text_table.hpp"
+#include "session/timeline_player.hpp"
 
 using namespace facsrig;
 

@@ -1,5 +1,5 @@
 // The timeline format: what parses, and precise errors for what does not.
-#include "timeline.hpp"
+#include "session/timeline.hpp"
 
 #include <gtest/gtest.h>
 

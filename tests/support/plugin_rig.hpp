@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "plugin.hpp"
-#include "rig_runtime.hpp"
+#include "runtime/plugin.hpp"
+#include "runtime/rig_runtime.hpp"
 
 namespace facsrig::test {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "au_catalog.hpp"
-#include "image.hpp"
+#include "core/au_catalog.hpp"
+#include "image/image.hpp"
 
 namespace {
 
