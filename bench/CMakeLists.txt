@@ -13,6 +13,10 @@ target_link_libraries(session_bench PRIVATE facsrig_session benchmark::benchmark
 add_executable(timeline_render_bench timeline_render_bench.cpp)
 target_link_libraries(timeline_render_bench PRIVATE facsrig_app benchmark::benchmark)
 
+# The default head: load, identity modes, identity switch (bake; bake + upload + frame).
+add_executable(face_bench face_bench.cpp)
+target_link_libraries(face_bench PRIVATE facsrig_app benchmark::benchmark)
+
 # Speech: text-to-first-viseme latency, synthesis cost per second of speech.
 add_executable(speech_bench speech_bench.cpp)
 target_link_libraries(speech_bench PRIVATE facsrig_speech facsrig_runtime benchmark::benchmark)

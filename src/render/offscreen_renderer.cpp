@@ -74,6 +74,10 @@ bool OffscreenRenderer::resize(int width, int height, std::string* error) {
   return makeOutput(error);
 }
 
+void OffscreenRenderer::changeAppearance(const AppearanceRuntime& appearance, const AppearanceChange& change) {
+  if (appearance.apply(*model_, change)) renderer_->restChanged();
+}
+
 void OffscreenRenderer::setCamera(CameraView view) {
   options_.camera = view;
   camera_ = frameBounds(model_->framingBounds(), view, float(options_.width) / float(options_.height));

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/au_controller.hpp"
+#include "render/appearance.hpp"
 #include "render/camera.hpp"
 #include "image/image.hpp"
 #include "model/model.hpp"
@@ -41,6 +42,9 @@ class OffscreenRenderer {
 
   void setCamera(CameraView view);
   void setAntialiasing(Antialiasing aa) { options_.antialiasing = aa; }
+  // Applies an identity, skin or iris change to the model it owns, and
+  // re-uploads the rest geometry when that changed (between frames).
+  void changeAppearance(const AppearanceRuntime& appearance, const AppearanceChange& change);
   // A different output size (framebuffers are remade on the next frame).
   bool resize(int width, int height, std::string* error);
 

@@ -1,0 +1,92 @@
+// The default head's costs outside the frame loop: loading it, loading its
+// identity modes, switching identity (the bake alone, and bake + re-upload +
+// the next 1280x720 frame against a plain frame). The blend's share of a
+// frame with every target active is in `facsrig bench` (blend ms per frame).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "app/render_setup.hpp"
+#include "model/identity.hpp"
+#include "render/appearance.hpp"
+#include "render/offscreen_renderer.hpp"
+
+using namespace facsrig;
+
+namespace {
+
+std::string identityPath() {
+  return (std::filesystem::path(defaultModelPath()).parent_path() / "identity.bin").string();
+}
+
+LoadedCharacter head() {
+  auto c = loadCharacter("", "");
+  if (auto* e = std::get_if<std::string>(&c)) {
+    std::fprintf(stderr, "face_bench: %s\n", e->c_str());
+    std::abort();
+  }
+  return std::move(std::get<LoadedCharacter>(c));
+}
+
+void BM_LoadHead(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(head());
+}
+BENCHMARK(BM_LoadHead)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_LoadIdentityModes(benchmark::State& state) {
+  const LoadedCharacter c = head();
+  for (auto _ : state) {
+    render::AppearanceRuntime rt;
+    if (auto e = rt.loadIdentities(c.model, identityPath())) state.SkipWithError(e->c_str());
+    benchmark::DoNotOptimize(rt.modes());
+  }
+}
+BENCHMARK(BM_LoadIdentityModes)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+void BM_IdentityBake(benchmark::State& state) {
+  LoadedCharacter c = head();
+  render::AppearanceRuntime rt;
+  if (auto e = rt.loadIdentities(c.model, identityPath())) state.SkipWithError(e->c_str());
+  std::uint64_t k = 1;
+  for (auto _ : state) {
+    render::AppearanceChange change;
+    change.identity = model::drawIdentity(k++, rt.modes());
+    rt.apply(c.model, change);
+  }
+}
+BENCHMARK(BM_IdentityBake)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+// arg 0: a plain frame; arg 1: an identity switch, then the frame.
+void BM_FrameAfterSwitch(benchmark::State& state) {
+  LoadedCharacter c = head();
+  render::AppearanceRuntime rt;
+  if (auto e = rt.loadIdentities(c.model, identityPath())) state.SkipWithError(e->c_str());
+  render::OffscreenOptions o;
+  o.width = 1280;
+  o.height = 720;
+  auto created = render::OffscreenRenderer::create(std::move(c.model), std::move(c.profile), o);
+  if (auto* e = std::get_if<std::string>(&created)) {
+    state.SkipWithError(e->c_str());
+    return;
+  }
+  auto& r = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
+  const render::ModelPose pose = render::restPose(r.model());
+  Image image;
+  for (int f = 0; f < 3; ++f) r.renderPose(pose, image);  // warm-up
+  std::uint64_t k = 1;
+  for (auto _ : state) {
+    if (state.range(0)) {
+      render::AppearanceChange change;
+      change.identity = model::drawIdentity(k++, rt.modes());
+      r.changeAppearance(rt, change);
+    }
+    r.renderPose(pose, image);
+  }
+}
+BENCHMARK(BM_FrameAfterSwitch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+}  // namespace
+
+BENCHMARK_MAIN();
