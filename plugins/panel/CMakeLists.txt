@@ -8,7 +8,7 @@ facsrig_plugin(panel
   LIBS facsrig_session PkgConfig::IMGUI SDL2::SDL2 ${CMAKE_DL_LIBS})
 if(FACSRIG_TESTS)
   facsrig_test(panel_tests panel_test.cpp
-    LIBS facsrig_plugin_panel facsrig_render
+    LIBS facsrig_plugin_panel facsrig_render_window
     ENV SDL_VIDEODRIVER=offscreen ASAN_OPTIONS=detect_leaks=0)
 endif()
 if(FACSRIG_TESTS)

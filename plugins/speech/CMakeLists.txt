@@ -13,7 +13,7 @@ facsrig_plugin(speech SOURCES speech_plugin.cpp audio_out.cpp LIBS facsrig_speec
 
 # `facsrig render --say`: offline frames, WAV and video (linked by the app).
 add_library(facsrig_speech_render STATIC speech_render.cpp)
-target_link_libraries(facsrig_speech_render PUBLIC facsrig_speech facsrig_runtime facsrig_render facsrig_session)
+target_link_libraries(facsrig_speech_render PUBLIC facsrig_speech facsrig_runtime facsrig_render_offscreen facsrig_session)
 
 if(FACSRIG_TESTS)
   facsrig_test(speech_tests SOURCES viseme_table_test.cpp coarticulation_test.cpp espeak_synth_test.cpp

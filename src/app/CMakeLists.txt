@@ -20,7 +20,7 @@ add_library(facsrig_app STATIC
   profile_coverage.cpp
 )
 target_include_directories(facsrig_app PUBLIC ${FACSRIG_INCLUDE_ROOTS})
-target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render facsrig_image facsrig_session facsrig_devices
+target_link_libraries(facsrig_app PUBLIC facsrig_core facsrig_net facsrig_model facsrig_render_offscreen facsrig_render_window facsrig_image facsrig_session facsrig_devices
                       facsrig_runtime facsrig_plugins facsrig_speech_render
                       CLI11::CLI11 Threads::Threads)
 

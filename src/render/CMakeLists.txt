@@ -1,12 +1,9 @@
-# The OpenGL 3.3 core renderer and its two context providers (OSMesa
-# offscreen, SDL2 window). GL entry points are loaded through the provider.
-# OSMesa: headers from pkg-config; the library is dlopen()ed when first needed.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(SDL2 REQUIRED)
+# The OpenGL 3.3 core renderer (facsrig_render) and, apart from it, its two
+# context providers: OSMesa offscreen (facsrig_render_offscreen, with the
+# headless OffscreenRenderer) and the SDL2 window (facsrig_render_window).
+# GL entry points are loaded through whichever provider is live.
 add_library(facsrig_render STATIC
   gl_api.cpp
-  osmesa_context.cpp
-  sdl_window.cpp
   shaders.cpp
   camera.cpp
   camera_orbit.cpp
@@ -14,10 +11,17 @@ add_library(facsrig_render STATIC
   morph_blender.cpp
   stage_timer.cpp
   renderer.cpp
-  offscreen_renderer.cpp
   appearance.cpp
 )
 target_include_directories(facsrig_render PUBLIC ${FACSRIG_INCLUDE_ROOTS})
-target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_image glm::glm
-                      PRIVATE SDL2::SDL2 ${CMAKE_DL_LIBS})
-target_include_directories(facsrig_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_image glm::glm)
+
+# OSMesa: headers from pkg-config; the library is dlopen()ed when first needed.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(facsrig_render_offscreen STATIC osmesa_context.cpp offscreen_renderer.cpp)
+target_link_libraries(facsrig_render_offscreen PUBLIC facsrig_render PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(facsrig_render_offscreen PRIVATE ${OSMESA_INCLUDE_DIRS})
+
+find_package(SDL2 REQUIRED)
+add_library(facsrig_render_window STATIC sdl_window.cpp)
+target_link_libraries(facsrig_render_window PUBLIC facsrig_render PRIVATE SDL2::SDL2)
