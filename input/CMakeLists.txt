@@ -8,6 +8,7 @@ add_library(facsrig_input STATIC
   device_match.cpp
   mapping_parser.cpp
   mapping_engine.cpp
+  mapping_readout.cpp
   device_hub.cpp
   report_learner.cpp
 )

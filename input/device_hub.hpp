@@ -39,6 +39,11 @@ class DeviceHub {
   const std::vector<Mapping>& mappings() const { return mappings_; }
   const MappingEngine* engine(const std::string& deviceKey) const;
   std::size_t attachedCount() const { return attached_.size(); }
+  // Every attached device with its engine, in key order (displays).
+  template <class F>
+  void forEachAttached(F&& f) const {
+    for (const auto& [_, a] : attached_) f(a.info, *a.engine);
+  }
   const HubStats& stats() const { return stats_; }
 
   // Called when the active bank or mode shown to the user changes ("bank", "mode").

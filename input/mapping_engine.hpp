@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -56,6 +57,12 @@ class MappingEngine {
   const Bank& bank() const { return mapping_.banks[bank_]; }
   const std::string& emotion() const { return emotion_; }
   const EngineStats& stats() const { return stats_; }
+
+  // For displays (mapping_readout.cpp): a control's last value as the device
+  // sent it, or nothing when the name is unknown or not reported yet, and a
+  // binding's drive after its shaping (0..1).
+  std::optional<double> controlInput(std::string_view control) const;
+  double bindingDrive(const Binding& b) const;
 
  private:
   struct Pending {

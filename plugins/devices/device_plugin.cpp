@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "device_hub.hpp"
+#include "device_readout.hpp"
 #include "device_recorder.hpp"
 #include "hid_source.hpp"
 #include "hidapi_backend.hpp"
@@ -71,6 +72,12 @@ class DevicePlugin : public Plugin {
     hub_->setStatusSink([&rig](const std::string& k, const std::string& v) { rig.setStatus(k, v); });
     DeviceHub* hub = hub_.get();
     rig.addTickHook([hub](AuController& c) { hub->tick(c); });
+    // A display (the panel) sees each control's live value: a snapshot every
+    // 4th tick (15 per second at 60 Hz), only while one watches.
+    DeviceReadingsBoard* board = &rig.deviceReadings();
+    rig.addFrameObserver([hub, board](const FaceState& f) {
+      if (board->watched() && f.tick % 4 == 0) board->publish(readDevices(*hub, f.tick));
+    });
     logInfo("devices: " + std::to_string(hub_->mappings().size()) + " mapping(s) loaded" +
             (noDevices_ ? "; device hardware off (--no-devices)" : "") + (replay_.empty() ? "" : "; replaying " + replay_));
     return true;

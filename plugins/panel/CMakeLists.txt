@@ -5,6 +5,7 @@ find_package(SDL2 REQUIRED)
 facsrig_plugin(panel
   SOURCES panel_plugin.cpp panel_link.cpp panel_front_end.cpp panel_view.cpp au_sliders.cpp
           expression_controls.cpp session_controls.cpp
+          file_listing.cpp file_browser.cpp
   LIBS facsrig_session PkgConfig::IMGUI SDL2::SDL2 ${CMAKE_DL_LIBS})
 if(FACSRIG_TESTS)
   facsrig_test(panel_tests panel_test.cpp

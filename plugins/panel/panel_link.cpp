@@ -20,6 +20,7 @@ PanelLink::PanelLink(RigRuntime& rig) : rig_(rig), source_(rig.registerSource("p
     status_.recordRows = recorder_->rowsWritten();
   });
   rig.addTickHook([this](AuController& c) { stepPlayback(c); });
+  rig.deviceReadings().watch();  // the devices plug-in publishes its controls for the panel
 }
 
 PanelLink::~PanelLink() {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
 #include <future>
 #include <filesystem>
 #include <functional>
@@ -13,6 +14,7 @@
 
 #include "au_catalog.hpp"
 #include "camera_orbit.hpp"
+#include "file_listing.hpp"
 #include "panel_front_end.hpp"
 #include "panel_plugin.hpp"
 #include "performance.hpp"
@@ -144,6 +146,11 @@ class PanelTest : public ::testing::Test {
     }
     button(false, r.x(to), y);
     frames(2);
+  }
+  // Folds the expression and camera sections: the session and device rows move up.
+  void foldUpperSections() {
+    click("section:Expression");
+    click("section:Camera and capture");
   }
   void search(const char* text) {
     click("search");
@@ -277,6 +284,120 @@ TEST_F(PanelTest, F1HidesThePanelAndGivesTheFaceTheWindow) {
   g.faceLeft = 0;
   panel_->layout(g);
   EXPECT_EQ(g.faceLeft, 0);
+}
+
+
+void writeFile(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+const char* kTimeline = "time,AU12L,AU12R\n0,0,0\n0.2,4,4\n";
+
+// The browser lists sub-directories first, then timelines; clicking a
+// directory enters it, "up" leaves it, clicking a CSV opens and plays it.
+TEST_F(PanelTest, TheFileBrowserOpensATimelineByClicking) {
+  fs::create_directories(dir_ / "takes");
+  writeFile(dir_ / "takes" / "smile.csv", kTimeline);
+  writeFile(dir_ / "notes.txt", "not a timeline");
+  search("zz");
+  foldUpperSections();
+  click("browse:open");
+  ASSERT_TRUE(panel_->view().browser().active());
+  const FileListing& l = panel_->view().browser().listing();
+  EXPECT_EQ(fs::path(l.directory), fs::absolute(dir_).lexically_normal());
+  ASSERT_EQ(l.entries.size(), 1u);  // takes/ (notes.txt is filtered out)
+  EXPECT_TRUE(l.entries[0].directory);
+  click("browser:entry:takes");
+  EXPECT_EQ(fs::path(panel_->view().browser().listing().directory).filename(), "takes");
+  click("browser:up");
+  EXPECT_EQ(fs::path(panel_->view().browser().listing().directory), fs::absolute(dir_).lexically_normal());
+  click("browser:entry:takes");
+  click("browser:entry:smile.csv");
+  EXPECT_FALSE(panel_->view().browser().active());
+  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] == 4.0; }));
+  EXPECT_EQ(panel_->view().browser().listing().entries.size(), 1u);  // smile.csv
+}
+
+// A directory that vanished between listing and click is a message in the
+// panel; the last listing stays and nothing crashes.
+TEST_F(PanelTest, TheFileBrowserShowsAnUnreadableDirectoryAsAMessage) {
+  fs::create_directories(dir_ / "gone");
+  search("zz");
+  foldUpperSections();
+  click("browse:open");
+  ASSERT_EQ(panel_->view().browser().listing().entries.size(), 1u);
+  fs::remove_all(dir_ / "gone");
+  click("browser:entry:gone");
+  const FileListing& l = panel_->view().browser().listing();
+  EXPECT_NE(l.error.find("gone"), std::string::npos) << l.error;
+  EXPECT_EQ(fs::path(l.directory), fs::absolute(dir_).lexically_normal());
+  EXPECT_TRUE(panel_->view().browser().active());
+  click("browser:cancel");
+  EXPECT_FALSE(panel_->view().browser().active());
+}
+
+// "record here" picks the directory a new recording goes to.
+TEST_F(PanelTest, TheFileBrowserChoosesWhereARecordingGoes) {
+  fs::create_directories(dir_ / "session1");
+  search("zz");
+  foldUpperSections();
+  click("browse:record");
+  click("browser:entry:session1");
+  click("browser:here");
+  EXPECT_FALSE(panel_->view().browser().active());
+  click("record");
+  ASSERT_TRUE(waitFor([&](const FaceState&) { return !csvIn(dir_ / "session1").empty(); }));
+  click("record");  // stop
+  EXPECT_TRUE(csvIn(dir_).empty());
+}
+
+// The Devices section lists what the devices plug-in publishes: each bound
+// control with its live input (the devices side is tested in tests/app).
+TEST_F(PanelTest, TheDevicesSectionListsEachBoundControl) {
+  search("zz");
+  DeviceReadings r;
+  DeviceReading& d = r.devices.emplace_back();
+  d.key = "gamepad:test";
+  d.name = "Test pad";
+  d.mapping = "alfred";
+  d.bank = "brows";
+  d.mode = "direct";
+  d.controls.push_back({"lefty", "binding", -0.8, 0.7, true, "AU1L AU1R"});
+  d.controls.push_back({"a", "action", 0.0, 0.0, false, "preset happiness"});
+  rig_.deviceReadings().publish(r);
+  EXPECT_TRUE(rig_.deviceReadings().watched());  // the panel asked for readings
+  foldUpperSections();  // and the session: Devices comes into view
+  click("section:Record and play");
+  frames(2);
+  widget("device:0");
+  widget("device:0:lefty");
+  widget("device:0:a");
+}
+
+TEST(FileListing, ListsDirectoriesThenTimelinesBoundedAndNamesErrors) {
+  const fs::path dir = fs::temp_directory_path() / ("facsrig-listing-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "b-dir");
+  writeFile(dir / "z.csv", "time\n");
+  writeFile(dir / "a.JSON", "{}");
+  writeFile(dir / "c.txt", "");
+  fs::create_symlink(dir / "nowhere", dir / "broken.csv");
+  FileListing l = listDirectory(dir.string(), {".csv", ".json"});
+  EXPECT_TRUE(l.error.empty()) << l.error;
+  std::vector<std::string> names;
+  for (const auto& e : l.entries) names.push_back(e.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"b-dir", "a.JSON", "broken.csv", "z.csv"}));
+  EXPECT_FALSE(l.truncated);
+  EXPECT_EQ(listDirectory(dir.string(), {}).entries.size(), 5u);
+  const FileListing cut = listDirectory(dir.string(), {}, 2);
+  EXPECT_TRUE(cut.truncated);
+  EXPECT_LE(cut.entries.size(), 2u);
+  const FileListing missing = listDirectory((dir / "missing").string(), {});
+  EXPECT_NE(missing.error.find("missing"), std::string::npos) << missing.error;
+  EXPECT_TRUE(missing.entries.empty());
+  const FileListing notDir = listDirectory((dir / "z.csv").string(), {});
+  EXPECT_FALSE(notDir.error.empty());
+  fs::remove_all(dir);
 }
 
 // The face beside the panel: the framed centre lands in the middle of the

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "au_controller.hpp"
+#include "device_readings.hpp"
+#include "file_browser.hpp"
 #include "panel_link.hpp"
 #include "performance.hpp"
 
@@ -59,6 +61,7 @@ class PanelView {
   float draw(const WindowFrame& frame, float width);
   PanelCamera& camera() { return camera_; }
   const WidgetMap& widgets() const { return widgets_; }
+  const FileBrowser& browser() const { return browser_; }
   // A screenshot asked for this frame (empty: none); taken once.
   std::string takeScreenshot();
 
@@ -72,16 +75,21 @@ class PanelView {
   void drawSession(const FaceState& face);
   void drawPlayback();
   void drawDevices();
+  void drawDevice(std::size_t index, const DeviceReading& d);
   void drawHead();
   void sendTargets(const std::vector<ChannelId>& channels, double value);
   void saveFace(const FaceState& face, bool asRow);
-  std::string newPath(const std::string& stem, const std::string& ext) const;
+  std::string newPath(const std::string& stem, const std::string& ext) const { return newPathIn(settings_.directory, stem, ext); }
+  static std::string newPathIn(const std::string& dir, const std::string& stem, const std::string& ext);
+  void openPerformance();
+  std::string browseStart(const std::string& field) const;
 
   PanelLink& link_;
   PanelSettings settings_;
   PanelCamera camera_;
   ChangeStyle style_;
   WidgetMap widgets_;
+  FileBrowser browser_;
   std::string search_;
   std::map<int, bool> split_;  // lateral AUs shown as L and R
   std::string screenshot_;

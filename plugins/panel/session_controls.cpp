@@ -18,7 +18,7 @@ namespace {
 bool pathField(const char* label, const char* hint, std::string& value) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer, "%s", value.c_str());
-  ImGui::SetNextItemWidth(-70.0f);
+  ImGui::SetNextItemWidth(-130.0f);
   const bool changed = ImGui::InputTextWithHint(label, hint, buffer, sizeof buffer);
   if (changed) value = buffer;
   return changed;
@@ -58,6 +58,9 @@ void PanelView::drawSession(const FaceState& face) {
     recordPath_.clear();
   }
   widgets_.noteLastItem("record");
+  ImGui::SameLine();
+  if (ImGui::Button("browse##record")) browser_.start(FileBrowser::Purpose::RecordInto, browseStart(recordPath_));
+  widgets_.noteLastItem("browse:record");
   if (st.recording) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording %s: %llu rows", st.recordPath.c_str(),
                                        static_cast<unsigned long long>(st.recordRows));
   else if (!st.recordResult.empty()) ImGui::TextWrapped("%s", st.recordResult.c_str());
@@ -65,19 +68,19 @@ void PanelView::drawSession(const FaceState& face) {
   ImGui::Separator();
   pathField("##open", "timeline or OpenFace CSV", openPath_);
   ImGui::SameLine();
-  if (ImGui::Button("open")) {
-    auto loaded = loadPerformance(openPath_, PerformanceKind::Detect);
-    if (auto* e = std::get_if<std::string>(&loaded)) {
-      message_ = *e;
+  if (ImGui::Button("open")) openPerformance();
+  widgets_.noteLastItem("open");
+  ImGui::SameLine();
+  if (ImGui::Button("browse##open")) browser_.start(FileBrowser::Purpose::Open, browseStart(openPath_));
+  widgets_.noteLastItem("browse:open");
+  if (auto chosen = browser_.draw(widgets_)) {
+    if (browser_.purpose() == FileBrowser::Purpose::Open) {
+      openPath_ = *chosen;
+      openPerformance();
     } else {
-      performance_ = std::move(std::get<Performance>(loaded));
-      const auto dropped = dropUnsupported(performance_->timeline, link_.rig().controllerForSetup());
-      message_ = "opened " + openPath_ + ": " + std::to_string(performance_->timeline.rows.size()) + " rows" +
-                 (dropped.empty() ? "" : ", " + std::to_string(dropped.size()) + " AUs this face lacks dropped");
-      link_.play(performance_->timeline);
+      recordPath_ = newPathIn(*chosen, "panel-recording", "csv");
     }
   }
-  widgets_.noteLastItem("open");
   drawPlayback();
 
   ImGui::Separator();
@@ -90,6 +93,30 @@ void PanelView::drawSession(const FaceState& face) {
   ImGui::SetNextItemWidth(70.0f);
   float t = float(rowTime_);
   if (ImGui::DragFloat("row time", &t, 0.05f, 0.0f, 3600.0f, "%.2f s")) rowTime_ = t;
+}
+
+// Loads on the main thread (the window's; the simulation keeps ticking) and
+// hands the timeline to the simulation thread to play.
+void PanelView::openPerformance() {
+  auto loaded = loadPerformance(openPath_, PerformanceKind::Detect);
+  if (auto* e = std::get_if<std::string>(&loaded)) {
+    message_ = *e;
+    return;
+  }
+  performance_ = std::move(std::get<Performance>(loaded));
+  const auto dropped = dropUnsupported(performance_->timeline, link_.rig().controllerForSetup());
+  message_ = "opened " + openPath_ + ": " + std::to_string(performance_->timeline.rows.size()) + " rows" +
+             (dropped.empty() ? "" : ", " + std::to_string(dropped.size()) + " AUs this face lacks dropped");
+  link_.play(performance_->timeline);
+}
+
+// Where browsing starts: the field's directory when it names one, else --panel-dir.
+std::string PanelView::browseStart(const std::string& field) const {
+  std::error_code ec;
+  const std::filesystem::path p(field);
+  if (!field.empty() && std::filesystem::is_directory(p, ec)) return field;
+  if (p.has_parent_path() && std::filesystem::is_directory(p.parent_path(), ec)) return p.parent_path().string();
+  return settings_.directory;
 }
 
 void PanelView::drawPlayback() {

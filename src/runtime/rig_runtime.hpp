@@ -21,6 +21,7 @@
 
 #include "api.hpp"
 #include "au_controller.hpp"
+#include "device_readings.hpp"
 #include "rig_profile.hpp"
 #include "source_registry.hpp"
 #include "udp_server.hpp"
@@ -74,6 +75,8 @@ class RigRuntime {
   // Short named status lines for displays (the window overlay): "bank", "mode", ...
   void setStatus(const std::string& key, const std::string& value);
   std::vector<std::pair<std::string, std::string>> status() const;
+  // Live device controls for displays (published by the devices plug-in).
+  DeviceReadingsBoard& deviceReadings() { return deviceReadings_; }
 
   const RigProfile& profile() const { return profile_; }
   std::uint16_t port() const { return server_.port(); }
@@ -102,6 +105,7 @@ class RigRuntime {
   std::vector<std::shared_ptr<WindowFrontEnd>> windowFrontEnds_;
   FaceState frame_;  // the simulation thread's copy of what it published
   SourceRegistry sources_;
+  DeviceReadingsBoard deviceReadings_;
 
   mutable std::mutex stateMutex_;
   mutable std::condition_variable stateCv_;

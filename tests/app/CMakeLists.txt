@@ -28,3 +28,9 @@ add_test(NAME deb_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_relocated deb_package PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 add_test(NAME shell_client_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shell_client_test.sh ${PROJECT_SOURCE_DIR}/clients/facsrig.sh)
+
+# The control panel in the whole rig: the bundled head rendered beside it, the
+# appearance commands, the devices plug-in's live readings (SDL offscreen, llvmpipe).
+facsrig_test(panel_live_tests panel_live_test.cpp
+  LIBS facsrig_app facsrig_plugins
+  ENV FACSRIG_MAPPINGS=${PROJECT_SOURCE_DIR}/mappings SDL_VIDEODRIVER=offscreen ASAN_OPTIONS=detect_leaks=0)

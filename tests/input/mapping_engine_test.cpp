@@ -387,3 +387,22 @@ TEST(MappingEngine, ChannelsTheFaceLacksAreSkippedNotFatal) {
   EXPECT_DOUBLE_EQ(r.t("AU43L"), 0.0);
   EXPECT_DOUBLE_EQ(r.t("AU6L"), 5.0);  // the rest of the request still applies
 }
+
+// What a display (the control panel) reads: a control's last input, unknown
+// until reported, and each split half's drive after its dead zone.
+TEST(MappingEngine, DisplaysReadEachControlsInputAndDrive) {
+  Rig r(shippedMapping("alfred-gamepad.json"));
+  EXPECT_FALSE(r.e.controlInput("nosuchcontrol"));
+  r.e.setControl("lefty", -0.55);  // up, half way past the dead zone
+  r.tick();
+  ASSERT_TRUE(r.e.controlInput("lefty"));
+  EXPECT_DOUBLE_EQ(*r.e.controlInput("lefty"), -0.55);
+  double up = -1, down = -1;
+  for (const Binding& b : r.e.bank().bindings) {
+    if (b.control != "lefty") continue;
+    const bool toAu1 = !b.drives.empty() && channel(b.drives[0].channel).name == "AU1L";
+    (toAu1 ? up : down) = r.e.bindingDrive(b);
+  }
+  EXPECT_NEAR(up, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(down, 0.0);
+}

@@ -1,0 +1,17 @@
+// The devices' live state as the runtime's plain DeviceReadings (for the
+// control panel): each attached device, its mapping, bank and mode, and per
+// control of the active bank its input, its shaped drive and what it moves.
+#pragma once
+
+#include <cstdint>
+
+#include "device_hub.hpp"
+#include "device_readings.hpp"
+
+namespace facsrig {
+
+// On the simulation thread (the hub's). Bounded by kMaxDeviceReadings and
+// kMaxControlReadings.
+DeviceReadings readDevices(const DeviceHub& hub, std::uint64_t tick);
+
+}  // namespace facsrig

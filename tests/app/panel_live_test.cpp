@@ -1,0 +1,330 @@
+// The control panel in the whole rig, as `facsrig --panel` runs it: every
+// plug-in from the table, the bundled ICT head rendered in a real window
+// (SDL's offscreen driver, llvmpipe) with the app's appearance commands, and
+// synthetic SDL mouse events on the panel. Checks what the clicks do to the
+// engine, to the model the window holds and to the rendered pixels; and that
+// a device's live control values reach the panel.
+#include <SDL.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <thread>
+
+#include "appearance_options.hpp"
+#include "au_catalog.hpp"
+#include "camera_orbit.hpp"
+#include "panel_front_end.hpp"
+#include "plugin.hpp"
+#include "pose_binding.hpp"
+#include "render_setup.hpp"
+#include "renderer.hpp"
+#include "rig_runtime.hpp"
+#include "sdl_window.hpp"
+
+namespace facsrig {
+namespace {
+
+namespace fs = std::filesystem;
+
+RuntimeOptions quiet() {
+  RuntimeOptions o;
+  o.udp = false;
+  o.idle = false;
+  o.controller.seed = 1;
+  return o;
+}
+
+// The mean of R+G+B over a box in the middle of the face's part of the window
+// (cheeks, nose, mouth: skin), and the pixels of that part.
+struct FacePixels {
+  std::vector<std::uint8_t> rgba;
+  int width = 0, height = 0, faceLeft = 0;
+  double meanSkin() const {
+    const int fw = width - faceLeft;
+    double sum = 0;
+    int n = 0;
+    for (int y = height * 2 / 5; y < height * 3 / 5; ++y)
+      for (int x = faceLeft + fw * 2 / 5; x < faceLeft + fw * 3 / 5; ++x, ++n) {
+        const std::uint8_t* p = &rgba[(std::size_t(y) * width + x) * 4];
+        sum += p[0] + p[1] + p[2];
+      }
+    return n ? sum / n : 0.0;
+  }
+  // Pixels of the face's part that differ by more than `tolerance` in any channel.
+  int differing(const FacePixels& o, int tolerance = 8) const {
+    int n = 0;
+    for (int y = 0; y < height; ++y)
+      for (int x = faceLeft; x < width; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t i = (std::size_t(y) * width + x) * 4 + c;
+          if (std::abs(int(rgba[i]) - int(o.rgba[i])) > tolerance) {
+            ++n;
+            break;
+          }
+        }
+    return n;
+  }
+};
+
+class PanelLiveTest : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    if (rig_) rig_->stop();
+    if (panel_) panel_->close();
+    renderer_.reset();
+    window_.reset();
+    for (auto& p : plugins_) p->detach();
+    fs::remove_all(dir_);
+  }
+
+  // Starts the rig with these extra options (after `facsrig --panel --panel-dir DIR`).
+  void start(std::vector<std::string> extra, bool withFace) {
+    dir_ = fs::temp_directory_path() / ("facsrig-panel-live-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    auto loaded = loadCharacter(defaultModelPath(), "");
+    ASSERT_TRUE(std::holds_alternative<LoadedCharacter>(loaded)) << std::get<std::string>(loaded);
+    character_ = std::move(std::get<LoadedCharacter>(loaded));
+    rig_ = std::make_unique<RigRuntime>(quiet(), character_->profile);
+    plugins_ = makePlugins();
+    for (auto& p : plugins_) p->addOptions(app_);
+    std::vector<std::string> args = {"facsrig", "--panel", "--panel-dir", dir_.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    app_.parse(int(argv.size()), argv.data());
+    if (withFace) {
+      AppearanceOptions none;  // loads identity.bin, changes nothing
+      ASSERT_FALSE(none.apply(character_->model, "", appearance_));
+      addAppearanceCommands(rig_->api(), appearance_);
+    }
+    std::string error;
+    for (auto& p : plugins_) ASSERT_TRUE(p->attach(*rig_, &error)) << error;
+    for (const auto& f : rig_->windowFrontEnds())
+      if (auto* p = dynamic_cast<PanelFrontEnd*>(f.get())) panel_ = p;
+    ASSERT_NE(panel_, nullptr);
+    render::SdlWindow::Options wo;
+    wo.width = 1280;
+    wo.height = 720;
+    wo.hidden = true;
+    window_ = render::SdlWindow::create(wo, &error);
+    ASSERT_TRUE(window_) << error;
+    if (withFace) {
+      auto r = render::Renderer::create(window_->gl(), character_->model);
+      ASSERT_TRUE(std::holds_alternative<std::unique_ptr<render::Renderer>>(r)) << std::get<std::string>(r);
+      renderer_ = std::move(std::get<std::unique_ptr<render::Renderer>>(r));
+      binding_.emplace(character_->model, rig_->profile());
+      pose_ = render::restPose(character_->model);
+    }
+    ASSERT_TRUE(panel_->open(window_->sdlWindow(), window_->glContext(), &error)) << error;
+    rig_->start();
+    frames(2);
+  }
+
+  // One frame as the live window draws it: the face (when there is one) in
+  // the part the panel leaves free, then the panel.
+  void frame(FacePixels* capture = nullptr) {
+    window_->pollEvents([&](const SDL_Event& e) { return panel_->event(e); });
+    WindowFrame f;
+    window_->drawableSize(f.width, f.height);
+    window_->windowSize(f.windowWidth, f.windowHeight);
+    panel_->layout(f);
+    if (renderer_) {
+      rig_->profile().evaluate(rig_->latest(), rigPose_);
+      binding_->apply(rigPose_, pose_);
+      if (appearance_.update(character_->model)) renderer_->restChanged();
+      renderer_->setPose(pose_);
+      const int faceWidth = f.width - f.faceLeft;
+      const render::Camera c = render::frameBounds(character_->model.framingBounds(), render::CameraView::Front,
+                                                   float(faceWidth) / float(f.height));
+      std::string error;
+      ASSERT_TRUE(renderer_->draw(render::placeInRegion(c, f.faceLeft, faceWidth, f.width), f.width, f.height, 0,
+                                  render::Antialiasing::None, &error))
+          << error;
+    } else {
+      window_->gl().ClearColor(0.2f, 0.2f, 0.2f, 1.0f);
+      window_->gl().Clear(GL_COLOR_BUFFER_BIT);
+    }
+    if (capture) {  // before the panel: only the face
+      capture->width = f.width;
+      capture->height = f.height;
+      capture->faceLeft = f.faceLeft;
+      renderer_->readPixels(0, f.width, f.height, capture->rgba);
+    }
+    panel_->draw(f);
+    window_->swap();
+  }
+  void frames(int n) {
+    for (int i = 0; i < n; ++i) frame();
+  }
+  FacePixels shot() {
+    FacePixels p;
+    frame(&p);
+    return p;
+  }
+
+  void push(SDL_Event e) { ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError(); }
+  void mouse(Uint32 type, float x, float y) {
+    SDL_Event e{};
+    e.type = type;
+    if (type == SDL_MOUSEMOTION) {
+      e.motion.windowID = SDL_GetWindowID(window_->sdlWindow());
+      e.motion.x = int(x);
+      e.motion.y = int(y);
+    } else {
+      e.button.windowID = SDL_GetWindowID(window_->sdlWindow());
+      e.button.button = SDL_BUTTON_LEFT;
+      e.button.state = type == SDL_MOUSEBUTTONDOWN ? SDL_PRESSED : SDL_RELEASED;
+      e.button.clicks = 1;
+      e.button.x = int(x);
+      e.button.y = int(y);
+    }
+    push(e);
+  }
+  WidgetRect widget(const std::string& id) {
+    auto r = panel_->view().widgets().find(id);
+    EXPECT_TRUE(r) << "no widget " << id;
+    if (!r) return {};
+    EXPECT_LT(r->y1, 720.0f) << id << " is below the window";
+    return *r;
+  }
+  void click(const std::string& id) { drag(id, 0.5f, 0.5f); }
+  void drag(const std::string& id, float from, float to) {
+    const WidgetRect r = widget(id);
+    const float y = r.centerY();
+    mouse(SDL_MOUSEMOTION, r.x(from), y);
+    frame();
+    mouse(SDL_MOUSEBUTTONDOWN, r.x(from), y);
+    frame();
+    for (int i = 1; i <= 3 && from != to; ++i) {
+      mouse(SDL_MOUSEMOTION, r.x(from + (to - from) * float(i) / 3.0f), y);
+      frame();
+    }
+    mouse(SDL_MOUSEBUTTONUP, r.x(to), y);
+    frames(2);
+  }
+  // Draws frames until `ok` holds (or 20 s).
+  bool waitFor(const std::function<bool()>& ok) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < end) {
+      if (ok()) return true;
+      frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
+  const model::Material* material(const std::string& name) const {
+    for (const auto& m : character_->model.materials)
+      if (m.name == name) return &m;
+    return nullptr;
+  }
+  // Every mesh's rest positions (the identity is baked into them).
+  std::vector<glm::vec3> restPositions() const {
+    std::vector<glm::vec3> all;
+    for (const auto& m : character_->model.meshes)
+      for (const auto& s : m.streams) all.insert(all.end(), s.positions.begin(), s.positions.end());
+    return all;
+  }
+  // Only the head's sections open: the AU list, expression and session fold away.
+  void showHead() {
+    for (const char* s : {"section:Action Units", "section:Expression", "section:Record and play", "section:Head"}) click(s);
+  }
+
+  fs::path dir_;
+  CLI::App app_;
+  std::optional<LoadedCharacter> character_;
+  render::AppearanceRuntime appearance_;
+  std::unique_ptr<RigRuntime> rig_;
+  std::vector<std::unique_ptr<Plugin>> plugins_;
+  PanelFrontEnd* panel_ = nullptr;
+  std::unique_ptr<render::SdlWindow> window_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::optional<render::PoseBinding> binding_;
+  RigPose rigPose_;
+  render::ModelPose pose_;
+};
+
+TEST_F(PanelLiveTest, TheSkinPickerDarkensTheSkin) {
+  start({}, true);
+  ASSERT_TRUE(appearance_.hasIdentities());
+  showHead();
+  const FacePixels before = shot();
+  drag("skin", 0.45f, 1.0f);  // Monk 5 -> 10, sent on release
+  const glm::vec3 deep = *render::monkSkinTone(10);
+  ASSERT_TRUE(waitFor([&] { return material("skin") && glm::vec3(material("skin")->baseColor) == deep; }));
+  EXPECT_EQ(glm::vec3(material("lips")->baseColor), deep);
+  EXPECT_TRUE(panel_->view().widgets().find("skin"));
+  const FacePixels after = shot();
+  // Monk 10 is the deepest swatch: the lit skin loses well over a third of its brightness.
+  EXPECT_LT(after.meanSkin(), before.meanSkin() * 0.65) << before.meanSkin() << " -> " << after.meanSkin();
+  drag("skin", 0.98f, 0.0f);  // Monk 1, the lightest
+  ASSERT_TRUE(waitFor([&] { return glm::vec3(material("skin")->baseColor) == *render::monkSkinTone(1); }));
+  EXPECT_GT(shot().meanSkin(), before.meanSkin() * 1.05);
+}
+
+TEST_F(PanelLiveTest, TheIdentityAndIrisPickersChangeTheFace) {
+  start({}, true);
+  showHead();
+  const std::vector<glm::vec3> generic = restPositions();
+  const FacePixels before = shot();
+  click("identity:next");  // identity 1: a reproducible random face
+  ASSERT_TRUE(waitFor([&] { return restPositions() != generic; }));
+  const FacePixels other = shot();
+  const int changed = other.differing(before);
+  const int facePixels = (before.width - before.faceLeft) * before.height;
+  EXPECT_GT(changed, facePixels / 50) << changed << " of " << facePixels << " pixels changed";
+  // The same identity again is the same face: baked from the index, not from chance.
+  std::vector<glm::vec3> first = restPositions();
+  click("identity");  // apply (identity 1 again)
+  frames(3);
+  EXPECT_EQ(restPositions(), first);
+  click("eyes:blue");
+  const glm::vec3 blue = *render::irisColour("blue");
+  ASSERT_TRUE(waitFor([&] { return glm::vec3(material("iris")->baseColor) == blue; }));
+}
+
+// A gamepad (played from a device stream, through the devices plug-in and
+// the shipped Alfred map) moves its left stick: the panel's Devices section
+// shows the device, its mapping and bank, and the stick's live value.
+TEST_F(PanelLiveTest, TheDevicesSectionShowsTheLiveValueOfEachBoundControl) {
+  const fs::path replay = fs::temp_directory_path() / ("facsrig-panel-pad-" + std::to_string(::getpid()) + ".jsonl");
+  std::ofstream(replay) << R"({"t": 0.0, "device": "pad", "add": {"kind": "gamepad", "name": "Xbox 360 Controller", "vid": "045e", "pid": "028e"}})"
+                        << "\n"
+                        << R"({"t": 0.1, "device": "pad", "control": "lefty", "value": -0.75})" << "\n";
+  start({"--no-devices", "--device-replay", replay.string()}, false);
+  fs::remove(replay);
+  auto stickMoved = [&] {
+    const auto r = rig_->deviceReadings().latest();
+    if (!r || r->devices.empty()) return false;
+    for (const ControlReading& c : r->devices[0].controls)
+      if (c.control == "lefty" && c.known && c.input != 0.0) return true;  // the replay has moved it
+    return false;
+  };
+  ASSERT_TRUE(waitFor(stickMoved));
+  const auto readings = rig_->deviceReadings().latest();
+  const DeviceReading& pad = readings->devices[0];
+  EXPECT_EQ(pad.name, "Xbox 360 Controller");
+  EXPECT_FALSE(pad.mapping.empty());
+  EXPECT_FALSE(pad.bank.empty());
+  EXPECT_EQ(pad.mode, "direct");
+  const ControlReading* lefty = nullptr;
+  for (const ControlReading& c : pad.controls)
+    if (c.control == "lefty" && c.drive > 0) lefty = &c;  // the half the stick is pushed to
+  ASSERT_NE(lefty, nullptr);
+  EXPECT_DOUBLE_EQ(lefty->input, -0.75);
+  EXPECT_EQ(lefty->role, "binding");
+  EXPECT_NE(lefty->moves.find("AU1"), std::string::npos) << lefty->moves;  // stick up: inner brows up
+  // The face moved because of it, and the panel lists the control.
+  ASSERT_TRUE(waitFor([&] { return rig_->latest().target[*channelByName("AU1L")] > 0.0; }));
+  for (const char* s : {"section:Action Units", "section:Expression", "section:Record and play"}) click(s);
+  frames(2);
+  widget("device:0");
+  widget("device:0:lefty");
+}
+
+}  // namespace
+}  // namespace facsrig
