@@ -137,6 +137,9 @@ void PanelView::drawAuSliders(const FaceState& face) {
   if (ImGui::SmallButton("x")) search_.clear();
   widgets_.noteLastItem("search:clear");
   ImGui::TextDisabled("orange: current value; A-E ticks: FACS levels");
+  // The groups' own ID scope: the "Head" group must not share its open state
+  // with the panel's "Head" (identity) section.
+  ImGui::PushID("au groups");
   for (std::size_t g = 0; g < kGroupNames.size(); ++g) {
     bool any = false;
     for (const AuInfo& au : auCatalog()) any = any || (groupOf(au) == Group(g) && matches(au, search_));
@@ -147,6 +150,7 @@ void PanelView::drawAuSliders(const FaceState& face) {
       if (groupOf(au) == Group(g) && matches(au, search_)) drawAuRow(au, face);
     ImGui::TreePop();
   }
+  ImGui::PopID();
 }
 
 }  // namespace facsrig

@@ -374,6 +374,17 @@ TEST_F(PanelTest, TheDevicesSectionListsEachBoundControl) {
   widget("device:0:a");
 }
 
+// The Head (identity) section starts folded and opens alone: it does not
+// share its open state with the AU list's "Head" group (AU51-58).
+TEST_F(PanelTest, TheHeadSectionOpensWithoutFoldingTheHeadAus) {
+  search("au51");
+  EXPECT_TRUE(panel_->view().widgets().find("AU51"));
+  EXPECT_FALSE(panel_->view().widgets().find("skin"));
+  click("section:Head");
+  EXPECT_TRUE(panel_->view().widgets().find("skin"));
+  EXPECT_TRUE(panel_->view().widgets().find("AU51"));
+}
+
 TEST(FileListing, ListsDirectoriesThenTimelinesBoundedAndNamesErrors) {
   const fs::path dir = fs::temp_directory_path() / ("facsrig-listing-" + std::to_string(::getpid()));
   fs::remove_all(dir);

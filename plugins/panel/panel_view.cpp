@@ -14,13 +14,13 @@ namespace facsrig {
 
 void WidgetMap::noteLastItem(const std::string& id) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  rects_[id] = WidgetRect{a.x, a.y, b.x, b.y};
+  rects_[id] = {WidgetRect{a.x, a.y, b.x, b.y}, frame_};
 }
 
 std::optional<WidgetRect> WidgetMap::find(const std::string& id) const {
   auto it = rects_.find(id);
-  if (it == rects_.end()) return std::nullopt;
-  return it->second;
+  if (it == rects_.end() || it->second.second != frame_) return std::nullopt;
+  return it->second.first;
 }
 
 PanelView::PanelView(PanelLink& link, PanelSettings settings) : link_(link), settings_(std::move(settings)) {}
@@ -44,6 +44,7 @@ std::string PanelView::newPathIn(const std::string& directory, const std::string
 
 float PanelView::draw(const WindowFrame& frame, float width) {
   const FaceState face = link_.rig().latest();
+  widgets_.beginFrame();
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, float(frame.windowHeight)), ImGuiCond_Always);
   ImGui::SetNextWindowSizeConstraints(ImVec2(260, 0), ImVec2(frame.windowWidth * 0.7f, 1e6f));

@@ -3,6 +3,7 @@
 // the latest published face and changes it only through PanelLink.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -28,11 +29,14 @@ struct WidgetRect {
 
 class WidgetMap {
  public:
+  void beginFrame() { ++frame_; }
   void noteLastItem(const std::string& id);  // after ImGui::SomeWidget(...)
+  // Only widgets drawn in the last frame: a folded section's are gone.
   std::optional<WidgetRect> find(const std::string& id) const;
 
  private:
-  std::map<std::string, WidgetRect> rects_;
+  std::map<std::string, std::pair<WidgetRect, std::uint64_t>> rects_;  // and the frame it was drawn in
+  std::uint64_t frame_ = 0;
 };
 
 // The face's camera as the panel and the mouse set it.

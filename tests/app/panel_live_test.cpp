@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <thread>
 
 #include "appearance_options.hpp"
@@ -263,7 +264,10 @@ TEST_F(PanelLiveTest, TheSkinPickerDarkensTheSkin) {
   EXPECT_LT(after.meanSkin(), before.meanSkin() * 0.65) << before.meanSkin() << " -> " << after.meanSkin();
   drag("skin", 0.98f, 0.0f);  // Monk 1, the lightest
   ASSERT_TRUE(waitFor([&] { return glm::vec3(material("skin")->baseColor) == *render::monkSkinTone(1); }));
-  EXPECT_GT(shot().meanSkin(), before.meanSkin() * 1.05);
+  const double light = shot().meanSkin();
+  EXPECT_GT(light, before.meanSkin() * 1.05);
+  std::cout << "mean R+G+B of the face's middle: Monk 5 " << before.meanSkin() << ", Monk 10 " << after.meanSkin()
+            << ", Monk 1 " << light << "\n";
 }
 
 TEST_F(PanelLiveTest, TheIdentityAndIrisPickersChangeTheFace) {
@@ -277,6 +281,7 @@ TEST_F(PanelLiveTest, TheIdentityAndIrisPickersChangeTheFace) {
   const int changed = other.differing(before);
   const int facePixels = (before.width - before.faceLeft) * before.height;
   EXPECT_GT(changed, facePixels / 50) << changed << " of " << facePixels << " pixels changed";
+  std::cout << "identity 0 -> 1: " << changed << " of " << facePixels << " face-side pixels changed\n";
   // The same identity again is the same face: baked from the index, not from chance.
   std::vector<glm::vec3> first = restPositions();
   click("identity");  // apply (identity 1 again)
