@@ -5,6 +5,8 @@
 //  - BM_RigLatency: wall-clock time from an event arriving at a source to
 //    its AU target being set on the running rig's simulation thread
 //    (includes waiting for the next tick: at most 1/tick-rate).
+//  - BM_DeviceReadout: the control panel's snapshot of every attached
+//    device's controls, taken on the simulation thread every 4th tick.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
@@ -13,6 +15,7 @@
 #include <thread>
 
 #include "device_hub.hpp"
+#include "device_readout.hpp"
 #include "hid_source.hpp"
 #include "log.hpp"
 #include "mapping.hpp"
@@ -64,6 +67,24 @@ void BM_GamepadEventToTarget(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(BM_GamepadEventToTarget);
+
+void BM_DeviceReadout(benchmark::State& st) {
+  DeviceHub hub({shipped("alfred-gamepad.json")}, 60);
+  AuController c;
+  for (int i = 0; i < st.range(0); ++i) {
+    const std::string key = "pad" + std::to_string(i);
+    hub.handle(added(key.c_str(), DeviceKind::Gamepad, 0x045e, 0x028e), c);
+  }
+  std::size_t rows = 0;
+  for (auto _ : st) {
+    const DeviceReadings r = readDevices(hub, c.tickCount());
+    rows = 0;
+    for (const auto& d : r.devices) rows += d.controls.size();
+    benchmark::DoNotOptimize(rows);
+  }
+  st.counters["rows"] = double(rows);
+}
+BENCHMARK(BM_DeviceReadout)->Arg(1)->Arg(4);
 
 void BM_HidReportToTarget(benchmark::State& st) {
   DeviceHub hub({shipped("fader-box-8.json")}, 60);
