@@ -3,12 +3,15 @@
 // the latest published face and changes it only through PanelLink.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/au_controller.hpp"
+#include "runtime/device_readings.hpp"
+#include "plugins/panel/file_browser.hpp"
 #include "plugins/panel/panel_link.hpp"
 #include "session/performance.hpp"
 
@@ -26,11 +29,14 @@ struct WidgetRect {
 
 class WidgetMap {
  public:
+  void beginFrame() { ++frame_; }
   void noteLastItem(const std::string& id);  // after ImGui::SomeWidget(...)
+  // Only widgets drawn in the last frame: a folded section's are gone.
   std::optional<WidgetRect> find(const std::string& id) const;
 
  private:
-  std::map<std::string, WidgetRect> rects_;
+  std::map<std::string, std::pair<WidgetRect, std::uint64_t>> rects_;  // and the frame it was drawn in
+  std::uint64_t frame_ = 0;
 };
 
 // The face's camera as the panel and the mouse set it.
@@ -59,6 +65,7 @@ class PanelView {
   float draw(const WindowFrame& frame, float width);
   PanelCamera& camera() { return camera_; }
   const WidgetMap& widgets() const { return widgets_; }
+  const FileBrowser& browser() const { return browser_; }
   // A screenshot asked for this frame (empty: none); taken once.
   std::string takeScreenshot();
 
@@ -72,16 +79,21 @@ class PanelView {
   void drawSession(const FaceState& face);
   void drawPlayback();
   void drawDevices();
+  void drawDevice(std::size_t index, const DeviceReading& d);
   void drawHead();
   void sendTargets(const std::vector<ChannelId>& channels, double value);
   void saveFace(const FaceState& face, bool asRow);
-  std::string newPath(const std::string& stem, const std::string& ext) const;
+  std::string newPath(const std::string& stem, const std::string& ext) const { return newPathIn(settings_.directory, stem, ext); }
+  static std::string newPathIn(const std::string& dir, const std::string& stem, const std::string& ext);
+  void openPerformance();
+  std::string browseStart(const std::string& field) const;
 
   PanelLink& link_;
   PanelSettings settings_;
   PanelCamera camera_;
   ChangeStyle style_;
   WidgetMap widgets_;
+  FileBrowser browser_;
   std::string search_;
   std::map<int, bool> split_;  // lateral AUs shown as L and R
   std::string screenshot_;
