@@ -5,9 +5,9 @@ find_package(SDL2 REQUIRED)
 
 # The plain, testable pieces (no runtime, no SDL, no GL).
 add_library(facsrig_speech STATIC
-  espeak_synth.cpp viseme_table.cpp coarticulation.cpp speech_clip.cpp speech_player.cpp say_command.cpp wav_file.cpp)
+  espeak_synth.cpp viseme_table.cpp coarticulation.cpp speech_clip.cpp speech_player.cpp speech_worker.cpp say_command.cpp wav_file.cpp)
 target_include_directories(facsrig_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsrig_speech PUBLIC facsrig_core PRIVATE PkgConfig::ESPEAK)
+target_link_libraries(facsrig_speech PUBLIC facsrig_core Threads::Threads PRIVATE PkgConfig::ESPEAK)
 
 facsrig_plugin(speech SOURCES speech_plugin.cpp audio_out.cpp LIBS facsrig_speech SDL2::SDL2)
 

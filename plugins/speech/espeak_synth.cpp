@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstring>
 #include <mutex>
 
@@ -17,11 +18,21 @@ int espeakRate = 0;      // sample rate once initialised, -1 when it failed
 struct Collect {
   Utterance* out;
   std::size_t maxSamples;
-  bool overflow = false;
+  const std::function<bool()>* cancelled;
+  std::chrono::steady_clock::time_point deadline;
+  bool overflow = false, aborted = false, late = false;
 };
 
 int onSynth(short* wav, int count, espeak_EVENT* events) {
   auto* c = static_cast<Collect*>(events->user_data);
+  if (*c->cancelled && (*c->cancelled)()) {
+    c->aborted = true;
+    return 1;  // abort synthesis: a newer say or a stop
+  }
+  if (std::chrono::steady_clock::now() > c->deadline) {
+    c->late = true;
+    return 1;
+  }
   if (wav && count > 0) {
     if (c->out->samples.size() + std::size_t(count) > c->maxSamples) {
       c->overflow = true;
@@ -82,7 +93,7 @@ std::string checkSayRequest(const SayRequest& r) {
   return {};
 }
 
-std::optional<Utterance> synthesize(const SayRequest& r, std::string* error) {
+std::optional<Utterance> synthesize(const SayRequest& r, std::string* error, const std::function<bool()>& cancelled) {
   if (std::string why = checkSayRequest(r); !why.empty()) {
     *error = why;
     return std::nullopt;
@@ -97,13 +108,16 @@ std::optional<Utterance> synthesize(const SayRequest& r, std::string* error) {
   Utterance u;
   u.sampleRate = espeakRate;
   // Even at the slowest rate a byte of text is far less than a second.
-  Collect c{&u, std::size_t(espeakRate) * (10 + r.text.size() / 2)};
+  Collect c{&u, std::size_t(espeakRate) * (10 + r.text.size() / 2), &cancelled,
+            std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(kMaxSynthesisSeconds))};
   const espeak_ERROR e =
       espeak_Synth(r.text.c_str(), r.text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, nullptr, &c);
-  if (e != EE_OK || c.overflow) {
-    *error = c.overflow ? "speech longer than the limit for its text" : "espeak-ng failed to synthesise the text";
-    return std::nullopt;
-  }
+  if (c.aborted) *error = "cancelled";
+  else if (c.late) *error = "synthesis took over " + std::to_string(int(kMaxSynthesisSeconds)) + " s; aborted";
+  else if (c.overflow) *error = "speech longer than the limit for its text";
+  else if (e != EE_OK) *error = "espeak-ng failed to synthesise the text";
+  if (c.aborted || c.late || c.overflow || e != EE_OK) return std::nullopt;
   closePhonemes(u);
   return u;
 }

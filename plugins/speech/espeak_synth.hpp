@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,8 +40,13 @@ struct Utterance {
 // Does not touch espeak-ng: an unknown voice is found by synthesize().
 std::string checkSayRequest(const SayRequest& r);
 
+inline constexpr double kMaxSynthesisSeconds = 5.0;  // wall time; the text limit keeps it near 0.1 s
+
 // Synthesises the whole utterance; nothing on failure, with *error
-// ("voice 'xx': not an espeak-ng voice").
-std::optional<Utterance> synthesize(const SayRequest& r, std::string* error);
+// ("voice 'xx': not an espeak-ng voice"). `cancelled`, when given, is asked
+// as audio arrives (about every 0.1 s of speech): true aborts with *error
+// "cancelled". Synthesis over kMaxSynthesisSeconds is aborted too.
+std::optional<Utterance> synthesize(const SayRequest& r, std::string* error,
+                                    const std::function<bool()>& cancelled = {});
 
 }  // namespace facsrig::speech

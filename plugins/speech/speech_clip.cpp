@@ -9,8 +9,9 @@ std::size_t SpeechClip::phonemeCount() const {
                                    [](const Phoneme& p) { return !p.ipa.empty(); }));
 }
 
-std::shared_ptr<const SpeechClip> makeClip(const SayRequest& r, const VisemeTable& table, std::string* error) {
-  auto u = synthesize(r, error);
+std::shared_ptr<const SpeechClip> makeClip(const SayRequest& r, const VisemeTable& table, std::string* error,
+                                           const std::function<bool()>& cancelled) {
+  auto u = synthesize(r, error, cancelled);
   if (!u) return nullptr;
   int unknown = 0;
   auto segments = visemeSegments(u->phonemes, table, &unknown);

@@ -22,6 +22,7 @@ struct SpeechClip {
 
 // Synthesises `r` and builds its track with `table` (which must outlive the
 // clip); nothing with *error on failure.
-std::shared_ptr<const SpeechClip> makeClip(const SayRequest& r, const VisemeTable& table, std::string* error);
+std::shared_ptr<const SpeechClip> makeClip(const SayRequest& r, const VisemeTable& table, std::string* error,
+                                           const std::function<bool()>& cancelled = {});
 
 }  // namespace facsrig::speech

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "assets.hpp"
 #include "audio_out.hpp"
@@ -10,6 +11,7 @@
 #include "rig_runtime.hpp"
 #include "say_command.hpp"
 #include "speech_player.hpp"
+#include "speech_worker.hpp"
 
 namespace facsrig {
 namespace {
@@ -48,6 +50,7 @@ class SpeechPlugin : public Plugin {
       *error = "--speech-voice " + voice_ + ": " + why;
       return false;
     }
+    worker_ = std::make_unique<SpeechWorker>(*table_);
     source_ = rig.registerSource("speech");
     rig_ = &rig;
     rig.api().addCommand("say", {"text", "voice", "rate", "stop"},
@@ -59,6 +62,8 @@ class SpeechPlugin : public Plugin {
 
   void detach() override {
     if (!rig_) return;
+    worker_.reset();  // the rig has stopped: nothing is answered any more
+    pending_.reset();
     std::string offset = offsets_.count ? ", face-audio offset mean " + std::to_string(int(std::lround(1000 * offsets_.sum / offsets_.count))) +
                                               " ms, max " + std::to_string(int(std::lround(1000 * offsets_.maxAbs))) + " ms"
                                         : "";
@@ -66,39 +71,62 @@ class SpeechPlugin : public Plugin {
   }
 
  private:
+  // Runs on the simulation thread (the API): checks the request, hands it to
+  // the worker and defers the reply until the clip is ready (tick()).
   nlohmann::json say(const nlohmann::json& m) {
     AuController& c = rig_->api().controller();
     auto parsed = parseSayCommand(m, voice_);
     if (std::holds_alternative<SayStop>(parsed)) {
-      const bool was = player_.stop(c);
+      const bool was = player_.stop(c) || pending_.has_value();
+      worker_->cancel();
+      answerPending("stopped before it was spoken");
       audio_.stop();
       rig_->setStatus("speech", "ready");
       return {{"stopped", was}};
     }
-    std::string error;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto clip = makeClip(std::get<SayRequest>(parsed), *table_, &error);
-    if (!clip) throw ParseError(error);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    player_.start(clip, c);
-    playing_ = !silent_ && audio_.play(clip->utterance.samples, clip->utterance.sampleRate);
-    if (!silent_ && !playing_ && !warnedSilent_) {
-      logWarn("speech: " + audio_.problem() + "; speaking silently");
-      warnedSilent_ = true;
+    answerPending("replaced by a newer say before it was spoken");
+    const std::uint64_t ticket = worker_->submit(std::get<SayRequest>(std::move(parsed)));
+    pending_ = Pending{ticket, c.tickCount(), rig_->api().deferReply()};
+    rig_->setStatus("speech", "synthesising");
+    return {};
+  }
+
+  void answerPending(const std::string& why) {
+    if (pending_) std::exchange(pending_, std::nullopt)->reply({{"error", why}});
+  }
+
+  // Starts the clip the worker finished, if it is the one still wanted.
+  void startReady(AuController& c) {
+    for (SpeechWorker::Result& r : worker_->take()) {
+      if (!pending_ || r.ticket != pending_->ticket) continue;  // answered when it was replaced
+      Pending p = std::exchange(pending_, std::nullopt).value();
+      if (!r.clip) {
+        rig_->setStatus("speech", player_.playing() ? "speaking" : "ready");
+        p.reply({{"error", r.error}});
+        continue;
+      }
+      player_.start(r.clip, c);
+      playing_ = !silent_ && audio_.play(r.clip->utterance.samples, r.clip->utterance.sampleRate);
+      if (!silent_ && !playing_ && !warnedSilent_) {
+        logWarn("speech: " + audio_.problem() + "; speaking silently");
+        warnedSilent_ = true;
+      }
+      ++utterances_;
+      rig_->setStatus("speech", "speaking");
+      p.reply({{"duration", std::round(r.clip->utterance.duration() * 1000) / 1000},
+               {"phonemes", r.clip->phonemeCount()},
+               {"audio", playing_},
+               {"synthesisMs", std::round(r.synthesisMs * 10) / 10},
+               {"ticksWhileSynthesising", c.tickCount() - p.tick}});
     }
-    ++utterances_;
-    rig_->setStatus("speech", "speaking");
-    return {{"duration", std::round(clip->utterance.duration() * 1000) / 1000},
-            {"phonemes", clip->phonemeCount()},
-            {"audio", playing_},
-            {"synthesisMs", std::round(ms * 10) / 10}};
   }
 
   void tick(AuController& c) {
+    startReady(c);
     if (!player_.playing()) return;
     player_.apply(c);
     if (!player_.playing()) {
-      rig_->setStatus("speech", "ready");
+      rig_->setStatus("speech", pending_ ? "synthesising" : "ready");
       playing_ = false;
       return;
     }
@@ -108,12 +136,21 @@ class SpeechPlugin : public Plugin {
     }
   }
 
+  // The say being synthesised: its reply waits for the clip.
+  struct Pending {
+    std::uint64_t ticket;
+    std::uint64_t tick;  // the controller's tick when it was asked
+    Api::Responder reply;
+  };
+
   std::string tablePath_, voice_ = "en-us";
   bool silent_ = false, playing_ = false, warnedSilent_ = false;
   std::unique_ptr<VisemeTable> table_;
   RigRuntime* rig_ = nullptr;
   SourceId source_ = 0;
   SpeechPlayer player_;
+  std::unique_ptr<SpeechWorker> worker_;
+  std::optional<Pending> pending_;
   AudioOut audio_;
   OffsetStats offsets_;
   std::uint64_t utterances_ = 0;

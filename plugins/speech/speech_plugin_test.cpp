@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "net/udp_client.hpp"
@@ -107,6 +109,72 @@ TEST(SpeechPlugin, PlaysThroughTheAudioDeviceWhenThereIsOne) {
   EXPECT_EQ(reply["audio"], true);  // SDL_AUDIODRIVER=dummy: a device that consumes in real time
   // The utterance ends by itself and gives the mouth back.
   EXPECT_TRUE(r.waitFor([](const FaceState& f) { return mouth(f) > 0.5; }));
+  EXPECT_TRUE(r.waitFor([](const FaceState& f) { return mouth(f) < 1e-3; }));
+}
+
+// The longest text at the slowest rate: the most synthesis a say may cost.
+std::string longestSay(long id) {
+  std::string text;
+  while (text.size() + 40 <= 600) text += "Bob bought a map of the bay, mostly. ";
+  return json{{"cmd", "say"}, {"text", text}, {"rate", 80}, {"id", id}}.dump();
+}
+
+// Replies to `ids`, in any order (a deferred reply can overtake another).
+std::map<long, json> repliesTo(const test::UdpClient& c, std::set<long> ids) {
+  std::map<long, json> out;
+  while (!ids.empty()) {
+    auto r = c.receive(10000);
+    if (!r) break;
+    json j = json::parse(*r);
+    if (ids.erase(j.value("id", -1L))) out[j["id"].get<long>()] = j;
+  }
+  return out;
+}
+
+TEST(SpeechPlugin, TicksGoOnWhileALongSayIsSynthesised) {
+  Rig r({"--no-speech-audio"});
+  test::UdpClient client(r.rig->port());
+  const std::uint64_t before = r.rig->latest().tick;
+  ASSERT_TRUE(client.send(longestSay(7)));
+  // Watch the published tick until the reply comes: synthesis is on the
+  // plug-in's worker, so the simulation thread keeps ticking meanwhile.
+  std::uint64_t seen = before;
+  std::optional<std::string> reply;
+  while (!(reply = client.receive(1))) {
+    seen = r.rig->latest().tick;
+    if (seen > before + 60 * 30) break;  // 30 s of ticks without a reply: give up
+  }
+  ASSERT_TRUE(reply);
+  const json j = json::parse(*reply);
+  ASSERT_EQ(j.value("ok", false), true) << j.dump();
+  EXPECT_GT(j["ticksWhileSynthesising"].get<int>(), 0) << j.dump();
+  EXPECT_GT(seen, before) << j.dump();
+  EXPECT_GT(j["duration"].get<double>(), 20.0);
+}
+
+TEST(SpeechPlugin, ANewSayReplacesTheOneWaitingAndEveryRequestIsAnswered) {
+  Rig r({"--no-speech-audio"});
+  test::UdpClient client(r.rig->port());
+  ASSERT_TRUE(client.send(longestSay(1)));
+  ASSERT_TRUE(client.send(R"({"cmd":"say","text":"Mama made me a map.","id":2})"));
+  auto replies = repliesTo(client, {1, 2});
+  ASSERT_EQ(replies.size(), 2u);
+  // The first is answered either way: spoken and then replaced, or refused unspoken.
+  if (!replies[1].value("ok", false))
+    EXPECT_NE(replies[1].value("error", "").find("replaced by a newer say"), std::string::npos) << replies[1].dump();
+  ASSERT_EQ(replies[2].value("ok", false), true) << replies[2].dump();
+  EXPECT_LT(replies[2]["duration"].get<double>(), 5.0);
+  EXPECT_TRUE(r.waitFor([](const FaceState& f) { return mouth(f) > 1.0; }));
+
+  // A stop while synthesising: the say is refused unspoken, the face stays still.
+  EXPECT_TRUE(r.waitFor([](const FaceState& f) { return mouth(f) < 1e-3; }));
+  ASSERT_TRUE(client.send(longestSay(3)));
+  ASSERT_TRUE(client.send(R"({"cmd":"say","stop":true,"id":4})"));
+  replies = repliesTo(client, {3, 4});
+  ASSERT_EQ(replies.size(), 2u);
+  EXPECT_EQ(replies[4]["stopped"], true) << replies[4].dump();
+  if (!replies[3].value("ok", false))
+    EXPECT_NE(replies[3].value("error", "").find("stopped before it was spoken"), std::string::npos) << replies[3].dump();
   EXPECT_TRUE(r.waitFor([](const FaceState& f) { return mouth(f) < 1e-3; }));
 }
 

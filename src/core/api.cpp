@@ -86,7 +86,18 @@ std::string Api::reply(json body, const json* id) {
   return text;
 }
 
-std::optional<std::string> Api::handle(std::string_view datagram) {
+namespace {
+// Marks the command being run for deferReply(), then restores the previous one.
+template <class T>
+struct CurrentScope {
+  CurrentScope(T*& slot, T* value) : slot_(slot), previous_(slot) { slot_ = value; }
+  ~CurrentScope() { slot_ = previous_; }
+  T*& slot_;
+  T* previous_;
+};
+}  // namespace
+
+std::optional<std::string> Api::handle(std::string_view datagram, const LaterRoute* later) {
   ++stats_.datagrams;
   json msg;
   std::string problem;
@@ -122,8 +133,11 @@ std::optional<std::string> Api::handle(std::string_view datagram) {
     }
     id = &*it;
   }
+  Current current{id, later, nullptr};
+  const CurrentScope scope(current_, &current);
   try {
     json body = run(msg);
+    if (current.deferred) return std::nullopt;
     ++stats_.commandsOk;
     return reply(std::move(body), id);
   } catch (const ParseError& e) {
@@ -159,17 +173,46 @@ struct SourceScope {
 };
 }  // namespace
 
-json Api::command(const json& request, SourceId source) {
+json Api::command(const json& request, SourceId source, std::function<void(const json&)> later) {
   const SourceScope scope(source_, source);
+  Current current{nullptr, nullptr, &later};
+  const CurrentScope currentScope(current_, &current);
   try {
     if (!request.is_object() || !request.contains("cmd")) throw ParseError("/cmd: missing");
     json body = run(request);
+    if (current.deferred) return json{{"ok", true}, {"deferred", true}};
     ++stats_.commandsOk;
     return body;
   } catch (const ParseError& e) {
     ++stats_.commandsFailed;
     return json{{"ok", false}, {"error", clip(e.what())}};
   }
+}
+
+Api::Responder Api::deferReply() {
+  if (!current_) throw std::logic_error("Api::deferReply outside a command");
+  current_->deferred = true;
+  if (current_->commandLater)
+    return [this, later = *current_->commandLater](json fields) {
+      json body = finishDeferred(std::move(fields));
+      if (later) later(body);
+    };
+  std::function<void(std::string)> send = current_->route && *current_->route ? (*current_->route)() : nullptr;
+  std::optional<json> id = current_->id ? std::optional<json>(*current_->id) : std::nullopt;
+  return [this, send = std::move(send), id = std::move(id)](json fields) {
+    json body = finishDeferred(std::move(fields));
+    if (send) send(reply(std::move(body), id ? &*id : nullptr));
+  };
+}
+
+json Api::finishDeferred(json fields) {
+  if (auto e = fields.find("error"); e != fields.end()) {
+    ++stats_.commandsFailed;
+    return json{{"ok", false}, {"error", clip(e->is_string() ? e->get<std::string>() : e->dump())}};
+  }
+  ++stats_.commandsOk;
+  fields["ok"] = true;
+  return fields;
 }
 
 std::optional<std::string> Api::handleLegacy(const json& msg) {

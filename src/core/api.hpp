@@ -47,8 +47,16 @@ class Api {
   // Registers a command; `keys` are the request keys it accepts besides cmd, id and pad.
   void addCommand(const std::string& name, std::vector<std::string> keys, Handler handler);
 
+  // A reply sent later, on the simulation thread, with the fields a handler
+  // would return ({"error":"..."} refuses). Call it at most once.
+  using Responder = std::function<void(nlohmann::json fields)>;
+  // How a deferred reply reaches the sender of the datagram being handled
+  // (the runtime's: back through the UDP socket); asked inside handle().
+  using LaterRoute = std::function<std::function<void(std::string reply)>()>;
+
   // Handles one datagram; returns the reply to send, if any (never more than kMaxReply bytes).
-  std::optional<std::string> handle(std::string_view datagram);
+  // A handler that defers its reply gets `later` to send it.
+  std::optional<std::string> handle(std::string_view datagram, const LaterRoute* later = nullptr);
   // The same, with the changes owned by `source` (the control panel's named
   // source) instead of the API's, so owner tracking and recordings show who.
   std::optional<std::string> handleAs(std::string_view datagram, SourceId source);
@@ -56,7 +64,13 @@ class Api {
   // Runs one extended command already parsed (the OSC address space enters
   // here), as `source`: the same keys, checks and handlers as a datagram.
   // Returns the reply object ({"ok":false,"error":...} when refused).
-  nlohmann::json command(const nlohmann::json& request, SourceId source);
+  // A deferred reply goes to `later` (the reply returned now is {"ok":true,"deferred":true}).
+  nlohmann::json command(const nlohmann::json& request, SourceId source,
+                         std::function<void(const nlohmann::json& reply)> later = {});
+  // Inside a handler: no reply now; the returned Responder sends it later
+  // (speech answers once synthesis is done, off the simulation thread). The
+  // handler's return value is then ignored. Without a route it is dropped.
+  Responder deferReply();
   // Runs after a command has been handled and before its reply is made: what
   // the reply acknowledges is durable by then (the recorder writes its rows).
   void addBeforeReply(std::function<void()> hook) { beforeReply_.push_back(std::move(hook)); }
@@ -84,6 +98,15 @@ class Api {
   std::optional<std::string> handleLegacy(const nlohmann::json& msg);
   nlohmann::json run(const nlohmann::json& msg);  // throws ParseError
   std::string reply(nlohmann::json body, const nlohmann::json* id);
+  nlohmann::json finishDeferred(nlohmann::json fields);  // counts it, adds "ok"
+  // The command being run, for deferReply().
+  struct Current {
+    const nlohmann::json* id = nullptr;
+    const LaterRoute* route = nullptr;
+    const std::function<void(const nlohmann::json&)>* commandLater = nullptr;
+    bool deferred = false;
+  };
+  Current* current_ = nullptr;
   void registerCoreCommands();
 
   AuController& controller_;

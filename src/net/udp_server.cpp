@@ -157,15 +157,21 @@ std::size_t UdpServer::poll(const Handler& handler, Clock::time_point deadline, 
     // passed as a full buffer (one byte over the API's limit) so it is refused.
     if (std::size_t(n) > buffer_.size()) ++truncated_;
     const std::size_t len = std::min<std::size_t>(std::size_t(n), buffer_.size());
+    fromLen_ = fromLen;
+    requestSize_ = len;
     std::optional<std::string> reply = handler(std::string_view(buffer_.data(), len));
-    if (!reply) continue;
-    const auto out = limitReply(*reply, len, loopbackSource(from));
-    if (!out || out->size() != reply->size()) ++withheld_;
-    if (!out) continue;
-    if (::sendto(fd_, out->data(), out->size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), fromLen) < 0)
-      ++replyDrops_;
+    if (reply) sendReply(replyTo(), *reply);
   }
   return handled;
+}
+
+void UdpServer::sendReply(const ReplyTo& to, std::string_view reply) {
+  if (fd_ < 0 || to.len == 0) return;
+  const auto out = limitReply(reply, to.requestSize, loopbackSource(to.addr));
+  if (!out || out->size() != reply.size()) ++withheld_;
+  if (!out) return;
+  if (::sendto(fd_, out->data(), out->size(), MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&to.addr), to.len) < 0)
+    ++replyDrops_;
 }
 
 std::string UdpServer::peer() const {

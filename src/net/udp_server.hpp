@@ -71,6 +71,17 @@ class UdpServer {
   // streams can name their sources by sender ("osc:127.0.0.1:9000").
   std::string peer() const;
 
+  // Where the datagram being handled came from (inside the handler), to
+  // answer it later: a deferred reply (speech answers after synthesis).
+  struct ReplyTo {
+    sockaddr_storage addr{};
+    socklen_t len = 0;
+    std::size_t requestSize = 0;
+  };
+  ReplyTo replyTo() const { return {from_, fromLen_, requestSize_}; }
+  // Sends a deferred reply under the same size limit as an immediate one.
+  void sendReply(const ReplyTo& to, std::string_view reply);
+
   std::uint64_t received() const { return received_; }
   std::uint64_t truncated() const { return truncated_; }
   std::uint64_t replyDrops() const { return replyDrops_; }
@@ -82,6 +93,8 @@ class UdpServer {
   std::uint64_t received_ = 0, truncated_ = 0, replyDrops_ = 0, withheld_ = 0;
   std::string buffer_;
   sockaddr_storage from_{};
+  socklen_t fromLen_ = 0;
+  std::size_t requestSize_ = 0;
 };
 
 }  // namespace facsrig

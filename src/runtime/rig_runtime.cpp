@@ -107,7 +107,12 @@ void RigRuntime::publish() {
 void RigRuntime::loop() {
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / options_.controller.tickHz));
-  const auto handler = [this](std::string_view d) { return api_.handle(d); };
+  // A deferred reply (speech's "say") goes back through the socket to the
+  // sender of the datagram being handled.
+  const Api::LaterRoute later = [this] {
+    return [this, to = server_.replyTo()](std::string reply) { server_.sendReply(to, reply); };
+  };
+  const auto handler = [this, &later](std::string_view d) { return api_.handle(d, &later); };
   auto next = Clock::now() + period;
   std::uint64_t lateTicks = 0;
   while (running_) {
