@@ -45,6 +45,21 @@ json setPairs(const OscMessage& m) {
   return cmd;
 }
 
+// /facsrig/say s [s [i]]: text, voice, rate (the speech plug-in's "say").
+json sayCommand(const OscMessage& m) {
+  const std::string expected = "s [s [i]] (text, voice, rate)";
+  const std::size_t n = m.args.size();
+  if (n < 1 || n > 3 || !m.args[0].isText() || (n >= 2 && !m.args[1].isText())) refuse(m, expected);
+  json cmd = {{"cmd", "say"}, {"text", m.args[0].text}};
+  if (n >= 2) cmd["voice"] = m.args[1].text;
+  if (n == 3) {
+    const double rate = number(m, 2, expected);
+    const bool whole = m.args[2].type == 'i' || m.args[2].type == 'h';
+    cmd["rate"] = whole ? json(std::int64_t(rate)) : json(rate);  // the say command checks it is whole
+  }
+  return cmd;
+}
+
 json translate(const OscMessage& m) {
   const std::string_view path(m.path);
   const std::string_view rest = path.substr(kRoot.size());
@@ -78,6 +93,11 @@ json translate(const OscMessage& m) {
     if (n > 1) refuse(m, "[i]");
     const bool on = n == 1 ? flag(m, 0) : rest == "freeze";
     return rest == "freeze" ? json{{"cmd", "freeze"}, {"on", on}} : json{{"cmd", "get"}, {"all", on}};
+  }
+  if (rest == "say") return sayCommand(m);
+  if (rest == "say/stop") {
+    if (n) refuse(m, "none");
+    return json{{"cmd", "say"}, {"stop", true}};
   }
   throw std::invalid_argument(m.path + ": unknown address (see docs/api.md)");
 }

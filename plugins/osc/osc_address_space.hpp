@@ -9,6 +9,8 @@
 //   /facsrig/idle/blink i|T|F         {"cmd":"idle","blink":bool} (mouth, eyelids, neck, all)
 //   /facsrig/freeze [i|T|F]           {"cmd":"freeze","on":bool}
 //   /facsrig/get [i|T|F]              {"cmd":"get","all":bool}, answered to the sender
+//   /facsrig/say s [s [i]]            {"cmd":"say","text":s,"voice":s,"rate":i} (alone, not in a bundle)
+//   /facsrig/say/stop                 {"cmd":"say","stop":true}
 #pragma once
 
 #include <nlohmann/json.hpp>

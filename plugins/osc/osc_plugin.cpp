@@ -1,5 +1,6 @@
 #include "osc_plugin.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "au_catalog.hpp"
@@ -126,6 +127,12 @@ class OscPlugin : public Plugin {
       }
       commands.push_back(std::move(*cmd));
     }
+    // A say is checked whole only by the speech plug-in (espeak-ng knows the
+    // voices), so it cannot share a bundle that must apply whole.
+    if (commands.size() > 1 && std::any_of(commands.begin(), commands.end(), [](const json& j) { return j["cmd"] == "say"; })) {
+      bad_.count(peer, "/facsrig/say: send it alone, not in a bundle with other messages (whole bundle refused)");
+      return std::nullopt;
+    }
     const auto source = sources_->heard(peer);
     if (!source) {
       bad_.count(peer, "too many senders");
@@ -133,7 +140,10 @@ class OscPlugin : public Plugin {
     }
     std::vector<OscMessage> replies;
     for (const json& cmd : commands) {
-      const json reply = rig_->api().command(cmd, *source);
+      // A deferred reply (say: after synthesis) that refuses counts like any refusal.
+      const json reply = rig_->api().command(cmd, *source, [this, peer](const json& later) {
+        if (!later.value("ok", false)) bad_.count(peer, later.value("error", std::string("refused")));
+      });
       if (!reply.value("ok", false)) bad_.count(peer, reply.value("error", std::string("refused")));
       else ++applied_;
       if (cmd["cmd"] == "get") replies = oscReply(reply);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -17,6 +18,9 @@ namespace facsrig {
 namespace {
 
 using namespace speech;
+
+constexpr std::size_t kMaxPrepared = 256;      // different prepared utterances
+constexpr double kMaxPreparedSeconds = 1800;   // of prepared speech (80 MB of samples)
 
 // Face-audio offset statistics: face time minus the device's consumed audio.
 struct OffsetStats {
@@ -53,7 +57,7 @@ class SpeechPlugin : public Plugin {
     worker_ = std::make_unique<SpeechWorker>(*table_);
     source_ = rig.registerSource("speech");
     rig_ = &rig;
-    rig.api().addCommand("say", {"text", "voice", "rate", "stop"},
+    rig.api().addCommand("say", {"text", "voice", "rate", "stop", "prepare"},
                          [this](const nlohmann::json& m) { return say(m); });
     rig.addTickHook([this](AuController& c) { tick(c); });
     rig.setStatus("speech", "ready");
@@ -75,7 +79,10 @@ class SpeechPlugin : public Plugin {
   // the worker and defers the reply until the clip is ready (tick()).
   nlohmann::json say(const nlohmann::json& m) {
     AuController& c = rig_->api().controller();
+    const bool prepare = m.contains("prepare") && Api::parseBool(m["prepare"], "/prepare");
+    if (m.contains("prepare") && (!prepare || m.contains("stop"))) throw ParseError("/prepare: must be true, with text");
     auto parsed = parseSayCommand(m, voice_);
+    if (prepare) return prepareClip(std::get<SayRequest>(parsed));
     if (std::holds_alternative<SayStop>(parsed)) {
       const bool was = player_.stop(c) || pending_.has_value();
       worker_->cancel();
@@ -85,7 +92,12 @@ class SpeechPlugin : public Plugin {
       return {{"stopped", was}};
     }
     answerPending("replaced by a newer say before it was spoken");
-    const std::uint64_t ticket = worker_->submit(std::get<SayRequest>(std::move(parsed)));
+    const SayRequest& request = std::get<SayRequest>(parsed);
+    if (auto ready = prepared_.find(keyOf(request)); ready != prepared_.end()) {
+      worker_->cancel();
+      return startClip(ready->second, c, 0.0);  // prepared: starts on this tick, no synthesis
+    }
+    const std::uint64_t ticket = worker_->submit(request);
     pending_ = Pending{ticket, c.tickCount(), rig_->api().deferReply()};
     rig_->setStatus("speech", "synthesising");
     return {};
@@ -105,21 +117,48 @@ class SpeechPlugin : public Plugin {
         p.reply({{"error", r.error}});
         continue;
       }
-      player_.start(r.clip, c);
-      playing_ = !silent_ && audio_.play(r.clip->utterance.samples, r.clip->utterance.sampleRate);
-      if (!silent_ && !playing_ && !warnedSilent_) {
-        logWarn("speech: " + audio_.problem() + "; speaking silently");
-        warnedSilent_ = true;
-      }
-      ++utterances_;
-      rig_->setStatus("speech", "speaking");
-      p.reply({{"duration", std::round(r.clip->utterance.duration() * 1000) / 1000},
-               {"phonemes", r.clip->phonemeCount()},
-               {"audio", playing_},
-               {"synthesisMs", std::round(r.synthesisMs * 10) / 10},
-               {"ticksWhileSynthesising", c.tickCount() - p.tick}});
+      nlohmann::json fields = startClip(r.clip, c, r.synthesisMs);
+      fields["ticksWhileSynthesising"] = c.tickCount() - p.tick;
+      p.reply(std::move(fields));
     }
   }
+
+  // Starts a clip so the present tick shows its time 0; the reply's fields.
+  nlohmann::json startClip(const std::shared_ptr<const SpeechClip>& clip, AuController& c, double synthesisMs) {
+    player_.start(clip, c);
+    player_.apply(c);  // when started from a tick hook (a timeline), this tick already shows it
+    playing_ = !silent_ && audio_.play(clip->utterance.samples, clip->utterance.sampleRate);
+    if (!silent_ && !playing_ && !warnedSilent_) {
+      logWarn("speech: " + audio_.problem() + "; speaking silently");
+      warnedSilent_ = true;
+    }
+    ++utterances_;
+    rig_->setStatus("speech", "speaking");
+    return {{"duration", std::round(clip->utterance.duration() * 1000) / 1000},
+            {"phonemes", clip->phonemeCount()},
+            {"audio", playing_},
+            {"synthesisMs", std::round(synthesisMs * 10) / 10}};
+  }
+
+  // {"prepare":true}: synthesise now, before the rig starts (facsrig play
+  // does it for a timeline's say events), so the say itself starts at once.
+  nlohmann::json prepareClip(const SayRequest& r) {
+    if (rig_->running()) throw ParseError("/prepare: only before the rig starts (a live say is synthesised off the tick)");
+    if (prepared_.size() >= kMaxPrepared)
+      throw ParseError("/prepare: more than " + std::to_string(kMaxPrepared) + " different utterances");
+    std::string error;
+    auto clip = makeClip(r, *table_, &error);
+    if (!clip) throw ParseError(error);
+    if (preparedSeconds_ + clip->utterance.duration() > kMaxPreparedSeconds)
+      throw ParseError("/prepare: more than " + std::to_string(int(kMaxPreparedSeconds)) + " s of prepared speech");
+    preparedSeconds_ += clip->utterance.duration();
+    prepared_[keyOf(r)] = clip;
+    return {{"duration", std::round(clip->utterance.duration() * 1000) / 1000},
+            {"phonemes", clip->phonemeCount()},
+            {"prepared", true}};
+  }
+
+  static std::string keyOf(const SayRequest& r) { return r.voice + '\n' + std::to_string(r.rate) + '\n' + r.text; }
 
   void tick(AuController& c) {
     startReady(c);
@@ -151,6 +190,8 @@ class SpeechPlugin : public Plugin {
   SpeechPlayer player_;
   std::unique_ptr<SpeechWorker> worker_;
   std::optional<Pending> pending_;
+  std::map<std::string, std::shared_ptr<const SpeechClip>> prepared_;  // by voice, rate and text
+  double preparedSeconds_ = 0.0;
   AudioOut audio_;
   OffsetStats offsets_;
   std::uint64_t utterances_ = 0;

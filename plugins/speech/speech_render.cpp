@@ -1,8 +1,5 @@
 #include "speech_render.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -14,66 +11,14 @@
 #include "log.hpp"
 #include "offscreen_renderer.hpp"
 #include "speech_player.hpp"
+#include "speech_media.hpp"
 #include "wav_file.hpp"
-
-extern char** environ;
 
 namespace facsrig {
 namespace {
 
 using namespace speech;
 namespace fs = std::filesystem;
-
-// Runs a program (no shell, so no quoting); false with *error unless it exits 0.
-bool runProgram(const std::vector<std::string>& args, std::string* error) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
-    *error = "cannot start " + args[0];
-    return false;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    *error = args[0] + " failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) + ")";
-    return false;
-  }
-  return true;
-}
-
-// Both sinks of one frame sequence (PNG directory and the silent video).
-bool writeFrame(std::vector<std::unique_ptr<FrameSink>>& sinks, const Image& img, std::string* error) {
-  for (auto& s : sinks)
-    if (!s->write(img, error)) return false;
-  return true;
-}
-
-bool muxVoice(const std::string& silentVideo, const std::string& wav, const std::string& out, std::string* error) {
-  return runProgram({"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-i", silentVideo, "-i", wav, "-map", "0:v",
-                     "-map", "1:a", "-c:v", "copy", "-c:a", "aac", "-b:a", "96k", out},
-                    error);
-}
-
-// The PNG directory and/or the silent video (muxed with the voice afterwards).
-bool makeSinks(const std::string& outDir, const std::string& silentVideo, std::uint64_t frames, double fps,
-               const render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<FrameSink>>& sinks,
-               std::string* error) {
-  if (!outDir.empty()) {
-    auto png = makePngDirectorySink(outDir, frames, error);
-    if (!png) return false;
-    sinks.push_back(std::move(png));
-  }
-  if (!silentVideo.empty()) {
-    std::signal(SIGPIPE, SIG_IGN);  // ffmpeg exiting early is an error message, not a crash
-    auto v = makeFfmpegSink(silentVideo, renderer.options().width, renderer.options().height, fps, error);
-    if (!v) return false;
-    sinks.push_back(std::move(v));
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -107,7 +52,7 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& ex
   std::vector<std::unique_ptr<FrameSink>> sinks;
   const std::string wav = outDir.empty() ? video + ".speech.wav" : (fs::path(outDir) / "speech.wav").string();
   const std::string silentVideo = video + ".silent.mp4";
-  if (!makeSinks(outDir, video.empty() ? "" : silentVideo, frames, fps, renderer, sinks, &error)) {
+  if (!makeSpeechSinks(outDir, video.empty() ? "" : silentVideo, frames, fps, renderer, sinks, &error)) {
     std::cerr << "facsrig render: " << error << "\n";
     return 1;
   }
@@ -129,7 +74,7 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& ex
       face.tick();
     }
     face.snapshot(state);
-    if (!renderer.render(state, image, &error) || !writeFrame(sinks, image, &error)) {
+    if (!renderer.render(state, image, &error) || !writeFrameToAll(sinks, image, &error)) {
       std::cerr << "facsrig render: " << error << "\n";
       return 1;
     }

@@ -12,6 +12,7 @@
 #include "live_front_end.hpp"
 #include "rig_session.hpp"
 #include "timeline_player.hpp"
+#include "timeline_say.hpp"
 
 namespace facsrig {
 namespace {
@@ -74,8 +75,14 @@ int play(PlaySettings& s) {
   const std::size_t rows = timeline->rows.size();
   const double duration = timeline->duration();
   const int tickHz = session.engine().tickHz;
-  auto player = std::make_shared<TimelinePlayer>(std::move(*timeline), tickHz,
-                                                 rig.registerSource((s.openface.empty() ? "timeline:" : "openface:") + name));
+  const SourceId source = rig.registerSource((s.openface.empty() ? "timeline:" : "openface:") + name);
+  // Say events are synthesised now: an unknown voice stops here, before anything plays.
+  if (std::string err = prepareSayEvents(rig, *timeline, source); !err.empty()) {
+    std::cerr << "facsrig play: " << err << "\n";
+    return 1;
+  }
+  auto player = std::make_shared<TimelinePlayer>(std::move(*timeline), tickHz, source);
+  playSayEvents(rig, *player, source);
   auto done = std::make_shared<std::atomic<bool>>(false);
   rig.addTickHook([player, done](AuController& c) {
     player->step(c);

@@ -9,6 +9,7 @@
 #include "offscreen_renderer.hpp"
 #include "performance.hpp"
 #include "timeline_render.hpp"
+#include "timeline_speech_render.hpp"
 
 namespace facsrig {
 
@@ -81,6 +82,9 @@ int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& co
     std::cerr << "facsrig render: " << err << "\n";
     return 1;
   }
+  if (hasSayEvents(timeline))  // the voices too: plugins/speech/timeline_speech_render.cpp
+    return renderSpokenTimeline(std::move(timeline), face, fps,
+                                {outDir, t.video, t.overwrite, std::uint64_t(std::max(0, t.maxFrames))}, renderer);
   TimelinePlayer player(std::move(timeline), config.tickHz);
   FrameStepper frames(face, player, fps);
   if (t.maxFrames > 0) frames.limit(std::uint64_t(t.maxFrames));

@@ -32,7 +32,7 @@ std::uint64_t tickOf(double seconds, int tickHz) {
 
 namespace {
 
-enum class Column { Time, Au, Speed, Onset, Apex, Offset, Easing, Source };
+enum class Column { Time, Au, Speed, Onset, Apex, Offset, Easing, Source, Say, Voice, Rate };
 
 struct ColumnSpec {
   Column kind;
@@ -52,7 +52,35 @@ std::optional<Column> knownColumn(std::string_view n) {
   if (lower == "offset") return Column::Offset;
   if (lower == "easing") return Column::Easing;
   if (lower == "source") return Column::Source;
+  if (lower == "say") return Column::Say;
+  if (lower == "voice") return Column::Voice;
+  if (lower == "rate") return Column::Rate;
   return std::nullopt;
+}
+
+// Rate of a say event: a whole number (its range is the speech plug-in's).
+std::optional<int> wholeRate(double v) {
+  if (v != std::floor(v) || v < 1 || v > 10000) return std::nullopt;
+  return int(v);
+}
+
+// One say, voice or rate cell into the row's say event; the reason on failure.
+std::string sayCell(TimelineRow& row, Column kind, std::string_view text) {
+  if (!row.say) row.say.emplace();
+  if (kind == Column::Say) {
+    // One pair of double quotes around the text is optional.
+    if (text.size() >= 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, text.size() - 2);
+    if (trim(text).empty()) return "say: the text is empty";
+    row.say->text = std::string(text);
+  } else if (kind == Column::Voice) {
+    row.say->voice = std::string(text);
+  } else {
+    auto n = parseNumber(text);
+    auto rate = n ? wholeRate(*n) : std::nullopt;
+    if (!rate) return "rate must be whole words per minute, got " + quoted(text);
+    row.say->rate = *rate;
+  }
+  return {};
 }
 
 // Parses one CSV data row; the reason (with its column) on failure.
@@ -71,6 +99,10 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
       continue;
     }
     if (col.kind == Column::Source) continue;  // informative: who made the change when recorded
+    if (col.kind == Column::Say || col.kind == Column::Voice || col.kind == Column::Rate) {
+      if (std::string e = sayCell(row, col.kind, cell.text); !e.empty()) return at + e;
+      continue;
+    }
     if (col.kind == Column::Easing) {
       auto e = easingByName(cell.text);
       if (!e) return at + "unknown easing " + quoted(cell.text) + " (linear, ease-in, ease-out, ease-in-out)";
@@ -110,6 +142,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
         break;
     }
   }
+  if (row.say && row.say->text.empty()) return placeOf(name, line.number) + "voice or rate without say (the text to speak)";
   if (timed) {
     if (row.speed) return placeOf(name, line.number) + "a row with onset/apex/offset/easing (a timed envelope) has no speed";
     row.envelope = timing;
@@ -156,7 +189,7 @@ TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, 
           spec.channels = *ids;
         } else {
           return at + "unknown column " + quoted(c.text) +
-                 " (expected time, speed, onset, apex, offset, easing, source or an AU such as AU12, AU12L)";
+                 " (expected time, speed, onset, apex, offset, easing, source, say, voice, rate or an AU such as AU12, AU12L)";
         }
         cols.push_back(std::move(spec));
       }
@@ -172,10 +205,18 @@ TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, 
                             " of " + std::to_string(cols.size()) + " fields); skipped");
       break;
     }
-    if (cells.size() != cols.size())
+    // The say column as the last one holds the rest of the line, commas and all.
+    std::vector<TextCell> joined;
+    const std::vector<TextCell>* fields = &cells;
+    if (cells.size() > cols.size() && cols.back().kind == Column::Say) {
+      joined.assign(cells.begin(), cells.begin() + std::ptrdiff_t(cols.size()));
+      joined.back().text = trim(line.text.substr(joined.back().column - 1));
+      fields = &joined;
+    }
+    if (fields->size() != cols.size())
       return placeOf(name, line.number) + std::to_string(cells.size()) + " fields, but the header (line " +
              std::to_string(headerLine) + ") has " + std::to_string(cols.size());
-    auto row = parseRow(cols, cells, line, name);
+    auto row = parseRow(cols, *fields, line, name);
     if (auto* err = std::get_if<std::string>(&row)) return *err;
     TimelineRow& r = std::get<TimelineRow>(row);
     if (!t.rows.empty() && r.time < t.rows.back().time)
@@ -189,9 +230,31 @@ TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, 
 
 namespace {
 
+// "say", "voice", "rate" of a row: a say event.
+void parseJsonSay(const json& r, const std::string& path, TimelineRow& row) {
+  if (!r.contains("say")) {
+    if (r.contains("voice") || r.contains("rate")) throw ParseError(path, "voice or rate without say (the text to speak)");
+    return;
+  }
+  TimelineSay say;
+  if (!r["say"].is_string() || trim(r["say"].get_ref<const std::string&>()).empty())
+    throw ParseError(path + "/say", "must be the text to speak (a non-empty string)");
+  say.text = r["say"].get<std::string>();
+  if (r.contains("voice")) {
+    if (!r["voice"].is_string()) throw ParseError(path + "/voice", "must be a string (an espeak-ng voice, e.g. \"en-us\")");
+    say.voice = r["voice"].get<std::string>();
+  }
+  if (r.contains("rate")) {
+    auto rate = r["rate"].is_number() ? wholeRate(r["rate"].get<double>()) : std::nullopt;
+    if (!rate) throw ParseError(path + "/rate", "must be whole words per minute");
+    say.rate = *rate;
+  }
+  row.say = std::move(say);
+}
+
 TimelineRow parseJsonRow(const json& r, const std::string& path, std::size_t index) {
   if (!r.is_object()) throw ParseError(path, "must be an object");
-  checkKeys(r, path, {"time", "aus", "speed", "onset", "apex", "offset", "easing", "source"});
+  checkKeys(r, path, {"time", "aus", "speed", "onset", "apex", "offset", "easing", "source", "say", "voice", "rate"});
   TimelineRow row;
   row.line = index + 1;
   if (!r.contains("time")) throw ParseError(path + "/time", "missing or not " + std::string(kTimelineSecondsRule));
@@ -200,6 +263,7 @@ TimelineRow parseJsonRow(const json& r, const std::string& path, std::size_t ind
   if (r.contains("speed")) row.speed = Api::parseSpeed(r["speed"], path + "/speed");
   row.envelope = parseTiming(r, path);
   if (row.envelope && row.speed) throw ParseError(path + "/speed", std::string(kTimedHasNoSpeed));
+  parseJsonSay(r, path, row);
   return row;
 }
 
@@ -254,6 +318,10 @@ std::string checkTimeline(const Timeline& t, const AuController& face) {
     if (!err.empty()) return placeOfRow(t, row) + err;
   }
   return {};
+}
+
+bool hasSayEvents(const Timeline& t) {
+  return std::any_of(t.rows.begin(), t.rows.end(), [](const TimelineRow& r) { return r.say.has_value(); });
 }
 
 std::vector<std::string> dropUnsupported(Timeline& t, const AuController& face) {

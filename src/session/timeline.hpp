@@ -4,8 +4,11 @@
 // CSV form: '#' comment lines, a header with a `time` column (seconds) and one
 // column per AU key ("AU12" = both sides, "AU12L", "AU26"), optional `speed`,
 // `onset`, `apex`, `offset`, `easing` and `source` columns. Each row is one
-// merged target request: a blank cell leaves that channel as it is.
-// JSON form: {"rows": [{"time": 0.5, "aus": {"AU12": 3}, "speed": 0.2}, ...]}.
+// merged target request: a blank cell leaves that channel as it is. Say
+// events: `say` (the text; as the last column it may hold commas), `voice`
+// and `rate` columns.
+// JSON form: {"rows": [{"time": 0.5, "aus": {"AU12": 3}, "speed": 0.2}, ...]};
+// a say event: {"time": 1, "say": "Hello.", "voice": "en-us", "rate": 160}.
 #pragma once
 
 #include <cstdint>
@@ -19,11 +22,21 @@
 
 namespace facsrig {
 
+// A say event: the speech plug-in speaks `text` from the row's time
+// (docs/speech.md). Checked fully (voice, text limit, rate) by the speech
+// plug-in before anything plays.
+struct TimelineSay {
+  std::string text;
+  std::string voice;        // empty: the speech plug-in's default voice
+  std::optional<int> rate;  // words per minute; default: speech's
+};
+
 struct TimelineRow {
   double time = 0.0;             // seconds from the start of the timeline
   std::vector<AuValue> values;   // channels this row sets; others keep their targets
   std::optional<double> speed;   // per 1/60 s (OpenFACS); default: the engine's
   std::optional<TargetRequest::Timing> envelope;  // a timed envelope instead of a speed
+  std::optional<TimelineSay> say;  // speech from this row's time
   std::size_t line = 0;          // CSV line or JSON row index (1-based), for messages
 
   TargetRequest request(SourceId source) const;
@@ -57,6 +70,9 @@ std::string checkTimeline(const Timeline& t, const AuController& face);
 // Removes values for channels the face does not show (for retargeting human
 // performances onto a face with fewer AUs); returns the names dropped.
 std::vector<std::string> dropUnsupported(Timeline& t, const AuController& face);
+
+// True when a row of `t` says something.
+bool hasSayEvents(const Timeline& t);
 
 // The comment that marks a file as a recording: its unterminated last line is a
 // cut row (from a crash or kill), skipped with a warning.

@@ -22,6 +22,7 @@ void TimelinePlayer::step(AuController& face) {
       continue;
     }
     face.apply(r);
+    if (row.say && onSay_) onSay_(row);
   }
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ class TimelinePlayer {
   // first call fixes the start (tick 0 of the timeline) unless start() was called.
   void step(AuController& face);
   void start(std::uint64_t controllerTick) { start_ = controllerTick; }
+  // Called for a row's say event on the row's tick, after its AUs are applied
+  // (the speech plug-in starts the utterance). Without one, say events are ignored.
+  void onSay(std::function<void(const TimelineRow&)> handler) { onSay_ = std::move(handler); }
 
   // True once every row has been applied and the end (the last row's time) reached.
   bool finished(std::uint64_t controllerTick) const;
@@ -45,6 +49,7 @@ class TimelinePlayer {
   std::size_t next_ = 0;
   std::uint64_t endTick_;
   std::vector<std::string> refused_;
+  std::function<void(const TimelineRow&)> onSay_;
 };
 
 }  // namespace facsrig
