@@ -15,7 +15,7 @@ target_link_libraries(timeline_render_bench PRIVATE facsrig_app benchmark::bench
 
 # Speech: text-to-first-viseme latency, synthesis cost per second of speech.
 add_executable(speech_bench speech_bench.cpp)
-target_link_libraries(speech_bench PRIVATE facsrig_speech facsrig_runtime benchmark::benchmark)
+target_link_libraries(speech_bench PRIVATE facsrig_speech facsrig_plugin_speech facsrig_runtime benchmark::benchmark)
 
 # PNG encoding (libspng) per zlib level and filter, on one rendered frame,
 # and stb_image_write (the encoder before) for reference.

@@ -1,11 +1,15 @@
 #include "speech_worker.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <chrono>
 
 namespace facsrig::speech {
 
 namespace {
 constexpr std::size_t kMaxDone = 8;
+constexpr int kWorkerNice = 5;
 }  // namespace
 
 SpeechWorker::SpeechWorker(const VisemeTable& table) : table_(table), thread_([this] { run(); }) {}
@@ -44,6 +48,8 @@ std::vector<SpeechWorker::Result> SpeechWorker::take() {
 }
 
 void SpeechWorker::run() {
+  // Below the simulation thread: on a busy machine the ticks come first (Linux nice is per thread).
+  ::setpriority(PRIO_PROCESS, pid_t(::gettid()), kWorkerNice);
   std::unique_lock lock(mutex_);
   for (;;) {
     wake_.wait(lock, [this] { return quit_ || waiting_; });
