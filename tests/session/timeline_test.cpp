@@ -78,7 +78,7 @@ TEST(TimelineCsv, ErrorsNameFileLineColumnAndField) {
   EXPECT_EQ(parseError("time,AU12,speed\n0,3,1.5\n"), "t.csv:2:5: field speed: speed must be in [0, 1], got \"1.5\"");
   EXPECT_EQ(parseError("time,AU12\n0,3\n1,3,4\n"), "t.csv:3: 3 fields, but the header (line 1) has 2");
   EXPECT_EQ(parseError("time,AU12,AU99\n"), "t.csv:1:11: unknown column \"AU99\" (expected time, speed, onset, apex, "
-                                            "offset, easing, source or an AU such as AU12, AU12L)");
+                                            "offset, easing, source, say, voice, rate or an AU such as AU12, AU12L)");
   EXPECT_EQ(parseError("AU12\n3\n"), "t.csv:1: the header has no \"time\" column");
   EXPECT_EQ(parseError("time,AU12,AU12L\n"), "t.csv:1:11: column \"AU12L\" sets AU12L, which another column already sets");
   EXPECT_EQ(parseError("time,AU1\n1,2\n0.5,2\n"), "t.csv:3: time goes backwards (0.5 s after 1.000000 s on line 2)");
