@@ -128,7 +128,7 @@ TEST(TimelineJson, ParsesRowsAndNamesJsonPathsInErrors) {
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0, "aus": {"AU99": 1}}]})"), "t.json: /rows/0/aus/AU99: unknown AU \"AU99\"");
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0}, {"aus": {}}]})"), "t.json: /rows/1/time: missing or not seconds in [0, 604800]");
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0, "speeed": 1}]})"),
-            "t.json: /rows/0/speeed: unknown key (expected time, aus, speed, onset, apex, offset, easing, source)");
+            "t.json: /rows/0/speeed: unknown key (expected time, aus, speed, onset, apex, offset, easing, source, say, voice, rate)");
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0, "aus": {"AU1": 1}, "speed": 0.1, "onset": 1}]})"),
             "t.json: /rows/0/speed: a timed envelope (onset/apex/offset/easing) has no speed");
   EXPECT_EQ(jsonError("{\"rows\": [\n  {\"time\": 0,}\n]}"), "t.json: line 2, column 14 (byte 25): syntax error while parsing object key - unexpected '}'; expected string literal");
