@@ -1,5 +1,6 @@
 #include "plugins/osc/osc_plugin.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/au_catalog.hpp"
@@ -103,11 +104,21 @@ class OscPlugin : public Plugin {
       }
       commands.push_back(std::move(*cmd));
     }
+    // A say is checked whole only by the speech plug-in (espeak-ng knows the
+    // voices), so it cannot share a bundle that must apply whole.
+    if (commands.size() > 1 &&
+        std::any_of(commands.begin(), commands.end(), [](const json& j) { return j["cmd"] == "say"; })) {
+      input_.refuse(peer, "/facsrig/say: send it alone, not in a bundle with other messages (whole bundle refused)");
+      return std::nullopt;
+    }
     const auto source = input_.heard(peer);
     if (!source) return std::nullopt;
     std::vector<OscMessage> replies;
     for (const json& cmd : commands) {
-      const json reply = rig_->api().command(cmd, *source);
+      // A deferred reply (say: after synthesis) that refuses counts like any refusal.
+      const json reply = rig_->api().command(cmd, *source, [this, peer](const json& later) {
+        if (!later.value("ok", false)) input_.refuse(peer, later.value("error", std::string("refused")));
+      });
       if (!reply.value("ok", false)) input_.refuse(peer, reply.value("error", std::string("refused")));
       else ++applied_;
       if (cmd["cmd"] == "get") replies = oscReply(reply);

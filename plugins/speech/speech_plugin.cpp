@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
+#include <optional>
 
 #include "runtime/assets.hpp"
 #include "plugins/speech/audio_out.hpp"
@@ -10,11 +12,15 @@
 #include "runtime/rig_runtime.hpp"
 #include "plugins/speech/say_command.hpp"
 #include "plugins/speech/speech_player.hpp"
+#include "plugins/speech/speech_worker.hpp"
 
 namespace facsrig {
 namespace {
 
 using namespace speech;
+
+constexpr std::size_t kMaxPrepared = 256;      // different prepared utterances
+constexpr double kMaxPreparedSeconds = 1800;   // of prepared speech (80 MB of samples)
 
 // Face-audio offset statistics: face time minus the device's consumed audio.
 struct OffsetStats {
@@ -48,9 +54,10 @@ class SpeechPlugin : public Plugin {
       *error = "--speech-voice " + voice_ + ": " + why;
       return false;
     }
+    worker_ = std::make_unique<SpeechWorker>(*table_);
     source_ = rig.registerSource("speech");
     rig_ = &rig;
-    rig.api().addCommand("say", {"text", "voice", "rate", "stop"},
+    rig.api().addCommand("say", {"text", "voice", "rate", "stop", "prepare"},
                          [this](const nlohmann::json& m) { return say(m); });
     rig.addTickHook([this](AuController& c) { tick(c); });
     rig.setStatus("speech", "ready");
@@ -59,6 +66,8 @@ class SpeechPlugin : public Plugin {
 
   void detach() override {
     if (!rig_) return;
+    worker_.reset();  // the rig has stopped: nothing is answered any more
+    pending_.reset();
     std::string offset = offsets_.count ? ", face-audio offset mean " + std::to_string(int(std::lround(1000 * offsets_.sum / offsets_.count))) +
                                               " ms, max " + std::to_string(int(std::lround(1000 * offsets_.maxAbs))) + " ms"
                                         : "";
@@ -66,21 +75,58 @@ class SpeechPlugin : public Plugin {
   }
 
  private:
+  // Runs on the simulation thread (the API): checks the request, hands it to
+  // the worker and defers the reply until the clip is ready (tick()).
   nlohmann::json say(const nlohmann::json& m) {
     AuController& c = rig_->api().controller();
+    const bool prepare = m.contains("prepare") && Api::parseBool(m["prepare"], "/prepare");
+    if (m.contains("prepare") && (!prepare || m.contains("stop"))) throw ParseError("/prepare: must be true, with text");
     auto parsed = parseSayCommand(m, voice_);
+    if (prepare) return prepareClip(std::get<SayRequest>(parsed));
     if (std::holds_alternative<SayStop>(parsed)) {
-      const bool was = player_.stop(c);
+      const bool was = player_.stop(c) || pending_.has_value();
+      worker_->cancel();
+      answerPending("stopped before it was spoken");
       audio_.stop();
       rig_->setStatus("speech", "ready");
       return {{"stopped", was}};
     }
-    std::string error;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto clip = makeClip(std::get<SayRequest>(parsed), *table_, &error);
-    if (!clip) throw ParseError(error);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    answerPending("replaced by a newer say before it was spoken");
+    const SayRequest& request = std::get<SayRequest>(parsed);
+    if (auto ready = prepared_.find(keyOf(request)); ready != prepared_.end()) {
+      worker_->cancel();
+      return startClip(ready->second, c, 0.0);  // prepared: starts on this tick, no synthesis
+    }
+    const std::uint64_t ticket = worker_->submit(request);
+    pending_ = Pending{ticket, c.tickCount(), rig_->api().deferReply()};
+    rig_->setStatus("speech", "synthesising");
+    return {};
+  }
+
+  void answerPending(const std::string& why) {
+    if (pending_) std::exchange(pending_, std::nullopt)->reply({{"error", why}});
+  }
+
+  // Starts the clip the worker finished, if it is the one still wanted.
+  void startReady(AuController& c) {
+    for (SpeechWorker::Result& r : worker_->take()) {
+      if (!pending_ || r.ticket != pending_->ticket) continue;  // answered when it was replaced
+      Pending p = std::exchange(pending_, std::nullopt).value();
+      if (!r.clip) {
+        rig_->setStatus("speech", player_.playing() ? "speaking" : "ready");
+        p.reply({{"error", r.error}});
+        continue;
+      }
+      nlohmann::json fields = startClip(r.clip, c, r.synthesisMs);
+      fields["ticksWhileSynthesising"] = c.tickCount() - p.tick;
+      p.reply(std::move(fields));
+    }
+  }
+
+  // Starts a clip so the present tick shows its time 0; the reply's fields.
+  nlohmann::json startClip(const std::shared_ptr<const SpeechClip>& clip, AuController& c, double synthesisMs) {
     player_.start(clip, c);
+    player_.apply(c);  // when started from a tick hook (a timeline), this tick already shows it
     playing_ = !silent_ && audio_.play(clip->utterance.samples, clip->utterance.sampleRate);
     if (!silent_ && !playing_ && !warnedSilent_) {
       logWarn("speech: " + audio_.problem() + "; speaking silently");
@@ -91,14 +137,35 @@ class SpeechPlugin : public Plugin {
     return {{"duration", std::round(clip->utterance.duration() * 1000) / 1000},
             {"phonemes", clip->phonemeCount()},
             {"audio", playing_},
-            {"synthesisMs", std::round(ms * 10) / 10}};
+            {"synthesisMs", std::round(synthesisMs * 10) / 10}};
   }
 
+  // {"prepare":true}: synthesise now, before the rig starts (facsrig play
+  // does it for a timeline's say events), so the say itself starts at once.
+  nlohmann::json prepareClip(const SayRequest& r) {
+    if (rig_->running()) throw ParseError("/prepare: only before the rig starts (a live say is synthesised off the tick)");
+    if (prepared_.size() >= kMaxPrepared)
+      throw ParseError("/prepare: more than " + std::to_string(kMaxPrepared) + " different utterances");
+    std::string error;
+    auto clip = makeClip(r, *table_, &error);
+    if (!clip) throw ParseError(error);
+    if (preparedSeconds_ + clip->utterance.duration() > kMaxPreparedSeconds)
+      throw ParseError("/prepare: more than " + std::to_string(int(kMaxPreparedSeconds)) + " s of prepared speech");
+    preparedSeconds_ += clip->utterance.duration();
+    prepared_[keyOf(r)] = clip;
+    return {{"duration", std::round(clip->utterance.duration() * 1000) / 1000},
+            {"phonemes", clip->phonemeCount()},
+            {"prepared", true}};
+  }
+
+  static std::string keyOf(const SayRequest& r) { return r.voice + '\n' + std::to_string(r.rate) + '\n' + r.text; }
+
   void tick(AuController& c) {
+    startReady(c);
     if (!player_.playing()) return;
     player_.apply(c);
     if (!player_.playing()) {
-      rig_->setStatus("speech", "ready");
+      rig_->setStatus("speech", pending_ ? "synthesising" : "ready");
       playing_ = false;
       return;
     }
@@ -108,12 +175,23 @@ class SpeechPlugin : public Plugin {
     }
   }
 
+  // The say being synthesised: its reply waits for the clip.
+  struct Pending {
+    std::uint64_t ticket;
+    std::uint64_t tick;  // the controller's tick when it was asked
+    Api::Responder reply;
+  };
+
   std::string tablePath_, voice_ = "en-us";
   bool silent_ = false, playing_ = false, warnedSilent_ = false;
   std::unique_ptr<VisemeTable> table_;
   RigRuntime* rig_ = nullptr;
   SourceId source_ = 0;
   SpeechPlayer player_;
+  std::unique_ptr<SpeechWorker> worker_;
+  std::optional<Pending> pending_;
+  std::map<std::string, std::shared_ptr<const SpeechClip>> prepared_;  // by voice, rate and text
+  double preparedSeconds_ = 0.0;
   AudioOut audio_;
   OffsetStats offsets_;
   std::uint64_t utterances_ = 0;

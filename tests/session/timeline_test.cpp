@@ -78,7 +78,7 @@ TEST(TimelineCsv, ErrorsNameFileLineColumnAndField) {
   EXPECT_EQ(parseError("time,AU12,speed\n0,3,1.5\n"), "t.csv:2:5: field speed: speed must be in [0, 1], got \"1.5\"");
   EXPECT_EQ(parseError("time,AU12\n0,3\n1,3,4\n"), "t.csv:3: 3 fields, but the header (line 1) has 2");
   EXPECT_EQ(parseError("time,AU12,AU99\n"), "t.csv:1:11: unknown column \"AU99\" (expected time, speed, onset, apex, "
-                                            "offset, easing, source or an AU such as AU12, AU12L)");
+                                            "offset, easing, source, say, voice, rate or an AU such as AU12, AU12L)");
   EXPECT_EQ(parseError("AU12\n3\n"), "t.csv:1: the header has no \"time\" column");
   EXPECT_EQ(parseError("time,AU12,AU12L\n"), "t.csv:1:11: column \"AU12L\" sets AU12L, which another column already sets");
   EXPECT_EQ(parseError("time,AU1\n1,2\n0.5,2\n"), "t.csv:3: time goes backwards (0.5 s after 1.000000 s on line 2)");
@@ -128,7 +128,7 @@ TEST(TimelineJson, ParsesRowsAndNamesJsonPathsInErrors) {
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0, "aus": {"AU99": 1}}]})"), "t.json: /rows/0/aus/AU99: unknown AU \"AU99\"");
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0}, {"aus": {}}]})"), "t.json: /rows/1/time: missing or not seconds in [0, 604800]");
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0, "speeed": 1}]})"),
-            "t.json: /rows/0/speeed: unknown key (expected time, aus, speed, onset, apex, offset, easing, source)");
+            "t.json: /rows/0/speeed: unknown key (expected time, aus, speed, onset, apex, offset, easing, source, say, voice, rate)");
   EXPECT_EQ(jsonError(R"({"rows": [{"time": 0, "aus": {"AU1": 1}, "speed": 0.1, "onset": 1}]})"),
             "t.json: /rows/0/speed: a timed envelope (onset/apex/offset/easing) has no speed");
   EXPECT_EQ(jsonError("{\"rows\": [\n  {\"time\": 0,}\n]}"), "t.json: line 2, column 14 (byte 25): syntax error while parsing object key - unexpected '}'; expected string literal");
