@@ -637,90 +637,109 @@ class Converter {
     }
   }
 
+  // Nodes in named steps: each node's fields, the parent links, the forest
+  // check, the scene's roots, and a node for each mesh when none is shown.
   void nodes(Model& m) const {
     m.nodes.resize(g_.nodes.size());
     for (std::size_t i = 0; i < g_.nodes.size(); ++i) {
-      const tg::Node& gn = g_.nodes[i];
-      const std::string w = idx("/nodes", i);
-      Node& n = m.nodes[i];
-      n.name = gn.name;
-      if (gn.mesh >= 0) {
-        if (std::size_t(gn.mesh) >= m.meshes.size()) fail(w + "/mesh", "mesh " + std::to_string(gn.mesh) + " does not exist");
-        n.mesh = gn.mesh;
-      }
-      auto finite = [&](const std::vector<double>& v, std::size_t size, const std::string& what) {
-        if (v.empty()) return false;
-        if (v.size() != size) fail(w + "/" + what, "must have " + std::to_string(size) + " numbers");
-        for (double d : v)
-          if (!std::isfinite(d)) fail(w + "/" + what, "must be finite");
-        return true;
-      };
-      if (finite(gn.matrix, 16, "matrix")) {
-        n.hasMatrix = true;
-        for (int c = 0; c < 16; ++c) n.matrix[c / 4][c % 4] = float(gn.matrix[std::size_t(c)]);
-      }
-      if (finite(gn.translation, 3, "translation"))
-        n.translation = {float(gn.translation[0]), float(gn.translation[1]), float(gn.translation[2])};
-      if (finite(gn.rotation, 4, "rotation")) {
-        // glTF stores x, y, z, w; glm::quat's constructor takes w first.
-        n.rotation = glm::quat(float(gn.rotation[3]), float(gn.rotation[0]), float(gn.rotation[1]), float(gn.rotation[2]));
-        n.rotation = glm::length(n.rotation) > 1e-6f ? glm::normalize(n.rotation) : glm::quat(1, 0, 0, 0);
-      }
-      if (finite(gn.scale, 3, "scale")) n.scale = {float(gn.scale[0]), float(gn.scale[1]), float(gn.scale[2])};
-      for (std::size_t c = 0; c < gn.children.size(); ++c) {
-        const int child = gn.children[c];
-        if (child < 0 || std::size_t(child) >= g_.nodes.size())
-          fail(idx(w + "/children", c), "node " + std::to_string(child) + " does not exist");
-        if (std::size_t(child) == i) fail(idx(w + "/children", c), "a node cannot be its own child");
-        if (m.nodes[std::size_t(child)].parent >= 0)
-          fail(idx(w + "/children", c), "node " + std::to_string(child) + " already has a parent");
-        m.nodes[std::size_t(child)].parent = int(i);
-        n.children.push_back(child);
-      }
+      node(i, m);
+      children(i, m);
     }
-    // Every node has at most one parent (checked above), so the hierarchy is
-    // a forest exactly when a walk down from the parentless nodes visits
-    // every node; one not reached is on a cycle. Linear, without recursion.
-    {
-      std::vector<bool> seen(m.nodes.size(), false);
-      std::vector<int> stack;
-      for (std::size_t i = 0; i < m.nodes.size(); ++i)
-        if (m.nodes[i].parent < 0) stack.push_back(int(i));
-      while (!stack.empty()) {
-        const int n = stack.back();
-        stack.pop_back();
-        seen[std::size_t(n)] = true;
-        for (int c : m.nodes[std::size_t(n)].children) stack.push_back(c);
-      }
-      for (std::size_t i = 0; i < m.nodes.size(); ++i)
-        if (!seen[i]) fail(idx("/nodes", i), "node hierarchy has a cycle");
+    checkForest(m);
+    chooseRoots(m);
+    addBareMeshNodes(m);
+  }
+
+  // Name, mesh and transform of node i; every array has its glTF size and finite numbers.
+  void node(std::size_t i, Model& m) const {
+    const tg::Node& gn = g_.nodes[i];
+    const std::string w = idx("/nodes", i);
+    Node& n = m.nodes[i];
+    n.name = gn.name;
+    if (gn.mesh >= 0) {
+      if (std::size_t(gn.mesh) >= m.meshes.size()) fail(w + "/mesh", "mesh " + std::to_string(gn.mesh) + " does not exist");
+      n.mesh = gn.mesh;
+    }
+    auto finite = [&](const std::vector<double>& v, std::size_t size, const std::string& what) {
+      if (v.empty()) return false;
+      if (v.size() != size) fail(w + "/" + what, "must have " + std::to_string(size) + " numbers");
+      for (double d : v)
+        if (!std::isfinite(d)) fail(w + "/" + what, "must be finite");
+      return true;
+    };
+    if (finite(gn.matrix, 16, "matrix")) {
+      n.hasMatrix = true;
+      for (int c = 0; c < 16; ++c) n.matrix[c / 4][c % 4] = float(gn.matrix[std::size_t(c)]);
+    }
+    if (finite(gn.translation, 3, "translation"))
+      n.translation = {float(gn.translation[0]), float(gn.translation[1]), float(gn.translation[2])};
+    if (finite(gn.rotation, 4, "rotation")) {
+      // glTF stores x, y, z, w; glm::quat's constructor takes w first.
+      n.rotation = glm::quat(float(gn.rotation[3]), float(gn.rotation[0]), float(gn.rotation[1]), float(gn.rotation[2]));
+      n.rotation = glm::length(n.rotation) > 1e-6f ? glm::normalize(n.rotation) : glm::quat(1, 0, 0, 0);
+    }
+    if (finite(gn.scale, 3, "scale")) n.scale = {float(gn.scale[0]), float(gn.scale[1]), float(gn.scale[2])};
+  }
+
+  // Node i's children: existing nodes, not itself, each with one parent only.
+  void children(std::size_t i, Model& m) const {
+    const tg::Node& gn = g_.nodes[i];
+    const std::string w = idx("/nodes", i);
+    for (std::size_t c = 0; c < gn.children.size(); ++c) {
+      const int child = gn.children[c];
+      if (child < 0 || std::size_t(child) >= g_.nodes.size())
+        fail(idx(w + "/children", c), "node " + std::to_string(child) + " does not exist");
+      if (std::size_t(child) == i) fail(idx(w + "/children", c), "a node cannot be its own child");
+      if (m.nodes[std::size_t(child)].parent >= 0)
+        fail(idx(w + "/children", c), "node " + std::to_string(child) + " already has a parent");
+      m.nodes[std::size_t(child)].parent = int(i);
+      m.nodes[i].children.push_back(child);
+    }
+  }
+
+  // Every node has at most one parent (checked above), so the hierarchy is
+  // a forest exactly when a walk down from the parentless nodes visits
+  // every node; one not reached is on a cycle. Linear, without recursion.
+  static void checkForest(const Model& m) {
+    std::vector<bool> seen(m.nodes.size(), false);
+    std::vector<int> stack;
+    for (std::size_t i = 0; i < m.nodes.size(); ++i)
+      if (m.nodes[i].parent < 0) stack.push_back(int(i));
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      seen[std::size_t(n)] = true;
+      for (int c : m.nodes[std::size_t(n)].children) stack.push_back(c);
     }
     for (std::size_t i = 0; i < m.nodes.size(); ++i)
+      if (!seen[i]) fail(idx("/nodes", i), "node hierarchy has a cycle");
+  }
+
+  // The parentless nodes, restricted to the scene's when the file has a scene.
+  void chooseRoots(Model& m) const {
+    for (std::size_t i = 0; i < m.nodes.size(); ++i)
       if (m.nodes[i].parent < 0) m.roots.push_back(int(i));
-    // A scene restricts the roots, when the file has one.
     const int scene = g_.defaultScene >= 0 ? g_.defaultScene : (g_.scenes.empty() ? -1 : 0);
-    if (scene >= 0 && std::size_t(scene) < g_.scenes.size() && !g_.scenes[std::size_t(scene)].nodes.empty()) {
-      std::vector<int> roots;
-      for (int r : g_.scenes[std::size_t(scene)].nodes)
-        if (r >= 0 && std::size_t(r) < m.nodes.size() && m.nodes[std::size_t(r)].parent < 0 &&
-            std::find(roots.begin(), roots.end(), r) == roots.end())
-          roots.push_back(r);
-      if (!roots.empty()) m.roots = roots;
-    }
-    // Meshes no node shows (a bare mesh file) get a node of their own.
-    std::vector<bool> shown(m.meshes.size(), false);
-    for (const Node& n : m.nodes)
-      if (n.mesh >= 0) shown[std::size_t(n.mesh)] = true;
+    if (scene < 0 || std::size_t(scene) >= g_.scenes.size() || g_.scenes[std::size_t(scene)].nodes.empty()) return;
+    std::vector<int> roots;
+    for (int r : g_.scenes[std::size_t(scene)].nodes)
+      if (r >= 0 && std::size_t(r) < m.nodes.size() && m.nodes[std::size_t(r)].parent < 0 &&
+          std::find(roots.begin(), roots.end(), r) == roots.end())
+        roots.push_back(r);
+    if (!roots.empty()) m.roots = roots;
+  }
+
+  // Meshes no node shows (a bare mesh file) get a node of their own.
+  static void addBareMeshNodes(Model& m) {
     bool anyShown = false;
     for (const int r : m.roots) anyShown = anyShown || reaches(m, r);
-    if (!anyShown) {
-      for (std::size_t k = 0; k < m.meshes.size(); ++k) {
-        Node n;
-        n.name = m.meshes[k].name;
-        n.mesh = int(k);
-        m.nodes.push_back(n);
-        m.roots.push_back(int(m.nodes.size() - 1));
-      }
+    if (anyShown) return;
+    for (std::size_t k = 0; k < m.meshes.size(); ++k) {
+      Node n;
+      n.name = m.meshes[k].name;
+      n.mesh = int(k);
+      m.nodes.push_back(n);
+      m.roots.push_back(int(m.nodes.size() - 1));
     }
   }
 

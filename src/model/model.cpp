@@ -21,7 +21,13 @@ void Bounds::add(const glm::vec3& p) {
 }
 
 std::vector<glm::mat4> Model::restWorldMatrices() const {
-  std::vector<glm::mat4> world(nodes.size(), glm::mat4(1.0f));
+  std::vector<glm::mat4> world;
+  worldMatrices([this](std::size_t n) { return nodes[n].localMatrix(); }, world);
+  return world;
+}
+
+void Model::worldMatrices(const std::function<glm::mat4(std::size_t node)>& local, std::vector<glm::mat4>& world) const {
+  world.assign(nodes.size(), glm::mat4(1.0f));
   // Parents before children: walk from the roots (the loader rejects cycles).
   std::vector<int> stack(roots.rbegin(), roots.rend());
   std::vector<bool> seen(nodes.size(), false);
@@ -32,10 +38,9 @@ std::vector<glm::mat4> Model::restWorldMatrices() const {
     seen[std::size_t(n)] = true;
     const Node& node = nodes[std::size_t(n)];
     const glm::mat4 parent = node.parent >= 0 ? world[std::size_t(node.parent)] : glm::mat4(1.0f);
-    world[std::size_t(n)] = parent * node.localMatrix();
+    world[std::size_t(n)] = parent * local(std::size_t(n));
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
   }
-  return world;
 }
 
 Bounds Model::restBounds() const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -108,6 +109,10 @@ struct Model {
 
   // World matrices of every node in the rest pose.
   std::vector<glm::mat4> restWorldMatrices() const;
+  // The one walk of the node tree, parents before children from the roots:
+  // out[n] = world[parent] * local(n). The renderer passes its posed local
+  // matrices; nodes not under a root keep the identity.
+  void worldMatrices(const std::function<glm::mat4(std::size_t node)>& local, std::vector<glm::mat4>& out) const;
   // Bounds of all mesh vertices in the rest pose, world space.
   Bounds restBounds() const;
   // What cameras frame: the box of an empty node named "frame" (translation

@@ -8,6 +8,7 @@ add_library(facsrig_render STATIC
   osmesa_context.cpp
   sdl_window.cpp
   shaders.cpp
+  shading.cpp
   camera.cpp
   camera_orbit.cpp
   pose_binding.cpp

@@ -1,7 +1,6 @@
 #include "renderer.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -10,18 +9,19 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shaders.hpp"
+#include "shading.hpp"
 
 namespace facsrig::render {
 
 namespace {
 
 enum Loc {
-  kModel, kNormalMatrix, kViewProjection, kKind, kBaseColor, kHasBase, kBaseTex, kHasNormal, kNormalTex,
+  kModel, kNormalMatrix, kViewProjection, kShading, kBaseColor, kHasBase, kBaseTex, kHasNormal, kNormalTex,
   kNormalScale, kWrinkleCount, kWrinkle0, kWrinkle1, kWrinkle2, kWrinkle3, kWrinkleWeight, kRoughness, kOcclusion,
   kEmissive, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kCatchLight, kLocCount
 };
 const char* const kLocNames[kLocCount] = {
-    "uModel", "uNormalMatrix", "uViewProjection", "uKind", "uBaseColor", "uHasBaseTexture", "uBaseTexture",
+    "uModel", "uNormalMatrix", "uViewProjection", "uShading", "uBaseColor", "uHasBaseTexture", "uBaseTexture",
     "uHasNormalTexture", "uNormalTexture", "uNormalScale", "uWrinkleCount", "uWrinkle0", "uWrinkle1", "uWrinkle2",
     "uWrinkle3", "uWrinkleWeight", "uRoughness", "uOcclusion", "uEmissive", "uAlphaCutoff",
     "uCameraPosition", "uLightDirection", "uLightColor", "uSky", "uGround", "uCatchLight"};
@@ -30,38 +30,13 @@ static_assert(kLocCount <= 40);
 constexpr int kMaxWrinkles = 4;
 constexpr GLenum kPackInvertMesa = 0x8758;  // GL_PACK_INVERT_MESA
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-bool has(const std::string& s, const char* w) { return s.find(w) != std::string::npos; }
-
-// Shading kind from the material name: glTF has no notion of skin or eyes,
-// so facsrig reads the names (default head: skin, lips, skin_head, sclera,
-// iris, lacrimal_fluid, eye_blend, eye_occlusion, eye_socket, teeth, gums,
-// tongue, mouth_cavity, eyelashes); anything else is shaded generically.
-void classify(const model::Material* m, int& kind, float& occlusion) {
-  kind = 1;
-  occlusion = 1.0f;
-  if (!m) return;
-  const std::string n = lower(m->name);
-  if (has(n, "cornea")) kind = 3;
-  else if (has(n, "occlusion") || has(n, "eye_blend") || has(n, "lacrimal")) kind = 6;
-  else if (has(n, "lash") || has(n, "hair") || has(n, "beard")) kind = 5;
-  else if (has(n, "teeth") || has(n, "tooth")) kind = 4, occlusion = 0.75f;
-  else if (has(n, "tongue")) kind = 4, occlusion = 0.4f;
-  else if (has(n, "socket") && has(n, "eye")) kind = 4, occlusion = 0.6f;
-  else if (has(n, "gum")) kind = 4, occlusion = 0.45f;
-  else if (has(n, "cavity") || has(n, "mouth")) kind = 4, occlusion = 0.4f;
-  else if (has(n, "eye") || has(n, "iris") || has(n, "sclera") || has(n, "pupil")) kind = 2;
-  else if (has(n, "skin") || has(n, "lip") || has(n, "brow") || has(n, "face") || has(n, "head") || has(n, "body"))
-    kind = 0;
-}
-
-// The bench's draw group of a primitive in pass `pass` (see drawScene).
-Stage stageOf(int pass, int kind) {
-  if (pass >= 2 || kind == 5) return Stage::Layers;
-  return kind == 0 ? Stage::Skin : kind == 2 ? Stage::Eyes : kind == 4 ? Stage::Mouth : Stage::Other;
+// The bench's draw group of a primitive; masked and blended parts are layers.
+Stage stageOf(bool layer, Shading s) {
+  if (layer || s == Shading::Hair) return Stage::Layers;
+  return s == Shading::Skin ? Stage::Skin
+         : s == Shading::Eye ? Stage::Eyes
+         : s == Shading::MouthInterior ? Stage::Mouth
+                                       : Stage::Other;
 }
 
 double msSince(std::chrono::steady_clock::time_point t) {
@@ -93,21 +68,32 @@ std::variant<std::unique_ptr<Renderer>, std::string> Renderer::create(const GlAp
   return r;
 }
 
+namespace {
+
+// Whether shader or program `id` compiled or linked (`status`); else its GL
+// log after `what` in *error.
+template <class GetIv, class GetLog>
+bool passed(GetIv getiv, GetLog getLog, unsigned id, GLenum status, const std::string& what, std::string* error) {
+  GLint ok = 0;
+  getiv(id, status, &ok);
+  if (ok) return true;
+  char log[2048] = {};
+  getLog(id, sizeof log, nullptr, log);
+  *error = what + log;
+  return false;
+}
+
+}  // namespace
+
 unsigned Renderer::compile(const char* vs, const char* fs, const char* name, std::string* error) {
   auto stage = [&](GLenum type, const char* src) -> unsigned {
     const unsigned s = gl_.CreateShader(type);
     gl_.ShaderSource(s, 1, &src, nullptr);
     gl_.CompileShader(s);
-    GLint ok = 0;
-    gl_.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048] = {};
-      gl_.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      *error = std::string(name) + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader: " + log;
-      gl_.DeleteShader(s);
-      return 0;
-    }
-    return s;
+    const std::string what = std::string(name) + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader: ";
+    if (passed(gl_.GetShaderiv, gl_.GetShaderInfoLog, s, GL_COMPILE_STATUS, what, error)) return s;
+    gl_.DeleteShader(s);
+    return 0;
   };
   const unsigned v = stage(GL_VERTEX_SHADER, vs);
   if (!v) return 0;
@@ -122,21 +108,32 @@ unsigned Renderer::compile(const char* vs, const char* fs, const char* name, std
   gl_.LinkProgram(p);
   gl_.DeleteShader(v);
   gl_.DeleteShader(f);
-  GLint ok = 0;
-  gl_.GetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    gl_.GetProgramInfoLog(p, sizeof log, nullptr, log);
-    *error = std::string(name) + " program: " + log;
-    gl_.DeleteProgram(p);
-    return 0;
-  }
-  return p;
+  if (passed(gl_.GetProgramiv, gl_.GetProgramInfoLog, p, GL_LINK_STATUS, std::string(name) + " program: ", error))
+    return p;
+  gl_.DeleteProgram(p);
+  return 0;
 }
 
 bool Renderer::init(std::string* error) {
-  const std::string opaque = std::string("#version 330 core\n") + shaders::kSurfaceFragment;
-  const std::string masked = std::string("#version 330 core\n#define ALPHA_MASK 1\n") + shaders::kSurfaceFragment;
+  if (!createPrograms(error)) return false;
+  createTextures();
+  createMeshes();
+  pose_ = restPose(model_);
+  bounds_ = model_.restBounds();
+  setPose(pose_);
+  if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
+    *error = "OpenGL error " + std::to_string(e) + " while uploading the model";
+    return false;
+  }
+  return true;
+}
+
+// The surface shader comes in two variants: only the masked one discards, so
+// opaque parts keep early depth tests. Both get the Shading constants.
+bool Renderer::createPrograms(std::string* error) {
+  const std::string prefix = "#version 330 core\n" + shadingDefines();
+  const std::string opaque = prefix + shaders::kSurfaceFragment;
+  const std::string masked = prefix + "#define ALPHA_MASK 1\n" + shaders::kSurfaceFragment;
   surface_ = compile(shaders::kSurfaceVertex, opaque.c_str(), "surface", error);
   if (!surface_) return false;
   masked_ = compile(shaders::kSurfaceVertex, masked.c_str(), "masked surface", error);
@@ -156,8 +153,12 @@ bool Renderer::init(std::string* error) {
     for (int k = 0; k < kMaxWrinkles; ++k) gl_.Uniform1i(loc_[v][kWrinkle0 + k], 2 + k);
   }
   gl_.GenVertexArrays(1, &emptyVao_);
+  return true;
+}
 
-  // Textures: base colours are sRGB, normal and wrinkle maps linear.
+// Textures once at start: base colours are sRGB, normal and wrinkle maps
+// linear; a 1x1 white stands in for a missing texture.
+void Renderer::createTextures() {
   std::vector<bool> srgb(model_.textures.size(), false);
   for (const auto& m : model_.materials)
     if (m.baseColorTexture >= 0) srgb[std::size_t(m.baseColorTexture)] = true;
@@ -182,78 +183,84 @@ bool Renderer::init(std::string* error) {
   gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
 
-  // Vertex streams: dynamic positions and normals, static UVs and tangents.
+// Meshes once at start: each vertex stream is uploaded once however many
+// primitives share it; each primitive gets a vertex array over its stream.
+void Renderer::createMeshes() {
   meshStreams_.resize(model_.meshes.size());
   for (std::size_t mi = 0; mi < model_.meshes.size(); ++mi) {
     const auto& mesh = model_.meshes[mi];
     for (const auto& s : mesh.streams) {
-      GpuStream g;
-      g.mesh = mi;
-      g.blender = std::make_unique<MorphBlender>(s);
-      const bool dynamic = !s.targets.empty();
-      gl_.GenBuffers(1, &g.positions);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
-      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.positions.size() * sizeof(glm::vec3)), s.positions.data(),
-                     dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
-      gl_.GenBuffers(1, &g.normals);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
-      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.normals.size() * sizeof(glm::vec3)), s.normals.data(),
-                     dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
-      std::vector<float> statics;
-      statics.reserve(s.positions.size() * 6);
-      for (std::size_t v = 0; v < s.positions.size(); ++v) {
-        statics.push_back(s.uvs[v].x);
-        statics.push_back(s.uvs[v].y);
-        const glm::vec4 t = s.tangents.empty() ? glm::vec4(0.0f) : s.tangents[v];
-        statics.insert(statics.end(), {t.x, t.y, t.z, t.w});
-      }
-      gl_.GenBuffers(1, &g.statics);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
-      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(statics.size() * sizeof(float)), statics.data(), GL_STATIC_DRAW);
       meshStreams_[mi].push_back(streams_.size());
-      streams_.push_back(std::move(g));
+      streams_.push_back(createStream(mi, s));
     }
-    for (const auto& p : mesh.primitives) {
-      GpuPrimitive gp;
-      gp.mesh = mi;
-      gp.stream = meshStreams_[mi][p.stream];
-      gp.material = p.material;
-      gp.count = int(p.indices.size());
-      classify(p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr, gp.kind, gp.occlusion);
-      const auto& s = mesh.streams[p.stream];
-      glm::vec3 c(0.0f);
-      for (std::uint32_t i : p.indices) c += s.positions[i];
-      if (!p.indices.empty()) gp.center = c / float(p.indices.size());
-      const GpuStream& g = streams_[gp.stream];
-      gl_.GenVertexArrays(1, &gp.vao);
-      gl_.BindVertexArray(gp.vao);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
-      gl_.EnableVertexAttribArray(0);
-      gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
-      gl_.EnableVertexAttribArray(1);
-      gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
-      gl_.EnableVertexAttribArray(2);
-      gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 24, nullptr);
-      gl_.EnableVertexAttribArray(3);
-      gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(std::uintptr_t(8)));
-      gl_.GenBuffers(1, &gp.indices);
-      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, gp.indices);
-      gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(p.indices.size() * 4), p.indices.data(), GL_STATIC_DRAW);
-      gl_.BindVertexArray(0);
-      primitives_.push_back(gp);
-    }
+    for (const auto& p : mesh.primitives) primitives_.push_back(createPrimitive(mi, p));
   }
-  pose_ = restPose(model_);
-  bounds_ = model_.restBounds();
-  setPose(pose_);
-  if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
-    *error = "OpenGL error " + std::to_string(e) + " while uploading the model";
-    return false;
+}
+
+// Dynamic positions and normals (morphs rewrite them), static UVs and tangents.
+Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::VertexStream& s) {
+  GpuStream g;
+  g.mesh = mesh;
+  g.blender = std::make_unique<MorphBlender>(s);
+  const bool dynamic = !s.targets.empty();
+  gl_.GenBuffers(1, &g.positions);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.positions.size() * sizeof(glm::vec3)), s.positions.data(),
+                 dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+  gl_.GenBuffers(1, &g.normals);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.normals.size() * sizeof(glm::vec3)), s.normals.data(),
+                 dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+  std::vector<float> statics;
+  statics.reserve(s.positions.size() * 6);
+  for (std::size_t v = 0; v < s.positions.size(); ++v) {
+    statics.push_back(s.uvs[v].x);
+    statics.push_back(s.uvs[v].y);
+    const glm::vec4 t = s.tangents.empty() ? glm::vec4(0.0f) : s.tangents[v];
+    statics.insert(statics.end(), {t.x, t.y, t.z, t.w});
   }
-  return true;
+  gl_.GenBuffers(1, &g.statics);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(statics.size() * sizeof(float)), statics.data(), GL_STATIC_DRAW);
+  return g;
+}
+
+// Shading from the material name, the centre for sorting blended parts, and
+// the vertex array: attributes 0-3 = position, normal, uv, tangent.
+Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::Primitive& p) {
+  GpuPrimitive gp;
+  gp.mesh = mesh;
+  gp.stream = meshStreams_[mesh][p.stream];
+  gp.material = p.material;
+  gp.count = int(p.indices.size());
+  const MaterialShading ms = shadingOf(p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr);
+  gp.shading = ms.shading;
+  gp.occlusion = ms.occlusion;
+  const auto& s = model_.meshes[mesh].streams[p.stream];
+  glm::vec3 c(0.0f);
+  for (std::uint32_t i : p.indices) c += s.positions[i];
+  if (!p.indices.empty()) gp.center = c / float(p.indices.size());
+  const GpuStream& g = streams_[gp.stream];
+  gl_.GenVertexArrays(1, &gp.vao);
+  gl_.BindVertexArray(gp.vao);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
+  gl_.EnableVertexAttribArray(0);
+  gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
+  gl_.EnableVertexAttribArray(1);
+  gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
+  gl_.EnableVertexAttribArray(2);
+  gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 24, nullptr);
+  gl_.EnableVertexAttribArray(3);
+  gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(std::uintptr_t(8)));
+  gl_.GenBuffers(1, &gp.indices);
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, gp.indices);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(p.indices.size() * 4), p.indices.data(), GL_STATIC_DRAW);
+  gl_.BindVertexArray(0);
+  return gp;
 }
 
 Renderer::~Renderer() {
@@ -325,28 +332,19 @@ void Renderer::setPose(const ModelPose& pose) {
   timer_->start();
 }
 
+// The profile's node pose is relative to rest: translation adds, rotation
+// follows the rest rotation. The walk itself is the model's.
 void Renderer::computeWorld() {
-  const auto& nodes = model_.nodes;
-  world_.assign(nodes.size(), glm::mat4(1.0f));
-  std::vector<int> stack(model_.roots.rbegin(), model_.roots.rend());
-  std::vector<bool> seen(nodes.size(), false);
-  while (!stack.empty()) {
-    const int n = stack.back();
-    stack.pop_back();
-    if (seen[std::size_t(n)]) continue;
-    seen[std::size_t(n)] = true;
-    const model::Node& node = nodes[std::size_t(n)];
-    const glm::quat r = std::size_t(n) < pose_.rotation.size() ? pose_.rotation[std::size_t(n)] : glm::quat(1, 0, 0, 0);
-    const glm::vec3 t = std::size_t(n) < pose_.translation.size() ? pose_.translation[std::size_t(n)] : glm::vec3(0);
-    // The profile's node pose is relative to rest: translation adds, rotation follows the rest rotation.
-    glm::mat4 local;
-    if (node.hasMatrix) local = glm::translate(glm::mat4(1.0f), t) * node.matrix * glm::mat4_cast(r);
-    else
-      local = glm::translate(glm::mat4(1.0f), node.translation + t) * glm::mat4_cast(node.rotation * r) *
-              glm::scale(glm::mat4(1.0f), node.scale);
-    world_[std::size_t(n)] = (node.parent >= 0 ? world_[std::size_t(node.parent)] : glm::mat4(1.0f)) * local;
-    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
-  }
+  model_.worldMatrices(
+      [&](std::size_t n) {
+        const model::Node& node = model_.nodes[n];
+        const glm::quat r = n < pose_.rotation.size() ? pose_.rotation[n] : glm::quat(1, 0, 0, 0);
+        const glm::vec3 t = n < pose_.translation.size() ? pose_.translation[n] : glm::vec3(0);
+        if (node.hasMatrix) return glm::translate(glm::mat4(1.0f), t) * node.matrix * glm::mat4_cast(r);
+        return glm::translate(glm::mat4(1.0f), node.translation + t) * glm::mat4_cast(node.rotation * r) *
+               glm::scale(glm::mat4(1.0f), node.scale);
+      },
+      world_);
 }
 
 bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) {
@@ -406,10 +404,28 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
   gl_.Disable(GL_BLEND);
+  setLights(cam);
+  const std::vector<DrawItem> order = drawOrder(cam);
+  timer_->mark(Stage::Setup);
+  int current = -1;  // the surface variant in use; -1 after another program
+  for (const DrawItem& item : order) {
+    if (item.pass == kBackdropPass) {
+      drawBackdrop();
+      current = -1;
+    } else {
+      drawPrimitive(item, current);
+    }
+  }
+  gl_.DepthMask(GL_TRUE);
+  gl_.Disable(GL_BLEND);
+  gl_.FrontFace(GL_CCW);
+  gl_.BindVertexArray(0);
+}
 
+// Soft three-point lighting placed relative to the camera, so every view
+// is lit like a portrait: warm key above left, cool fill right, rim behind.
+void Renderer::setLights(const Camera& cam) {
   const glm::mat4 vp = cam.projection * cam.view;
-  // Soft three-point lighting placed relative to the camera, so every view
-  // is lit like a portrait: warm key above left, cool fill right, rim behind.
   const glm::vec3 back = -cam.forward;
   const glm::vec3 dirs[3] = {glm::normalize(-0.7f * cam.right + 0.55f * cam.up + 0.55f * back),
                              glm::normalize(0.8f * cam.right + 0.05f * cam.up + 0.6f * back),
@@ -428,20 +444,17 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
     const glm::vec3 catchLight = glm::normalize(-0.3f * cam.right + 0.35f * cam.up + back);
     gl_.Uniform3fv(L[kCatchLight], 1, glm::value_ptr(catchLight));
   }
+}
 
-  // Order: skin first (it hides the mouth interior and eyeball backs, so
-  // early depth tests skip their shading), other opaque parts, masked parts,
-  // the backdrop (only where nothing was drawn), then blended parts back to front.
-  struct Item {
-    int pass;
-    float depth;
-    std::size_t primitive;
-  };
-  std::vector<Item> order;
+// Skin first (it hides the mouth interior and eyeball backs, so early depth
+// tests skip their shading), other opaque parts, masked parts, the backdrop
+// (only where nothing was drawn), then blended parts back to front.
+std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
+  std::vector<DrawItem> order;
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     const GpuPrimitive& p = primitives_[i];
     const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-    const bool blended = (m && m->alphaMode == model::AlphaMode::Blend) || p.kind == 3;
+    const bool blended = (m && m->alphaMode == model::AlphaMode::Blend) || p.shading == Shading::Cornea;
     const bool masked = m && m->alphaMode == model::AlphaMode::Mask;
     float depth = 0.0f;
     if (blended) {
@@ -451,100 +464,112 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
       const glm::vec3 wc = node >= 0 ? glm::vec3(world_[std::size_t(node)] * glm::vec4(p.center, 1.0f)) : p.center;
       depth = -glm::dot(wc - cam.position, cam.forward);  // farther first
     }
-    order.push_back({blended ? 4 : masked ? 2 : (p.kind == 0 ? 0 : 1), depth, i});
+    const int pass = blended ? kBlendedPass : masked ? kMaskedPass : p.shading == Shading::Skin ? kSkinPass : kOpaquePass;
+    order.push_back({pass, depth, i});
   }
-  order.push_back({3, 0.0f, primitives_.size()});  // the backdrop
-  std::stable_sort(order.begin(), order.end(), [](const Item& a, const Item& b) {
+  order.push_back({kBackdropPass, 0.0f, primitives_.size()});
+  std::stable_sort(order.begin(), order.end(), [](const DrawItem& a, const DrawItem& b) {
     return a.pass != b.pass ? a.pass < b.pass : a.depth < b.depth;
   });
+  return order;
+}
 
-  timer_->mark(Stage::Setup);
-  int current = -1;
-  for (const Item& item : order) {
-    if (item.primitive == primitives_.size()) {
-      // A calm, neutral backdrop at the far plane: only uncovered pixels pay for it.
-      gl_.DepthMask(GL_FALSE);
-      gl_.Disable(GL_CULL_FACE);
-      gl_.UseProgram(background_);
-      current = -1;
-      gl_.Uniform3f(uniform(background_, "uTop"), 0.66f, 0.675f, 0.69f);
-      gl_.Uniform3f(uniform(background_, "uBottom"), 0.45f, 0.46f, 0.475f);
-      gl_.BindVertexArray(emptyVao_);
-      gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-      gl_.DepthMask(GL_TRUE);
-      timer_->mark(Stage::Backdrop);
-      continue;
-    }
-    const GpuPrimitive& p = primitives_[item.primitive];
-    const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-    const bool blended = item.pass == 4;
-    const int variant = item.pass == 2 ? 1 : 0;
-    if (variant != current) {
-      gl_.UseProgram(variant == 0 ? surface_ : masked_);
-      current = variant;
-    }
-    const int* L = loc_[variant];
-    gl_.BindVertexArray(p.vao);
-    gl_.Uniform1i(L[kKind], p.kind);
-    gl_.Uniform4fv(L[kBaseColor], 1, glm::value_ptr(m ? m->baseColor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)));
-    gl_.ActiveTexture(GL_TEXTURE0);
-    const bool hasBase = m && m->baseColorTexture >= 0;
-    gl_.BindTexture(GL_TEXTURE_2D, hasBase ? textures_[std::size_t(m->baseColorTexture)] : whiteTexture_);
-    gl_.Uniform1i(L[kHasBase], hasBase ? 1 : 0);
-    const bool hasNormal = m && m->normalTexture >= 0;
-    gl_.ActiveTexture(GL_TEXTURE1);
-    gl_.BindTexture(GL_TEXTURE_2D, hasNormal ? textures_[std::size_t(m->normalTexture)] : whiteTexture_);
-    gl_.Uniform1i(L[kHasNormal], hasNormal ? 1 : 0);
-    gl_.Uniform1f(L[kNormalScale], m ? m->normalScale : 1.0f);
-    // Wrinkle maps: the strongest few with non-zero weight, on skin only.
-    int wrinkles = 0;
-    float weights[kMaxWrinkles] = {};
-    if (p.kind == 0 && p.mesh < pose_.weights.size()) {
-      std::vector<std::pair<float, int>> active;
-      for (const auto& wr : model_.meshes[p.mesh].wrinkles) {
-        const float wgt = wr.target < pose_.weights[p.mesh].size() ? pose_.weights[p.mesh][wr.target] : 0.0f;
-        if (wgt > 0.01f) active.emplace_back(std::min(wgt, 1.0f), wr.texture);
-      }
-      std::stable_sort(active.begin(), active.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-      for (const auto& [wgt, tex] : active) {
-        if (wrinkles == kMaxWrinkles) break;
-        gl_.ActiveTexture(GLenum(GL_TEXTURE2 + wrinkles));
-        gl_.BindTexture(GL_TEXTURE_2D, textures_[std::size_t(tex)]);
-        weights[wrinkles++] = wgt;
-      }
-    }
-    gl_.Uniform1i(L[kWrinkleCount], wrinkles);
-    gl_.Uniform1fv(L[kWrinkleWeight], kMaxWrinkles, weights);
-    gl_.Uniform1f(L[kRoughness], m ? m->roughness : 0.6f);
-    gl_.Uniform1f(L[kOcclusion], p.occlusion);
-    gl_.Uniform3fv(L[kEmissive], 1, glm::value_ptr(m ? m->emissive : glm::vec3(0.0f)));
-    gl_.Uniform1f(L[kAlphaCutoff], m ? m->alphaCutoff : 0.5f);
-    if (m && m->doubleSided) gl_.Disable(GL_CULL_FACE);
-    else gl_.Enable(GL_CULL_FACE);
-    if (blended) {
-      gl_.Enable(GL_BLEND);
-      gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-      gl_.DepthMask(GL_FALSE);
-    } else {
-      gl_.Disable(GL_BLEND);
-      gl_.DepthMask(GL_TRUE);
-    }
-    // Every node showing this mesh draws it with its own transform.
-    for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
-      if (model_.nodes[n].mesh != int(p.mesh)) continue;
-      const glm::mat4& world = world_[n];
-      const glm::mat3 normal = glm::inverseTranspose(glm::mat3(world));
-      gl_.FrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
-      gl_.UniformMatrix4fv(L[kModel], 1, GL_FALSE, glm::value_ptr(world));
-      gl_.UniformMatrix3fv(L[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
-      gl_.DrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
-    }
-    timer_->mark(stageOf(item.pass, p.kind));
-  }
+// A calm, neutral backdrop at the far plane: only uncovered pixels pay for it.
+void Renderer::drawBackdrop() {
+  gl_.DepthMask(GL_FALSE);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.UseProgram(background_);
+  gl_.Uniform3f(uniform(background_, "uTop"), 0.66f, 0.675f, 0.69f);
+  gl_.Uniform3f(uniform(background_, "uBottom"), 0.45f, 0.46f, 0.475f);
+  gl_.BindVertexArray(emptyVao_);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   gl_.DepthMask(GL_TRUE);
-  gl_.Disable(GL_BLEND);
-  gl_.FrontFace(GL_CCW);
-  gl_.BindVertexArray(0);
+  timer_->mark(Stage::Backdrop);
+}
+
+// One primitive: its program variant, material, wrinkles, culling and
+// blending state, then one draw per node that shows its mesh.
+void Renderer::drawPrimitive(const DrawItem& item, int& current) {
+  const GpuPrimitive& p = primitives_[item.primitive];
+  const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
+  const int variant = item.pass == kMaskedPass ? 1 : 0;
+  if (variant != current) {
+    gl_.UseProgram(variant == 0 ? surface_ : masked_);
+    current = variant;
+  }
+  const int* L = loc_[variant];
+  gl_.BindVertexArray(p.vao);
+  setMaterial(L, p, m);
+  if (m && m->doubleSided) gl_.Disable(GL_CULL_FACE);
+  else gl_.Enable(GL_CULL_FACE);
+  if (item.pass == kBlendedPass) {
+    gl_.Enable(GL_BLEND);
+    gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    gl_.DepthMask(GL_FALSE);
+  } else {
+    gl_.Disable(GL_BLEND);
+    gl_.DepthMask(GL_TRUE);
+  }
+  drawInstances(L, p);
+  timer_->mark(stageOf(item.pass == kMaskedPass || item.pass == kBlendedPass, p.shading));
+}
+
+// The material's factors and textures (white where it has none) and the
+// primitive's shading; glTF defaults for primitives without a material.
+void Renderer::setMaterial(const int* L, const GpuPrimitive& p, const model::Material* m) {
+  gl_.Uniform1i(L[kShading], int(p.shading));
+  gl_.Uniform4fv(L[kBaseColor], 1, glm::value_ptr(m ? m->baseColor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)));
+  gl_.ActiveTexture(GL_TEXTURE0);
+  const bool hasBase = m && m->baseColorTexture >= 0;
+  gl_.BindTexture(GL_TEXTURE_2D, hasBase ? textures_[std::size_t(m->baseColorTexture)] : whiteTexture_);
+  gl_.Uniform1i(L[kHasBase], hasBase ? 1 : 0);
+  const bool hasNormal = m && m->normalTexture >= 0;
+  gl_.ActiveTexture(GL_TEXTURE1);
+  gl_.BindTexture(GL_TEXTURE_2D, hasNormal ? textures_[std::size_t(m->normalTexture)] : whiteTexture_);
+  gl_.Uniform1i(L[kHasNormal], hasNormal ? 1 : 0);
+  gl_.Uniform1f(L[kNormalScale], m ? m->normalScale : 1.0f);
+  setWrinkles(L, p);
+  gl_.Uniform1f(L[kRoughness], m ? m->roughness : 0.6f);
+  gl_.Uniform1f(L[kOcclusion], p.occlusion);
+  gl_.Uniform3fv(L[kEmissive], 1, glm::value_ptr(m ? m->emissive : glm::vec3(0.0f)));
+  gl_.Uniform1f(L[kAlphaCutoff], m ? m->alphaCutoff : 0.5f);
+}
+
+// Wrinkle maps: the strongest few with non-zero weight, on skin only (the
+// shader samples at most kMaxWrinkles).
+void Renderer::setWrinkles(const int* L, const GpuPrimitive& p) {
+  int wrinkles = 0;
+  float weights[kMaxWrinkles] = {};
+  if (p.shading == Shading::Skin && p.mesh < pose_.weights.size()) {
+    std::vector<std::pair<float, int>> active;
+    for (const auto& wr : model_.meshes[p.mesh].wrinkles) {
+      const float wgt = wr.target < pose_.weights[p.mesh].size() ? pose_.weights[p.mesh][wr.target] : 0.0f;
+      if (wgt > 0.01f) active.emplace_back(std::min(wgt, 1.0f), wr.texture);
+    }
+    std::stable_sort(active.begin(), active.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [wgt, tex] : active) {
+      if (wrinkles == kMaxWrinkles) break;
+      gl_.ActiveTexture(GLenum(GL_TEXTURE2 + wrinkles));
+      gl_.BindTexture(GL_TEXTURE_2D, textures_[std::size_t(tex)]);
+      weights[wrinkles++] = wgt;
+    }
+  }
+  gl_.Uniform1i(L[kWrinkleCount], wrinkles);
+  gl_.Uniform1fv(L[kWrinkleWeight], kMaxWrinkles, weights);
+}
+
+// Every node showing this mesh draws it with its own transform; a mirroring
+// transform flips the winding.
+void Renderer::drawInstances(const int* L, const GpuPrimitive& p) {
+  for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
+    if (model_.nodes[n].mesh != int(p.mesh)) continue;
+    const glm::mat4& world = world_[n];
+    const glm::mat3 normal = glm::inverseTranspose(glm::mat3(world));
+    gl_.FrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
+    gl_.UniformMatrix4fv(L[kModel], 1, GL_FALSE, glm::value_ptr(world));
+    gl_.UniformMatrix3fv(L[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
+    gl_.DrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+  }
 }
 
 std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) const {

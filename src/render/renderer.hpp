@@ -18,6 +18,7 @@
 #include "model.hpp"
 #include "morph_blender.hpp"
 #include "pose_binding.hpp"
+#include "shading.hpp"
 #include "stage_timer.hpp"
 
 namespace facsrig::render {
@@ -64,9 +65,6 @@ class Renderer {
   const model::Model& model() const { return model_; }
 
  private:
-  struct Program {
-    unsigned id = 0;
-  };
   struct GpuStream {
     unsigned positions = 0, normals = 0, statics = 0;
     std::unique_ptr<MorphBlender> blender;
@@ -77,9 +75,16 @@ class Renderer {
     int count = 0;
     std::size_t mesh = 0, stream = 0;
     int material = -1;
-    int kind = 1;
+    Shading shading = Shading::Generic;
     float occlusion = 1.0f;
     glm::vec3 center{0};  // model space, for sorting blended parts
+  };
+  // Draw passes in order (see drawOrder); the backdrop is a pass of its own.
+  enum Pass { kSkinPass, kOpaquePass, kMaskedPass, kBackdropPass, kBlendedPass };
+  struct DrawItem {
+    int pass;
+    float depth;            // blended parts: farther first
+    std::size_t primitive;  // primitives_.size() for the backdrop
   };
   struct Targets {
     int width = 0, height = 0;
@@ -89,9 +94,23 @@ class Renderer {
 
   Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model) {}
   bool init(std::string* error);
+  // Start-up stages: programs, textures, then meshes (vertex streams and primitives).
+  bool createPrograms(std::string* error);
   unsigned compile(const char* vs, const char* fs, const char* name, std::string* error);
+  void createTextures();
+  void createMeshes();
+  GpuStream createStream(std::size_t mesh, const model::VertexStream& s);
+  GpuPrimitive createPrimitive(std::size_t mesh, const model::Primitive& p);
   bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
+  // Per-frame stages: state and lights, draw order, then one primitive per draw.
   void drawScene(const Camera& camera, int w, int h);
+  void setLights(const Camera& camera);
+  std::vector<DrawItem> drawOrder(const Camera& camera) const;
+  void drawBackdrop();
+  void drawPrimitive(const DrawItem& item, int& currentProgram);
+  void setMaterial(const int* loc, const GpuPrimitive& p, const model::Material* m);
+  void setWrinkles(const int* loc, const GpuPrimitive& p);
+  void drawInstances(const int* loc, const GpuPrimitive& p);
   void computeWorld();
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that can show the model.
   std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;

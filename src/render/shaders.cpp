@@ -24,8 +24,9 @@ void main() {
 }
 )";
 
-// Kinds: 0 skin, 1 generic, 2 eye, 3 cornea / tear film, 4 mouth interior, 5 hair,
-// 6 unlit shadow overlay (eye occlusion and blend: colour and alpha as given).
+// uShading is one of the SHADING_* constants the renderer prepends from its
+// Shading enum (shading.hpp: skin, generic, eye, cornea, mouth interior, hair,
+// unlit shadow overlay).
 // Lighting is in linear space with three lights (key, fill, rim) and a sky /
 // ground ambient; skin uses per-channel wrap diffuse (red light travels
 // further under the skin) and a Schlick-weighted Blinn-Phong lobe.
@@ -35,7 +36,7 @@ in vec3 vNormal;
 in vec2 vUv;
 in vec4 vTangent;
 out vec4 fragColor;
-uniform int uKind;
+uniform int uShading;
 uniform vec4 uBaseColor;
 uniform int uHasBaseTexture;
 uniform sampler2D uBaseTexture;
@@ -88,12 +89,12 @@ void main() {
   vec3 albedo = base.rgb;
   vec3 n = normalize(vNormal);
   vec3 v = normalize(uCameraPosition - vWorld);
-  if (dot(n, v) < 0.0 && uKind != 3) n = -n;  // back faces of double-sided parts
+  if (dot(n, v) < 0.0 && uShading != SHADING_CORNEA) n = -n;  // back faces of double-sided parts
   n = wrinkled(n);
   float nv = max(dot(n, v), 0.0);
   float rough = clamp(uRoughness, 0.04, 1.0);
   float shininess = 2.0 / (rough * rough * rough * rough) - 2.0;
-  float f0 = uKind == 2 || uKind == 3 ? 0.04 : 0.028;
+  float f0 = uShading == SHADING_EYE || uShading == SHADING_CORNEA ? 0.04 : 0.028;
   float fresnel = f0 + (1.0 - f0) * pow(1.0 - nv, 5.0);
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
@@ -101,11 +102,11 @@ void main() {
     vec3 l = uLightDirection[i];
     float nl = dot(n, l);
     vec3 d;
-    if (uKind == 0) {
+    if (uShading == SHADING_SKIN) {
       // Wrap lighting per channel: a soft terminator that warms toward red.
       vec3 w = vec3(0.55, 0.32, 0.25);
       d = clamp((vec3(nl) + w) / ((1.0 + w) * (1.0 + w)), 0.0, 1.0);
-    } else if (uKind == 5) {
+    } else if (uShading == SHADING_HAIR) {
       d = vec3(clamp((nl + 0.5) / 2.25, 0.0, 1.0));
     } else {
       d = vec3(max(nl, 0.0));
@@ -117,7 +118,7 @@ void main() {
       specular += uLightColor[i] * s * nl;
     }
   }
-  if (uKind == 2 || uKind == 3) {
+  if (uShading == SHADING_EYE || uShading == SHADING_CORNEA) {
     // The wet highlight: a catch light near the camera reflected by the cornea,
     // as a portrait photographer's key gives.
     vec3 h = normalize(uCatchLight + v);
@@ -126,11 +127,11 @@ void main() {
   vec3 ambient = mix(uGround, uSky, n.y * 0.5 + 0.5);
   vec3 color;
   float alpha = base.a;
-  if (uKind == 6) {
+  if (uShading == SHADING_SHADOW_OVERLAY) {
     fragColor = base;
     return;
   }
-  if (uKind == 3) {
+  if (uShading == SHADING_CORNEA) {
     // Cornea: clear, only reflections; alpha follows the Fresnel term.
     vec3 refl = mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5);
     color = specular * fresnel * 4.0 + refl * fresnel;
@@ -138,10 +139,10 @@ void main() {
     fragColor = vec4(color / max(alpha, 1e-3), alpha);
   } else {
     float occlusion = uOcclusion;
-    float specScale = uKind == 5 ? 0.15 : (uKind == 4 ? 0.4 : 1.0);
+    float specScale = uShading == SHADING_HAIR ? 0.15 : (uShading == SHADING_MOUTH_INTERIOR ? 0.4 : 1.0);
     color = albedo * (diffuse + ambient) * occlusion + specular * fresnel * specScale * occlusion;
-    if (uKind == 0) color += albedo * vec3(0.9, 0.3, 0.2) * 0.04 * occlusion;  // light bleeding through
-    if (uKind == 2) color += mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5) * fresnel * 0.8;  // wet sheen
+    if (uShading == SHADING_SKIN) color += albedo * vec3(0.9, 0.3, 0.2) * 0.04 * occlusion;  // light bleeding through
+    if (uShading == SHADING_EYE) color += mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5) * fresnel * 0.8;  // wet sheen
     color += uEmissive;
     fragColor = vec4(color, alpha);
   }
