@@ -278,6 +278,11 @@ Renderer::~Renderer() {
   gl_.DeleteVertexArrays(1, &emptyVao_);
   for (unsigned p : {surface_, masked_, background_, fxaa_, overlay_})
     if (p) gl_.DeleteProgram(p);
+  deleteTargets();
+}
+
+// The FXAA and MSAA framebuffers, at a size change and at the end.
+void Renderer::deleteTargets() {
   Targets& t = targets_;
   if (t.sceneFbo) gl_.DeleteFramebuffers(1, &t.sceneFbo);
   if (t.sceneColor) gl_.DeleteTextures(1, &t.sceneColor);
@@ -285,6 +290,7 @@ Renderer::~Renderer() {
   if (t.msaaFbo) gl_.DeleteFramebuffers(1, &t.msaaFbo);
   if (t.msaaColor) gl_.DeleteRenderbuffers(1, &t.msaaColor);
   if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
+  t = Targets{};
 }
 
 void Renderer::restChanged() {
@@ -350,13 +356,7 @@ void Renderer::computeWorld() {
 bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) {
   Targets& t = targets_;
   if (t.width != w || t.height != h) {
-    if (t.sceneFbo) gl_.DeleteFramebuffers(1, &t.sceneFbo);
-    if (t.sceneColor) gl_.DeleteTextures(1, &t.sceneColor);
-    if (t.sceneDepth) gl_.DeleteRenderbuffers(1, &t.sceneDepth);
-    if (t.msaaFbo) gl_.DeleteFramebuffers(1, &t.msaaFbo);
-    if (t.msaaColor) gl_.DeleteRenderbuffers(1, &t.msaaColor);
-    if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
-    t = Targets{};
+    deleteTargets();
     t.width = w;
     t.height = h;
   }

@@ -102,6 +102,7 @@ class Renderer {
   GpuStream createStream(std::size_t mesh, const model::VertexStream& s);
   GpuPrimitive createPrimitive(std::size_t mesh, const model::Primitive& p);
   bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
+  void deleteTargets();
   // Per-frame stages: state and lights, draw order, then one primitive per draw.
   void drawScene(const Camera& camera, int w, int h);
   void setLights(const Camera& camera);

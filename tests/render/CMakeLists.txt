@@ -6,6 +6,7 @@ facsrig_test(render_tests BINARY
   gltf_hardening_test.cpp
   render_test.cpp
   cli_test.cpp
+  shading_test.cpp
   LIBS facsrig_render facsrig_model nlohmann_json::nlohmann_json
   ENV ASAN_OPTIONS=detect_leaks=0
 )
