@@ -5,6 +5,7 @@
 add_library(facsrig_render STATIC
   gl_api.cpp
   shaders.cpp
+  shading.cpp
   camera.cpp
   camera_orbit.cpp
   pose_binding.cpp
