@@ -20,6 +20,7 @@
 #include "session/performance.hpp"
 #include "core/presets.hpp"
 #include "runtime/rig_runtime.hpp"
+#include "support/plugin_rig.hpp"
 #include "render/sdl_window.hpp"
 #include "session/timeline_player.hpp"
 
@@ -27,14 +28,6 @@ namespace facsrig {
 namespace {
 
 namespace fs = std::filesystem;
-
-RuntimeOptions quiet() {
-  RuntimeOptions o;
-  o.udp = false;
-  o.idle = false;
-  o.controller.seed = 1;
-  return o;
-}
 
 class PanelTest : public ::testing::Test {
  protected:
@@ -180,7 +173,7 @@ class PanelTest : public ::testing::Test {
 
   fs::path dir_;
   CLI::App app_;
-  RigRuntime rig_{quiet(), RigProfile::permissive()};
+  RigRuntime rig_{test::quietRuntimeOptions(), RigProfile::permissive()};
   std::unique_ptr<Plugin> plugin_;
   PanelFrontEnd* panel_ = nullptr;
   std::unique_ptr<render::SdlWindow> window_;

@@ -13,6 +13,8 @@
 #include "plugins/speech/espeak_synth.hpp"
 #include "support/run_command.hpp"
 
+#include "plugins/speech/speech_test_files.hpp"
+
 namespace facsrig {
 namespace {
 
@@ -25,23 +27,6 @@ fs::path freshDir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::vector<std::int16_t> readRaw(const fs::path& p, std::size_t skip = 0) {
-  std::ifstream in(p, std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
-  std::vector<std::int16_t> s((bytes.size() > skip ? bytes.size() - skip : 0) / 2);
-  if (!s.empty()) std::memcpy(s.data(), bytes.data() + skip, s.size() * 2);
-  return s;
-}
-
-std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  pclose(p);
-  return out;
 }
 
 // The best normalised correlation of b against a over lags in [-maxLag, maxLag].
@@ -75,21 +60,21 @@ TEST(SpeechRender, FramesWavAndMp4WithTheVoiceInSync) {
   for (const auto& e : fs::directory_iterator(frames)) pngs += e.path().extension() == ".png";
   EXPECT_EQ(pngs, expectFrames);
   // The WAV is espeak-ng's samples, then silence to the frames' length.
-  const auto wav = readRaw(frames / "speech.wav", 44);
+  const auto wav = test::readSamples(frames / "speech.wav", 44);
   ASSERT_GE(wav.size(), voice->samples.size());
   EXPECT_TRUE(std::equal(voice->samples.begin(), voice->samples.end(), wav.begin()));
   EXPECT_NEAR(double(wav.size()) / 22050.0, double(expectFrames) / kFps, 1.0 / 22050);
   // ffprobe: both streams, the same duration within one frame.
   const auto probe = nlohmann::json::parse(
-      run("ffprobe -v error -show_entries stream=codec_type,duration -of json " + video.string()), nullptr, false);
+      test::runTool("ffprobe -v error -show_entries stream=codec_type,duration -of json " + video.string()), nullptr, false);
   ASSERT_FALSE(probe.is_discarded());
   double v = -1, a = -1;
   for (const auto& s : probe["streams"]) (s["codec_type"] == "video" ? v : a) = std::stod(s["duration"].get<std::string>());
   EXPECT_NEAR(v, double(expectFrames) / kFps, 1e-6);
   EXPECT_NEAR(a, v, 1.0 / kFps) << "video " << v << " s, audio " << a << " s";
   // The MP4's audio, decoded, is the voice.
-  run("ffmpeg -v error -y -i " + video.string() + " -f s16le -ac 1 -ar 22050 " + (dir / "decoded.raw").string());
-  const auto decoded = readRaw(dir / "decoded.raw");
+  test::runTool("ffmpeg -v error -y -i " + video.string() + " -f s16le -ac 1 -ar 22050 " + (dir / "decoded.raw").string());
+  const auto decoded = test::readSamples(dir / "decoded.raw");
   EXPECT_GT(bestCorrelation(voice->samples, decoded, 1200), 0.9);
   EXPECT_FALSE(fs::exists(video.string() + ".silent.mp4"));
   fs::remove_all(dir);

@@ -14,6 +14,8 @@
 
 #include "support/run_command.hpp"
 
+#include "plugins/speech/speech_test_files.hpp"
+
 namespace facsrig {
 namespace {
 
@@ -24,23 +26,6 @@ fs::path freshDir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::vector<std::int16_t> wavSamples(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
-  std::vector<std::int16_t> s(bytes.size() > 44 ? (bytes.size() - 44) / 2 : 0);
-  if (!s.empty()) std::memcpy(s.data(), bytes.data() + 44, s.size() * 2);
-  return s;
-}
-
-std::string run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  pclose(p);
-  return out;
 }
 
 const char* kSentence = "Bob bought a map, mostly.";
@@ -59,14 +44,14 @@ TEST(TimelineSayRender, TheVoiceStartsAtItsEventInTheWavAndTheMp4) {
                                   (dir / "ref").string(),
                               "ASAN_OPTIONS=detect_leaks=0 ");
   ASSERT_EQ(ref.status, 0) << ref.output;
-  const auto voice = wavSamples(dir / "ref" / "speech.wav");  // the voice, then silence
+  const auto voice = test::readSamples(dir / "ref" / "speech.wav", 44);  // the voice, then silence
   const double voiceSeconds = double(voice.size()) / 22050 - 0.5 - 0.04;  // --say adds 0.5 s and rounds up to a frame
   const auto expectFrames = std::size_t(std::ceil((1.0 + voiceSeconds + 0.5) * 25 - 1e-9));
   std::size_t pngs = 0;
   for (const auto& e : fs::directory_iterator(frames)) pngs += e.path().extension() == ".png";
   EXPECT_NEAR(double(pngs), double(expectFrames), 1.0);
   // Silence for the first second, then exactly espeak-ng's samples.
-  const auto wav = wavSamples(frames / "speech.wav");
+  const auto wav = test::readSamples(frames / "speech.wav", 44);
   ASSERT_GE(wav.size(), 22050 + voice.size() - 22050 / 2);
   EXPECT_TRUE(std::all_of(wav.begin(), wav.begin() + 22050, [](std::int16_t s) { return s == 0; }));
   EXPECT_NE(wav[22050 + 400], 0);
@@ -75,7 +60,7 @@ TEST(TimelineSayRender, TheVoiceStartsAtItsEventInTheWavAndTheMp4) {
   EXPECT_EQ(differ.first, voice.begin() + std::ptrdiff_t(n)) << "sample " << differ.first - voice.begin() << " differs";
   EXPECT_NEAR(double(wav.size()) / 22050, double(pngs) / 25, 1.0 / 22050);
   const auto probe = nlohmann::json::parse(
-      run("ffprobe -v error -show_entries stream=codec_type,duration -of json " + video.string()), nullptr, false);
+      test::runTool("ffprobe -v error -show_entries stream=codec_type,duration -of json " + video.string()), nullptr, false);
   ASSERT_FALSE(probe.is_discarded());
   double v = -1, a = -1;
   for (const auto& s : probe["streams"]) (s["codec_type"] == "video" ? v : a) = std::stod(s["duration"].get<std::string>());

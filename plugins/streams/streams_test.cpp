@@ -13,6 +13,7 @@
 #include "plugins/streams/stream_endpoint.hpp"
 #include "runtime/rig_runtime.hpp"
 #include "plugins/streams/stream_sources.hpp"
+#include "support/plugin_rig.hpp"
 
 namespace facsrig {
 namespace {
@@ -105,9 +106,7 @@ TEST(StreamEndpoint, LoopbackByDefaultAndClearErrors) {
 
 TEST(StreamSources, NamesSendersAndReleasesTheSilentOnes) {
   setLogSink([](LogLevel, std::string_view) {});
-  RuntimeOptions o;
-  o.udp = false;
-  RigRuntime rig(o, RigProfile::permissive());
+  RigRuntime rig(test::quietRuntimeOptions(), RigProfile::permissive());
   StreamSources sources(rig, "osc");
   AuController& c = rig.controllerForSetup();
   const auto t0 = StreamSources::Clock::now();
@@ -129,9 +128,7 @@ TEST(StreamSources, NamesSendersAndReleasesTheSilentOnes) {
 
 TEST(StreamSources, ASenderCyclingPortsNamesABoundedNumberOfSources) {
   setLogSink([](LogLevel, std::string_view) {});
-  RuntimeOptions o;
-  o.udp = false;
-  RigRuntime rig(o, RigProfile::permissive());
+  RigRuntime rig(test::quietRuntimeOptions(), RigProfile::permissive());
   StreamSources sources(rig, "osc");
   AuController& c = rig.controllerForSetup();
   auto t = StreamSources::Clock::now();

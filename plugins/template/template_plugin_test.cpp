@@ -11,15 +11,13 @@
 namespace facsrig {
 namespace {
 
-RuntimeOptions quiet() { return test::quietRuntimeOptions(); }
-
 TEST(TemplatePlugin, SetsTargetsAsItsOwnSourceAndObservesFrames) {
   CLI::App app;
   auto plugin = makeTemplatePlugin();
   plugin->addOptions(app);
   const char* argv[] = {"facsrig", "--template-set", "AU12=4,AU1L=2"};
   app.parse(3, argv);
-  RigRuntime rig(quiet(), RigProfile::permissive());
+  RigRuntime rig(test::quietRuntimeOptions(), RigProfile::permissive());
   std::string error;
   ASSERT_TRUE(plugin->attach(rig, &error)) << error;
   rig.start();
@@ -43,7 +41,7 @@ TEST(TemplatePlugin, RefusesABadListBeforeTheRigStarts) {
   plugin->addOptions(app);
   const char* argv[] = {"facsrig", "--template-set", "AU12=4,AU99=1"};
   app.parse(3, argv);
-  RigRuntime rig(quiet(), RigProfile::permissive());
+  RigRuntime rig(test::quietRuntimeOptions(), RigProfile::permissive());
   std::string error;
   EXPECT_FALSE(plugin->attach(rig, &error));
   EXPECT_NE(error.find("AU99"), std::string::npos) << error;
@@ -55,7 +53,7 @@ TEST(TemplatePlugin, AttachesNothingWhenNotAskedFor) {
   plugin->addOptions(app);
   const char* argv[] = {"facsrig"};
   app.parse(1, argv);
-  RigRuntime rig(quiet(), RigProfile::permissive());
+  RigRuntime rig(test::quietRuntimeOptions(), RigProfile::permissive());
   std::string error;
   EXPECT_TRUE(plugin->attach(rig, &error));
   EXPECT_TRUE(rig.status().empty());

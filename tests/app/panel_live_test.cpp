@@ -23,20 +23,13 @@
 #include "app/render_setup.hpp"
 #include "render/renderer.hpp"
 #include "runtime/rig_runtime.hpp"
+#include "support/plugin_rig.hpp"
 #include "render/sdl_window.hpp"
 
 namespace facsrig {
 namespace {
 
 namespace fs = std::filesystem;
-
-RuntimeOptions quiet() {
-  RuntimeOptions o;
-  o.udp = false;
-  o.idle = false;
-  o.controller.seed = 1;
-  return o;
-}
 
 // The mean of R+G+B over a box in the middle of the face's part of the window
 // (cheeks, nose, mouth: skin), and the pixels of that part.
@@ -90,7 +83,7 @@ class PanelLiveTest : public ::testing::Test {
     auto loaded = loadCharacter(defaultModelPath(), "");
     ASSERT_TRUE(std::holds_alternative<LoadedCharacter>(loaded)) << std::get<std::string>(loaded);
     character_ = std::move(std::get<LoadedCharacter>(loaded));
-    rig_ = std::make_unique<RigRuntime>(quiet(), character_->profile);
+    rig_ = std::make_unique<RigRuntime>(test::quietRuntimeOptions(), character_->profile);
     plugins_ = makePlugins();
     for (auto& p : plugins_) p->addOptions(app_);
     std::vector<std::string> args = {"facsrig", "--panel", "--panel-dir", dir_.string()};
