@@ -17,6 +17,7 @@
 #include "plugins/panel/file_listing.hpp"
 #include "plugins/panel/panel_front_end.hpp"
 #include "plugins/panel/panel_plugin.hpp"
+#include "plugins/panel/panel_pointer.hpp"
 #include "session/performance.hpp"
 #include "core/presets.hpp"
 #include "runtime/rig_runtime.hpp"
@@ -82,64 +83,12 @@ class PanelTest : public ::testing::Test {
   }
 
   void push(SDL_Event e) { ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError(); }
-  void move(float x, float y) {
-    SDL_Event e{};
-    e.type = SDL_MOUSEMOTION;
-    e.motion.windowID = SDL_GetWindowID(window_->sdlWindow());
-    e.motion.x = int(x);
-    e.motion.y = int(y);
-    push(e);
-  }
-  void button(bool down, float x, float y) {
-    SDL_Event e{};
-    e.type = down ? SDL_MOUSEBUTTONDOWN : SDL_MOUSEBUTTONUP;
-    e.button.windowID = SDL_GetWindowID(window_->sdlWindow());
-    e.button.button = SDL_BUTTON_LEFT;
-    e.button.state = down ? SDL_PRESSED : SDL_RELEASED;
-    e.button.clicks = 1;
-    e.button.x = int(x);
-    e.button.y = int(y);
-    push(e);
-  }
-  void type(const char* text) {
-    SDL_Event e{};
-    e.type = SDL_TEXTINPUT;
-    e.text.windowID = SDL_GetWindowID(window_->sdlWindow());
-    std::snprintf(e.text.text, sizeof e.text.text, "%s", text);
-    push(e);
-  }
-
-  WidgetRect widget(const std::string& id) {
-    auto r = panel_->view().widgets().find(id);
-    EXPECT_TRUE(r) << "no widget " << id;
-    if (!r) return {};
-    EXPECT_LT(r->y1, 720.0f) << id << " is below the window";
-    return *r;
-  }
-  void click(const std::string& id) {
-    const WidgetRect r = widget(id);
-    move(r.x(0.5f), r.centerY());
-    frame();
-    button(true, r.x(0.5f), r.centerY());
-    frame();
-    button(false, r.x(0.5f), r.centerY());
-    frames(2);
-  }
-  // Presses at `from` and drags to `to` (fractions of the slider's width).
-  void drag(const std::string& id, float from, float to) {
-    const WidgetRect r = widget(id);
-    const float y = r.centerY();
-    move(r.x(from), y);
-    frame();
-    button(true, r.x(from), y);
-    frame();
-    for (int i = 1; i <= 4; ++i) {
-      move(r.x(from + (to - from) * float(i) / 4.0f), y);
-      frame();
-    }
-    button(false, r.x(to), y);
-    frames(2);
-  }
+  void move(float x, float y) { pointer_.move(x, y); }
+  void button(bool down, float x, float y) { pointer_.button(down, x, y); }
+  void type(const char* text) { pointer_.type(text); }
+  WidgetRect widget(const std::string& id) { return pointer_.widget(id); }
+  void click(const std::string& id) { pointer_.click(id); }
+  void drag(const std::string& id, float from, float to) { pointer_.drag(id, from, to); }
   // Folds the expression and camera sections: the session and device rows move up.
   void foldUpperSections() {
     click("section:Expression");
@@ -177,6 +126,7 @@ class PanelTest : public ::testing::Test {
   std::unique_ptr<Plugin> plugin_;
   PanelFrontEnd* panel_ = nullptr;
   std::unique_ptr<render::SdlWindow> window_;
+  test::PanelPointer pointer_{window_, panel_, [this] { frame(); }};
 };
 
 TEST_F(PanelTest, DraggingTheAu12SliderSetsAu12AsThePanel) {

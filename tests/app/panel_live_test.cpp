@@ -18,6 +18,7 @@
 #include "core/au_catalog.hpp"
 #include "render/camera_orbit.hpp"
 #include "plugins/panel/panel_front_end.hpp"
+#include "plugins/panel/panel_pointer.hpp"
 #include "runtime/plugin.hpp"
 #include "render/pose_binding.hpp"
 #include "app/render_setup.hpp"
@@ -161,46 +162,9 @@ class PanelLiveTest : public ::testing::Test {
     return p;
   }
 
-  void push(SDL_Event e) { ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError(); }
-  void mouse(Uint32 type, float x, float y) {
-    SDL_Event e{};
-    e.type = type;
-    if (type == SDL_MOUSEMOTION) {
-      e.motion.windowID = SDL_GetWindowID(window_->sdlWindow());
-      e.motion.x = int(x);
-      e.motion.y = int(y);
-    } else {
-      e.button.windowID = SDL_GetWindowID(window_->sdlWindow());
-      e.button.button = SDL_BUTTON_LEFT;
-      e.button.state = type == SDL_MOUSEBUTTONDOWN ? SDL_PRESSED : SDL_RELEASED;
-      e.button.clicks = 1;
-      e.button.x = int(x);
-      e.button.y = int(y);
-    }
-    push(e);
-  }
-  WidgetRect widget(const std::string& id) {
-    auto r = panel_->view().widgets().find(id);
-    EXPECT_TRUE(r) << "no widget " << id;
-    if (!r) return {};
-    EXPECT_LT(r->y1, 720.0f) << id << " is below the window";
-    return *r;
-  }
-  void click(const std::string& id) { drag(id, 0.5f, 0.5f); }
-  void drag(const std::string& id, float from, float to) {
-    const WidgetRect r = widget(id);
-    const float y = r.centerY();
-    mouse(SDL_MOUSEMOTION, r.x(from), y);
-    frame();
-    mouse(SDL_MOUSEBUTTONDOWN, r.x(from), y);
-    frame();
-    for (int i = 1; i <= 3 && from != to; ++i) {
-      mouse(SDL_MOUSEMOTION, r.x(from + (to - from) * float(i) / 3.0f), y);
-      frame();
-    }
-    mouse(SDL_MOUSEBUTTONUP, r.x(to), y);
-    frames(2);
-  }
+  WidgetRect widget(const std::string& id) { return pointer_.widget(id); }
+  void click(const std::string& id) { pointer_.click(id); }
+  void drag(const std::string& id, float from, float to) { pointer_.drag(id, from, to); }
   // Draws frames until `ok` holds (or 20 s).
   bool waitFor(const std::function<bool()>& ok) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -236,6 +200,7 @@ class PanelLiveTest : public ::testing::Test {
   std::vector<std::unique_ptr<Plugin>> plugins_;
   PanelFrontEnd* panel_ = nullptr;
   std::unique_ptr<render::SdlWindow> window_;
+  test::PanelPointer pointer_{window_, panel_, [this] { frame(); }};
   std::unique_ptr<render::Renderer> renderer_;
   std::optional<render::PoseBinding> binding_;
   RigPose rigPose_;
