@@ -18,6 +18,9 @@
 #include <thread>
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::runtime;
+using namespace facsrig::net;
 
 static void BM_ApiOpenFacsDatagram(benchmark::State& state) {
   AuController c;

@@ -14,6 +14,11 @@
 #include "render/offscreen_renderer.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::app;
+using namespace facsrig::model;
+using namespace facsrig::render;
+using namespace facsrig::image;
 
 namespace {
 

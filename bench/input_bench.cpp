@@ -24,6 +24,11 @@
 #include "runtime/rig_runtime.hpp"
 
 using namespace facsrig;
+using namespace facsrig::input;
+using namespace facsrig::plugins::devices;
+using namespace facsrig::devices;
+using namespace facsrig::core;
+using namespace facsrig::runtime;
 
 namespace {
 

@@ -11,6 +11,10 @@
 #include "app/render_setup.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::render;
+using namespace facsrig::image;
+using namespace facsrig::app;
 
 namespace {
 

@@ -13,6 +13,8 @@
 #include "session/recorder.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
 
 namespace {
 

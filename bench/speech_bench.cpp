@@ -17,7 +17,10 @@
 #include "plugins/speech/speech_plugin.hpp"
 
 using namespace facsrig;
-using namespace facsrig::speech;
+using namespace facsrig::core;
+using namespace facsrig::runtime;
+using namespace facsrig::plugins::speech;
+using namespace facsrig::plugins::speech;
 
 namespace {
 

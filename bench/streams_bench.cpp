@@ -21,6 +21,13 @@
 #include "../tests/net/udp_client.hpp"
 
 namespace facsrig {
+using namespace facsrig::plugins::streams;
+using namespace facsrig::core;
+using namespace facsrig::plugins::livelink;
+using namespace facsrig::plugins::osc;
+using namespace facsrig::runtime;
+using namespace facsrig::plugins::vmc;
+using namespace facsrig::net;
 namespace {
 
 struct StreamRig {

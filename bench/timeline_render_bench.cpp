@@ -14,6 +14,11 @@
 #include "session/timeline_render.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
+using namespace facsrig::render;
+using namespace facsrig::app;
+using namespace facsrig::image;
 
 namespace {
 

@@ -20,6 +20,9 @@
 #include "runtime/rig_runtime.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::net;
+using namespace facsrig::runtime;
 using Clock = std::chrono::steady_clock;
 
 namespace {

@@ -10,7 +10,7 @@
 
 #include "core/log.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
 namespace {
 
@@ -26,12 +26,12 @@ std::string deviceName(const std::string& key) {
   return key.rfind(kReplay, 0) == 0 ? key.substr(kReplay.size()) : key;
 }
 
-class RecordingSource : public DeviceSource {
+class RecordingSource : public input::DeviceSource {
  public:
-  RecordingSource(std::unique_ptr<DeviceSource> inner, std::shared_ptr<DeviceRecorder> rec)
+  RecordingSource(std::unique_ptr<input::DeviceSource> inner, std::shared_ptr<DeviceRecorder> rec)
       : inner_(std::move(inner)), rec_(std::move(rec)) {}
   std::string_view name() const override { return inner_->name(); }
-  void poll(double time, std::vector<DeviceEvent>& out) override {
+  void poll(double time, std::vector<input::DeviceEvent>& out) override {
     rec_->startAt(time);
     const std::size_t first = out.size();
     inner_->poll(time, out);
@@ -39,20 +39,20 @@ class RecordingSource : public DeviceSource {
   }
 
  private:
-  std::unique_ptr<DeviceSource> inner_;
+  std::unique_ptr<input::DeviceSource> inner_;
   std::shared_ptr<DeviceRecorder> rec_;
 };
 
 }  // namespace
 
-std::string replayLine(double t, const DeviceEvent& e) {
+std::string replayLine(double t, const input::DeviceEvent& e) {
   nlohmann::ordered_json j;
   j["t"] = std::round(t * 1e6) / 1e6;
   j["device"] = deviceName(e.device);
-  using T = DeviceEvent::Type;
+  using T = input::DeviceEvent::Type;
   switch (e.type) {
     case T::Added: {
-      const DeviceInfo& i = e.info;
+      const input::DeviceInfo& i = e.info;
       nlohmann::ordered_json a;
       a["kind"] = std::string(deviceKindName(i.kind));
       if (!i.name.empty()) a["name"] = i.name;
@@ -100,27 +100,27 @@ std::shared_ptr<DeviceRecorder> DeviceRecorder::create(const std::string& path, 
 }
 
 DeviceRecorder::~DeviceRecorder() {
-  if (std::fclose(file_) != 0 && !failed_) logWarn("devices: --record-devices " + path_ + ": " + std::strerror(errno));
-  logInfo("devices: recorded " + std::to_string(events_) + " device events to " + path_);
+  if (std::fclose(file_) != 0 && !failed_) core::logWarn("devices: --record-devices " + path_ + ": " + std::strerror(errno));
+  core::logInfo("devices: recorded " + std::to_string(events_) + " device events to " + path_);
 }
 
 void DeviceRecorder::startAt(double time) {
   if (start_ < 0.0) start_ = time;
 }
 
-void DeviceRecorder::write(double time, const DeviceEvent& e) {
+void DeviceRecorder::write(double time, const input::DeviceEvent& e) {
   startAt(time);
   const std::string line = replayLine(time - start_, e) + "\n";
   if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0) {
-    if (!failed_) logWarn("devices: --record-devices " + path_ + ": write failed: " + std::strerror(errno));
+    if (!failed_) core::logWarn("devices: --record-devices " + path_ + ": write failed: " + std::strerror(errno));
     failed_ = true;
     return;
   }
   ++events_;
 }
 
-std::unique_ptr<DeviceSource> recordingSource(std::unique_ptr<DeviceSource> inner, std::shared_ptr<DeviceRecorder> recorder) {
+std::unique_ptr<input::DeviceSource> recordingSource(std::unique_ptr<input::DeviceSource> inner, std::shared_ptr<DeviceRecorder> recorder) {
   return std::make_unique<RecordingSource>(std::move(inner), std::move(recorder));
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

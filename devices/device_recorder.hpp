@@ -9,7 +9,7 @@
 
 #include "input/device_event.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
 class DeviceRecorder {
  public:
@@ -22,7 +22,7 @@ class DeviceRecorder {
   // `time` is simulation seconds; lines are timed from the first poll seen.
   void startAt(double time);
   // One JSON line, flushed, so a killed rig leaves a usable file.
-  void write(double time, const DeviceEvent& e);
+  void write(double time, const input::DeviceEvent& e);
   std::size_t events() const { return events_; }
   const std::string& path() const { return path_; }
 
@@ -36,9 +36,9 @@ class DeviceRecorder {
 };
 
 // The JSON line for one event at `t` seconds (the replay format).
-std::string replayLine(double t, const DeviceEvent& e);
+std::string replayLine(double t, const input::DeviceEvent& e);
 
 // A source that hands on another's events and records them.
-std::unique_ptr<DeviceSource> recordingSource(std::unique_ptr<DeviceSource> inner, std::shared_ptr<DeviceRecorder> recorder);
+std::unique_ptr<input::DeviceSource> recordingSource(std::unique_ptr<input::DeviceSource> inner, std::shared_ptr<DeviceRecorder> recorder);
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

@@ -11,7 +11,7 @@
 
 #include "input/device_event.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
 class HidHandle {
  public:
@@ -25,8 +25,8 @@ class HidBackend {
  public:
   virtual ~HidBackend() = default;
   // Every HID interface present (kind Hid; key left empty).
-  virtual std::vector<DeviceInfo> enumerate() = 0;
-  virtual std::unique_ptr<HidHandle> open(const DeviceInfo& d, std::string* error) = 0;
+  virtual std::vector<input::DeviceInfo> enumerate() = 0;
+  virtual std::unique_ptr<HidHandle> open(const input::DeviceInfo& d, std::string* error) = 0;
 };
 
 class HotplugMonitor {
@@ -39,4 +39,4 @@ class HotplugMonitor {
 // "vvvv:pppp" (hex) to ids; false when malformed.
 bool parseVidPid(const std::string& s, std::uint16_t* vid, std::uint16_t* pid);
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

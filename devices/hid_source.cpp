@@ -4,7 +4,7 @@
 
 #include "core/log.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
 bool parseVidPid(const std::string& s, std::uint16_t* vid, std::uint16_t* pid) {
   unsigned v = 0, p = 0;
@@ -16,32 +16,32 @@ bool parseVidPid(const std::string& s, std::uint16_t* vid, std::uint16_t* pid) {
 }
 
 HidSource::HidSource(std::shared_ptr<HidBackend> backend, std::unique_ptr<HotplugMonitor> hotplug,
-                     std::function<bool(const DeviceInfo&)> wanted, double rescanSeconds)
+                     std::function<bool(const input::DeviceInfo&)> wanted, double rescanSeconds)
     : backend_(std::move(backend)), hotplug_(std::move(hotplug)), wanted_(std::move(wanted)), rescanSeconds_(rescanSeconds) {}
 
-std::string HidSource::keyOf(const DeviceInfo& d) {
+std::string HidSource::keyOf(const input::DeviceInfo& d) {
   // The serial survives a replug; the path does not, so it is the fallback only.
-  return "hid:" + vidPidString(d.vendorId, d.productId) + ":" + std::to_string(d.interfaceNumber) + ":" +
+  return "hid:" + input::vidPidString(d.vendorId, d.productId) + ":" + std::to_string(d.interfaceNumber) + ":" +
          std::to_string(d.usagePage) + ":" + std::to_string(d.usage) + ":" + (d.serial.empty() ? d.path : d.serial);
 }
 
-void HidSource::rescan(std::vector<DeviceEvent>& out) {
-  const std::vector<DeviceInfo> present = backend_->enumerate();
+void HidSource::rescan(std::vector<input::DeviceEvent>& out) {
+  const std::vector<input::DeviceInfo> present = backend_->enumerate();
   std::set<std::string> seen;
-  for (DeviceInfo d : present) {
-    d.kind = DeviceKind::Hid;
+  for (input::DeviceInfo d : present) {
+    d.kind = input::DeviceKind::Hid;
     d.key = keyOf(d);
     seen.insert(d.key);
     if (open_.count(d.key) || !wanted_(d)) continue;
     std::string error;
     auto h = backend_->open(d, &error);
     if (!h) {
-      if (warned_.insert(d.key).second) logWarn("devices: " + vidPidString(d.vendorId, d.productId) + ": " + error);
+      if (warned_.insert(d.key).second) core::logWarn("devices: " + input::vidPidString(d.vendorId, d.productId) + ": " + error);
       continue;
     }
     warned_.erase(d.key);
-    DeviceEvent e;
-    e.type = DeviceEvent::Type::Added;
+    input::DeviceEvent e;
+    e.type = input::DeviceEvent::Type::Added;
     e.device = d.key;
     e.info = d;
     out.push_back(std::move(e));
@@ -52,15 +52,15 @@ void HidSource::rescan(std::vector<DeviceEvent>& out) {
 }
 
 std::map<std::string, HidSource::Open>::iterator HidSource::remove(std::map<std::string, Open>::iterator it,
-                                                                   std::vector<DeviceEvent>& out) {
-  DeviceEvent e;
-  e.type = DeviceEvent::Type::Removed;
+                                                                   std::vector<input::DeviceEvent>& out) {
+  input::DeviceEvent e;
+  e.type = input::DeviceEvent::Type::Removed;
   e.device = it->first;
   out.push_back(std::move(e));
   return open_.erase(it);
 }
 
-void HidSource::poll(double time, std::vector<DeviceEvent>& out) {
+void HidSource::poll(double time, std::vector<input::DeviceEvent>& out) {
   const bool notice = hotplug_ && hotplug_->changed();
   if (notice || lastScan_ < 0.0 || time - lastScan_ >= rescanSeconds_) {
     lastScan_ = time;
@@ -75,8 +75,8 @@ void HidSource::poll(double time, std::vector<DeviceEvent>& out) {
         gone = true;
         break;
       }
-      DeviceEvent e;
-      e.type = DeviceEvent::Type::Report;
+      input::DeviceEvent e;
+      e.type = input::DeviceEvent::Type::Report;
       e.device = it->first;
       e.report.assign(buf_.begin(), buf_.begin() + n);
       out.push_back(std::move(e));
@@ -85,4 +85,4 @@ void HidSource::poll(double time, std::vector<DeviceEvent>& out) {
   }
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

@@ -13,30 +13,30 @@
 
 #include "devices/hid_backend.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
-class HidSource : public DeviceSource {
+class HidSource : public input::DeviceSource {
  public:
   HidSource(std::shared_ptr<HidBackend> backend, std::unique_ptr<HotplugMonitor> hotplug,
-            std::function<bool(const DeviceInfo&)> wanted, double rescanSeconds = 2.0);
+            std::function<bool(const input::DeviceInfo&)> wanted, double rescanSeconds = 2.0);
   std::string_view name() const override { return "hid"; }
-  void poll(double time, std::vector<DeviceEvent>& out) override;
+  void poll(double time, std::vector<input::DeviceEvent>& out) override;
   std::size_t openCount() const { return open_.size(); }
 
-  static std::string keyOf(const DeviceInfo& d);
+  static std::string keyOf(const input::DeviceInfo& d);
   static constexpr int kMaxReportsPerPoll = 256;  // bounds the work of one tick
 
  private:
-  void rescan(std::vector<DeviceEvent>& out);
+  void rescan(std::vector<input::DeviceEvent>& out);
   struct Open {
-    DeviceInfo info;
+    input::DeviceInfo info;
     std::unique_ptr<HidHandle> handle;
   };
   // Closes a device (unplugged or failing) and reports it removed.
-  std::map<std::string, Open>::iterator remove(std::map<std::string, Open>::iterator it, std::vector<DeviceEvent>& out);
+  std::map<std::string, Open>::iterator remove(std::map<std::string, Open>::iterator it, std::vector<input::DeviceEvent>& out);
   std::shared_ptr<HidBackend> backend_;
   std::unique_ptr<HotplugMonitor> hotplug_;
-  std::function<bool(const DeviceInfo&)> wanted_;
+  std::function<bool(const input::DeviceInfo&)> wanted_;
   double rescanSeconds_;
   double lastScan_ = -1.0;
   std::map<std::string, Open> open_;
@@ -44,4 +44,4 @@ class HidSource : public DeviceSource {
   std::vector<std::uint8_t> buf_ = std::vector<std::uint8_t>(4096);
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

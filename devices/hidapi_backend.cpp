@@ -3,7 +3,7 @@
 #include <hidapi.h>
 
 
-namespace facsrig {
+namespace facsrig::devices {
 namespace {
 
 std::string utf8(const wchar_t* w) {
@@ -45,13 +45,13 @@ class HidapiHandle : public HidHandle {
 HidapiBackend::HidapiBackend() : ok_(hid_init() == 0) {}
 HidapiBackend::~HidapiBackend() { hid_exit(); }
 
-std::vector<DeviceInfo> HidapiBackend::enumerate() {
-  std::vector<DeviceInfo> out;
+std::vector<input::DeviceInfo> HidapiBackend::enumerate() {
+  std::vector<input::DeviceInfo> out;
   if (!ok_) return out;
   hid_device_info* list = hid_enumerate(0, 0);
   for (hid_device_info* i = list; i; i = i->next) {
-    DeviceInfo d;
-    d.kind = DeviceKind::Hid;
+    input::DeviceInfo d;
+    d.kind = input::DeviceKind::Hid;
     d.vendorId = i->vendor_id;
     d.productId = i->product_id;
     d.path = i->path ? i->path : "";
@@ -67,7 +67,7 @@ std::vector<DeviceInfo> HidapiBackend::enumerate() {
   return out;
 }
 
-std::unique_ptr<HidHandle> HidapiBackend::open(const DeviceInfo& d, std::string* error) {
+std::unique_ptr<HidHandle> HidapiBackend::open(const input::DeviceInfo& d, std::string* error) {
   hid_device* h = hid_open_path(d.path.c_str());
   if (!h) {
     *error = "cannot open " + d.path + " (permissions? a udev rule giving your user access to hidraw usually fixes it)";
@@ -77,4 +77,4 @@ std::unique_ptr<HidHandle> HidapiBackend::open(const DeviceInfo& d, std::string*
   return std::make_unique<HidapiHandle>(h);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

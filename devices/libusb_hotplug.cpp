@@ -2,7 +2,7 @@
 
 #include <libusb.h>
 
-namespace facsrig {
+namespace facsrig::devices {
 namespace {
 int onHotplug(libusb_context*, libusb_device*, libusb_hotplug_event, void* self) {
   static_cast<LibusbHotplug*>(self)->notice();
@@ -47,4 +47,4 @@ bool LibusbHotplug::changed() {
   return c;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

@@ -9,7 +9,7 @@
 
 struct libusb_context;
 
-namespace facsrig {
+namespace facsrig::devices {
 
 class LibusbHotplug : public HotplugMonitor {
  public:
@@ -27,4 +27,4 @@ class LibusbHotplug : public HotplugMonitor {
   bool changed_ = false;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

@@ -11,22 +11,22 @@
 
 #include "input/device_event.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
 struct TimedEvent {
   double time;  // seconds after the replay starts
-  DeviceEvent event;
+  input::DeviceEvent event;
 };
 
 std::variant<std::vector<TimedEvent>, std::string> parseReplay(std::string_view text, const std::string& source);
 
-class ReplaySource : public DeviceSource {
+class ReplaySource : public input::DeviceSource {
  public:
   static std::variant<std::unique_ptr<ReplaySource>, std::string> load(const std::string& path);
   explicit ReplaySource(std::vector<TimedEvent> events, std::string label = "replay")
       : events_(std::move(events)), label_(std::move(label)) {}
   std::string_view name() const override { return "replay"; }
-  void poll(double time, std::vector<DeviceEvent>& out) override;
+  void poll(double time, std::vector<input::DeviceEvent>& out) override;
   bool finished() const { return next_ >= events_.size(); }
 
  private:
@@ -36,4 +36,4 @@ class ReplaySource : public DeviceSource {
   double start_ = -1.0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

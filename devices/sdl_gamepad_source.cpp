@@ -10,7 +10,7 @@
 
 #include "core/log.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
 bool SdlGamepadSource::checkDatabase(const std::string& db, std::string* error) {
   // SDL's own message for a missing file is "Invalid RWops"; say what is wrong.
@@ -38,7 +38,7 @@ std::unique_ptr<SdlGamepadSource> SdlGamepadSource::open(const std::string& db, 
       *error = "--gamecontrollerdb " + db + ": " + SDL_GetError();
       return nullptr;  // the destructor quits the subsystem
     }
-    logInfo("devices: " + std::to_string(n) + " SDL controller mappings added from " + db);
+    core::logInfo("devices: " + std::to_string(n) + " SDL controller mappings added from " + db);
   }
   return s;
 }
@@ -53,7 +53,7 @@ static double axisValue(SDL_GameController* pad, int axis) {
   return std::clamp(v / 32767.0, -1.0, 1.0);  // triggers are 0..32767, so 0..1
 }
 
-void SdlGamepadSource::poll(double, std::vector<DeviceEvent>& out) {
+void SdlGamepadSource::poll(double, std::vector<input::DeviceEvent>& out) {
   SDL_GameControllerUpdate();
   // Headless nobody drains SDL's queue; drop joystick events so it cannot fill up.
   if (!SDL_WasInit(SDL_INIT_VIDEO)) SDL_FlushEvents(SDL_JOYAXISMOTION, SDL_CONTROLLERSENSORUPDATE);
@@ -63,14 +63,14 @@ void SdlGamepadSource::poll(double, std::vector<DeviceEvent>& out) {
 }
 
 // Gone: closed handles report detached.
-void SdlGamepadSource::closeDetached(std::vector<DeviceEvent>& out) {
+void SdlGamepadSource::closeDetached(std::vector<input::DeviceEvent>& out) {
   for (auto it = open_.begin(); it != open_.end();) {
     if (SDL_GameControllerGetAttached(it->second.pad)) {
       ++it;
       continue;
     }
-    DeviceEvent e;
-    e.type = DeviceEvent::Type::Removed;
+    input::DeviceEvent e;
+    e.type = input::DeviceEvent::Type::Removed;
     e.device = it->second.key;
     out.push_back(std::move(e));
     SDL_GameControllerClose(it->second.pad);
@@ -79,7 +79,7 @@ void SdlGamepadSource::closeDetached(std::vector<DeviceEvent>& out) {
 }
 
 // New: any joystick index whose instance we have not opened.
-void SdlGamepadSource::openAttached(std::vector<DeviceEvent>& out) {
+void SdlGamepadSource::openAttached(std::vector<input::DeviceEvent>& out) {
   const int n = SDL_NumJoysticks();
   for (int i = 0; i < n; ++i) {
     const SDL_JoystickID id = SDL_JoystickGetDeviceInstanceID(i);
@@ -88,18 +88,18 @@ void SdlGamepadSource::openAttached(std::vector<DeviceEvent>& out) {
       if (!warnedUnmapped_[id]) {
         warnedUnmapped_[id] = true;
         const char* nm = SDL_JoystickNameForIndex(i);
-        logWarn(std::string("devices: joystick \"") + (nm ? nm : "?") +
+        core::logWarn(std::string("devices: joystick \"") + (nm ? nm : "?") +
                 "\" has no SDL game controller mapping; add one with --gamecontrollerdb FILE");
       }
       continue;
     }
     SDL_GameController* pad = SDL_GameControllerOpen(i);
     if (!pad) {
-      logWarn(std::string("devices: cannot open game controller ") + std::to_string(i) + ": " + SDL_GetError());
+      core::logWarn(std::string("devices: cannot open game controller ") + std::to_string(i) + ": " + SDL_GetError());
       continue;
     }
-    DeviceEvent e;
-    e.type = DeviceEvent::Type::Added;
+    input::DeviceEvent e;
+    e.type = input::DeviceEvent::Type::Added;
     e.info = describe(pad);
     e.device = e.info.key;
     Open o{pad, e.info.key,
@@ -111,9 +111,9 @@ void SdlGamepadSource::openAttached(std::vector<DeviceEvent>& out) {
 
 // What a pad says of itself, and its key: stable across replug (the GUID and
 // serial), plus which of identical pads this is.
-DeviceInfo SdlGamepadSource::describe(_SDL_GameController* pad) const {
-  DeviceInfo info;
-  info.kind = DeviceKind::Gamepad;
+input::DeviceInfo SdlGamepadSource::describe(_SDL_GameController* pad) const {
+  input::DeviceInfo info;
+  info.kind = input::DeviceKind::Gamepad;
   const char* nm = SDL_GameControllerName(pad);
   info.name = nm ? nm : "";
   info.vendorId = SDL_GameControllerGetVendor(pad);
@@ -132,11 +132,11 @@ DeviceInfo SdlGamepadSource::describe(_SDL_GameController* pad) const {
 }
 
 // Changed controls, axes then buttons.
-void SdlGamepadSource::reportChanges(std::vector<DeviceEvent>& out) {
+void SdlGamepadSource::reportChanges(std::vector<input::DeviceEvent>& out) {
   auto report = [&](Open& o, std::size_t slot, double v, const char* control) {
     if (v == o.values[slot]) return;
     o.values[slot] = v;
-    DeviceEvent e;
+    input::DeviceEvent e;
     e.device = o.key;
     e.control = control;
     e.value = v;
@@ -162,4 +162,4 @@ std::vector<std::string> SdlGamepadSource::unmappedJoysticks() const {
   return out;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

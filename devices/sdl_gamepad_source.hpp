@@ -20,9 +20,9 @@
 
 struct _SDL_GameController;
 
-namespace facsrig {
+namespace facsrig::devices {
 
-class SdlGamepadSource : public DeviceSource {
+class SdlGamepadSource : public input::DeviceSource {
  public:
   // Initialises SDL's game controller subsystem and loads extra mappings
   // from a gamecontrollerdb.txt (empty: none). Null with a message on failure.
@@ -32,17 +32,17 @@ class SdlGamepadSource : public DeviceSource {
   ~SdlGamepadSource() override;
 
   std::string_view name() const override { return "sdl-gamepad"; }
-  void poll(double time, std::vector<DeviceEvent>& out) override;
+  void poll(double time, std::vector<input::DeviceEvent>& out) override;
 
   // Joysticks SDL sees that have no game controller mapping (names), for `facsrig devices`.
   std::vector<std::string> unmappedJoysticks() const;
 
  private:
   SdlGamepadSource() = default;
-  void closeDetached(std::vector<DeviceEvent>& out);
-  void openAttached(std::vector<DeviceEvent>& out);
-  DeviceInfo describe(_SDL_GameController* pad) const;
-  void reportChanges(std::vector<DeviceEvent>& out);
+  void closeDetached(std::vector<input::DeviceEvent>& out);
+  void openAttached(std::vector<input::DeviceEvent>& out);
+  input::DeviceInfo describe(_SDL_GameController* pad) const;
+  void reportChanges(std::vector<input::DeviceEvent>& out);
   struct Open {
     _SDL_GameController* pad;
     std::string key;
@@ -52,4 +52,4 @@ class SdlGamepadSource : public DeviceSource {
   std::map<int, bool> warnedUnmapped_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

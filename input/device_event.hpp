@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::input {
 
 enum class DeviceKind : std::uint8_t { Gamepad, Hid };
 std::string_view deviceKindName(DeviceKind k);  // "gamepad", "hid"
@@ -47,4 +47,4 @@ class DeviceSource {
   virtual void poll(double time, std::vector<DeviceEvent>& out) = 0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::input

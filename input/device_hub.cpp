@@ -2,7 +2,7 @@
 
 #include "core/log.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 
 DeviceHub::DeviceHub(std::vector<Mapping> mappings, int tickHz) : mappings_(std::move(mappings)), tickHz_(tickHz) {}
 
@@ -13,7 +13,7 @@ const MappingEngine* DeviceHub::engine(const std::string& key) const {
   return it == attached_.end() ? nullptr : it->second.engine.get();
 }
 
-void DeviceHub::tick(AuController& c) {
+void DeviceHub::tick(core::AuController& c) {
   const double time = double(c.tickCount()) / tickHz_;
   events_.clear();
   for (auto& s : sources_) s->poll(time, events_);
@@ -31,28 +31,28 @@ static std::string describe(const DeviceInfo& d) {
   return s;
 }
 
-void DeviceHub::handle(const DeviceEvent& e, AuController& c) {
+void DeviceHub::handle(const DeviceEvent& e, core::AuController& c) {
   using T = DeviceEvent::Type;
   if (e.type == T::Added) {
     if (attached_.count(e.device)) return;  // already attached (a source announcing twice)
     const Mapping* m = findMapping(mappings_, e.info);
     if (!m) {
       ++stats_.unmatched;
-      logInfo("devices: " + describe(e.info) + " plugged in; no mapping matches it (see `facsrig devices`)");
+      core::logInfo("devices: " + describe(e.info) + " plugged in; no mapping matches it (see `facsrig devices`)");
       return;
     }
     auto idIt = sourceIds_.find(e.device);
     const bool fresh = idIt == sourceIds_.end();
     if (fresh)
-      idIt = sourceIds_.emplace(e.device, namer_ ? namer_(e.device) : kFirstDeviceSource + SourceId(sourceIds_.size())).first;
+      idIt = sourceIds_.emplace(e.device, namer_ ? namer_(e.device) : kFirstDeviceSource + core::SourceId(sourceIds_.size())).first;
     ++stats_.plugged;
     Attached a{e.info, std::make_unique<MappingEngine>(*m, idIt->second, tickHz_)};
-    logInfo("devices: " + describe(e.info) + (fresh ? " plugged in" : " plugged in again") + "; mapping \"" + m->name + "\" (" +
+    core::logInfo("devices: " + describe(e.info) + (fresh ? " plugged in" : " plugged in again") + "; mapping \"" + m->name + "\" (" +
             m->file + "), bank " + a.engine->bank().name);
     if (fresh) {
       std::string missing;
-      for (ChannelId ch : a.engine->unsupported(c)) missing += (missing.empty() ? "" : " ") + channel(ch).name;
-      if (!missing.empty()) logWarn("devices: this face cannot show " + missing + " (mapping \"" + m->name + "\"); those are skipped");
+      for (core::ChannelId ch : a.engine->unsupported(c)) missing += (missing.empty() ? "" : " ") + core::channel(ch).name;
+      if (!missing.empty()) core::logWarn("devices: this face cannot show " + missing + " (mapping \"" + m->name + "\"); those are skipped");
     }
     statusDevice_ = e.device;
     attached_[e.device] = std::move(a);
@@ -67,7 +67,7 @@ void DeviceHub::handle(const DeviceEvent& e, AuController& c) {
   switch (e.type) {
     case T::Removed:
       ++stats_.unplugged;
-      logInfo("devices: " + describe(it->second.info) + " unplugged; releasing its AUs");
+      core::logInfo("devices: " + describe(it->second.info) + " unplugged; releasing its AUs");
       en.release(c);
       attached_.erase(it);
       if (statusDevice_ == e.device) {
@@ -87,7 +87,7 @@ void DeviceHub::handle(const DeviceEvent& e, AuController& c) {
         const auto& st = en.stats();
         const std::uint64_t bad = st.shortReports + st.unknownReports;
         if (bad <= 3 || bad % 1000 == 0)
-          logWarn("devices: " + describe(it->second.info) + ": ignored a " +
+          core::logWarn("devices: " + describe(it->second.info) + ": ignored a " +
                   (r == MappingEngine::ReportResult::Short ? "short report (" + std::to_string(e.report.size()) + " bytes)"
                                                            : "report with an undescribed id " +
                                                                  (e.report.empty() ? std::string("?") : std::to_string(e.report[0]))) +
@@ -99,7 +99,7 @@ void DeviceHub::handle(const DeviceEvent& e, AuController& c) {
   }
 }
 
-void DeviceHub::releaseAll(AuController& c) {
+void DeviceHub::releaseAll(core::AuController& c) {
   for (auto& [_, a] : attached_) a.engine->release(c);
 }
 
@@ -119,4 +119,4 @@ void DeviceHub::publishStatus(const Attached* a) {
   }
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

@@ -14,10 +14,10 @@
 #include "input/mapping.hpp"
 #include "input/mapping_engine.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 
 // Ids given to devices when no runtime names them (tests, benchmarks).
-inline constexpr SourceId kFirstDeviceSource = 100;
+inline constexpr core::SourceId kFirstDeviceSource = 100;
 
 struct HubStats {
   std::uint64_t plugged = 0, unplugged = 0, unmatched = 0;
@@ -30,11 +30,11 @@ class DeviceHub {
 
   void addSource(std::unique_ptr<DeviceSource> source);
   // On the simulation thread, before the controller ticks.
-  void tick(AuController& c);
+  void tick(core::AuController& c);
   // Feeds one event as if a source had produced it (sources, tests, benchmarks).
-  void handle(const DeviceEvent& e, AuController& c);
+  void handle(const DeviceEvent& e, core::AuController& c);
   // Releases every attached device (the rig is stopping).
-  void releaseAll(AuController& c);
+  void releaseAll(core::AuController& c);
 
   const std::vector<Mapping>& mappings() const { return mappings_; }
   const MappingEngine* engine(const std::string& deviceKey) const;
@@ -50,7 +50,7 @@ class DeviceHub {
   void setStatusSink(std::function<void(const std::string&, const std::string&)> sink) { status_ = std::move(sink); }
   // Gives each new device its SourceId from its key ("gamepad:...", "hid:...");
   // the live rig passes RigRuntime::registerSource so ids carry names.
-  void setSourceNamer(std::function<SourceId(const std::string&)> namer) { namer_ = std::move(namer); }
+  void setSourceNamer(std::function<core::SourceId(const std::string&)> namer) { namer_ = std::move(namer); }
 
  private:
   struct Attached {
@@ -63,12 +63,12 @@ class DeviceHub {
   int tickHz_;
   std::vector<std::unique_ptr<DeviceSource>> sources_;
   std::map<std::string, Attached> attached_;
-  std::map<std::string, SourceId> sourceIds_;  // by device key, stable for the session
+  std::map<std::string, core::SourceId> sourceIds_;  // by device key, stable for the session
   std::vector<DeviceEvent> events_;
   HubStats stats_;
   std::function<void(const std::string&, const std::string&)> status_;
-  std::function<SourceId(const std::string&)> namer_;
+  std::function<core::SourceId(const std::string&)> namer_;
   std::string lastBank_, lastMode_, statusDevice_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::input

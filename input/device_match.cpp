@@ -4,7 +4,7 @@
 
 #include "input/mapping.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 
 std::string_view deviceKindName(DeviceKind k) { return k == DeviceKind::Gamepad ? "gamepad" : "hid"; }
 
@@ -36,7 +36,7 @@ bool globMatch(std::string_view pat, std::string_view s) {
   return pi == pat.size();
 }
 
-bool DeviceMatch::matches(DeviceKind kind, const DeviceInfo& d) const {
+bool DeviceMatch::matches(facsrig::input::DeviceKind kind, const DeviceInfo& d) const {
   if (kind != d.kind) return false;
   if (vendorId && *vendorId != d.vendorId) return false;
   if (productId && *productId != d.productId) return false;
@@ -67,4 +67,4 @@ const Mapping* findMapping(std::span<const Mapping> mappings, const DeviceInfo& 
   return best;  // ties: the first given wins (--mapping files come before the shipped default)
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

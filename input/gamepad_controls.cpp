@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-namespace facsrig {
+namespace facsrig::input {
 namespace {
 constexpr std::array<std::string_view, 6> kAxes{"leftx", "lefty", "rightx", "righty", "lefttrigger", "righttrigger"};
 constexpr std::array<std::string_view, 21> kButtons{
@@ -26,4 +26,4 @@ ControlShape gamepadControlShape(std::string_view name) {
   return ControlShape::Button;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

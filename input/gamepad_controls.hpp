@@ -5,7 +5,7 @@
 #include <span>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::input {
 
 enum class ControlShape : unsigned char { Bipolar, Unipolar, Button };
 
@@ -18,4 +18,4 @@ bool isGamepadControl(std::string_view name);
 // Sticks are -1..1, triggers 0..1, buttons 0/1.
 ControlShape gamepadControlShape(std::string_view name);
 
-}  // namespace facsrig
+}  // namespace facsrig::input

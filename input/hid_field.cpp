@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace facsrig {
+namespace facsrig::input {
 
 std::optional<std::int64_t> extractRaw(const HidField& f, std::span<const std::uint8_t> report) {
   if (f.bits < 1 || f.bits > 32 || f.firstBit() < 0 || std::size_t(f.endBit()) > report.size() * 8) return std::nullopt;
@@ -22,4 +22,4 @@ double normaliseField(const HidField& f, std::int64_t raw) {
   return f.bipolar ? 2.0 * u - 1.0 : u;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

@@ -6,7 +6,7 @@
 #include <span>
 #include <string>
 
-namespace facsrig {
+namespace facsrig::input {
 
 struct HidField {
   std::string name;
@@ -27,4 +27,4 @@ std::optional<std::int64_t> extractRaw(const HidField& f, std::span<const std::u
 // The field normalised over its logical range: 0..1, or -1..1 when bipolar; clamped.
 double normaliseField(const HidField& f, std::int64_t raw);
 
-}  // namespace facsrig
+}  // namespace facsrig::input

@@ -16,12 +16,12 @@
 #include "core/idle_motion.hpp"
 #include "input/shaping.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 
 // A control's drive (0..1) moves a channel from `atRest` to `atFull`
 // (intensities, -5..5: negative values subtract, as in emotion-modify).
 struct AuDrive {
-  ChannelId channel;
+  core::ChannelId channel;
   double atFull = 5.0;
   double atRest = 0.0;
 };
@@ -36,9 +36,9 @@ struct Binding {
 // Polar use of a stick: the angle picks a point on the wheel (neighbours
 // blended linearly), the radius is the intensity.
 struct WheelPoint {
-  double angle = 0.0;               // degrees, 0 = right, 90 = up
-  std::vector<AuValue> levels;      // at full radius
-  std::string label;                // the emotion name or "point N"
+  double angle = 0.0;                 // degrees, 0 = right, 90 = up
+  std::vector<core::AuValue> levels;  // at full radius
+  std::string label;                  // the emotion name or "point N"
 };
 struct Wheel {
   std::string x, y;
@@ -60,25 +60,25 @@ struct Action {
   double intensity = 5.0;   // Preset
   std::size_t bank = 0;     // Bank (index)
   std::string emotion;      // Emotion
-  std::vector<IdleBehaviour> idle;  // Idle
+  std::vector<core::IdleBehaviour> idle;  // Idle
   bool whileHeld = false;   // Freeze: frozen only while the control is held
   std::string path;
 };
 
 struct EmotionModify {
-  std::string emotion;                 // the initial emotion (a preset name)
-  std::optional<Binding> intensity;    // a control scaling the emotion 0..1 (no drives)
-  std::vector<std::string> emotions;   // every emotion this bank can select
+  std::string emotion;                               // the initial emotion (a preset name)
+  std::optional<facsrig::input::Binding> intensity;  // a control scaling the emotion 0..1 (no drives)
+  std::vector<std::string> emotions;                 // every emotion this bank can select
 };
 
 struct Bank {
   std::string name;
-  BankMode mode = BankMode::Direct;
+  facsrig::input::BankMode mode = BankMode::Direct;
   bool releaseOnLeave = false;  // false: its AUs keep their values when another bank is chosen
-  std::vector<Binding> bindings;
-  std::vector<Wheel> wheels;
+  std::vector<facsrig::input::Binding> bindings;
+  std::vector<facsrig::input::Wheel> wheels;
   std::optional<EmotionModify> modify;
-  std::vector<Action> actions;
+  std::vector<facsrig::input::Action> actions;
   std::string path;
 };
 
@@ -92,24 +92,24 @@ struct DeviceMatch {
   std::optional<std::uint16_t> vendorId, productId, usagePage, usage;
   std::string name;  // glob, case-insensitive: * and ?
   std::string guid, serial;
-  bool matches(DeviceKind kind, const DeviceInfo& d) const;
+  bool matches(facsrig::input::DeviceKind kind, const facsrig::input::DeviceInfo& d) const;
   int specificity() const;  // higher wins when several mappings match
 };
 
 struct Mapping {
   std::string file;
   std::string name, description;
-  DeviceKind kind = DeviceKind::Gamepad;
+  facsrig::input::DeviceKind kind = DeviceKind::Gamepad;
   DeviceMatch match;
   double speed = 0.5;         // per 1/60 s (OpenFACS semantics)
   double releaseSpeed = 0.1;  // on unplug and bank release
   std::vector<HidReportLayout> reports;
-  std::vector<HidField> fields;
-  std::vector<Action> actions;  // global: whatever bank is active
+  std::vector<facsrig::input::HidField> fields;
+  std::vector<facsrig::input::Action> actions;  // global: whatever bank is active
   std::vector<Bank> banks;
   std::size_t initialBank = 0;
 
-  bool matches(const DeviceInfo& d) const { return match.matches(kind, d); }
+  bool matches(const facsrig::input::DeviceInfo& d) const { return match.matches(kind, d); }
 };
 
 // Parses and validates a mapping; the error names `source`, the JSON path and the reason.
@@ -117,8 +117,8 @@ std::variant<Mapping, std::string> parseMapping(std::string_view text, const std
 std::variant<Mapping, std::string> loadMapping(const std::string& path);
 
 // The most specific mapping that matches, or null.
-const Mapping* findMapping(std::span<const Mapping> mappings, const DeviceInfo& d);
+const Mapping* findMapping(std::span<const Mapping> mappings, const facsrig::input::DeviceInfo& d);
 
 bool globMatch(std::string_view pattern, std::string_view text);  // case-insensitive
 
-}  // namespace facsrig
+}  // namespace facsrig::input

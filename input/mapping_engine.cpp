@@ -8,16 +8,16 @@
 #include "core/intensity.hpp"
 #include "core/presets.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 namespace {
 constexpr double kPickup = 0.05;     // intensity units: close enough to take a channel over
 constexpr double kPressed = 0.5;     // drive at which a control counts as pressed
 }  // namespace
 
-MappingEngine::MappingEngine(const Mapping& mapping, SourceId source, int tickHz)
+MappingEngine::MappingEngine(const Mapping& mapping, core::SourceId source, int tickHz)
     : mapping_(mapping), source_(source), tickHz_(tickHz), bank_(mapping.initialBank),
-      out_(channelCount(), 0.0), lastSent_(channelCount(), 0.0), engaged_(channelCount(), false),
-      prevValue_(channelCount(), 0.0), fresh_(channelCount(), false) {
+      out_(core::channelCount(), 0.0), lastSent_(core::channelCount(), 0.0), engaged_(core::channelCount(), false),
+      prevValue_(core::channelCount(), 0.0), fresh_(core::channelCount(), false) {
   auto addControl = [&](std::string name, bool bipolar) {
     controlIndex_.emplace(std::move(name), value_.size());
     value_.push_back(0.0);
@@ -36,7 +36,7 @@ MappingEngine::MappingEngine(const Mapping& mapping, SourceId source, int tickHz
   }
   const std::size_t n = value_.size();
   known_.assign(n, mapping.kind == DeviceKind::Gamepad);
-  live_.assign(channelCount(), false);
+  live_.assign(core::channelCount(), false);
   pressed_.assign(n, false);
   latched_.assign(n, false);
   globalActions_.resize(n);
@@ -44,7 +44,7 @@ MappingEngine::MappingEngine(const Mapping& mapping, SourceId source, int tickHz
 
   for (const Bank& b : mapping.banks) {
     BankState& s = banks_.emplace_back();
-    std::vector<ChannelId> ch;
+    std::vector<core::ChannelId> ch;
     for (const Binding& x : b.bindings) {
       s.bindingControl.push_back(controlIndex_.at(x.control));
       for (const AuDrive& d : x.drives) ch.push_back(d.channel);
@@ -53,13 +53,13 @@ MappingEngine::MappingEngine(const Mapping& mapping, SourceId source, int tickHz
     for (const Wheel& w : b.wheels) {
       s.wheelControls.emplace_back(controlIndex_.at(w.x), controlIndex_.at(w.y));
       for (const WheelPoint& p : w.points)
-        for (const AuValue& v : p.levels) ch.push_back(v.channel);
+        for (const core::AuValue& v : p.levels) ch.push_back(v.channel);
     }
     s.wheel.resize(b.wheels.size());
     if (b.modify) {
       if (b.modify->intensity) s.intensityControl = controlIndex_.at(b.modify->intensity->control);
       for (const std::string& e : b.modify->emotions)
-        for (const AuValue& v : presetValues(*findPreset(e), 5.0)) ch.push_back(v.channel);
+        for (const core::AuValue& v : core::presetValues(*core::findPreset(e), 5.0)) ch.push_back(v.channel);
     }
     std::sort(ch.begin(), ch.end());
     ch.erase(std::unique(ch.begin(), ch.end()), ch.end());
@@ -134,14 +134,14 @@ void MappingEngine::forgetWrites() {
   std::fill(fresh_.begin(), fresh_.end(), true);
 }
 
-void MappingEngine::switchBank(std::size_t to, AuController& c) {
+void MappingEngine::switchBank(std::size_t to, core::AuController& c) {
   if (to == bank_) return;
   if (bank().releaseOnLeave) {
-    TargetRequest r{{}, mapping_.releaseSpeed, true, source_, std::nullopt};
-    for (ChannelId ch : banks_[bank_].channels)
+    core::TargetRequest r{{}, mapping_.releaseSpeed, true, source_, std::nullopt};
+    for (core::ChannelId ch : banks_[bank_].channels)
       if (c.owner(ch) == source_ && c.target(ch) != 0.0) r.values.push_back({ch, 0.0});
     if (!r.values.empty() && c.apply(r)) ++stats_.requests;
-    for (ChannelId ch : banks_[bank_].channels) lastSent_[ch] = 0.0;
+    for (core::ChannelId ch : banks_[bank_].channels) lastSent_[ch] = 0.0;
   }
   // Kept channels stay where they are until the new bank's controls reach them.
   forgetWrites();
@@ -154,7 +154,7 @@ void MappingEngine::switchBank(std::size_t to, AuController& c) {
     emotion_ = bank().modify->emotion;
 }
 
-void MappingEngine::execute(const Action& a, bool pressed, AuController& c) {
+void MappingEngine::execute(const Action& a, bool pressed, core::AuController& c) {
   ++stats_.actions;
   switch (a.kind) {
     case Action::Kind::Neutral:
@@ -169,10 +169,10 @@ void MappingEngine::execute(const Action& a, bool pressed, AuController& c) {
       }
       break;
     case Action::Kind::Preset: {
-      const Preset* p = findPreset(a.preset);
-      TargetRequest r{presetValues(*p, a.intensity), p->speed.value_or(mapping_.speed), false, source_, std::nullopt};
+      const core::Preset* p = core::findPreset(a.preset);
+      core::TargetRequest r{presetValues(*p, a.intensity), p->speed.value_or(mapping_.speed), false, source_, std::nullopt};
       // A face that lacks some preset AUs still shows the rest.
-      std::erase_if(r.values, [&](const AuValue& v) { return !c.supported(v.channel); });
+      std::erase_if(r.values, [&](const core::AuValue& v) { return !c.supported(v.channel); });
       if (c.apply(r)) ++stats_.requests;
       forgetWrites();
       break;
@@ -182,8 +182,8 @@ void MappingEngine::execute(const Action& a, bool pressed, AuController& c) {
       forgetWrites();
       break;
     case Action::Kind::Idle: {
-      const bool anyOn = std::any_of(a.idle.begin(), a.idle.end(), [&](IdleBehaviour b) { return c.idle().enabled(b); });
-      for (IdleBehaviour b : a.idle) c.idle().setEnabled(b, !anyOn);
+      const bool anyOn = std::any_of(a.idle.begin(), a.idle.end(), [&](core::IdleBehaviour b) { return c.idle().enabled(b); });
+      for (core::IdleBehaviour b : a.idle) c.idle().setEnabled(b, !anyOn);
       break;
     }
     case Action::Kind::Bank: switchBank(a.bank, c); break;
@@ -200,25 +200,25 @@ void MappingEngine::execute(const Action& a, bool pressed, AuController& c) {
 // is back at rest, the peak goes, so the control at rest picks the channel
 // up like any control would. A peak the face still shows (after a freeze)
 // stays and picks the channel up at once.
-void MappingEngine::dropUnshownHold(const Binding& x, ShapingState& st, std::size_t control, const AuController& c) {
+void MappingEngine::dropUnshownHold(const Binding& x, ShapingState& st, std::size_t control, const core::AuController& c) {
   if (st.peak == 0.0 || controlValue(x, control) > 0.0) return;
   for (const AuDrive& d : x.drives) {
     if (engaged_[d.channel]) return;
-    if (std::abs(c.target(d.channel) - std::clamp(d.atRest + (d.atFull - d.atRest) * st.peak, 0.0, kMaxIntensity)) <= kPickup)
+    if (std::abs(c.target(d.channel) - std::clamp(d.atRest + (d.atFull - d.atRest) * st.peak, 0.0, core::kMaxIntensity)) <= kPickup)
       return;
   }
   st.peak = 0.0;
   st.away = false;
 }
 
-void MappingEngine::tick(AuController& c) {
+void MappingEngine::tick(core::AuController& c) {
   // Actions of a bank left in this tick still run: they were pressed in it.
   for (std::size_t i = 0; i < pending_.size(); ++i) execute(*pending_[i].action, pending_[i].pressed, c);
   pending_.clear();
 
   const Bank& b = bank();
   BankState& s = banks_[bank_];
-  for (ChannelId ch : s.channels) out_[ch] = 0.0, live_[ch] = false;
+  for (core::ChannelId ch : s.channels) out_[ch] = 0.0, live_[ch] = false;
   driveBindings(b, s, c);
   driveWheels(b, s);
   driveModify(b, s);
@@ -231,7 +231,7 @@ void MappingEngine::tick(AuController& c) {
 }
 
 // Direct bindings: each control's shaped value between its drives' rest and full.
-void MappingEngine::driveBindings(const Bank& b, BankState& s, const AuController& c) {
+void MappingEngine::driveBindings(const Bank& b, BankState& s, const core::AuController& c) {
   for (std::size_t i = 0; i < b.bindings.size(); ++i) {
     const Binding& x = b.bindings[i];
     const std::size_t control = s.bindingControl[i];
@@ -249,7 +249,7 @@ void MappingEngine::driveWheels(const Bank& b, BankState& s) {
     const Wheel& w = b.wheels[i];
     if (!known_[s.wheelControls[i].first] || !known_[s.wheelControls[i].second]) continue;
     for (const WheelPoint& p : w.points)
-      for (const AuValue& v : p.levels) live_[v.channel] = true;
+      for (const core::AuValue& v : p.levels) live_[v.channel] = true;
     const double x = value_[s.wheelControls[i].first];
     const double y = value_[s.wheelControls[i].second] * (w.yDown ? -1.0 : 1.0);
     const double r = std::min(1.0, std::hypot(x, y));
@@ -267,9 +267,9 @@ void MappingEngine::driveWheels(const Bank& b, BankState& s) {
     if (span <= 0.0) span += 360.0;
     if (off < 0.0) off += 360.0;
     const double t = std::clamp(off / span, 0.0, 1.0);
-    const double scale = m * w.intensity / kMaxIntensity;
-    for (const AuValue& v : a.levels) out_[v.channel] += scale * (1.0 - t) * v.value;
-    for (const AuValue& v : bpt.levels) out_[v.channel] += scale * t * v.value;
+    const double scale = m * w.intensity / core::kMaxIntensity;
+    for (const core::AuValue& v : a.levels) out_[v.channel] += scale * (1.0 - t) * v.value;
+    for (const core::AuValue& v : bpt.levels) out_[v.channel] += scale * t * v.value;
   }
 }
 
@@ -277,22 +277,22 @@ void MappingEngine::driveWheels(const Bank& b, BankState& s) {
 void MappingEngine::driveModify(const Bank& b, BankState& s) {
   if (!b.modify || (b.modify->intensity && !known_[s.intensityControl])) return;
   for (const std::string& e : b.modify->emotions)
-    for (const AuValue& v : presetValues(*findPreset(e), 5.0)) live_[v.channel] = true;
+    for (const core::AuValue& v : core::presetValues(*core::findPreset(e), 5.0)) live_[v.channel] = true;
   double factor = 1.0;
   if (b.modify->intensity) {
     const Binding& ib = *b.modify->intensity;
     factor = shapeTick(ib.shaping, s.intensity, controlValue(ib, s.intensityControl), tickHz_);
   }
-  for (const AuValue& v : presetValues(*findPreset(emotion_), 5.0)) out_[v.channel] += factor * v.value;
+  for (const core::AuValue& v : core::presetValues(*core::findPreset(emotion_), 5.0)) out_[v.channel] += factor * v.value;
 }
 
 // Writes the channels whose value changed, taking over softly: a channel
 // someone else wrote is taken again once the controls reach or cross its target.
-void MappingEngine::sendChanged(const BankState& s, AuController& c) {
+void MappingEngine::sendChanged(const BankState& s, core::AuController& c) {
   request_.values.clear();
-  for (ChannelId ch : s.channels) {
+  for (core::ChannelId ch : s.channels) {
     if (!c.supported(ch) || !live_[ch]) continue;
-    const double v = std::clamp(out_[ch], 0.0, kMaxIntensity);
+    const double v = std::clamp(out_[ch], 0.0, core::kMaxIntensity);
     const double prev = fresh_[ch] ? v : prevValue_[ch];
     fresh_[ch] = false;
     prevValue_[ch] = v;
@@ -314,18 +314,18 @@ void MappingEngine::sendChanged(const BankState& s, AuController& c) {
   if (c.apply(request_)) ++stats_.requests;
 }
 
-std::vector<ChannelId> MappingEngine::unsupported(const AuController& c) const {
-  std::vector<ChannelId> out;
+std::vector<core::ChannelId> MappingEngine::unsupported(const core::AuController& c) const {
+  std::vector<core::ChannelId> out;
   for (const BankState& b : banks_)
-    for (ChannelId ch : b.channels)
+    for (core::ChannelId ch : b.channels)
       if (!c.supported(ch) && std::find(out.begin(), out.end(), ch) == out.end()) out.push_back(ch);
   std::sort(out.begin(), out.end());
   return out;
 }
 
-void MappingEngine::release(AuController& c) {
+void MappingEngine::release(core::AuController& c) {
   c.release(source_, mapping_.releaseSpeed);
   forgetWrites();
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

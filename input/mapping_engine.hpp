@@ -21,7 +21,7 @@
 #include "core/au_controller.hpp"
 #include "input/mapping.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 
 struct EngineStats {
   std::uint64_t events = 0;          // control values and reports taken
@@ -35,7 +35,7 @@ struct EngineStats {
 
 class MappingEngine {
  public:
-  MappingEngine(const Mapping& mapping, SourceId source, int tickHz);
+  MappingEngine(const Mapping& mapping, core::SourceId source, int tickHz);
 
   // A normalised control value (see DeviceEvent). Unknown names are counted.
   void setControl(std::string_view control, double value);
@@ -45,14 +45,14 @@ class MappingEngine {
 
   // Once per simulation tick: fires the actions pressed since the last tick,
   // then writes the channels whose values changed.
-  void tick(AuController& c);
+  void tick(core::AuController& c);
   // The device went away: its channels return to rest at the release speed.
-  void release(AuController& c);
+  void release(core::AuController& c);
 
   // Channels some bank drives that this face cannot show (they are skipped).
-  std::vector<ChannelId> unsupported(const AuController& c) const;
+  std::vector<core::ChannelId> unsupported(const core::AuController& c) const;
 
-  SourceId source() const { return source_; }
+  core::SourceId source() const { return source_; }
   const Mapping& mapping() const { return mapping_; }
   const Bank& bank() const { return mapping_.banks[bank_]; }
   const std::string& emotion() const { return emotion_; }
@@ -70,14 +70,14 @@ class MappingEngine {
     bool pressed;
   };
   void setControlIndex(std::size_t i, double value);
-  void execute(const Action& a, bool pressed, AuController& c);
-  void switchBank(std::size_t to, AuController& c);
+  void execute(const Action& a, bool pressed, core::AuController& c);
+  void switchBank(std::size_t to, core::AuController& c);
   void forgetWrites();
   double controlValue(const Binding& b, std::size_t control) const;
-  void dropUnshownHold(const Binding& x, ShapingState& st, std::size_t control, const AuController& c);
+  void dropUnshownHold(const Binding& x, ShapingState& st, std::size_t control, const core::AuController& c);
 
   const Mapping& mapping_;
-  SourceId source_;
+  core::SourceId source_;
   int tickHz_;
   std::size_t bank_;
   std::string emotion_;
@@ -100,14 +100,14 @@ class MappingEngine {
     std::size_t intensityControl = 0;
     ShapingState intensity;
     std::vector<std::vector<const Action*>> actions;  // per control
-    std::vector<ChannelId> channels;                   // every channel the bank can write
+    std::vector<core::ChannelId> channels;             // every channel the bank can write
   };
   std::vector<BankState> banks_;
   // One tick's steps: what each kind of control drives, then what is sent.
-  void driveBindings(const Bank& b, BankState& s, const AuController& c);
+  void driveBindings(const Bank& b, BankState& s, const core::AuController& c);
   void driveWheels(const Bank& b, BankState& s);
   void driveModify(const Bank& b, BankState& s);
-  void sendChanged(const BankState& s, AuController& c);
+  void sendChanged(const BankState& s, core::AuController& c);
   // Per HID report layout: its fields and their control indices.
   std::vector<std::vector<std::pair<const HidField*, std::size_t>>> reportFields_;
 
@@ -117,8 +117,8 @@ class MappingEngine {
   std::vector<bool> engaged_;
   std::vector<double> prevValue_;  // what the controls gave last tick
   std::vector<bool> fresh_;        // no previous value to compare with yet (after a bank switch, freeze, neutral)
-  TargetRequest request_;
+  core::TargetRequest request_;
   EngineStats stats_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::input

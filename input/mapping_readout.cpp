@@ -2,7 +2,7 @@
 // binding's shaped drive. Read on the simulation thread (the engine's own).
 #include "input/mapping_engine.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 
 std::optional<double> MappingEngine::controlInput(std::string_view control) const {
   auto it = controlIndex_.find(std::string(control));
@@ -16,4 +16,4 @@ double MappingEngine::bindingDrive(const Binding& b) const {
   return controlValue(b, it->second);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

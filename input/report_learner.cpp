@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstdio>
 
-namespace facsrig {
+namespace facsrig::input {
 
 std::vector<ByteChange> diffReports(std::span<const std::uint8_t> before, std::span<const std::uint8_t> after, bool numbered) {
   std::vector<ByteChange> out;
@@ -122,4 +122,4 @@ nlohmann::json ReportLearner::skeleton(std::uint16_t vid, std::uint16_t pid, con
           {"banks", json::array({{{"name", "main"}, {"bindings", bindings}}})}};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

@@ -13,7 +13,7 @@
 
 #include "input/hid_field.hpp"
 
-namespace facsrig {
+namespace facsrig::input {
 
 // One byte of a report that differs from the previous report.
 struct ByteChange {
@@ -56,4 +56,4 @@ class ReportLearner {
   std::size_t seen_ = 0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::input

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace facsrig {
+namespace facsrig::input {
 
 double Curve::apply(double x) const {
   x = std::clamp(x, 0.0, 1.0);
@@ -53,4 +53,4 @@ double shapeTick(const Shaping& s, ShapingState& st, double shaped, int tickHz) 
   return v;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::input

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::input {
 
 // A response curve on 0..1: a gamma (x^gamma) or points joined by straight lines.
 struct Curve {
@@ -42,4 +42,4 @@ double shapeValue(const Shaping& s, double value, bool bipolar);
 // Hold and smoothing, once per tick at `tickHz`.
 double shapeTick(const Shaping& s, ShapingState& st, double shaped, int tickHz);
 
-}  // namespace facsrig
+}  // namespace facsrig::input

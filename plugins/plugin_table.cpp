@@ -13,15 +13,16 @@
 
 namespace facsrig {
 
-std::vector<std::unique_ptr<Plugin>> makePlugins() {
-  std::vector<std::unique_ptr<Plugin>> list;
-  list.push_back(makeRecordPlugin());  // first, so it sees every change
-  list.push_back(makeDevicePlugin());
-  list.push_back(makeSpeechPlugin());
-  list.push_back(makeOscPlugin());
-  list.push_back(makeVmcPlugin());
-  list.push_back(makeLiveLinkPlugin());
-  list.push_back(makePanelPlugin());
+// Declared by the runtime (src/runtime/plugin.hpp), which knows no plug-in.
+std::vector<std::unique_ptr<runtime::Plugin>> runtime::makePlugins() {
+  std::vector<std::unique_ptr<runtime::Plugin>> list;
+  list.push_back(plugins::record::makeRecordPlugin());  // first, so it sees every change
+  list.push_back(plugins::devices::makeDevicePlugin());
+  list.push_back(plugins::speech::makeSpeechPlugin());
+  list.push_back(plugins::osc::makeOscPlugin());
+  list.push_back(plugins::vmc::makeVmcPlugin());
+  list.push_back(plugins::livelink::makeLiveLinkPlugin());
+  list.push_back(plugins::panel::makePanelPlugin());
   return list;
 }
 

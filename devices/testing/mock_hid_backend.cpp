@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace facsrig {
+namespace facsrig::devices {
 namespace {
 class MockHandle : public HidHandle {
  public:
@@ -25,8 +25,8 @@ class MockHandle : public HidHandle {
 };
 }  // namespace
 
-void MockHidBackend::plug(DeviceInfo d) {
-  d.kind = DeviceKind::Hid;
+void MockHidBackend::plug(input::DeviceInfo d) {
+  d.kind = input::DeviceKind::Hid;
   auto dev = std::make_shared<Dev>();
   dev->info = d;
   devices_[d.path] = dev;  // the old state (if any) lives on in its stale handle
@@ -44,13 +44,13 @@ void MockHidBackend::push(const std::string& path, std::vector<std::uint8_t> rep
   if (it != devices_.end()) it->second->reports.push_back(std::move(report));
 }
 
-std::vector<DeviceInfo> MockHidBackend::enumerate() {
-  std::vector<DeviceInfo> out;
+std::vector<input::DeviceInfo> MockHidBackend::enumerate() {
+  std::vector<input::DeviceInfo> out;
   for (auto& [_, d] : devices_) out.push_back(d->info);
   return out;
 }
 
-std::unique_ptr<HidHandle> MockHidBackend::open(const DeviceInfo& d, std::string* error) {
+std::unique_ptr<HidHandle> MockHidBackend::open(const input::DeviceInfo& d, std::string* error) {
   auto it = devices_.find(d.path);
   if (openFails_ || it == devices_.end()) {
     *error = "cannot open " + d.path + " (mock)";
@@ -61,4 +61,4 @@ std::unique_ptr<HidHandle> MockHidBackend::open(const DeviceInfo& d, std::string
   return std::make_unique<MockHandle>(dev, &dev->reports, &dev->present);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

@@ -8,12 +8,12 @@
 
 #include "devices/hid_backend.hpp"
 
-namespace facsrig {
+namespace facsrig::devices {
 
 class MockHidBackend : public HidBackend {
  public:
   // Adds a device (its path identifies it here); a replug of the same path is a new plug.
-  void plug(DeviceInfo d);
+  void plug(input::DeviceInfo d);
   // The device disappears: open handles read -1, enumeration no longer lists it.
   void unplug(const std::string& path);
   // Queues one input report for the device's open handle.
@@ -21,12 +21,12 @@ class MockHidBackend : public HidBackend {
   void setOpenFails(bool fails) { openFails_ = fails; }
   int opens() const { return opens_; }
 
-  std::vector<DeviceInfo> enumerate() override;
-  std::unique_ptr<HidHandle> open(const DeviceInfo& d, std::string* error) override;
+  std::vector<input::DeviceInfo> enumerate() override;
+  std::unique_ptr<HidHandle> open(const input::DeviceInfo& d, std::string* error) override;
 
  private:
   struct Dev {
-    DeviceInfo info;
+    input::DeviceInfo info;
     bool present = true;
     std::deque<std::vector<std::uint8_t>> reports;
   };
@@ -49,4 +49,4 @@ class MockHotplug : public HotplugMonitor {
   std::shared_ptr<bool> flag_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::devices

@@ -14,10 +14,10 @@
 #include "runtime/rig_runtime.hpp"
 #include "devices/sdl_gamepad_source.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::devices {
 namespace {
 
-class DevicePlugin : public Plugin {
+class DevicePlugin : public runtime::Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--mapping", files_, "Device mapping file (JSON; repeatable). The shipped Alfred gamepad map is always last")
@@ -29,40 +29,40 @@ class DevicePlugin : public Plugin {
     app.add_option("--gamecontrollerdb", gcdb_, "Extra SDL game controller mappings (gamecontrollerdb.txt)")->type_name("FILE");
   }
 
-  bool attach(RigRuntime& rig, std::string* error) override {
-    if (!gcdb_.empty() && !SdlGamepadSource::checkDatabase(gcdb_, error)) return false;  // even with --no-devices
-    std::vector<Mapping> mappings;
+  bool attach(runtime::RigRuntime& rig, std::string* error) override {
+    if (!gcdb_.empty() && !facsrig::devices::SdlGamepadSource::checkDatabase(gcdb_, error)) return false;  // even with --no-devices
+    std::vector<input::Mapping> mappings;
     if (!loadMappingSet(files_, true, mappings, error)) return false;
-    const bool anyHid = std::any_of(mappings.begin(), mappings.end(), [](const Mapping& m) { return m.kind == DeviceKind::Hid; });
-    hub_ = std::make_unique<DeviceHub>(std::move(mappings), rig.controllerForSetup().config().tickHz);
-    std::shared_ptr<DeviceRecorder> rec;
-    if (!record_.empty() && !(rec = DeviceRecorder::create(record_, error))) return false;
-    auto add = [&](std::unique_ptr<DeviceSource> src) { hub_->addSource(rec ? recordingSource(std::move(src), rec) : std::move(src)); };
+    const bool anyHid = std::any_of(mappings.begin(), mappings.end(), [](const input::Mapping& m) { return m.kind == input::DeviceKind::Hid; });
+    hub_ = std::make_unique<input::DeviceHub>(std::move(mappings), rig.controllerForSetup().config().tickHz);
+    std::shared_ptr<facsrig::devices::DeviceRecorder> rec;
+    if (!record_.empty() && !(rec = facsrig::devices::DeviceRecorder::create(record_, error))) return false;
+    auto add = [&](std::unique_ptr<input::DeviceSource> src) { hub_->addSource(rec ? recordingSource(std::move(src), rec) : std::move(src)); };
     if (!replay_.empty()) {
-      auto r = ReplaySource::load(replay_);
+      auto r = facsrig::devices::ReplaySource::load(replay_);
       if (auto* e = std::get_if<std::string>(&r)) {
         *error = "--device-replay " + *e;
         return false;
       }
-      add(std::move(std::get<std::unique_ptr<ReplaySource>>(r)));
+      add(std::move(std::get<std::unique_ptr<facsrig::devices::ReplaySource>>(r)));
     }
     if (!noDevices_) {
       std::string why;
-      if (auto pads = SdlGamepadSource::open(gcdb_, &why)) {
+      if (auto pads = facsrig::devices::SdlGamepadSource::open(gcdb_, &why)) {
         add(std::move(pads));
       } else if (!gcdb_.empty()) {
         *error = why;  // the user asked for these mappings: refuse rather than ignore them
         return false;
       } else {
-        logWarn("devices: gamepads unavailable: " + why);
+        core::logWarn("devices: gamepads unavailable: " + why);
       }
       if (anyHid) {
-        auto hotplug = LibusbHotplug::open(&why);
-        if (!hotplug) logInfo("devices: no USB hot-plug notices (" + why + "); HID devices are rescanned every 2 s");
-        const std::vector<Mapping>* ms = &hub_->mappings();
-        add(std::make_unique<HidSource>(
-            std::make_shared<HidapiBackend>(), std::move(hotplug), [ms](const DeviceInfo& d) {
-              return std::any_of(ms->begin(), ms->end(), [&](const Mapping& m) { return m.kind == DeviceKind::Hid && m.matches(d); });
+        auto hotplug = facsrig::devices::LibusbHotplug::open(&why);
+        if (!hotplug) core::logInfo("devices: no USB hot-plug notices (" + why + "); HID devices are rescanned every 2 s");
+        const std::vector<input::Mapping>* ms = &hub_->mappings();
+        add(std::make_unique<facsrig::devices::HidSource>(
+            std::make_shared<facsrig::devices::HidapiBackend>(), std::move(hotplug), [ms](const input::DeviceInfo& d) {
+              return std::any_of(ms->begin(), ms->end(), [&](const input::Mapping& m) { return m.kind == input::DeviceKind::Hid && m.matches(d); });
             }));
       }
     }
@@ -70,23 +70,23 @@ class DevicePlugin : public Plugin {
     rig.setStatus("mode", "-");
     hub_->setSourceNamer([&rig](const std::string& key) { return rig.registerSource(key); });
     hub_->setStatusSink([&rig](const std::string& k, const std::string& v) { rig.setStatus(k, v); });
-    DeviceHub* hub = hub_.get();
-    rig.addTickHook([hub](AuController& c) { hub->tick(c); });
+    input::DeviceHub* hub = hub_.get();
+    rig.addTickHook([hub](core::AuController& c) { hub->tick(c); });
     // A display (the panel) sees each control's live value: a snapshot every
     // 4th tick (15 per second at 60 Hz), only while one watches.
-    DeviceReadingsBoard* board = &rig.deviceReadings();
-    rig.addFrameObserver([hub, board](const FaceState& f) {
+    runtime::DeviceReadingsBoard* board = &rig.deviceReadings();
+    rig.addFrameObserver([hub, board](const core::FaceState& f) {
       if (board->watched() && f.tick % 4 == 0) board->publish(readDevices(*hub, f.tick));
     });
-    logInfo("devices: " + std::to_string(hub_->mappings().size()) + " mapping(s) loaded" +
+    core::logInfo("devices: " + std::to_string(hub_->mappings().size()) + " mapping(s) loaded" +
             (noDevices_ ? "; device hardware off (--no-devices)" : "") + (replay_.empty() ? "" : "; replaying " + replay_));
     return true;
   }
 
   void detach() override {
     if (!hub_) return;
-    const HubStats& s = hub_->stats();
-    logInfo("devices: " + std::to_string(s.plugged) + " plugged, " + std::to_string(s.unplugged) + " unplugged, " +
+    const input::HubStats& s = hub_->stats();
+    core::logInfo("devices: " + std::to_string(s.plugged) + " plugged, " + std::to_string(s.unplugged) + " unplugged, " +
             std::to_string(s.unmatched) + " without a mapping");
     hub_.reset();  // closes devices and SDL on the thread that opened them
   }
@@ -95,11 +95,11 @@ class DevicePlugin : public Plugin {
   std::vector<std::string> files_;
   std::string replay_, gcdb_, record_;
   bool noDevices_ = false;
-  std::unique_ptr<DeviceHub> hub_;
+  std::unique_ptr<input::DeviceHub> hub_;
 };
 
 }  // namespace
 
-std::unique_ptr<Plugin> makeDevicePlugin() { return std::make_unique<DevicePlugin>(); }
+std::unique_ptr<runtime::Plugin> makeDevicePlugin() { return std::make_unique<DevicePlugin>(); }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::devices

@@ -4,6 +4,6 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
-std::unique_ptr<Plugin> makeDevicePlugin();
+namespace facsrig::plugins::devices {
+std::unique_ptr<runtime::Plugin> makeDevicePlugin();
 }

@@ -2,21 +2,21 @@
 
 #include <cstdio>
 
-namespace facsrig {
+namespace facsrig::plugins::devices {
 namespace {
 
-std::string drivesText(const Binding& b) {
+std::string drivesText(const input::Binding& b) {
   std::string s;
-  for (const AuDrive& d : b.drives) {
+  for (const input::AuDrive& d : b.drives) {
     char level[24];
     std::snprintf(level, sizeof level, d.atRest == 0.0 ? "%.3g" : "%.3g..%.3g", d.atRest == 0.0 ? d.atFull : d.atRest, d.atFull);
-    s += (s.empty() ? "" : " ") + channel(d.channel).name + (d.atFull == 5.0 && d.atRest == 0.0 ? "" : std::string("@") + level);
+    s += (s.empty() ? "" : " ") + core::channel(d.channel).name + (d.atFull == 5.0 && d.atRest == 0.0 ? "" : std::string("@") + level);
   }
   return s;
 }
 
-std::string actionText(const Action& a, const Mapping& m) {
-  using K = Action::Kind;
+std::string actionText(const input::Action& a, const input::Mapping& m) {
+  using K = input::Action::Kind;
   switch (a.kind) {
     case K::Neutral: return "neutral";
     case K::Preset: return "preset " + a.preset;
@@ -32,10 +32,10 @@ std::string actionText(const Action& a, const Mapping& m) {
 
 class ControlList {
  public:
-  ControlList(const MappingEngine& e, std::vector<ControlReading>& out) : engine_(e), out_(out) {}
+  ControlList(const input::MappingEngine& e, std::vector<runtime::ControlReading>& out) : engine_(e), out_(out) {}
   void add(const std::string& control, const char* role, std::string moves, double drive) {
-    if (out_.size() >= kMaxControlReadings) return;
-    ControlReading r;
+    if (out_.size() >= runtime::kMaxControlReadings) return;
+    runtime::ControlReading r;
     r.control = control;
     r.role = role;
     const auto input = engine_.controlInput(control);
@@ -47,32 +47,32 @@ class ControlList {
   }
 
  private:
-  const MappingEngine& engine_;
-  std::vector<ControlReading>& out_;
+  const input::MappingEngine& engine_;
+  std::vector<runtime::ControlReading>& out_;
 };
 
-void readControls(const MappingEngine& e, DeviceReading& d) {
+void readControls(const input::MappingEngine& e, runtime::DeviceReading& d) {
   ControlList list(e, d.controls);
-  const Bank& bank = e.bank();
-  for (const Binding& b : bank.bindings) list.add(b.control, "binding", drivesText(b), e.bindingDrive(b));
-  for (const Wheel& w : bank.wheels) {
+  const input::Bank& bank = e.bank();
+  for (const input::Binding& b : bank.bindings) list.add(b.control, "binding", drivesText(b), e.bindingDrive(b));
+  for (const input::Wheel& w : bank.wheels) {
     const std::string moves = "wheel of " + std::to_string(w.points.size()) + " points";
     for (const std::string* axis : {&w.x, &w.y}) list.add(*axis, "wheel", moves, 0.0);
   }
   if (bank.modify && bank.modify->intensity)
     list.add(bank.modify->intensity->control, "intensity", "emotion intensity", e.bindingDrive(*bank.modify->intensity));
-  for (const Action& a : bank.actions) list.add(a.control, "action", actionText(a, e.mapping()), 0.0);
-  for (const Action& a : e.mapping().actions) list.add(a.control, "action", actionText(a, e.mapping()), 0.0);
+  for (const input::Action& a : bank.actions) list.add(a.control, "action", actionText(a, e.mapping()), 0.0);
+  for (const input::Action& a : e.mapping().actions) list.add(a.control, "action", actionText(a, e.mapping()), 0.0);
 }
 
 }  // namespace
 
-DeviceReadings readDevices(const DeviceHub& hub, std::uint64_t tick) {
-  DeviceReadings r;
+runtime::DeviceReadings readDevices(const input::DeviceHub& hub, std::uint64_t tick) {
+  runtime::DeviceReadings r;
   r.tick = tick;
-  hub.forEachAttached([&](const DeviceInfo& info, const MappingEngine& e) {
-    if (r.devices.size() >= kMaxDeviceReadings) return;
-    DeviceReading& d = r.devices.emplace_back();
+  hub.forEachAttached([&](const input::DeviceInfo& info, const input::MappingEngine& e) {
+    if (r.devices.size() >= runtime::kMaxDeviceReadings) return;
+    runtime::DeviceReading& d = r.devices.emplace_back();
     d.key = info.key;
     d.name = info.name;
     d.mapping = e.mapping().name;
@@ -85,4 +85,4 @@ DeviceReadings readDevices(const DeviceHub& hub, std::uint64_t tick) {
   return r;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::devices

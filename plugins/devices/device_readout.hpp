@@ -8,10 +8,10 @@
 #include "input/device_hub.hpp"
 #include "runtime/device_readings.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::devices {
 
 // On the simulation thread (the hub's). Bounded by kMaxDeviceReadings and
 // kMaxControlReadings.
-DeviceReadings readDevices(const DeviceHub& hub, std::uint64_t tick);
+runtime::DeviceReadings readDevices(const input::DeviceHub& hub, std::uint64_t tick);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::devices

@@ -8,13 +8,13 @@
 
 #include "input/mapping.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::devices {
 
 // $FACSRIG_MAPPINGS, else <prefix>/share/facsrig/mappings, else the build tree's (assets.hpp).
 std::string mappingsDir();
 inline constexpr const char* kDefaultGamepadMapping = "alfred-gamepad.json";
 
 // Loads every file (all or nothing); false with the first error.
-bool loadMappingSet(const std::vector<std::string>& files, bool withDefault, std::vector<Mapping>& out, std::string* error);
+bool loadMappingSet(const std::vector<std::string>& files, bool withDefault, std::vector<input::Mapping>& out, std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::devices

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace facsrig {
+namespace facsrig::plugins::livelink {
 
 const std::array<std::string_view, kLiveLinkValues>& liveLinkNames() {
   static const std::array<std::string_view, kLiveLinkValues> names = {
@@ -114,4 +114,4 @@ std::string encodeLiveLink(const LiveLinkFrame& f) {
   return out;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::livelink

@@ -20,7 +20,7 @@
 #include <string>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::plugins::livelink {
 
 inline constexpr std::uint8_t kLiveLinkVersion = 6;
 inline constexpr std::size_t kLiveLinkValues = 61;
@@ -43,4 +43,4 @@ const std::array<std::string_view, kLiveLinkValues>& liveLinkNames();
 bool parseLiveLink(std::string_view packet, LiveLinkFrame& out, std::string* error);
 std::string encodeLiveLink(const LiveLinkFrame& frame);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::livelink

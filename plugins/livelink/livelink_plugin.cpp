@@ -8,12 +8,12 @@
 #include "runtime/rig_runtime.hpp"
 #include "plugins/streams/stream_input.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::livelink {
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
-class LiveLinkPlugin : public Plugin {
+class LiveLinkPlugin : public runtime::Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--livelink", in_, "Take Live Link Face packets (iPhone) on HOST:PORT (the app sends to port 11111)")
@@ -22,7 +22,7 @@ class LiveLinkPlugin : public Plugin {
         ->type_name("HOST:PORT");
   }
 
-  bool attach(RigRuntime& rig, std::string* error) override {
+  bool attach(runtime::RigRuntime& rig, std::string* error) override {
     if (in_.empty() && out_.empty()) return true;
     if (!arkit_.load(error)) return false;
     // Packet index -> profile target (shapes the profile does not use stay unmapped).
@@ -35,17 +35,17 @@ class LiveLinkPlugin : public Plugin {
 
   void detach() override {
     if (!in_.empty())
-      logInfo("livelink: " + std::to_string(frames_) + " frames, " + std::to_string(input_.refused()) + " refused");
+      core::logInfo("livelink: " + std::to_string(frames_) + " frames, " + std::to_string(input_.refused()) + " refused");
     if (!out_.empty())
-      logInfo("livelink-out: " + std::to_string(sender_.sent()) + " packets sent, " + std::to_string(sender_.dropped()) + " dropped");
+      core::logInfo("livelink-out: " + std::to_string(sender_.sent()) + " packets sent, " + std::to_string(sender_.dropped()) + " dropped");
   }
 
  private:
-  bool attachInput(RigRuntime& rig, std::string* error) {
-    auto onPacket = [this](std::string_view packet, const std::string& peer, AuController&) {
+  bool attachInput(runtime::RigRuntime& rig, std::string* error) {
+    auto onPacket = [this](std::string_view packet, const std::string& peer, core::AuController&) {
       return onFrame(packet, peer);
     };
-    auto onTick = [this](AuController& c) {
+    auto onTick = [this](core::AuController& c) {
       if (latestSource_) applyLatest(c);
     };
     return input_.open(rig, "--livelink", in_, onPacket, onTick, error);
@@ -65,33 +65,33 @@ class LiveLinkPlugin : public Plugin {
     return std::nullopt;
   }
 
-  void applyLatest(AuController& c) {
+  void applyLatest(core::AuController& c) {
     std::fill(weights_.begin(), weights_.end(), 0.0);
     for (std::size_t k = 0; k < kLiveLinkShapes; ++k)
       if (targetOf_[k]) weights_[*targetOf_[k]] = latest_.values[k];
-    const HeadAngles head{latest_.values[kLiveLinkHeadYaw] * kDegreesPerRadian,
+    const streams::HeadAngles head{latest_.values[kLiveLinkHeadYaw] * kDegreesPerRadian,
                           latest_.values[kLiveLinkHeadPitch] * kDegreesPerRadian,
                           latest_.values[kLiveLinkHeadRoll] * kDegreesPerRadian};
-    std::vector<AuValue> extra;
-    for (const AuValue& v : headAus(head))
+    std::vector<core::AuValue> extra;
+    for (const core::AuValue& v : headAus(head))
       if (c.supported(v.channel)) extra.push_back(v);
     c.apply(arkit_.request(weights_, extra, *latestSource_, c));
     latestSource_.reset();
   }
 
-  bool attachOutput(RigRuntime& rig, std::string* error) {
+  bool attachOutput(runtime::RigRuntime& rig, std::string* error) {
     out_frame_.deviceId = "facsrig";
     out_frame_.subject = "facsrig";
     out_frame_.fps = rig.controllerForSetup().config().tickHz;
-    return openStreamOutput(rig, "--livelink-out", out_, sender_, [this](const FaceState& f) { sendFace(f); }, error);
+    return openStreamOutput(rig, "--livelink-out", out_, sender_, [this](const core::FaceState& f) { sendFace(f); }, error);
   }
 
-  void sendFace(const FaceState& f) {
+  void sendFace(const core::FaceState& f) {
     arkit_.profile().evaluate(f, pose_);
     out_frame_.values.fill(0.0f);
     for (std::size_t k = 0; k < kLiveLinkShapes; ++k)
       if (targetOf_[k]) out_frame_.values[k] = pose_.weights[*targetOf_[k]];
-    const HeadAngles head = headAngles(f.output);
+    const streams::HeadAngles head = streams::headAngles(f.output);
     out_frame_.values[kLiveLinkHeadYaw] = float(head.yaw / kDegreesPerRadian);
     out_frame_.values[kLiveLinkHeadPitch] = float(head.pitch / kDegreesPerRadian);
     out_frame_.values[kLiveLinkHeadRoll] = float(head.roll / kDegreesPerRadian);
@@ -100,19 +100,19 @@ class LiveLinkPlugin : public Plugin {
   }
 
   std::string in_, out_;
-  ArkitInput arkit_;
+  streams::ArkitInput arkit_;
   std::array<std::optional<std::size_t>, kLiveLinkShapes> targetOf_{};
-  StreamInput input_{"livelink"};
-  UdpSender sender_;
+  streams::StreamInput input_{"livelink"};
+  streams::UdpSender sender_;
   LiveLinkFrame frame_, latest_, out_frame_;
-  std::optional<SourceId> latestSource_;
+  std::optional<core::SourceId> latestSource_;
   std::vector<double> weights_;
-  RigPose pose_;
+  core::RigPose pose_;
   std::uint64_t frames_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<Plugin> makeLiveLinkPlugin() { return std::make_unique<LiveLinkPlugin>(); }
+std::unique_ptr<runtime::Plugin> makeLiveLinkPlugin() { return std::make_unique<LiveLinkPlugin>(); }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::livelink

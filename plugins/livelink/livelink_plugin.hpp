@@ -6,6 +6,6 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
-std::unique_ptr<Plugin> makeLiveLinkPlugin();
+namespace facsrig::plugins::livelink {
+std::unique_ptr<runtime::Plugin> makeLiveLinkPlugin();
 }

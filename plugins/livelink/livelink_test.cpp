@@ -15,6 +15,9 @@
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::plugins::livelink;
+using namespace facsrig::runtime;
 namespace {
 
 void u32(std::string& s, std::uint32_t v) {

@@ -2,35 +2,35 @@
 
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::plugins::osc {
 namespace {
 
 using nlohmann::json;
 constexpr std::string_view kRoot = "/facsrig/";
 
-std::string typesOf(const OscMessage& m) {
+std::string typesOf(const streams::OscMessage& m) {
   std::string t;
-  for (const OscArg& a : m.args) t += a.type;
+  for (const streams::OscArg& a : m.args) t += a.type;
   return t;
 }
 
-[[noreturn]] void refuse(const OscMessage& m, const std::string& expected) {
+[[noreturn]] void refuse(const streams::OscMessage& m, const std::string& expected) {
   throw std::invalid_argument(m.path + ": expected arguments " + expected + ", got \"" + typesOf(m) + "\"");
 }
 
-bool flag(const OscMessage& m, std::size_t k) {
-  const OscArg& a = m.args[k];
+bool flag(const streams::OscMessage& m, std::size_t k) {
+  const streams::OscArg& a = m.args[k];
   if (a.isBool()) return a.number != 0;
   if (a.isNumber() && (a.number == 0 || a.number == 1)) return a.number != 0;
   refuse(m, "i (0 or 1), T or F");
 }
 
-double number(const OscMessage& m, std::size_t k, const std::string& expected) {
+double number(const streams::OscMessage& m, std::size_t k, const std::string& expected) {
   if (!m.args[k].isNumber()) refuse(m, expected);
   return m.args[k].number;
 }
 
-json setPairs(const OscMessage& m) {
+json setPairs(const streams::OscMessage& m) {
   const std::string expected = "s f [s f ...]";
   if (m.args.empty() || m.args.size() % 2) refuse(m, expected);
   json cmd = {{"cmd", "set"}, {"aus", json::object()}};
@@ -46,7 +46,7 @@ json setPairs(const OscMessage& m) {
 }
 
 // /facsrig/say s [s [i]]: text, voice, rate (the speech plug-in's "say").
-json sayCommand(const OscMessage& m) {
+json sayCommand(const streams::OscMessage& m) {
   const std::string expected = "s [s [i]] (text, voice, rate)";
   const std::size_t n = m.args.size();
   if (n < 1 || n > 3 || !m.args[0].isText() || (n >= 2 && !m.args[1].isText())) refuse(m, expected);
@@ -60,7 +60,7 @@ json sayCommand(const OscMessage& m) {
   return cmd;
 }
 
-json translate(const OscMessage& m) {
+json translate(const streams::OscMessage& m) {
   const std::string_view path(m.path);
   const std::string_view rest = path.substr(kRoot.size());
   const std::size_t n = m.args.size();
@@ -104,7 +104,7 @@ json translate(const OscMessage& m) {
 
 }  // namespace
 
-std::optional<json> oscToCommand(const OscMessage& m, std::string* error) {
+std::optional<json> oscToCommand(const streams::OscMessage& m, std::string* error) {
   if (!m.path.starts_with(kRoot)) {
     *error = m.path + ": not a facsrig address (they start with /facsrig/)";
     return std::nullopt;
@@ -117,13 +117,13 @@ std::optional<json> oscToCommand(const OscMessage& m, std::string* error) {
   }
 }
 
-std::vector<OscMessage> oscReply(const json& reply) {
-  std::vector<OscMessage> out;
-  out.push_back({"/facsrig/reply", {oscString(reply.dump(-1, ' ', false, json::error_handler_t::replace))}});
+std::vector<streams::OscMessage> oscReply(const json& reply) {
+  std::vector<streams::OscMessage> out;
+  out.push_back({"/facsrig/reply", {streams::oscString(reply.dump(-1, ' ', false, json::error_handler_t::replace))}});
   if (auto it = reply.find("current"); it != reply.end() && it->is_object())
     for (const auto& [name, v] : it->items())
-      if (v.is_number()) out.push_back({"/facsrig/current/" + name, {oscFloat(v.get<double>())}});
+      if (v.is_number()) out.push_back({"/facsrig/current/" + name, {streams::oscFloat(v.get<double>())}});
   return out;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::osc

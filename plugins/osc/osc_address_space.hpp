@@ -19,14 +19,14 @@
 
 #include "plugins/streams/osc_codec.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::osc {
 
 // The JSON command for one message, or the reason it is refused
 // ("/facsrig/au/AU12: expected f [f], got s").
-std::optional<nlohmann::json> oscToCommand(const OscMessage& m, std::string* error);
+std::optional<nlohmann::json> oscToCommand(const streams::OscMessage& m, std::string* error);
 
 // The reply to /facsrig/get: "/facsrig/reply s JSON" and one
 // "/facsrig/current/AU12L f" per channel in the reply's "current".
-std::vector<OscMessage> oscReply(const nlohmann::json& reply);
+std::vector<streams::OscMessage> oscReply(const nlohmann::json& reply);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::osc

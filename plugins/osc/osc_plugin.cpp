@@ -10,7 +10,7 @@
 #include "runtime/rig_runtime.hpp"
 #include "plugins/streams/stream_input.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::osc {
 namespace {
 
 using nlohmann::json;
@@ -19,38 +19,38 @@ constexpr double kChangeThreshold = 5e-4;     // OSC out: smaller moves are not 
 
 // The API applies one command at a time; a bundle must apply whole, so every
 // command in it is checked here with the API's own parsers first.
-std::string precheck(const json& cmd, const AuController& c) {
+std::string precheck(const json& cmd, const core::AuController& c) {
   try {
     const std::string& name = cmd["cmd"].get_ref<const std::string&>();
     if (name == "set") {
-      TargetRequest r;
-      r.values = Api::parseAus(cmd["aus"], "/aus");
-      if (cmd.contains("speed")) r.speed = Api::parseSpeed(cmd["speed"], "/speed");
+      core::TargetRequest r;
+      r.values = core::Api::parseAus(cmd["aus"], "/aus");
+      if (cmd.contains("speed")) r.speed = core::Api::parseSpeed(cmd["speed"], "/speed");
       return c.check(r);
     }
     if (name == "preset") {
-      if (!findPreset(cmd["name"].get<std::string>())) return "/name: unknown preset \"" + cmd["name"].get<std::string>() + "\"";
+      if (!core::findPreset(cmd["name"].get<std::string>())) return "/name: unknown preset \"" + cmd["name"].get<std::string>() + "\"";
       if (cmd.contains("intensity")) {
-        auto v = parseIntensity(cmd["intensity"]);
+        auto v = core::parseIntensity(cmd["intensity"]);
         if (auto* e = std::get_if<std::string>(&v)) return "/intensity: " + *e;
       }
-      if (cmd.contains("speed")) Api::parseSpeed(cmd["speed"], "/speed");
+      if (cmd.contains("speed")) core::Api::parseSpeed(cmd["speed"], "/speed");
     }
-    if (name == "reset" && cmd.contains("speed")) Api::parseSpeed(cmd["speed"], "/speed");
+    if (name == "reset" && cmd.contains("speed")) core::Api::parseSpeed(cmd["speed"], "/speed");
     if (name == "idle") {
       for (const auto& [key, _] : cmd.items()) {
         bool known = key == "cmd" || key == "all";
-        for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) known |= key == idleBehaviourName(IdleBehaviour(b));
+        for (std::size_t b = 0; b < core::kIdleBehaviourCount; ++b) known |= key == idleBehaviourName(core::IdleBehaviour(b));
         if (!known) return "/" + key + ": unknown idle behaviour (blink, mouth, eyelids, neck, all)";
       }
     }
-  } catch (const ParseError& e) {
+  } catch (const core::ParseError& e) {
     return e.what();
   }
   return {};
 }
 
-class OscPlugin : public Plugin {
+class OscPlugin : public runtime::Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--osc", in_, "Take OSC commands (/facsrig/au/AU12 f, ...) on HOST:PORT (loopback unless a host is given)")
@@ -59,7 +59,7 @@ class OscPlugin : public Plugin {
         ->type_name("HOST:PORT");
   }
 
-  bool attach(RigRuntime& rig, std::string* error) override {
+  bool attach(runtime::RigRuntime& rig, std::string* error) override {
     rig_ = &rig;
     if (!in_.empty() && !attachInput(rig, error)) return false;
     if (!out_.empty() && !attachOutput(rig, error)) return false;
@@ -68,26 +68,26 @@ class OscPlugin : public Plugin {
 
   void detach() override {
     if (!in_.empty())
-      logInfo("osc: " + std::to_string(packets_) + " packets, " + std::to_string(applied_) + " commands applied, " +
+      core::logInfo("osc: " + std::to_string(packets_) + " packets, " + std::to_string(applied_) + " commands applied, " +
               std::to_string(input_.refused()) + " refused");
     if (!out_.empty())
-      logInfo("osc-out: " + std::to_string(sender_.sent()) + " bundles sent, " + std::to_string(sender_.dropped()) + " dropped");
+      core::logInfo("osc-out: " + std::to_string(sender_.sent()) + " bundles sent, " + std::to_string(sender_.dropped()) + " dropped");
   }
 
  private:
-  bool attachInput(RigRuntime& rig, std::string* error) {
-    auto onPacket = [this](std::string_view packet, const std::string& peer, AuController& c) {
+  bool attachInput(runtime::RigRuntime& rig, std::string* error) {
+    auto onPacket = [this](std::string_view packet, const std::string& peer, core::AuController& c) {
       return onCommands(packet, peer, c);
     };
     return input_.open(rig, "--osc", in_, onPacket, nullptr, error);
   }
 
-  bool attachOutput(RigRuntime& rig, std::string* error) {
-    sent_.assign(channelCount(), NAN);
-    return openStreamOutput(rig, "--osc-out", out_, sender_, [this](const FaceState& f) { sendChanges(f); }, error);
+  bool attachOutput(runtime::RigRuntime& rig, std::string* error) {
+    sent_.assign(core::channelCount(), NAN);
+    return openStreamOutput(rig, "--osc-out", out_, sender_, [this](const core::FaceState& f) { sendChanges(f); }, error);
   }
 
-  std::optional<std::string> onCommands(std::string_view packet, const std::string& peer, AuController& c) {
+  std::optional<std::string> onCommands(std::string_view packet, const std::string& peer, core::AuController& c) {
     ++packets_;
     std::string why;
     if (!decodeOsc(packet, messages_, &why)) {
@@ -95,7 +95,7 @@ class OscPlugin : public Plugin {
       return std::nullopt;
     }
     std::vector<json> commands;
-    for (const OscMessage& m : messages_) {
+    for (const streams::OscMessage& m : messages_) {
       auto cmd = oscToCommand(m, &why);
       if (cmd) why = precheck(*cmd, c);
       if (!cmd || !why.empty()) {
@@ -113,7 +113,7 @@ class OscPlugin : public Plugin {
     }
     const auto source = input_.heard(peer);
     if (!source) return std::nullopt;
-    std::vector<OscMessage> replies;
+    std::vector<streams::OscMessage> replies;
     for (const json& cmd : commands) {
       // A deferred reply (say: after synthesis) that refuses counts like any refusal.
       const json reply = rig_->api().command(cmd, *source, [this, peer](const json& later) {
@@ -127,28 +127,28 @@ class OscPlugin : public Plugin {
     return encodeOscBundle(replies);
   }
 
-  void sendChanges(const FaceState& f) {
-    std::vector<OscMessage> changed;
-    for (ChannelId c = 0; c < f.output.size() && c < sent_.size(); ++c) {
+  void sendChanges(const core::FaceState& f) {
+    std::vector<streams::OscMessage> changed;
+    for (core::ChannelId c = 0; c < f.output.size() && c < sent_.size(); ++c) {
       const double v = f.output[c];
       if (!std::isnan(sent_[c]) && std::abs(v - sent_[c]) < kChangeThreshold) continue;
       sent_[c] = v;
-      changed.push_back({"/facsrig/au/" + channel(c).name, {oscFloat(v)}});
+      changed.push_back({"/facsrig/au/" + core::channel(c).name, {streams::oscFloat(v)}});
     }
     if (!changed.empty()) sender_.send(encodeOscBundle(changed));
   }
 
   std::string in_, out_;
-  RigRuntime* rig_ = nullptr;
-  StreamInput input_{"osc"};
-  UdpSender sender_;
-  std::vector<OscMessage> messages_;
+  runtime::RigRuntime* rig_ = nullptr;
+  streams::StreamInput input_{"osc"};
+  streams::UdpSender sender_;
+  std::vector<streams::OscMessage> messages_;
   std::vector<double> sent_;
   std::uint64_t packets_ = 0, applied_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<Plugin> makeOscPlugin() { return std::make_unique<OscPlugin>(); }
+std::unique_ptr<runtime::Plugin> makeOscPlugin() { return std::make_unique<OscPlugin>(); }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::osc

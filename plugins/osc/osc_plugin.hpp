@@ -6,6 +6,6 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
-std::unique_ptr<Plugin> makeOscPlugin();
+namespace facsrig::plugins::osc {
+std::unique_ptr<runtime::Plugin> makeOscPlugin();
 }

@@ -13,6 +13,9 @@
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::plugins::osc;
+using namespace facsrig::plugins::streams;
 namespace {
 
 struct OscRig : test::StreamPluginTest {

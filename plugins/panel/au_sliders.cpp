@@ -14,7 +14,7 @@
 #include "core/intensity.hpp"
 #include "plugins/panel/panel_view.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 namespace {
 
 enum class Group { UpperFace, LowerFace, Lips, Eyes, Head, Gaze };
@@ -22,13 +22,13 @@ constexpr std::array<const char*, 6> kGroupNames{"Upper face", "Lower face", "Li
 
 // The catalog's regions, with the lips split from the lower face and the lid
 // AUs 5 and 7 shown with the other eyelid AUs.
-Group groupOf(const AuInfo& au) {
+Group groupOf(const core::AuInfo& au) {
   switch (au.region) {
-    case AuRegion::UpperFace: return au.code == 5 || au.code == 7 ? Group::Eyes : Group::UpperFace;
-    case AuRegion::Eyelids: return Group::Eyes;
-    case AuRegion::Head: return Group::Head;
-    case AuRegion::Eyes: return Group::Gaze;
-    case AuRegion::LowerFace: break;
+    case core::AuRegion::UpperFace: return au.code == 5 || au.code == 7 ? Group::Eyes : Group::UpperFace;
+    case core::AuRegion::Eyelids: return Group::Eyes;
+    case core::AuRegion::Head: return Group::Head;
+    case core::AuRegion::Eyes: return Group::Gaze;
+    case core::AuRegion::LowerFace: break;
   }
   static constexpr std::array kLips{12, 13, 14, 15, 16, 18, 20, 22, 23, 24, 25, 28};
   return std::find(kLips.begin(), kLips.end(), au.code) != kLips.end() ? Group::Lips : Group::LowerFace;
@@ -41,22 +41,22 @@ std::string lower(std::string_view s) {
 }
 
 // "au12", "12", "lip corner" and "puller" all find AU12.
-bool matches(const AuInfo& au, const std::string& search) {
+bool matches(const core::AuInfo& au, const std::string& search) {
   if (search.empty()) return true;
   const std::string s = lower(search), code = std::to_string(au.code);
   return ("au" + code).find(s) == 0 || code == s || lower(au.name).find(s) != std::string::npos;
 }
 
-std::vector<ChannelId> channelsOf(int code, Side side) {
-  std::vector<ChannelId> out;
-  for (const Channel& c : channels())
-    if (c.code == code && (side == Side::Both || c.side == side)) out.push_back(c.id);
+std::vector<core::ChannelId> channelsOf(int code, core::Side side) {
+  std::vector<core::ChannelId> out;
+  for (const core::Channel& c : core::channels())
+    if (c.code == code && (side == core::Side::Both || c.side == side)) out.push_back(c.id);
   return out;
 }
 
-double mean(const std::vector<double>& values, const std::vector<ChannelId>& ids) {
+double mean(const std::vector<double>& values, const std::vector<core::ChannelId>& ids) {
   double sum = 0.0;
-  for (ChannelId id : ids) sum += values[id];
+  for (core::ChannelId id : ids) sum += values[id];
   return ids.empty() ? 0.0 : sum / double(ids.size());
 }
 
@@ -74,19 +74,19 @@ void markSlider(double current) {
 
 }  // namespace
 
-void PanelView::sendTargets(const std::vector<ChannelId>& ids, double value) {
+void PanelView::sendTargets(const std::vector<core::ChannelId>& ids, double value) {
   nlohmann::json aus = nlohmann::json::object();
-  for (ChannelId id : ids) aus[channel(id).name] = std::round(value * 1000.0) / 1000.0;
+  for (core::ChannelId id : ids) aus[core::channel(id).name] = std::round(value * 1000.0) / 1000.0;
   nlohmann::json cmd{{"cmd", "set"}, {"aus", aus}, {"merge", true}};
   if (style_.speed > 0.0f) cmd["speed"] = style_.speed;
   link_.send(cmd);
 }
 
-bool PanelView::drawChannelSlider(const std::string& id, const std::string& label, const std::vector<ChannelId>& ids,
-                                  const FaceState& face) {
+bool PanelView::drawChannelSlider(const std::string& id, const std::string& label, const std::vector<core::ChannelId>& ids,
+                                  const core::FaceState& face) {
   float v = float(mean(face.target, ids));
   char format[32];
-  const std::string letter = intensityLetter(v);
+  const std::string letter = core::intensityLetter(v);
   std::snprintf(format, sizeof format, "%s %%.2f %s", label.c_str(), letter.empty() ? "" : letter.c_str());
   ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - 2.6f * ImGui::GetFontSize()));
   const bool changed = ImGui::SliderFloat(("##" + id).c_str(), &v, 0.0f, 5.0f, format, ImGuiSliderFlags_AlwaysClamp);
@@ -100,7 +100,7 @@ bool PanelView::drawChannelSlider(const std::string& id, const std::string& labe
 
 // One line per AU: number, FACS name, slider, L/R; a split AU gets a second
 // line for its right side.
-void PanelView::drawAuRow(const AuInfo& au, const FaceState& face) {
+void PanelView::drawAuRow(const core::AuInfo& au, const core::FaceState& face) {
   const std::string name = "AU" + std::to_string(au.code);
   const float x0 = ImGui::GetCursorPosX(), em = ImGui::GetFontSize();
   ImGui::PushID(au.code);
@@ -111,9 +111,9 @@ void PanelView::drawAuRow(const AuInfo& au, const FaceState& face) {
   ImGui::SameLine(x0 + 12.5f * em);
   bool& split = split_[au.code];
   if (au.lateral && split) {
-    drawChannelSlider(name + "L", "L", channelsOf(au.code, Side::Left), face);
+    drawChannelSlider(name + "L", "L", channelsOf(au.code, core::Side::Left), face);
   } else {
-    drawChannelSlider(name, "", channelsOf(au.code, Side::Both), face);
+    drawChannelSlider(name, "", channelsOf(au.code, core::Side::Both), face);
   }
   if (au.lateral) {
     ImGui::SameLine();
@@ -122,12 +122,12 @@ void PanelView::drawAuRow(const AuInfo& au, const FaceState& face) {
   }
   if (au.lateral && split) {
     ImGui::SetCursorPosX(x0 + 12.5f * em);
-    drawChannelSlider(name + "R", "R", channelsOf(au.code, Side::Right), face);
+    drawChannelSlider(name + "R", "R", channelsOf(au.code, core::Side::Right), face);
   }
   ImGui::PopID();
 }
 
-void PanelView::drawAuSliders(const FaceState& face) {
+void PanelView::drawAuSliders(const core::FaceState& face) {
   ImGui::SetNextItemWidth(-30.0f);
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%s", search_.c_str());
@@ -142,15 +142,15 @@ void PanelView::drawAuSliders(const FaceState& face) {
   ImGui::PushID("au groups");
   for (std::size_t g = 0; g < kGroupNames.size(); ++g) {
     bool any = false;
-    for (const AuInfo& au : auCatalog()) any = any || (groupOf(au) == Group(g) && matches(au, search_));
+    for (const core::AuInfo& au : core::auCatalog()) any = any || (groupOf(au) == Group(g) && matches(au, search_));
     if (!any) continue;
     ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     if (!ImGui::TreeNode(kGroupNames[g])) continue;
-    for (const AuInfo& au : auCatalog())
+    for (const core::AuInfo& au : core::auCatalog())
       if (groupOf(au) == Group(g) && matches(au, search_)) drawAuRow(au, face);
     ImGui::TreePop();
   }
   ImGui::PopID();
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

@@ -9,9 +9,9 @@
 #include "plugins/panel/panel_view.hpp"
 #include "core/presets.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
-void PanelView::drawExpressions(const FaceState& face) {
+void PanelView::drawExpressions(const core::FaceState& face) {
   ImGui::SliderFloat("intensity", &style_.intensity, 0.0f, 5.0f, "%.1f");
   widgets_.noteLastItem("intensity");
   ImGui::Checkbox("envelope", &style_.envelope);
@@ -24,7 +24,7 @@ void PanelView::drawExpressions(const FaceState& face) {
   }
   const float avail = ImGui::GetContentRegionAvail().x;
   float x = 0.0f;
-  for (const Preset& p : presets()) {
+  for (const core::Preset& p : core::presets()) {
     const std::string name(p.name);
     const float w = ImGui::CalcTextSize(name.c_str()).x + ImGui::GetStyle().FramePadding.x * 2;
     if (x > 0.0f && x + w < avail) ImGui::SameLine();
@@ -48,8 +48,8 @@ void PanelView::drawExpressions(const FaceState& face) {
   }
   ImGui::Separator();
   ImGui::TextUnformatted("idle");
-  for (std::size_t b = 0; b < kIdleBehaviourCount; ++b) {
-    const std::string name(idleBehaviourName(IdleBehaviour(b)));
+  for (std::size_t b = 0; b < core::kIdleBehaviourCount; ++b) {
+    const std::string name(idleBehaviourName(core::IdleBehaviour(b)));
     bool on = face.idleEnabled[b];
     ImGui::SameLine();
     if (ImGui::Checkbox(name.c_str(), &on)) link_.send({{"cmd", "idle"}, {name, on}});
@@ -66,4 +66,4 @@ void PanelView::drawExpressions(const FaceState& face) {
   widgets_.noteLastItem("reset");
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

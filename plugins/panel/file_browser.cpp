@@ -6,7 +6,7 @@
 
 #include "plugins/panel/panel_view.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
 void FileBrowser::start(Purpose purpose, const std::string& directory) {
   purpose_ = purpose;
@@ -71,4 +71,4 @@ std::optional<std::string> FileBrowser::draw(WidgetMap& widgets) {
   return chosen;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

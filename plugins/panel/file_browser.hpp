@@ -9,7 +9,7 @@
 
 #include "plugins/panel/file_listing.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
 class WidgetMap;
 
@@ -33,4 +33,4 @@ class FileBrowser {
   FileListing listing_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

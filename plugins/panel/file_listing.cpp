@@ -4,7 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 namespace fs = std::filesystem;
 
 namespace {
@@ -57,4 +57,4 @@ FileListing listDirectory(const std::string& directory, const std::vector<std::s
   return out;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
 struct FileEntry {
   std::string name;  // the file name, no directory
@@ -31,4 +31,4 @@ inline constexpr std::size_t kMaxListedEntries = 1000;
 FileListing listDirectory(const std::string& directory, const std::vector<std::string>& extensions,
                           std::size_t limit = kMaxListedEntries);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

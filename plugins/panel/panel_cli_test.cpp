@@ -8,6 +8,7 @@
 #include "support/run_command.hpp"
 
 namespace facsrig {
+using namespace facsrig::image;
 namespace {
 
 // Mean brightness of a column band [x0, x1) of the image.

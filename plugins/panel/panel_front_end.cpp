@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
 PanelFrontEnd::PanelFrontEnd(PanelLink& link, PanelSettings settings, bool startOpen)
     : view_(link, std::move(settings)), shown_(startOpen) {}
@@ -92,7 +92,7 @@ bool PanelFrontEnd::event(const SDL_Event& e) {
   return false;
 }
 
-void PanelFrontEnd::layout(WindowFrame& frame) {
+void PanelFrontEnd::layout(runtime::WindowFrame& frame) {
   const PanelCamera& cam = view_.camera();
   frame.cameraView = cam.view;
   frame.orbitYaw = cam.yaw;
@@ -117,7 +117,7 @@ void PanelFrontEnd::rebuildFont(float ratio) {
   fontRatio_ = ratio;
 }
 
-void PanelFrontEnd::draw(const WindowFrame& frame) {
+void PanelFrontEnd::draw(const runtime::WindowFrame& frame) {
   if (!context_ || !shown_ || frame.windowWidth <= 0) return;
   const float ratio = std::clamp(float(frame.width) / float(frame.windowWidth), 1.0f, 4.0f);
   ImGui_ImplOpenGL3_NewFrame();
@@ -136,4 +136,4 @@ void PanelFrontEnd::draw(const WindowFrame& frame) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

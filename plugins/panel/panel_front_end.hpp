@@ -15,17 +15,17 @@
 
 struct ImGuiContext;
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
-class PanelFrontEnd : public WindowFrontEnd {
+class PanelFrontEnd : public runtime::WindowFrontEnd {
  public:
   PanelFrontEnd(PanelLink& link, PanelSettings settings, bool startOpen);
   ~PanelFrontEnd() override;
 
   bool open(SDL_Window* window, void* glContext, std::string* error) override;
   bool event(const SDL_Event& event) override;
-  void layout(WindowFrame& frame) override;
-  void draw(const WindowFrame& frame) override;
+  void layout(runtime::WindowFrame& frame) override;
+  void draw(const runtime::WindowFrame& frame) override;
   void close() override;
 
   bool shown() const { return shown_; }
@@ -48,4 +48,4 @@ class PanelFrontEnd : public WindowFrontEnd {
   float wheel_ = 0.0f;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

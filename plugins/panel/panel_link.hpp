@@ -1,5 +1,5 @@
 // The panel's road into the engine. Everything the panel changes goes
-// through the JSON command layer of the UDP API (Api::handleAs) as the named
+// through the JSON command layer of the UDP API (Api::handle with the panel as caller) as the named
 // source "panel", posted to the simulation thread, so pads, UDP scripts and
 // the panel work together and `get` shows what the panel did. Recording and
 // timeline playback run there too (a target observer, a tick hook). Methods
@@ -16,21 +16,25 @@
 #include "core/log.hpp"
 #include "session/timeline.hpp"
 
-namespace facsrig {
-
+namespace facsrig::runtime {
 class RigRuntime;
+}
+namespace facsrig::session {
 class Recorder;
 class TimelinePlayer;
+}
+
+namespace facsrig::plugins::panel {
 
 class PanelLink {
  public:
   // Registers the "panel" source, the recorder's observers and the player's
   // tick hook; before rig.start().
-  explicit PanelLink(RigRuntime& rig);
+  explicit PanelLink(runtime::RigRuntime& rig);
   ~PanelLink();
 
-  RigRuntime& rig() { return rig_; }
-  SourceId source() const { return source_; }
+  runtime::RigRuntime& rig() { return rig_; }
+  core::SourceId source() const { return source_; }
 
   // One API command ({"cmd":"set",...}), run as the panel on the next tick.
   void send(const nlohmann::json& command);
@@ -40,7 +44,7 @@ class PanelLink {
   void stopRecording();
 
   // Playback of a loaded timeline or OpenFace performance as "timeline:NAME".
-  void play(const Timeline& timeline);  // from the start
+  void play(const session::Timeline& timeline);  // from the start
   void pause(bool paused);
   void seek(double seconds);            // jumps: applies the rows up to there
   void stopPlayback();
@@ -60,20 +64,21 @@ class PanelLink {
 
  private:
   void setError(const std::string& e);
-  void stepPlayback(AuController& c);  // simulation thread
+  void checkReply(const std::string& reply, const std::string& request);
+  void stepPlayback(core::AuController& c);  // simulation thread
 
-  RigRuntime& rig_;
-  SourceId source_;
+  runtime::RigRuntime& rig_;
+  core::SourceId source_;
   // Owned by the simulation thread once the rig runs (changed only in posted actions).
-  std::unique_ptr<Recorder> recorder_;
-  std::unique_ptr<TimelinePlayer> player_;
-  std::shared_ptr<const Timeline> timeline_;
+  std::unique_ptr<session::Recorder> recorder_;
+  std::unique_ptr<session::TimelinePlayer> player_;
+  std::shared_ptr<const session::Timeline> timeline_;
   bool paused_ = false;
   std::uint64_t pausedAt_ = 0;  // ticks into the timeline
 
   mutable std::mutex mutex_;
   Status status_;
-  LogLimiter errorLog_;
+  core::LogLimiter errorLog_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

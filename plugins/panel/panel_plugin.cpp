@@ -9,10 +9,10 @@
 #include "plugins/panel/panel_link.hpp"
 #include "runtime/rig_runtime.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 namespace {
 
-class PanelPlugin : public Plugin {
+class PanelPlugin : public runtime::Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_flag("--panel", open_, "Start the window with the control panel (F1) open");
@@ -21,7 +21,7 @@ class PanelPlugin : public Plugin {
         ->type_name("DIR");
   }
 
-  bool attach(RigRuntime& rig, std::string* error) override {
+  bool attach(runtime::RigRuntime& rig, std::string* error) override {
     std::error_code ec;
     if (!std::filesystem::is_directory(settings_.directory, ec)) {
       *error = "--panel-dir " + settings_.directory + ": not a directory";
@@ -47,6 +47,6 @@ class PanelPlugin : public Plugin {
 
 }  // namespace
 
-std::unique_ptr<Plugin> makePanelPlugin() { return std::make_unique<PanelPlugin>(); }
+std::unique_ptr<runtime::Plugin> makePanelPlugin() { return std::make_unique<PanelPlugin>(); }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

@@ -6,8 +6,8 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
-std::unique_ptr<Plugin> makePanelPlugin();
+std::unique_ptr<runtime::Plugin> makePanelPlugin();
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

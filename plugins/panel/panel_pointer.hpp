@@ -19,7 +19,7 @@ namespace facsrig::test {
 class PanelPointer {
  public:
   // The fixture's window and panel, read when used (set up after this is made).
-  PanelPointer(const std::unique_ptr<render::SdlWindow>& window, PanelFrontEnd* const& panel,
+  PanelPointer(const std::unique_ptr<render::SdlWindow>& window, plugins::panel::PanelFrontEnd* const& panel,
                std::function<void()> frame)
       : window_(window), panel_(panel), frame_(std::move(frame)) {}
 
@@ -50,7 +50,7 @@ class PanelPointer {
     push(e);
   }
   // A widget drawn in the last frame, inside the 720-point-high test window.
-  WidgetRect widget(const std::string& id) {
+  plugins::panel::WidgetRect widget(const std::string& id) {
     auto r = panel_->view().widgets().find(id);
     EXPECT_TRUE(r) << "no widget " << id;
     if (!r) return {};
@@ -58,7 +58,7 @@ class PanelPointer {
     return *r;
   }
   void click(const std::string& id) {
-    const WidgetRect r = widget(id);
+    const plugins::panel::WidgetRect r = widget(id);
     move(r.x(0.5f), r.centerY());
     frame_();
     button(true, r.x(0.5f), r.centerY());
@@ -69,7 +69,7 @@ class PanelPointer {
   }
   // Presses at `from` and drags to `to` (fractions of the widget's width).
   void drag(const std::string& id, float from, float to) {
-    const WidgetRect r = widget(id);
+    const plugins::panel::WidgetRect r = widget(id);
     const float y = r.centerY();
     move(r.x(from), y);
     frame_();
@@ -89,7 +89,7 @@ class PanelPointer {
   void push(SDL_Event e) { ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError(); }
 
   const std::unique_ptr<render::SdlWindow>& window_;
-  PanelFrontEnd* const& panel_;
+  plugins::panel::PanelFrontEnd* const& panel_;
   std::function<void()> frame_;
 };
 

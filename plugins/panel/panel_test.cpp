@@ -26,6 +26,11 @@
 #include "session/timeline_player.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::render;
+using namespace facsrig::plugins::panel;
+using namespace facsrig::session;
+using namespace facsrig::runtime;
 namespace {
 
 namespace fs = std::filesystem;

@@ -10,7 +10,7 @@
 #include "runtime/rig_runtime.hpp"
 #include "runtime/window_front_end.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 
 void WidgetMap::noteLastItem(const std::string& id) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -42,8 +42,8 @@ std::string PanelView::newPathIn(const std::string& directory, const std::string
   return path;
 }
 
-float PanelView::draw(const WindowFrame& frame, float width) {
-  const FaceState face = link_.rig().latest();
+float PanelView::draw(const runtime::WindowFrame& frame, float width) {
+  const core::FaceState face = link_.rig().latest();
   widgets_.beginFrame();
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, float(frame.windowHeight)), ImGuiCond_Always);
@@ -117,7 +117,7 @@ void PanelView::drawDevices() {
 
 // One device: its mapping, bank and mode, and per control of the active bank
 // the input as the device sends it, the drive after shaping and what it moves.
-void PanelView::drawDevice(std::size_t index, const DeviceReading& d) {
+void PanelView::drawDevice(std::size_t index, const runtime::DeviceReading& d) {
   ImGui::PushID(int(index));
   ImGui::Text("%s", d.name.empty() ? d.key.c_str() : d.name.c_str());
   widgets_.noteLastItem("device:" + std::to_string(index));
@@ -130,7 +130,7 @@ void PanelView::drawDevice(std::size_t index, const DeviceReading& d) {
     ImGui::TableSetupColumn("drive");
     ImGui::TableSetupColumn("moves", ImGuiTableColumnFlags_WidthStretch, 2.0f);
     ImGui::TableHeadersRow();
-    for (const ControlReading& c : d.controls) {
+    for (const runtime::ControlReading& c : d.controls) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(c.control.c_str());
@@ -152,4 +152,4 @@ void PanelView::drawDevice(std::size_t index, const DeviceReading& d) {
   ImGui::PopID();
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

@@ -15,9 +15,11 @@
 #include "plugins/panel/panel_link.hpp"
 #include "session/performance.hpp"
 
-namespace facsrig {
-
+namespace facsrig::runtime {
 struct WindowFrame;
+}
+
+namespace facsrig::plugins::panel {
 
 // Where a labelled control was drawn last frame, in window points: tests and
 // scripted demos click there with synthetic SDL events.
@@ -62,7 +64,7 @@ class PanelView {
   PanelView(PanelLink& link, PanelSettings settings);
   // Draws the panel window at the left edge, `width` points wide and the
   // window's height; returns the width the user left it at.
-  float draw(const WindowFrame& frame, float width);
+  float draw(const runtime::WindowFrame& frame, float width);
   PanelCamera& camera() { return camera_; }
   const WidgetMap& widgets() const { return widgets_; }
   const FileBrowser& browser() const { return browser_; }
@@ -70,19 +72,19 @@ class PanelView {
   std::string takeScreenshot();
 
  private:
-  void drawAuSliders(const FaceState& face);
-  void drawAuRow(const AuInfo& au, const FaceState& face);
-  bool drawChannelSlider(const std::string& id, const std::string& label, const std::vector<ChannelId>& channels,
-                         const FaceState& face);
-  void drawExpressions(const FaceState& face);
+  void drawAuSliders(const core::FaceState& face);
+  void drawAuRow(const core::AuInfo& au, const core::FaceState& face);
+  bool drawChannelSlider(const std::string& id, const std::string& label, const std::vector<core::ChannelId>& channels,
+                         const core::FaceState& face);
+  void drawExpressions(const core::FaceState& face);
   void drawCamera();
-  void drawSession(const FaceState& face);
+  void drawSession(const core::FaceState& face);
   void drawPlayback();
   void drawDevices();
-  void drawDevice(std::size_t index, const DeviceReading& d);
+  void drawDevice(std::size_t index, const runtime::DeviceReading& d);
   void drawHead();
-  void sendTargets(const std::vector<ChannelId>& channels, double value);
-  void saveFace(const FaceState& face, bool asRow);
+  void sendTargets(const std::vector<core::ChannelId>& channels, double value);
+  void saveFace(const core::FaceState& face, bool asRow);
   std::string newPath(const std::string& stem, const std::string& ext) const { return newPathIn(settings_.directory, stem, ext); }
   static std::string newPathIn(const std::string& dir, const std::string& stem, const std::string& ext);
   void openPerformance();
@@ -99,7 +101,7 @@ class PanelView {
   std::string screenshot_;
   std::string recordPath_, openPath_, savePath_;
   double rowTime_ = 0.0;       // the time of the next saved timeline row
-  std::optional<Performance> performance_;
+  std::optional<session::Performance> performance_;
   std::string message_;        // the last file message (opened, saved, refused)
   float scrub_ = 0.0f;
   bool frozen_ = false;
@@ -107,4 +109,4 @@ class PanelView {
   std::string eyes_;       // as the panel last set it (FaceState does not carry it)
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

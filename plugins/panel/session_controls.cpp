@@ -11,7 +11,7 @@
 #include "plugins/panel/panel_view.hpp"
 #include "runtime/rig_runtime.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::panel {
 namespace {
 
 // A text field over a std::string (bounded: paths).
@@ -44,7 +44,7 @@ void PanelView::drawCamera() {
   if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
 }
 
-void PanelView::drawSession(const FaceState& face) {
+void PanelView::drawSession(const core::FaceState& face) {
   const PanelLink::Status st = link_.status();
   pathField("##record", "recording file (default: a new one)", recordPath_);
   ImGui::SameLine();
@@ -98,12 +98,12 @@ void PanelView::drawSession(const FaceState& face) {
 // Loads on the main thread (the window's; the simulation keeps ticking) and
 // hands the timeline to the simulation thread to play.
 void PanelView::openPerformance() {
-  auto loaded = loadPerformance(openPath_, PerformanceKind::Detect);
+  auto loaded = loadPerformance(openPath_, session::PerformanceKind::Detect);
   if (auto* e = std::get_if<std::string>(&loaded)) {
     message_ = *e;
     return;
   }
-  performance_ = std::move(std::get<Performance>(loaded));
+  performance_ = std::move(std::get<session::Performance>(loaded));
   const auto dropped = dropUnsupported(performance_->timeline, link_.rig().controllerForSetup());
   message_ = "opened " + openPath_ + ": " + std::to_string(performance_->timeline.rows.size()) + " rows" +
              (dropped.empty() ? "" : ", " + std::to_string(dropped.size()) + " AUs this face lacks dropped");
@@ -145,10 +145,10 @@ void PanelView::drawPlayback() {
 // A preset: the API command that makes this face again (send it with any UDP
 // client). A row: appended to a pose timeline (every channel's target), so
 // clicking poses builds a stimulus for `facsrig play`.
-void PanelView::saveFace(const FaceState& face, bool asRow) {
+void PanelView::saveFace(const core::FaceState& face, bool asRow) {
   if (!asRow) {
     const std::string path = newPath("face", "json");
-    nlohmann::json aus = Api::channelValues(face.target, false);
+    nlohmann::json aus = core::Api::channelValues(face.target, false);
     std::ofstream out(path);
     out << nlohmann::json{{"cmd", "set"}, {"aus", aus}}.dump() << "\n";
     message_ = out ? "saved preset " + path : "could not write " + path;
@@ -159,14 +159,14 @@ void PanelView::saveFace(const FaceState& face, bool asRow) {
   std::ofstream out(savePath_, std::ios::app);
   if (fresh) {
     out << "# facsrig panel poses\ntime";
-    for (const Channel& c : channels()) out << ',' << c.name;
+    for (const core::Channel& c : core::channels()) out << ',' << c.name;
     out << '\n';
   }
   char cell[32];
   std::snprintf(cell, sizeof cell, "%.3f", rowTime_);
   const std::string time = cell;
   out << time;
-  for (const Channel& c : channels()) {
+  for (const core::Channel& c : core::channels()) {
     std::snprintf(cell, sizeof cell, ",%.3f", face.target[c.id]);
     out << cell;
   }
@@ -176,4 +176,4 @@ void PanelView::saveFace(const FaceState& face, bool asRow) {
   rowTime_ += 1.0;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::panel

@@ -11,10 +11,10 @@
 #include "plugins/record/record_plugin.hpp"
 #include "runtime/rig_runtime.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::record {
 namespace {
 
-class RecordPlugin : public Plugin {
+class RecordPlugin : public runtime::Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--record", path_,
@@ -28,19 +28,19 @@ class RecordPlugin : public Plugin {
         ->capture_default_str();
   }
 
-  bool attach(RigRuntime& rig, std::string* error) override {
+  bool attach(runtime::RigRuntime& rig, std::string* error) override {
     if (path_.empty()) return true;
-    AuController& face = rig.controllerForSetup();
-    recorder_ = Recorder::create(path_, face.config().tickHz, face.tickCount(), error);
+    core::AuController& face = rig.controllerForSetup();
+    recorder_ = session::Recorder::create(path_, face.config().tickHz, face.tickCount(), error);
     if (!recorder_) return false;
     rig_ = &rig;
-    Recorder* r = recorder_.get();
-    r->setSourceNames([&rig](SourceId id) { return rig.sourceName(id); });
-    face.addObserver([r](const TargetChange& c) { r->observe(c); });
+    session::Recorder* r = recorder_.get();
+    r->setSourceNames([&rig](core::SourceId id) { return rig.sourceName(id); });
+    face.addObserver([r](const core::TargetChange& c) { r->observe(c); });
     // Written before the reply acknowledges it (kill -9 loses nothing acknowledged).
     rig.api().addBeforeReply([r, &face] { r->flush(face.tickCount()); });
     rig.api().addReplyFields([r] { return nlohmann::json{{"recording", r->state()}}; });
-    rig.addTickHook([this, r, &rig](AuController& c) {
+    rig.addTickHook([this, r, &rig](core::AuController& c) {
       if (r->flush(c.tickCount()) || reported_) return;
       reported_ = true;
       rig.setStatus("record", "FAILED: " + r->error());
@@ -48,7 +48,7 @@ class RecordPlugin : public Plugin {
       if (onFail_ == "stop") ::kill(::getpid(), SIGTERM);
     });
     rig.setStatus("record", path_);
-    logInfo("recording AU target changes to " + path_);
+    core::logInfo("recording AU target changes to " + path_);
     return true;
   }
 
@@ -57,20 +57,20 @@ class RecordPlugin : public Plugin {
   void detach() override {
     if (!recorder_) return;
     const bool ok = recorder_->close(rig_->latest().tick);
-    if (ok) logInfo("recorded " + std::to_string(recorder_->rowsWritten()) + " rows to " + path_);
-    else logError("recording " + path_ + " is incomplete: " + recorder_->error());
+    if (ok) core::logInfo("recorded " + std::to_string(recorder_->rowsWritten()) + " rows to " + path_);
+    else core::logError("recording " + path_ + " is incomplete: " + recorder_->error());
   }
 
  private:
   std::string path_;
   std::string onFail_ = "warn";
   bool reported_ = false;
-  std::unique_ptr<Recorder> recorder_;
-  RigRuntime* rig_ = nullptr;
+  std::unique_ptr<session::Recorder> recorder_;
+  runtime::RigRuntime* rig_ = nullptr;
 };
 
 }  // namespace
 
-std::unique_ptr<Plugin> makeRecordPlugin() { return std::make_unique<RecordPlugin>(); }
+std::unique_ptr<runtime::Plugin> makeRecordPlugin() { return std::make_unique<RecordPlugin>(); }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::record

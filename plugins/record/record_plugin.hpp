@@ -3,6 +3,6 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
-std::unique_ptr<Plugin> makeRecordPlugin();
+namespace facsrig::plugins::record {
+std::unique_ptr<runtime::Plugin> makeRecordPlugin();
 }

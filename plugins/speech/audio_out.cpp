@@ -2,7 +2,7 @@
 
 #include <SDL.h>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 AudioOut::~AudioOut() {
   if (device_) {
@@ -60,4 +60,4 @@ double AudioOut::position() const {
   return double(taken / sizeof(std::int16_t)) / rate_;
 }
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 class AudioOut {
  public:
@@ -36,4 +36,4 @@ class AudioOut {
   std::string problem_;
 };
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 namespace {
 
 // Beyond this distance a segment's dominance is negligible (exp(-20 * 0.5) < 1e-4).
@@ -52,4 +52,4 @@ void MouthTrack::valuesAt(double t, std::vector<double>& out) const {
   for (std::size_t c = 0; c < n; ++c) out[c] = weight[c] > 1e-12 ? out[c] / weight[c] : 0.0;
 }
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -13,7 +13,7 @@
 #include "plugins/speech/espeak_synth.hpp"
 #include "plugins/speech/viseme_table.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 struct VisemeSegment {
   Viseme viseme;
@@ -35,7 +35,7 @@ class MouthTrack {
   void valuesAt(double t, std::vector<double>& out) const;
   double duration() const { return duration_; }
   const std::vector<VisemeSegment>& segments() const { return segments_; }
-  const std::vector<ChannelId>& channels() const { return table_.channels(); }
+  const std::vector<core::ChannelId>& channels() const { return table_.channels(); }
 
  private:
   const VisemeTable& table_;
@@ -43,4 +43,4 @@ class MouthTrack {
   double duration_;
 };
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

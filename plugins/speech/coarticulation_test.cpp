@@ -7,7 +7,9 @@
 
 #include <cmath>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
+using namespace facsrig::core;
+using namespace facsrig::plugins::speech;
 namespace {
 
 const std::string kTable = std::string(FACSRIG_SOURCE_ASSETS) + "/speech/visemes.json";
@@ -73,4 +75,4 @@ TEST(Coarticulation, SegmentsFromPhonemesSplitDiphthongsAndCountUnknowns) {
 }
 
 }  // namespace
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

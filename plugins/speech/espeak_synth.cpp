@@ -8,7 +8,7 @@
 #include <cstring>
 #include <mutex>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 namespace {
 
 std::mutex espeakMutex;  // espeak-ng keeps global state: one synthesis at a time
@@ -122,4 +122,4 @@ std::optional<Utterance> synthesize(const SayRequest& r, std::string* error, con
   return u;
 }
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 inline constexpr std::size_t kMaxSayBytes = 600;  // about 40 s of speech at 160 wpm
 inline constexpr std::size_t kMaxVoiceBytes = 40;
@@ -49,4 +49,4 @@ inline constexpr double kMaxSynthesisSeconds = 5.0;  // wall time; the text limi
 std::optional<Utterance> synthesize(const SayRequest& r, std::string* error,
                                     const std::function<bool()>& cancelled = {});
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -4,7 +4,8 @@
 
 #include <gtest/gtest.h>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
+using namespace facsrig::plugins::speech;
 namespace {
 
 TEST(EspeakSynth, GivesAudioAndTimedPhonemes) {
@@ -59,4 +60,4 @@ TEST(EspeakSynth, RefusesBadRequestsWithAReason) {
 }
 
 }  // namespace
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -80,10 +80,10 @@ std::variant<LipPairs, std::string> loadLipPairs(const std::string& faceDir, con
   return lips;
 }
 
-LipGauge::LipGauge(const model::Model& m, const RigProfile& profile, LipPairs lips)
+LipGauge::LipGauge(const model::Model& m, const core::RigProfile& profile, LipPairs lips)
     : model_(m), profile_(profile), binding_(m, profile), lips_(std::move(lips)), blender_(m.meshes[lips_.mesh].streams[0]) {}
 
-double LipGauge::gapMm(const FaceState& state) {
+double LipGauge::gapMm(const core::FaceState& state) {
   profile_.evaluate(state, rig_);
   pose_ = render::restPose(model_);
   binding_.apply(rig_, pose_);

@@ -29,16 +29,16 @@ std::variant<LipPairs, std::string> loadLipPairs(const std::string& faceDir, con
 
 class LipGauge {
  public:
-  LipGauge(const model::Model& m, const RigProfile& profile, LipPairs lips);
-  double gapMm(const FaceState& state);
+  LipGauge(const model::Model& m, const core::RigProfile& profile, LipPairs lips);
+  double gapMm(const core::FaceState& state);
 
  private:
   const model::Model& model_;
-  const RigProfile& profile_;
+  const core::RigProfile& profile_;
   render::PoseBinding binding_;
   LipPairs lips_;
   render::MorphBlender blender_;
-  RigPose rig_;
+  core::RigPose rig_;
   render::ModelPose pose_;
 };
 

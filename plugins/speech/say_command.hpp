@@ -10,11 +10,11 @@
 
 #include "plugins/speech/espeak_synth.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 struct SayStop {};
 
 // Throws ParseError with the JSON path for a bad request.
 std::variant<SayRequest, SayStop> parseSayCommand(const nlohmann::json& m, const std::string& defaultVoice);
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

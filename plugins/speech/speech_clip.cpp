@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 std::size_t SpeechClip::phonemeCount() const {
   return std::size_t(std::count_if(utterance.phonemes.begin(), utterance.phonemes.end(),
@@ -20,4 +20,4 @@ std::shared_ptr<const SpeechClip> makeClip(const SayRequest& r, const VisemeTabl
       SpeechClip{std::move(*u), MouthTrack(table, std::move(segments), duration), unknown});
 }
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -11,7 +11,7 @@
 #include "plugins/speech/espeak_synth.hpp"
 #include "plugins/speech/viseme_table.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 struct SpeechClip {
   Utterance utterance;
@@ -25,4 +25,4 @@ struct SpeechClip {
 std::shared_ptr<const SpeechClip> makeClip(const SayRequest& r, const VisemeTable& table, std::string* error,
                                            const std::function<bool()>& cancelled = {});
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

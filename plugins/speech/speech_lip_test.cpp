@@ -11,7 +11,8 @@
 #include "plugins/speech/lip_gap.hpp"
 #include "plugins/speech/speech_player.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
+using namespace facsrig::core;
 namespace {
 
 const std::string kAssets = FACSRIG_SOURCE_ASSETS;
@@ -157,4 +158,4 @@ TEST(SpeechLips, SmileStaysBlinksGoOnAndTheMouthReturnsToTheExpression) {
 }
 
 }  // namespace
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -9,7 +9,7 @@
 
 extern char** environ;
 
-namespace facsrig {
+namespace facsrig::plugins::speech {
 
 // Runs a program (no shell, so no quoting); false with *error unless it exits 0.
 static bool runProgram(const std::vector<std::string>& args, std::string* error) {
@@ -32,7 +32,7 @@ static bool runProgram(const std::vector<std::string>& args, std::string* error)
 }
 
 // Both sinks of one frame sequence (PNG directory and the silent video).
-bool writeFrameToAll(std::vector<std::unique_ptr<FrameSink>>& sinks, const Image& img, std::string* error) {
+bool writeFrameToAll(std::vector<std::unique_ptr<session::FrameSink>>& sinks, const image::Image& img, std::string* error) {
   for (auto& s : sinks)
     if (!s->write(img, error)) return false;
   return true;
@@ -46,20 +46,20 @@ bool muxVoice(const std::string& silentVideo, const std::string& wav, const std:
 
 // The PNG directory and/or the silent video (muxed with the voice afterwards).
 bool makeSpeechSinks(const std::string& outDir, const std::string& silentVideo, std::uint64_t frames, double fps,
-                     const render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<FrameSink>>& sinks,
+                     const render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<session::FrameSink>>& sinks,
                      std::string* error, bool overwrite) {
   if (!outDir.empty()) {
-    auto png = makePngDirectorySink(outDir, frames, error, overwrite);
+    auto png = session::makePngDirectorySink(outDir, frames, error, overwrite);
     if (!png) return false;
     sinks.push_back(std::move(png));
   }
   if (!silentVideo.empty()) {
     std::signal(SIGPIPE, SIG_IGN);  // ffmpeg exiting early is an error message, not a crash
-    auto v = makeFfmpegSink(silentVideo, renderer.options().width, renderer.options().height, fps, error);
+    auto v = session::makeFfmpegSink(silentVideo, renderer.options().width, renderer.options().height, fps, error);
     if (!v) return false;
     sinks.push_back(std::move(v));
   }
   return true;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

@@ -12,6 +12,12 @@
 #include "plugins/streams/stream_test_support.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::plugins::osc;
+using namespace facsrig::plugins::speech;
+using namespace facsrig::plugins::streams;
+using namespace facsrig::plugins;
+using namespace facsrig::runtime;
 namespace {
 
 struct OscSpeechRig : ::testing::Test {

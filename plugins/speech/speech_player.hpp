@@ -13,18 +13,18 @@
 #include "core/au_controller.hpp"
 #include "plugins/speech/speech_clip.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 class SpeechPlayer {
  public:
   // Starts `clip` so that its time 0 is shown by the controller's next tick;
   // replaces a clip that is still playing.
-  void start(std::shared_ptr<const SpeechClip> clip, AuController& c);
+  void start(std::shared_ptr<const SpeechClip> clip, core::AuController& c);
   // Gives the channels back now; false when nothing was playing.
-  bool stop(AuController& c);
+  bool stop(core::AuController& c);
   // Before each tick: borrow the mouth for the time the next tick shows,
   // or give it back after the end.
-  void apply(AuController& c);
+  void apply(core::AuController& c);
 
   bool playing() const { return clip_ != nullptr; }
   // Seconds into the clip that the last applied tick shows.
@@ -40,4 +40,4 @@ class SpeechPlayer {
   std::vector<double> values_;
 };
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -14,7 +14,7 @@
 #include "plugins/speech/speech_player.hpp"
 #include "plugins/speech/speech_worker.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::speech {
 namespace {
 
 using namespace speech;
@@ -33,7 +33,7 @@ struct OffsetStats {
   }
 };
 
-class SpeechPlugin : public Plugin {
+class SpeechPlugin : public runtime::Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--speech-table", tablePath_, "Viseme table for speech (default: assets/speech/visemes.json)")
@@ -42,8 +42,8 @@ class SpeechPlugin : public Plugin {
     app.add_flag("--no-speech-audio", silent_, "Speech moves the face without playing the voice");
   }
 
-  bool attach(RigRuntime& rig, std::string* error) override {
-    const std::string path = tablePath_.empty() ? assetPath("speech/visemes.json") : tablePath_;
+  bool attach(runtime::RigRuntime& rig, std::string* error) override {
+    const std::string path = tablePath_.empty() ? runtime::assetPath("speech/visemes.json") : tablePath_;
     auto loaded = VisemeTable::load(path);
     if (auto* e = std::get_if<std::string>(&loaded)) {
       *error = "speech: " + *e;
@@ -59,7 +59,7 @@ class SpeechPlugin : public Plugin {
     rig_ = &rig;
     rig.api().addCommand("say", {"text", "voice", "rate", "stop", "prepare"},
                          [this](const nlohmann::json& m) { return say(m); });
-    rig.addTickHook([this](AuController& c) { tick(c); });
+    rig.addTickHook([this](core::AuController& c) { tick(c); });
     rig.setStatus("speech", "ready");
     return true;
   }
@@ -71,16 +71,16 @@ class SpeechPlugin : public Plugin {
     std::string offset = offsets_.count ? ", face-audio offset mean " + std::to_string(int(std::lround(1000 * offsets_.sum / offsets_.count))) +
                                               " ms, max " + std::to_string(int(std::lround(1000 * offsets_.maxAbs))) + " ms"
                                         : "";
-    logInfo("speech: " + std::to_string(utterances_) + " utterances" + offset);
+    core::logInfo("speech: " + std::to_string(utterances_) + " utterances" + offset);
   }
 
  private:
   // Runs on the simulation thread (the API): checks the request, hands it to
   // the worker and defers the reply until the clip is ready (tick()).
   nlohmann::json say(const nlohmann::json& m) {
-    AuController& c = rig_->api().controller();
-    const bool prepare = m.contains("prepare") && Api::parseBool(m["prepare"], "/prepare");
-    if (m.contains("prepare") && (!prepare || m.contains("stop"))) throw ParseError("/prepare: must be true, with text");
+    core::AuController& c = rig_->api().controller();
+    const bool prepare = m.contains("prepare") && core::Api::parseBool(m["prepare"], "/prepare");
+    if (m.contains("prepare") && (!prepare || m.contains("stop"))) throw core::ParseError("/prepare: must be true, with text");
     auto parsed = parseSayCommand(m, voice_);
     if (prepare) return prepareClip(std::get<SayRequest>(parsed));
     if (std::holds_alternative<SayStop>(parsed)) {
@@ -108,7 +108,7 @@ class SpeechPlugin : public Plugin {
   }
 
   // Starts the clip the worker finished, if it is the one still wanted.
-  void startReady(AuController& c) {
+  void startReady(core::AuController& c) {
     for (SpeechWorker::Result& r : worker_->take()) {
       if (!pending_ || r.ticket != pending_->ticket) continue;  // answered when it was replaced
       Pending p = std::exchange(pending_, std::nullopt).value();
@@ -124,12 +124,12 @@ class SpeechPlugin : public Plugin {
   }
 
   // Starts a clip so the present tick shows its time 0; the reply's fields.
-  nlohmann::json startClip(const std::shared_ptr<const SpeechClip>& clip, AuController& c, double synthesisMs) {
+  nlohmann::json startClip(const std::shared_ptr<const SpeechClip>& clip, core::AuController& c, double synthesisMs) {
     player_.start(clip, c);
     player_.apply(c);  // when started from a tick hook (a timeline), this tick already shows it
     playing_ = !silent_ && audio_.play(clip->utterance.samples, clip->utterance.sampleRate);
     if (!silent_ && !playing_ && !warnedSilent_) {
-      logWarn("speech: " + audio_.problem() + "; speaking silently");
+      core::logWarn("speech: " + audio_.problem() + "; speaking silently");
       warnedSilent_ = true;
     }
     ++utterances_;
@@ -143,14 +143,14 @@ class SpeechPlugin : public Plugin {
   // {"prepare":true}: synthesise now, before the rig starts (facsrig play
   // does it for a timeline's say events), so the say itself starts at once.
   nlohmann::json prepareClip(const SayRequest& r) {
-    if (rig_->running()) throw ParseError("/prepare: only before the rig starts (a live say is synthesised off the tick)");
+    if (rig_->running()) throw core::ParseError("/prepare: only before the rig starts (a live say is synthesised off the tick)");
     if (prepared_.size() >= kMaxPrepared)
-      throw ParseError("/prepare: more than " + std::to_string(kMaxPrepared) + " different utterances");
+      throw core::ParseError("/prepare: more than " + std::to_string(kMaxPrepared) + " different utterances");
     std::string error;
     auto clip = makeClip(r, *table_, &error);
-    if (!clip) throw ParseError(error);
+    if (!clip) throw core::ParseError(error);
     if (preparedSeconds_ + clip->utterance.duration() > kMaxPreparedSeconds)
-      throw ParseError("/prepare: more than " + std::to_string(int(kMaxPreparedSeconds)) + " s of prepared speech");
+      throw core::ParseError("/prepare: more than " + std::to_string(int(kMaxPreparedSeconds)) + " s of prepared speech");
     preparedSeconds_ += clip->utterance.duration();
     prepared_[keyOf(r)] = clip;
     return {{"duration", std::round(clip->utterance.duration() * 1000) / 1000},
@@ -160,7 +160,7 @@ class SpeechPlugin : public Plugin {
 
   static std::string keyOf(const SayRequest& r) { return r.voice + '\n' + std::to_string(r.rate) + '\n' + r.text; }
 
-  void tick(AuController& c) {
+  void tick(core::AuController& c) {
     startReady(c);
     if (!player_.playing()) return;
     player_.apply(c);
@@ -179,14 +179,14 @@ class SpeechPlugin : public Plugin {
   struct Pending {
     std::uint64_t ticket;
     std::uint64_t tick;  // the controller's tick when it was asked
-    Api::Responder reply;
+    core::Api::Responder reply;
   };
 
   std::string tablePath_, voice_ = "en-us";
   bool silent_ = false, playing_ = false, warnedSilent_ = false;
   std::unique_ptr<VisemeTable> table_;
-  RigRuntime* rig_ = nullptr;
-  SourceId source_ = 0;
+  runtime::RigRuntime* rig_ = nullptr;
+  core::SourceId source_ = 0;
   SpeechPlayer player_;
   std::unique_ptr<SpeechWorker> worker_;
   std::optional<Pending> pending_;
@@ -199,6 +199,6 @@ class SpeechPlugin : public Plugin {
 
 }  // namespace
 
-std::unique_ptr<Plugin> makeSpeechPlugin() { return std::make_unique<SpeechPlugin>(); }
+std::unique_ptr<runtime::Plugin> makeSpeechPlugin() { return std::make_unique<SpeechPlugin>(); }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

@@ -6,6 +6,6 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
-std::unique_ptr<Plugin> makeSpeechPlugin();
+namespace facsrig::plugins::speech {
+std::unique_ptr<runtime::Plugin> makeSpeechPlugin();
 }

@@ -15,6 +15,10 @@
 #include "runtime/rig_runtime.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::plugins::speech;
+using namespace facsrig::net;
+using namespace facsrig::runtime;
 namespace {
 
 using nlohmann::json;

@@ -14,7 +14,7 @@
 #include "plugins/speech/speech_media.hpp"
 #include "plugins/speech/wav_file.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::speech {
 namespace {
 
 using namespace speech;
@@ -29,10 +29,10 @@ void SpeechRenderOptions::add(CLI::App& sub) {
   sub.add_option("--speech-table", table, "With --say: viseme table (default: assets/speech/visemes.json)");
 }
 
-int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& expression, const ControllerConfig& config,
+int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<core::AuValue>& expression, const core::ControllerConfig& config,
                     bool idle, double fps, const std::string& outDir, const std::string& video,
                     render::OffscreenRenderer& renderer) {
-  auto loaded = VisemeTable::load(s.table.empty() ? assetPath("speech/visemes.json") : s.table);
+  auto loaded = VisemeTable::load(s.table.empty() ? runtime::assetPath("speech/visemes.json") : s.table);
   if (auto* e = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig render: " << *e << "\n";
     return 1;
@@ -44,12 +44,12 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& ex
     std::cerr << "facsrig render: --say: " << error << "\n";
     return 1;
   }
-  const std::uint64_t frames = frameCount(clip->utterance.duration() + s.tail, fps);
+  const std::uint64_t frames = session::frameCount(clip->utterance.duration() + s.tail, fps);
   // The voice padded with silence to exactly the frames' length.
   std::vector<std::int16_t> voice = clip->utterance.samples;
   voice.resize(std::size_t(std::llround(double(frames) / fps * clip->utterance.sampleRate)), 0);
 
-  std::vector<std::unique_ptr<FrameSink>> sinks;
+  std::vector<std::unique_ptr<session::FrameSink>> sinks;
   const std::string wav = outDir.empty() ? video + ".speech.wav" : (fs::path(outDir) / "speech.wav").string();
   const std::string silentVideo = video + ".silent.mp4";
   if (!makeSpeechSinks(outDir, video.empty() ? "" : silentVideo, frames, fps, renderer, sinks, &error)) {
@@ -57,18 +57,18 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& ex
     return 1;
   }
 
-  AuController face(config);
+  core::AuController face(config);
   face.setSupported(renderer.profile().supportedChannels());
   if (!idle) face.idle().setAllEnabled(false);
-  face.apply(TargetRequest{expression, 1.0, false, kApiSource, std::nullopt});
+  face.apply(core::TargetRequest{expression, 1.0, false, core::kApiSource, std::nullopt});
   for (int t = 0; t < config.tickHz; ++t) face.tick();  // settled at the expression
   SpeechPlayer player;
   player.start(clip, face);
   const std::uint64_t first = face.tickCount() + 1;
-  FaceState state;
-  Image image;
+  core::FaceState state;
+  image::Image image;
   for (std::uint64_t k = 0; k < frames; ++k) {
-    const std::uint64_t due = first + tickOfFrame(k, fps, config.tickHz);
+    const std::uint64_t due = first + session::tickOfFrame(k, fps, config.tickHz);
     while (face.tickCount() < due) {
       player.apply(face);
       face.tick();
@@ -98,10 +98,10 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& ex
       return 1;
     }
   }
-  logInfo("render: \"" + s.say.substr(0, 40) + "\": " + std::to_string(frames) + " frames at " + std::to_string(fps) +
+  core::logInfo("render: \"" + s.say.substr(0, 40) + "\": " + std::to_string(frames) + " frames at " + std::to_string(fps) +
           " fps, " + std::to_string(clip->phonemeCount()) + " phonemes, " + std::to_string(clip->utterance.duration()) +
           " s of voice" + (outDir.empty() ? "" : ", " + wav) + (video.empty() ? "" : ", " + video));
   return 0;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

@@ -11,11 +11,11 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
-
-namespace render {
+namespace facsrig::render {
 class OffscreenRenderer;
 }
+
+namespace facsrig::plugins::speech {
 
 struct SpeechRenderOptions {
   std::string say;
@@ -29,8 +29,8 @@ struct SpeechRenderOptions {
 };
 
 // Returns the exit status, having printed any error.
-int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<AuValue>& expression, const ControllerConfig& config,
+int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<core::AuValue>& expression, const core::ControllerConfig& config,
                     bool idle, double fps, const std::string& outDir, const std::string& video,
                     render::OffscreenRenderer& renderer);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

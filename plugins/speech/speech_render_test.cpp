@@ -16,6 +16,7 @@
 #include "plugins/speech/speech_test_files.hpp"
 
 namespace facsrig {
+using namespace facsrig::plugins::speech;
 namespace {
 
 namespace fs = std::filesystem;
@@ -53,7 +54,7 @@ TEST(SpeechRender, FramesWavAndMp4WithTheVoiceInSync) {
                             frames.string() + " --video " + video.string(), "ASAN_OPTIONS=detect_leaks=0 ");
   ASSERT_EQ(r.status, 0) << r.output;
   std::string error;
-  auto voice = speech::synthesize({kText, "en-us", 160}, &error);
+  auto voice = plugins::speech::synthesize({kText, "en-us", 160}, &error);
   ASSERT_TRUE(voice) << error;
   const auto expectFrames = std::size_t(std::ceil((voice->duration() + 0.5) * kFps - 1e-9));
   std::size_t pngs = 0;

@@ -5,7 +5,7 @@
 
 #include <chrono>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 namespace {
 constexpr std::size_t kMaxDone = 8;
@@ -68,4 +68,4 @@ void SpeechWorker::run() {
   }
 }
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

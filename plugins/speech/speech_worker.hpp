@@ -18,7 +18,7 @@
 
 #include "plugins/speech/speech_clip.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 class SpeechWorker {
  public:
@@ -55,4 +55,4 @@ class SpeechWorker {
   std::thread thread_;
 };
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -2,19 +2,19 @@
 
 #include "core/log.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::speech {
 
 using nlohmann::json;
 
-json sayCommandOf(const TimelineSay& say) {
+json sayCommandOf(const session::TimelineSay& say) {
   json cmd = {{"cmd", "say"}, {"text", say.text}};
   if (!say.voice.empty()) cmd["voice"] = say.voice;
   if (say.rate) cmd["rate"] = *say.rate;
   return cmd;
 }
 
-std::string prepareSayEvents(RigRuntime& rig, const Timeline& t, SourceId source) {
-  for (const TimelineRow& row : t.rows) {
+std::string prepareSayEvents(runtime::RigRuntime& rig, const session::Timeline& t, core::SourceId source) {
+  for (const session::TimelineRow& row : t.rows) {
     if (!row.say) continue;
     json cmd = sayCommandOf(*row.say);
     cmd["prepare"] = true;
@@ -28,15 +28,15 @@ std::string prepareSayEvents(RigRuntime& rig, const Timeline& t, SourceId source
   return {};
 }
 
-void playSayEvents(RigRuntime& rig, TimelinePlayer& player, SourceId source) {
-  const TimelinePlayer* p = &player;
-  player.onSay([&rig, source, p](const TimelineRow& row) {
+void playSayEvents(runtime::RigRuntime& rig, session::TimelinePlayer& player, core::SourceId source) {
+  const session::TimelinePlayer* p = &player;
+  player.onSay([&rig, source, p](const session::TimelineRow& row) {
     const std::string place = placeOfRow(p->timeline(), row);
     const auto refused = [place](const json& reply) {
-      if (!reply.value("ok", false)) logWarn("timeline: " + place + "say: " + reply.value("error", std::string("refused")));
+      if (!reply.value("ok", false)) core::logWarn("timeline: " + place + "say: " + reply.value("error", std::string("refused")));
     };
     refused(rig.api().command(sayCommandOf(*row.say), source, refused));
   });
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

@@ -11,16 +11,16 @@
 #include "runtime/rig_runtime.hpp"
 #include "session/timeline_player.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::speech {
 
 // {"cmd":"say","text":...,"voice":...,"rate":...} for one event.
-nlohmann::json sayCommandOf(const TimelineSay& say);
+nlohmann::json sayCommandOf(const session::TimelineSay& say);
 
 // Synthesises every say event now (before start); the first problem as
 // "file:line: say: reason" (or "file: /rows/N: say: reason"), empty when all can play.
-std::string prepareSayEvents(RigRuntime& rig, const Timeline& t, SourceId source);
+std::string prepareSayEvents(runtime::RigRuntime& rig, const session::Timeline& t, core::SourceId source);
 
 // Makes `player` start each say event at its row's tick.
-void playSayEvents(RigRuntime& rig, TimelinePlayer& player, SourceId source);
+void playSayEvents(runtime::RigRuntime& rig, session::TimelinePlayer& player, core::SourceId source);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

@@ -12,9 +12,13 @@
 #include "plugins/speech/timeline_speech_render.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::model;
+using namespace facsrig::plugins::speech;
 namespace {
 
-using namespace speech;
+using namespace facsrig::plugins::speech;
+using namespace facsrig::session;
 
 const std::string kAssets = FACSRIG_SOURCE_ASSETS;
 constexpr double kFps = 30.0;

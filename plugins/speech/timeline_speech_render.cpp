@@ -14,7 +14,7 @@
 #include "session/timeline_player.hpp"
 #include "plugins/speech/wav_file.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::speech {
 namespace {
 
 using namespace speech;
@@ -27,18 +27,18 @@ int fail(const std::string& what) {
 
 }  // namespace
 
-SpokenTimeline::SpokenTimeline(Timeline t, int tickHz)
-    : tickHz_(tickHz), rows_(std::make_unique<TimelinePlayer>(std::move(t), tickHz)) {
-  rows_->onSay([this](const TimelineRow& row) {
+SpokenTimeline::SpokenTimeline(session::Timeline t, int tickHz)
+    : tickHz_(tickHz), rows_(std::make_unique<session::TimelinePlayer>(std::move(t), tickHz)) {
+  rows_->onSay([this](const session::TimelineRow& row) {
     speech_.start(clips_.at(row.line), *face_);
     speech_.apply(*face_);  // this tick shows the voice's time 0, as live
   });
 }
 
-std::unique_ptr<SpokenTimeline> SpokenTimeline::make(Timeline t, const VisemeTable& table, int tickHz, std::string* error) {
+std::unique_ptr<SpokenTimeline> SpokenTimeline::make(session::Timeline t, const VisemeTable& table, int tickHz, std::string* error) {
   std::unique_ptr<SpokenTimeline> s(new SpokenTimeline(std::move(t), tickHz));
-  const Timeline& tl = s->timeline();
-  for (const TimelineRow& row : tl.rows) {
+  const session::Timeline& tl = s->timeline();
+  for (const session::TimelineRow& row : tl.rows) {
     if (!row.say) continue;
     const SayRequest r{row.say->text, row.say->voice.empty() ? "en-us" : row.say->voice, row.say->rate.value_or(kDefaultRate)};
     std::string why = checkSayRequest(r);
@@ -54,8 +54,8 @@ std::unique_ptr<SpokenTimeline> SpokenTimeline::make(Timeline t, const VisemeTab
 
 double SpokenTimeline::duration() const {
   double end = timeline().duration();
-  for (const TimelineRow& row : timeline().rows)
-    if (row.say) end = std::max(end, double(tickOf(row.time, tickHz_)) / tickHz_ + clips_.at(row.line)->utterance.duration());
+  for (const session::TimelineRow& row : timeline().rows)
+    if (row.say) end = std::max(end, double(session::tickOf(row.time, tickHz_)) / tickHz_ + clips_.at(row.line)->utterance.duration());
   return end;
 }
 
@@ -64,10 +64,10 @@ int SpokenTimeline::sampleRate() const { return clips_.empty() ? 22050 : clips_.
 std::vector<std::int16_t> SpokenTimeline::voiceTrack(double seconds) const {
   const int rate = sampleRate();
   std::vector<std::int16_t> track(std::size_t(std::llround(seconds * rate)), 0);
-  for (const TimelineRow& row : timeline().rows) {
+  for (const session::TimelineRow& row : timeline().rows) {
     if (!row.say) continue;
     const auto& samples = clips_.at(row.line)->utterance.samples;
-    const auto at = std::size_t(std::llround(double(tickOf(row.time, tickHz_)) / tickHz_ * rate));
+    const auto at = std::size_t(std::llround(double(session::tickOf(row.time, tickHz_)) / tickHz_ * rate));
     if (at >= track.size()) continue;
     std::fill(track.begin() + std::ptrdiff_t(at), track.end(), std::int16_t(0));
     std::copy_n(samples.begin(), std::min(samples.size(), track.size() - at), track.begin() + std::ptrdiff_t(at));
@@ -75,13 +75,13 @@ std::vector<std::int16_t> SpokenTimeline::voiceTrack(double seconds) const {
   return track;
 }
 
-void SpokenTimeline::stepTo(AuController& face, std::uint64_t k, double fps) {
+void SpokenTimeline::stepTo(core::AuController& face, std::uint64_t k, double fps) {
   if (!face_) {
     face_ = &face;
     start_ = face.tickCount();
     rows_->start(start_);
   }
-  const std::uint64_t due = start_ + tickOfFrame(k, fps, tickHz_);
+  const std::uint64_t due = start_ + session::tickOfFrame(k, fps, tickHz_);
   for (;;) {
     rows_->step(face);  // rows and say events due at this tick, before it is simulated
     if (face.tickCount() >= due) break;
@@ -90,26 +90,26 @@ void SpokenTimeline::stepTo(AuController& face, std::uint64_t k, double fps) {
   }
 }
 
-int renderSpokenTimeline(Timeline timeline, AuController& face, double fps, const SpokenTimelineOutput& out,
+int renderSpokenTimeline(session::Timeline timeline, core::AuController& face, double fps, const SpokenTimelineOutput& out,
                          render::OffscreenRenderer& renderer) {
   std::error_code ec;
   if (!out.video.empty() && !out.overwrite && fs::exists(out.video, ec))
     return fail("--video " + out.video + ": the file exists; it is not overwritten (--overwrite replaces it)");
-  auto loaded = VisemeTable::load(assetPath("speech/visemes.json"));
+  auto loaded = VisemeTable::load(runtime::assetPath("speech/visemes.json"));
   if (auto* e = std::get_if<std::string>(&loaded)) return fail(*e);
   std::string error;
   auto spoken = SpokenTimeline::make(std::move(timeline), std::get<VisemeTable>(loaded), face.config().tickHz, &error);
   if (!spoken) return fail(error);
-  std::uint64_t frames = frameCount(spoken->duration() + out.tail, fps);
+  std::uint64_t frames = session::frameCount(spoken->duration() + out.tail, fps);
   if (out.maxFrames > 0) frames = std::min(frames, out.maxFrames);
   const std::vector<std::int16_t> voice = spoken->voiceTrack(double(frames) / fps);
 
-  std::vector<std::unique_ptr<FrameSink>> sinks;
+  std::vector<std::unique_ptr<session::FrameSink>> sinks;
   const std::string wav = out.outDir.empty() ? out.video + ".speech.wav" : (fs::path(out.outDir) / "speech.wav").string();
   const std::string silentVideo = out.video.empty() ? "" : out.video + ".silent.mp4";
   if (!makeSpeechSinks(out.outDir, silentVideo, frames, fps, renderer, sinks, &error, out.overwrite)) return fail(error);
-  FaceState state;
-  Image image;
+  core::FaceState state;
+  image::Image image;
   for (std::uint64_t k = 0; k < frames; ++k) {
     spoken->stepTo(face, k, fps);
     face.snapshot(state);
@@ -125,10 +125,10 @@ int renderSpokenTimeline(Timeline timeline, AuController& face, double fps, cons
     if (out.outDir.empty()) fs::remove(wav, ec);
     if (!ok) return fail(out.video + ": " + error);
   }
-  logInfo("render: " + spoken->timeline().name + ": " + std::to_string(frames) + " frames at " + std::to_string(fps) +
+  core::logInfo("render: " + spoken->timeline().name + ": " + std::to_string(frames) + " frames at " + std::to_string(fps) +
           " fps with " + std::to_string(spoken->sayEvents()) + " say events" + (out.outDir.empty() ? "" : ", " + wav) +
           (out.video.empty() ? "" : ", " + out.video));
   return 0;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

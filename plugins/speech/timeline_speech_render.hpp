@@ -16,18 +16,18 @@
 #include "plugins/speech/speech_player.hpp"
 #include "session/timeline_player.hpp"
 
-namespace facsrig {
-
-namespace render {
+namespace facsrig::render {
 class OffscreenRenderer;
 }
+
+namespace facsrig::plugins::speech {
 
 // A timeline with its say events synthesised, stepped frame by frame.
 class SpokenTimeline {
  public:
   // Synthesises every say event (default voice en-us); nothing with
   // *error "file:line: say: reason" when one cannot be spoken.
-  static std::unique_ptr<SpokenTimeline> make(Timeline t, const speech::VisemeTable& table, int tickHz,
+  static std::unique_ptr<SpokenTimeline> make(session::Timeline t, const speech::VisemeTable& table, int tickHz,
                                               std::string* error);
   // Seconds until the end of the last row or voice, whichever is later.
   double duration() const;
@@ -36,20 +36,20 @@ class SpokenTimeline {
   std::vector<std::int16_t> voiceTrack(double seconds) const;
   int sampleRate() const;
   std::size_t sayEvents() const { return clips_.size(); }
-  const Timeline& timeline() const { return rows_->timeline(); }
+  const session::Timeline& timeline() const { return rows_->timeline(); }
   // The utterance of the say event on `line` (CSV line or JSON row index + 1).
   const speech::SpeechClip& clipOf(std::size_t line) const { return *clips_.at(line); }
 
   // Steps `face` (fresh, configured) to frame k at `fps` (k = 0, 1, ... in order).
-  void stepTo(AuController& face, std::uint64_t k, double fps);
+  void stepTo(core::AuController& face, std::uint64_t k, double fps);
 
  private:
-  SpokenTimeline(Timeline t, int tickHz);
+  SpokenTimeline(session::Timeline t, int tickHz);
   int tickHz_;
-  std::unique_ptr<TimelinePlayer> rows_;
+  std::unique_ptr<session::TimelinePlayer> rows_;
   std::map<std::size_t, std::shared_ptr<const speech::SpeechClip>> clips_;  // by row line
   speech::SpeechPlayer speech_;
-  AuController* face_ = nullptr;
+  core::AuController* face_ = nullptr;
   std::uint64_t start_ = 0;
 };
 
@@ -62,7 +62,7 @@ struct SpokenTimelineOutput {
 
 // `face` is fresh and configured (supported channels, idle). Returns the
 // exit status, having printed any error (an unknown voice as file:line).
-int renderSpokenTimeline(Timeline timeline, AuController& face, double fps, const SpokenTimelineOutput& out,
+int renderSpokenTimeline(session::Timeline timeline, core::AuController& face, double fps, const SpokenTimelineOutput& out,
                          render::OffscreenRenderer& renderer);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::speech

@@ -7,7 +7,7 @@
 
 #include "core/intensity.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 namespace {
 
 struct TableError {
@@ -27,8 +27,8 @@ double number(const nlohmann::json& j, const std::string& at, double lo, double 
   return j.get<double>();
 }
 
-std::vector<ChannelId> channelsOf(const std::string& key, const std::string& at) {
-  auto c = resolveAuKey(key);
+std::vector<core::ChannelId> channelsOf(const std::string& key, const std::string& at) {
+  auto c = core::resolveAuKey(key);
   if (!c) fail(at, "unknown AU '" + key + "'");
   return *c;
 }
@@ -76,14 +76,14 @@ std::variant<VisemeTable, std::string> VisemeTable::parse(const nlohmann::json& 
     if (!j.contains("phonemes") || !j["phonemes"].is_object()) fail("/phonemes", "expected an object of IPA phonemes");
     VisemeTable t;
     // First the channels: every AU any viseme names.
-    std::set<ChannelId> used;
+    std::set<core::ChannelId> used;
     for (const auto& [name, v] : j["visemes"].items()) {
       const std::string at = "/visemes/" + name;
       if (!visemeByName(name)) fail(at, "not one of the 15 visemes (sil PP FF TH DD kk CH SS nn RR aa E ih oh ou)");
       onlyKeys(v, at, {"aus", "dominance", "falloff", "dominanceByAu", "comment"});
       if (!v.contains("aus") || !v["aus"].is_object()) fail(at + "/aus", "expected an object of AU intensities");
       for (const auto& [au, x] : v["aus"].items())
-        for (ChannelId c : channelsOf(au, at + "/aus/" + au)) used.insert(c);
+        for (core::ChannelId c : channelsOf(au, at + "/aus/" + au)) used.insert(c);
     }
     t.channels_.assign(used.begin(), used.end());
     for (std::size_t i = 0; i < kVisemeCount; ++i) {
@@ -100,14 +100,14 @@ std::variant<VisemeTable, std::string> VisemeTable::parse(const nlohmann::json& 
         if (!obj.is_object()) fail(at + "/" + key, "expected an object");
         for (const auto& [au, x] : obj.items()) {
           const double value = number(x, at + "/" + key + "/" + au, lo, hi);
-          for (ChannelId c : channelsOf(au, at + "/" + key + "/" + au)) {
+          for (core::ChannelId c : channelsOf(au, at + "/" + key + "/" + au)) {
             auto it = std::find(t.channels_.begin(), t.channels_.end(), c);
             if (it == t.channels_.end()) fail(at + "/" + key + "/" + au, "no viseme sets this AU");
             into[std::size_t(it - t.channels_.begin())] = value;
           }
         }
       };
-      set(v["aus"], "aus", s.target, 0.0, kMaxIntensity);
+      set(v["aus"], "aus", s.target, 0.0, core::kMaxIntensity);
       if (v.contains("dominanceByAu")) set(v["dominanceByAu"], "dominanceByAu", s.dominance, 0.001, 1000.0);
     }
     if (j["phonemes"].size() > kMaxPhonemeEntries) fail("/phonemes", "more than " + std::to_string(kMaxPhonemeEntries) + " entries");
@@ -161,4 +161,4 @@ std::vector<Viseme> VisemeTable::visemesOf(std::string_view ipa) const {
   return out;
 }
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -16,7 +16,7 @@
 
 #include "core/au_catalog.hpp"
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 enum class Viseme : std::uint8_t { sil, PP, FF, TH, DD, kk, CH, SS, nn, RR, aa, E, ih, oh, ou };
 inline constexpr std::size_t kVisemeCount = 15;
@@ -40,7 +40,7 @@ class VisemeTable {
   static std::variant<VisemeTable, std::string> load(const std::string& path);
 
   // The channels speech drives (every AU the visemes name), ascending.
-  const std::vector<ChannelId>& channels() const { return channels_; }
+  const std::vector<core::ChannelId>& channels() const { return channels_; }
   const VisemeShape& shape(Viseme v) const { return shapes_[std::size_t(v)]; }
 
   // The visemes of one phoneme as espeak-ng names it in IPA: stress and
@@ -50,9 +50,9 @@ class VisemeTable {
   std::vector<Viseme> visemesOf(std::string_view ipa) const;
 
  private:
-  std::vector<ChannelId> channels_;
+  std::vector<core::ChannelId> channels_;
   std::array<VisemeShape, kVisemeCount> shapes_;
   std::vector<std::pair<std::string, std::vector<Viseme>>> phonemes_;  // longest names first
 };
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

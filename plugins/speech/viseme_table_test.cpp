@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
+using namespace facsrig::core;
+using namespace facsrig::plugins::speech;
 namespace {
 
 const std::string kTable = std::string(FACSRIG_SOURCE_ASSETS) + "/speech/visemes.json";
@@ -80,4 +82,4 @@ TEST(VisemeTable, RefusesBrokenTablesNamingThePlace) {
 }
 
 }  // namespace
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

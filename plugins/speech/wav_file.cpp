@@ -3,7 +3,7 @@
 #include <cstring>
 #include <fstream>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 namespace {
 
 void put32(std::ofstream& o, std::uint32_t v) {
@@ -44,4 +44,4 @@ bool writeWav(const std::string& path, const std::vector<std::int16_t>& samples,
   return true;
 }
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-namespace facsrig::speech {
+namespace facsrig::plugins::speech {
 
 bool writeWav(const std::string& path, const std::vector<std::int16_t>& samples, int sampleRate, std::string* error);
 
-}  // namespace facsrig::speech
+}  // namespace facsrig::plugins::speech

@@ -11,27 +11,27 @@
 
 #include "core/arkit_retarget.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
 class ArkitInput {
  public:
   // Loads the profile; false with a message naming the file.
   bool load(std::string* error);
-  const RigProfile& profile() const { return *profile_; }
-  const ArkitRetarget& retarget() const { return *retarget_; }
+  const core::RigProfile& profile() const { return *profile_; }
+  const core::ArkitRetarget& retarget() const { return *retarget_; }
   std::optional<std::size_t> target(std::string_view name) const { return retarget_->target(name); }
   std::size_t targetCount() const { return retarget_->targetCount(); }
 
   // One frame: AUs solved from `weights` (per profile target), raised to any
   // `extra` levels (VRM presets, head AUs), as `source`, following at once
   // (speed 1). Channels the face cannot show are left out.
-  TargetRequest request(const std::vector<double>& weights, const std::vector<AuValue>& extra, SourceId source,
-                        const AuController& c) const;
+  core::TargetRequest request(const std::vector<double>& weights, const std::vector<core::AuValue>& extra, core::SourceId source,
+                        const core::AuController& c) const;
 
  private:
-  std::unique_ptr<RigProfile> profile_;
-  std::unique_ptr<ArkitRetarget> retarget_;
+  std::unique_ptr<core::RigProfile> profile_;
+  std::unique_ptr<core::ArkitRetarget> retarget_;
   mutable std::vector<double> scratch_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

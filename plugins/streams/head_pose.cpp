@@ -8,7 +8,7 @@
 #include "core/au_catalog.hpp"
 #include "core/intensity.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 namespace {
 
 struct Pair {
@@ -20,22 +20,22 @@ constexpr Pair kYaw{"AU51", "AU52", 45.0, 45.0};
 constexpr Pair kPitch{"AU53", "AU54", 25.0, 30.0};
 constexpr Pair kRoll{"AU55", "AU56", 25.0, 25.0};
 
-void addPair(const Pair& p, double degrees, std::vector<AuValue>& out) {
-  const double pos = std::clamp(degrees / p.positiveDegrees * kMaxIntensity, 0.0, kMaxIntensity);
-  const double neg = std::clamp(-degrees / p.negativeDegrees * kMaxIntensity, 0.0, kMaxIntensity);
-  out.push_back({*channelByName(p.positive), std::isfinite(pos) ? pos : 0.0});
-  out.push_back({*channelByName(p.negative), std::isfinite(neg) ? neg : 0.0});
+void addPair(const Pair& p, double degrees, std::vector<core::AuValue>& out) {
+  const double pos = std::clamp(degrees / p.positiveDegrees * core::kMaxIntensity, 0.0, core::kMaxIntensity);
+  const double neg = std::clamp(-degrees / p.negativeDegrees * core::kMaxIntensity, 0.0, core::kMaxIntensity);
+  out.push_back({*core::channelByName(p.positive), std::isfinite(pos) ? pos : 0.0});
+  out.push_back({*core::channelByName(p.negative), std::isfinite(neg) ? neg : 0.0});
 }
 
 double angleOf(const Pair& p, const std::vector<double>& v) {
-  const double pos = v[*channelByName(p.positive)], neg = v[*channelByName(p.negative)];
-  return pos / kMaxIntensity * p.positiveDegrees - neg / kMaxIntensity * p.negativeDegrees;
+  const double pos = v[*core::channelByName(p.positive)], neg = v[*core::channelByName(p.negative)];
+  return pos / core::kMaxIntensity * p.positiveDegrees - neg / core::kMaxIntensity * p.negativeDegrees;
 }
 
 }  // namespace
 
-std::vector<AuValue> headAus(const HeadAngles& a) {
-  std::vector<AuValue> out;
+std::vector<core::AuValue> headAus(const HeadAngles& a) {
+  std::vector<core::AuValue> out;
   addPair(kYaw, a.yaw, out);
   addPair(kPitch, a.pitch, out);
   addPair(kRoll, a.roll, out);
@@ -43,7 +43,7 @@ std::vector<AuValue> headAus(const HeadAngles& a) {
 }
 
 HeadAngles headAngles(const std::vector<double>& v) {
-  if (v.size() < channelCount()) return {};
+  if (v.size() < core::channelCount()) return {};
   return {angleOf(kYaw, v), angleOf(kPitch, v), angleOf(kRoll, v)};
 }
 
@@ -59,4 +59,4 @@ HeadAngles headAngles(const glm::quat& q) {
   return {glm::degrees(double(y)), -glm::degrees(double(x)), -glm::degrees(double(z))};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

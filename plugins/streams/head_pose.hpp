@@ -11,18 +11,18 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
 struct HeadAngles {
   double yaw = 0, pitch = 0, roll = 0;
 };
 
 // AU51-56, all six (the unused side of each pair at 0), clamped to 0-5.
-std::vector<AuValue> headAus(const HeadAngles& a);
+std::vector<core::AuValue> headAus(const HeadAngles& a);
 // From channel intensities (FaceState::output).
 HeadAngles headAngles(const std::vector<double>& intensities);
 
 glm::quat headQuat(const HeadAngles& a);
 HeadAngles headAngles(const glm::quat& q);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

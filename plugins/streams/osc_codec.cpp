@@ -6,7 +6,7 @@
 #include <cstring>
 #include <memory>
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 namespace {
 
 std::uint32_t readBigEndian32(const char* p) {
@@ -164,4 +164,4 @@ std::string encodeOscBundle(const std::vector<OscMessage>& messages) {
   return out;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

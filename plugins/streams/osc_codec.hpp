@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
 struct OscArg {
   char type = 'f';     // i h f d (numbers), T F (true, false), s S (text)
@@ -41,4 +41,4 @@ inline OscArg oscFloat(double v) { return {'f', v, {}}; }
 inline OscArg oscInt(std::int32_t v) { return {'i', double(v), {}}; }
 inline OscArg oscString(std::string s) { return {'s', 0, std::move(s)}; }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

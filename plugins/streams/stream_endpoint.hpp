@@ -8,10 +8,10 @@
 
 #include "net/udp_server.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
 // `option` names the flag in errors ("--osc 127.0.0.1:x: port must be ...").
-std::optional<Endpoint> parseStreamEndpoint(const std::string& option, const std::string& text,
+std::optional<net::Endpoint> parseStreamEndpoint(const std::string& option, const std::string& text,
                                             std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

@@ -3,9 +3,9 @@
 #include "runtime/rig_runtime.hpp"
 #include "plugins/streams/stream_endpoint.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
-bool StreamInput::open(RigRuntime& rig, const std::string& option, const std::string& text, OnPacket onPacket,
+bool StreamInput::open(runtime::RigRuntime& rig, const std::string& option, const std::string& text, OnPacket onPacket,
                        OnTick onTick, std::string* error) {
   auto at = parseStreamEndpoint(option, text, error);
   if (!at) return false;
@@ -15,7 +15,7 @@ bool StreamInput::open(RigRuntime& rig, const std::string& option, const std::st
     return false;
   }
   sources_ = std::make_unique<StreamSources>(rig, stream_);
-  rig.addTickHook([this, onPacket = std::move(onPacket), onTick = std::move(onTick)](AuController& c) {
+  rig.addTickHook([this, onPacket = std::move(onPacket), onTick = std::move(onTick)](core::AuController& c) {
     server_.poll([&](std::string_view packet) { return onPacket(packet, server_.peer(), c); }, kPacketsPerTick);
     if (onTick) onTick(c);
     sources_->releaseSilent(c);
@@ -24,14 +24,14 @@ bool StreamInput::open(RigRuntime& rig, const std::string& option, const std::st
   return true;
 }
 
-std::optional<SourceId> StreamInput::heard(const std::string& peer) {
+std::optional<core::SourceId> StreamInput::heard(const std::string& peer) {
   const auto source = sources_->heard(peer);
   if (!source) bad_.count(peer, "too many senders");
   return source;
 }
 
-bool openStreamOutput(RigRuntime& rig, const std::string& option, const std::string& text, UdpSender& sender,
-                      std::function<void(const FaceState&)> send, std::string* error) {
+bool openStreamOutput(runtime::RigRuntime& rig, const std::string& option, const std::string& text, UdpSender& sender,
+                      std::function<void(const core::FaceState&)> send, std::string* error) {
   auto to = parseStreamEndpoint(option, text, error);
   if (!to) return false;
   std::string why;
@@ -44,4 +44,4 @@ bool openStreamOutput(RigRuntime& rig, const std::string& option, const std::str
   return true;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

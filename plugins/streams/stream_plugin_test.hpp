@@ -16,13 +16,13 @@ namespace facsrig::test {
 
 // `statusKey` names the status line that carries the port.
 struct StreamPluginTest : ::testing::Test {
-  StreamPluginTest(std::unique_ptr<Plugin> plugin, std::string statusKey)
+  StreamPluginTest(std::unique_ptr<runtime::Plugin> plugin, std::string statusKey)
       : plugged(std::move(plugin)), statusKey_(std::move(statusKey)) {}
 
   void start(const std::vector<std::string>& args) {
-    setLogSink([this](LogLevel level, std::string_view m) {
+    core::setLogSink([this](core::LogLevel level, std::string_view m) {
       std::lock_guard lock(logMutex);
-      if (level == LogLevel::Warn) warnings.emplace_back(m);
+      if (level == core::LogLevel::Warn) warnings.emplace_back(m);
     });
     std::string error;
     ASSERT_TRUE(plugged.start(args, &error)) << error;
@@ -31,7 +31,7 @@ struct StreamPluginTest : ::testing::Test {
   }
   void TearDown() override {
     plugged.stop();
-    setLogSink(nullptr);
+    core::setLogSink(nullptr);
   }
   std::size_t warningCount() {
     std::lock_guard lock(logMutex);
@@ -39,7 +39,7 @@ struct StreamPluginTest : ::testing::Test {
   }
 
   PluginRig plugged;
-  RigRuntime* rig = nullptr;
+  runtime::RigRuntime* rig = nullptr;
   std::mutex logMutex;
   std::vector<std::string> warnings;
   std::uint16_t port = 0;

@@ -4,9 +4,9 @@
 
 #include "runtime/rig_runtime.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
-std::optional<SourceId> StreamSources::heard(const std::string& peer, Clock::time_point now) {
+std::optional<core::SourceId> StreamSources::heard(const std::string& peer, Clock::time_point now) {
   for (Sender& s : senders_)
     if (s.peer == peer) {
       s.last = now;
@@ -16,9 +16,9 @@ std::optional<SourceId> StreamSources::heard(const std::string& peer, Clock::tim
     ++refused_;
     return std::nullopt;
   }
-  const SourceId id = rig_.registerSource(sourceName(peer));
+  const core::SourceId id = rig_.registerSource(sourceName(peer));
   senders_.push_back({peer, id, now});
-  logInfo(prefix_ + ": " + peer + " started sending");
+  core::logInfo(prefix_ + ": " + peer + " started sending");
   return id;
 }
 
@@ -30,19 +30,19 @@ std::string StreamSources::sourceName(const std::string& peer) {
   return prefix_ + ":others";
 }
 
-void StreamSources::releaseSilent(AuController& c, Clock::time_point now) {
+void StreamSources::releaseSilent(core::AuController& c, Clock::time_point now) {
   auto silent = [&](const Sender& s) { return now - s.last >= kSilence; };
   for (const Sender& s : senders_)
     if (silent(s)) {
       c.release(s.id);
-      logInfo(prefix_ + ": " + s.peer + " fell silent; its AUs are released");
+      core::logInfo(prefix_ + ": " + s.peer + " fell silent; its AUs are released");
     }
   senders_.erase(std::remove_if(senders_.begin(), senders_.end(), silent), senders_.end());
 }
 
 void BadPackets::count(const std::string& peer, const std::string& why) {
   if (log_.allow())
-    logWarn(stream_ + ": refused a packet from " + peer + " (" + std::to_string(log_.count()) + " so far): " + why);
+    core::logWarn(stream_ + ": refused a packet from " + peer + " (" + std::to_string(log_.count()) + " so far): " + why);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

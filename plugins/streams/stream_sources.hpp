@@ -14,9 +14,11 @@
 #include "core/au_controller.hpp"
 #include "core/log.hpp"
 
-namespace facsrig {
-
+namespace facsrig::runtime {
 class RigRuntime;
+}
+
+namespace facsrig::plugins::streams {
 
 class StreamSources {
  public:
@@ -29,23 +31,23 @@ class StreamSources {
   static constexpr std::size_t kMaxNames = 256;
 
   // `prefix` is the protocol: "osc", "vmc", "livelink".
-  StreamSources(RigRuntime& rig, std::string prefix) : rig_(rig), prefix_(std::move(prefix)) {}
+  StreamSources(runtime::RigRuntime& rig, std::string prefix) : rig_(rig), prefix_(std::move(prefix)) {}
 
   // The source for a sender, marked as heard now; nothing when kMaxSenders
   // others are already active (the packet is dropped).
-  std::optional<SourceId> heard(const std::string& peer, Clock::time_point now = Clock::now());
+  std::optional<core::SourceId> heard(const std::string& peer, Clock::time_point now = Clock::now());
   // Releases the channels of senders silent for kSilence (call every tick).
-  void releaseSilent(AuController& c, Clock::time_point now = Clock::now());
+  void releaseSilent(core::AuController& c, Clock::time_point now = Clock::now());
   std::size_t active() const { return senders_.size(); }
   std::uint64_t refused() const { return refused_; }
 
  private:
   struct Sender {
     std::string peer;
-    SourceId id;
+    core::SourceId id;
     Clock::time_point last;
   };
-  RigRuntime& rig_;
+  runtime::RigRuntime& rig_;
   std::string prefix_;
   std::string sourceName(const std::string& peer);
 
@@ -63,7 +65,7 @@ class BadPackets {
 
  private:
   std::string stream_;
-  LogLimiter log_;
+  core::LogLimiter log_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

@@ -35,7 +35,7 @@ inline std::uint16_t freeUdpPort() {
 }
 
 // The port at the end of a plug-in's status line ("127.0.0.1:40123").
-inline std::uint16_t statusPort(const RigRuntime& rig, const std::string& key) {
+inline std::uint16_t statusPort(const runtime::RigRuntime& rig, const std::string& key) {
   for (const auto& [k, v] : rig.status())
     if (k == key) return std::uint16_t(std::stoi(v.substr(v.rfind(':') + 1)));
   return 0;

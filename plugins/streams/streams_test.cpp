@@ -16,6 +16,9 @@
 #include "support/plugin_rig.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::plugins::streams;
+using namespace facsrig::runtime;
 namespace {
 
 std::string loPacket(lo_message m, const char* path) {

@@ -7,13 +7,13 @@
 #include <cerrno>
 #include <cstring>
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
 UdpSender::~UdpSender() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-bool UdpSender::open(const Endpoint& to, std::string* error) {
+bool UdpSender::open(const net::Endpoint& to, std::string* error) {
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
   hints.ai_socktype = SOCK_DGRAM;
@@ -51,4 +51,4 @@ bool UdpSender::send(std::string_view datagram) {
   return false;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

@@ -9,7 +9,7 @@
 
 #include "net/udp_server.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::streams {
 
 class UdpSender {
  public:
@@ -18,7 +18,7 @@ class UdpSender {
   UdpSender(const UdpSender&) = delete;
   UdpSender& operator=(const UdpSender&) = delete;
 
-  bool open(const Endpoint& to, std::string* error);
+  bool open(const net::Endpoint& to, std::string* error);
   bool send(std::string_view datagram);
   std::uint64_t sent() const { return sent_; }
   std::uint64_t dropped() const { return dropped_; }
@@ -28,4 +28,4 @@ class UdpSender {
   std::uint64_t sent_ = 0, dropped_ = 0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::streams

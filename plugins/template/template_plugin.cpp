@@ -15,27 +15,27 @@
 #include "core/log.hpp"
 #include "runtime/rig_runtime.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::template_plugin {
 namespace {
 
-class TemplatePlugin : public Plugin {
+class TemplatePlugin : public runtime::Plugin {
  public:
   void addOptions(CLI::App& app) override {
     app.add_option("--template-set", spec_, "Set AU targets once at start (AU=V,...), as the source \"template\"")
         ->type_name("AU=V,...");
   }
 
-  bool attach(RigRuntime& rig, std::string* error) override {
+  bool attach(runtime::RigRuntime& rig, std::string* error) override {
     if (spec_.empty()) return true;  // not asked for: attach nothing
     // Parse and check everything before the rig starts: a bad option refuses
     // to start rather than applying half.
-    auto values = parseAuList(spec_);
+    auto values = core::parseAuList(spec_);
     if (auto* e = std::get_if<std::string>(&values)) {
       *error = "--template-set: " + *e;
       return false;
     }
-    TargetRequest request;
-    request.values = std::get<std::vector<AuValue>>(values);
+    core::TargetRequest request;
+    request.values = std::get<std::vector<core::AuValue>>(values);
     request.speed = 1.0;
     request.merge = true;
     request.source = rig.registerSource("template");
@@ -43,13 +43,13 @@ class TemplatePlugin : public Plugin {
       *error = "--template-set " + spec_ + ": " + why;
       return false;
     }
-    auto pending = std::make_shared<std::optional<TargetRequest>>(std::move(request));
-    rig.addTickHook([pending](AuController& c) {  // input: before the tick
+    auto pending = std::make_shared<std::optional<core::TargetRequest>>(std::move(request));
+    rig.addTickHook([pending](core::AuController& c) {  // input: before the tick
       if (*pending) c.apply(**pending);
       pending->reset();
     });
-    au12_ = channelByName("AU12L").value_or(0);
-    rig.addFrameObserver([this](const FaceState& f) {  // output: after publishing
+    au12_ = core::channelByName("AU12L").value_or(0);
+    rig.addFrameObserver([this](const core::FaceState& f) {  // output: after publishing
       ++frames_;
       lastAu12_ = f.current[au12_];
     });
@@ -59,19 +59,19 @@ class TemplatePlugin : public Plugin {
   }
 
   void detach() override {
-    if (rig_) logInfo("template: " + std::to_string(frames_) + " frames observed, AU12 " + std::to_string(lastAu12_));
+    if (rig_) core::logInfo("template: " + std::to_string(frames_) + " frames observed, AU12 " + std::to_string(lastAu12_));
   }
 
  private:
   std::string spec_;
-  RigRuntime* rig_ = nullptr;
-  ChannelId au12_ = 0;
+  runtime::RigRuntime* rig_ = nullptr;
+  core::ChannelId au12_ = 0;
   std::uint64_t frames_ = 0;
   double lastAu12_ = 0.0;
 };
 
 }  // namespace
 
-std::unique_ptr<Plugin> makeTemplatePlugin() { return std::make_unique<TemplatePlugin>(); }
+std::unique_ptr<runtime::Plugin> makeTemplatePlugin() { return std::make_unique<TemplatePlugin>(); }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::template_plugin

@@ -4,6 +4,6 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
-std::unique_ptr<Plugin> makeTemplatePlugin();
+namespace facsrig::plugins::template_plugin {
+std::unique_ptr<runtime::Plugin> makeTemplatePlugin();
 }

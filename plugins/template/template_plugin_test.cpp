@@ -9,6 +9,9 @@
 #include "support/plugin_rig.hpp"
 
 namespace facsrig {
+using namespace facsrig::plugins::template_plugin;
+using namespace facsrig::core;
+using namespace facsrig::runtime;
 namespace {
 
 TEST(TemplatePlugin, SetsTargetsAsItsOwnSourceAndObservesFrames) {

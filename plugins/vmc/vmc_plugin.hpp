@@ -8,6 +8,6 @@
 
 #include "runtime/plugin.hpp"
 
-namespace facsrig {
-std::unique_ptr<Plugin> makeVmcPlugin();
+namespace facsrig::plugins::vmc {
+std::unique_ptr<runtime::Plugin> makeVmcPlugin();
 }

@@ -15,6 +15,9 @@
 #include "../../tests/net/udp_client.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
+using namespace facsrig::plugins::streams;
+using namespace facsrig::plugins::vmc;
 namespace {
 
 using nlohmann::json;

@@ -6,7 +6,7 @@
 
 #include "core/au_catalog.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::vmc {
 namespace {
 
 struct Entry {
@@ -36,14 +36,14 @@ const std::vector<Entry>& entries() {
   return table;
 }
 
-const std::map<std::string, std::vector<AuValue>, std::less<>>& byName() {
+const std::map<std::string, std::vector<core::AuValue>, std::less<>>& byName() {
   static const auto map = [] {
-    std::map<std::string, std::vector<AuValue>, std::less<>> m;
+    std::map<std::string, std::vector<core::AuValue>, std::less<>> m;
     for (const Entry& e : entries()) {
-      std::vector<AuValue> values;
+      std::vector<core::AuValue> values;
       for (auto [key, level] : e.aus) {
-        const std::vector<ChannelId> ids = resolveAuKey(key).value();
-        for (ChannelId c : ids) values.push_back({c, level});
+        const std::vector<core::ChannelId> ids = core::resolveAuKey(key).value();
+        for (core::ChannelId c : ids) values.push_back({c, level});
       }
       for (std::string_view n : e.names) m[std::string(n)] = values;
     }
@@ -54,7 +54,7 @@ const std::map<std::string, std::vector<AuValue>, std::less<>>& byName() {
 
 }  // namespace
 
-const std::vector<AuValue>* vrmPreset(std::string_view name) {
+const std::vector<core::AuValue>* vrmPreset(std::string_view name) {
   if (name.size() > 32) return nullptr;
   std::string key;
   for (char c : name) key += char(std::tolower(static_cast<unsigned char>(c)));
@@ -62,4 +62,4 @@ const std::vector<AuValue>* vrmPreset(std::string_view name) {
   return it == byName().end() ? nullptr : &it->second;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::vmc

@@ -8,10 +8,10 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
+namespace facsrig::plugins::vmc {
 
 // The AU channels and their levels (0-5) at weight 1, or nullptr for a name
 // that is no VRM preset. Case-insensitive.
-const std::vector<AuValue>* vrmPreset(std::string_view name);
+const std::vector<core::AuValue>* vrmPreset(std::string_view name);
 
-}  // namespace facsrig
+}  // namespace facsrig::plugins::vmc

@@ -5,7 +5,7 @@
 
 #include "app/render_setup.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 void AppearanceOptions::add(CLI::App& app) {
   app.add_option("--identity", identity, "Face identity: 0 = ICT's generic face, N >= 1 a reproducible random face");
@@ -44,21 +44,21 @@ std::optional<std::string> AppearanceOptions::apply(model::Model& m, const std::
   return std::nullopt;
 }
 
-void addAppearanceCommands(Api& api, render::AppearanceRuntime& rt) {
+void addAppearanceCommands(core::Api& api, render::AppearanceRuntime& rt) {
   using nlohmann::json;
   api.addCommand("identity", {"index", "file"}, [&rt](const json& m) {
-    if (!rt.hasIdentities()) throw ParseError("identity: this model has no identity modes (identity.bin)");
+    if (!rt.hasIdentities()) throw core::ParseError("identity: this model has no identity modes (identity.bin)");
     render::AppearanceChange c;
     if (m.contains("index")) {
-      if (!m["index"].is_number_unsigned()) throw ParseError("/index: expected a whole number >= 0");
+      if (!m["index"].is_number_unsigned()) throw core::ParseError("/index: expected a whole number >= 0");
       c.identity = model::drawIdentity(m["index"].get<std::uint64_t>(), rt.modes());
     } else if (m.contains("file")) {
-      if (!m["file"].is_string()) throw ParseError("/file: expected a file name");
+      if (!m["file"].is_string()) throw core::ParseError("/file: expected a file name");
       auto w = model::loadIdentityCoefficients(m["file"].get<std::string>(), rt.modes());
-      if (auto* e = std::get_if<std::string>(&w)) throw ParseError("/file: " + *e);
+      if (auto* e = std::get_if<std::string>(&w)) throw core::ParseError("/file: " + *e);
       c.identity = std::get<std::vector<float>>(w);
     } else {
-      throw ParseError("identity: give \"index\" or \"file\"");
+      throw core::ParseError("identity: give \"index\" or \"file\"");
     }
     rt.post(std::move(c));
     return json::object();
@@ -67,12 +67,12 @@ void addAppearanceCommands(Api& api, render::AppearanceRuntime& rt) {
     render::AppearanceChange c;
     if (m.contains("skin")) {
       if (!m["skin"].is_number_integer() || !render::monkSkinTone(m["skin"].get<int>()))
-        throw ParseError("/skin: expected a Monk skin tone 1..10");
+        throw core::ParseError("/skin: expected a Monk skin tone 1..10");
       c.skin = render::monkSkinTone(m["skin"].get<int>());
     }
     if (m.contains("eyes")) {
       if (!m["eyes"].is_string() || !render::irisColour(m["eyes"].get<std::string>()))
-        throw ParseError(std::string("/eyes: expected ") + render::eyeColourNames());
+        throw core::ParseError(std::string("/eyes: expected ") + render::eyeColourNames());
       c.eyes = render::irisColour(m["eyes"].get<std::string>());
     }
     rt.post(std::move(c));
@@ -80,4 +80,4 @@ void addAppearanceCommands(Api& api, render::AppearanceRuntime& rt) {
   });
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -12,7 +12,7 @@
 #include "render/appearance.hpp"
 #include "model/model.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 struct AppearanceOptions {
   std::optional<std::uint64_t> identity;
@@ -29,6 +29,6 @@ struct AppearanceOptions {
 // {"cmd":"identity","index":N} or {"cmd":"identity","file":"F.json"}, and
 // {"cmd":"appearance","skin":1..10,"eyes":"blue"}: validated on the API
 // thread, applied by the render loop between frames (rt.update()).
-void addAppearanceCommands(Api& api, render::AppearanceRuntime& rt);
+void addAppearanceCommands(core::Api& api, render::AppearanceRuntime& rt);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -18,7 +18,7 @@
 #include "app/render_setup.hpp"
 #include "runtime/run_options.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 struct BenchSettings {
@@ -47,7 +47,7 @@ double cpuSeconds() {
 // is PNG-encoded too, as `render --frames` does.
 Result run(render::OffscreenRenderer& r, bool morph, int frames, render::StageTimer* timer = nullptr) {
   render::ModelPose pose = render::restPose(r.model());
-  Image image;
+  image::Image image;
   std::vector<std::uint8_t> png;
   // Warm-up frames: shader variants, framebuffer creation, caches.
   for (int f = 0; f < 5; ++f) r.renderPose(pose, image);
@@ -115,7 +115,7 @@ int runBench(BenchSettings& s) {
   for (const auto& sz : s.sizes) {
     int w = 0, h = 0;
     std::string error;
-    if (!parseSize(sz, w, h, &error)) {
+    if (!core::parseSize(sz, w, h, &error)) {
       std::cerr << "facsrig bench: --size " << error << "\n";
       return 2;
     }
@@ -180,4 +180,4 @@ CommandEntry addBenchCommand(CLI::App& app) {
   return {sub, [s] { return runBench(*s); }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -23,7 +23,7 @@
 #include "runtime/run_options.hpp"
 #include "session/timeline.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 enum class Kind { Mapping, Profile, Timeline, OpenFace, Replay, Model, Unknown };
@@ -88,7 +88,7 @@ Kind detect(const std::string& path, const std::string& text) {
   if (jsonish) {
     nlohmann::json j;
     std::string err;
-    if (parseJson(text, j, &err) && j.is_object()) {
+    if (core::parseJson(text, j, &err) && j.is_object()) {
       if (j.contains("facsrig_mapping")) return Kind::Mapping;
       if (j.contains("rows")) return Kind::Timeline;
       if (j.contains("asset")) return Kind::Model;  // a .gltf
@@ -98,7 +98,7 @@ Kind detect(const std::string& path, const std::string& text) {
     }
     // Several JSON objects, one a line: a replay.
     const std::string line = text.substr(first, text.find('\n', first) - first);
-    if (parseJson(line, j, &err) && j.is_object() && (j.contains("t") || j.contains("device"))) return Kind::Replay;
+    if (core::parseJson(line, j, &err) && j.is_object() && (j.contains("t") || j.contains("device"))) return Kind::Replay;
     if (ext == ".jsonl") return Kind::Replay;
     if (ext == ".gltf") return Kind::Model;
     if (text.find("\"facsrig_mapping\"") != std::string::npos) return Kind::Mapping;
@@ -108,7 +108,7 @@ Kind detect(const std::string& path, const std::string& text) {
   }
   if (ext == ".jsonl") return Kind::Replay;
   if (ext == ".gltf") return Kind::Model;
-  if (looksLikeOpenFace(text)) return Kind::OpenFace;
+  if (session::looksLikeOpenFace(text)) return Kind::OpenFace;
   if (ext == ".csv" || ext == ".txt" || text.find("time") != std::string::npos) return Kind::Timeline;
   return Kind::Unknown;
 }
@@ -155,12 +155,12 @@ class Checker {
 
  private:
   // The face files are checked against: --profile, else the bundled head's.
-  const RigProfile* face(Outcome& o) {
+  const core::RigProfile* face(Outcome& o) {
     if (!faceLoaded_) {
       faceLoaded_ = true;
-      auto p = loadProfile(s_.profile);
+      auto p = runtime::loadProfile(s_.profile);
       if (auto* e = std::get_if<std::string>(&p)) faceError_ = *e;
-      else face_ = std::make_unique<RigProfile>(std::get<RigProfile>(std::move(p)));
+      else face_ = std::make_unique<core::RigProfile>(std::get<core::RigProfile>(std::move(p)));
     }
     if (!face_) o.notes.push_back("not checked against a face: " + faceError_);
     return face_.get();
@@ -168,25 +168,25 @@ class Checker {
 
   Outcome mapping(const std::string& path, const std::string& text) {
     Outcome o;
-    auto m = parseMapping(text, path);
+    auto m = input::parseMapping(text, path);
     if (auto* e = std::get_if<std::string>(&m)) {
       o.message = *e;
       return o;
     }
-    const Mapping& map = std::get<Mapping>(m);
+    const input::Mapping& map = std::get<input::Mapping>(m);
     std::size_t bindings = 0;
-    for (const Bank& b : map.banks) bindings += b.bindings.size() + b.wheels.size();
+    for (const input::Bank& b : map.banks) bindings += b.bindings.size() + b.wheels.size();
     o.ok = true;
     o.message = path + ": mapping \"" + map.name + "\" (" + std::string(deviceKindName(map.kind)) + ", " +
                 std::to_string(map.banks.size()) + " bank(s), " + std::to_string(bindings) + " binding(s), " +
                 std::to_string(map.actions.size()) + " global action(s))";
-    if (const RigProfile* p = face(o)) {
+    if (const core::RigProfile* p = face(o)) {
       // The note the rig prints when the device is plugged in.
-      AuController c(ControllerConfig{});
+      core::AuController c(core::ControllerConfig{});
       c.setSupported(p->supportedChannels());
-      const MappingEngine engine(map, 100, 60);
+      const input::MappingEngine engine(map, 100, 60);
       std::string missing;
-      for (ChannelId ch : engine.unsupported(c)) missing += (missing.empty() ? "" : " ") + channel(ch).name;
+      for (core::ChannelId ch : engine.unsupported(c)) missing += (missing.empty() ? "" : " ") + core::channel(ch).name;
       if (!missing.empty())
         o.notes.push_back("this face (" + p->source() + ") cannot show " + missing + " (mapping \"" + map.name +
                           "\"); those are skipped");
@@ -196,12 +196,12 @@ class Checker {
 
   Outcome profile(const std::string& path) {
     Outcome o;
-    auto p = RigProfile::load(path);
+    auto p = core::RigProfile::load(path);
     if (auto* e = std::get_if<std::string>(&p)) {
       o.message = *e;
       return o;
     }
-    const RigProfile& r = std::get<RigProfile>(p);
+    const core::RigProfile& r = std::get<core::RigProfile>(p);
     std::size_t channels = 0;
     for (bool b : r.supportedChannels()) channels += b;
     o.ok = true;
@@ -214,15 +214,15 @@ class Checker {
   Outcome timeline(const std::string& path) {
     Outcome o;
     std::vector<std::string> warnings;
-    auto r = readTimelineFile(path, &warnings);
+    auto r = session::readTimelineFile(path, &warnings);
     o.notes = warnings;
     if (auto* e = std::get_if<std::string>(&r)) {
       o.message = *e;
       return o;
     }
-    const Timeline& t = std::get<Timeline>(r);
-    if (const RigProfile* p = face(o)) {
-      AuController c(ControllerConfig{});
+    const session::Timeline& t = std::get<session::Timeline>(r);
+    if (const core::RigProfile* p = face(o)) {
+      core::AuController c(core::ControllerConfig{});
       c.setSupported(p->supportedChannels());
       if (std::string err = checkTimeline(t, c); !err.empty()) {
         o.message = err + " (checked against " + p->source() + "; --profile checks against another face)";
@@ -236,17 +236,17 @@ class Checker {
 
   Outcome openface(const std::string& path) {
     Outcome o;
-    OpenFaceStats st;
+    session::OpenFaceStats st;
     std::vector<std::string> warnings;
-    auto r = readOpenFace(path, OpenFaceOptions{}, &st, &warnings);
+    auto r = readOpenFace(path, session::OpenFaceOptions{}, &st, &warnings);
     o.notes = warnings;
     if (auto* e = std::get_if<std::string>(&r)) {
       o.message = *e;
       return o;
     }
-    Timeline& t = std::get<Timeline>(r);
-    if (const RigProfile* p = face(o)) {
-      AuController c(ControllerConfig{});
+    session::Timeline& t = std::get<session::Timeline>(r);
+    if (const core::RigProfile* p = face(o)) {
+      core::AuController c(core::ControllerConfig{});
       c.setSupported(p->supportedChannels());
       for (const auto& n : dropUnsupported(t, c)) o.notes.push_back("the face does not show " + n + "; left out");
     }
@@ -258,18 +258,18 @@ class Checker {
 
   Outcome replay(const std::string& path, const std::string& text) {
     Outcome o;
-    auto r = parseReplay(text, path);
+    auto r = devices::parseReplay(text, path);
     if (auto* e = std::get_if<std::string>(&r)) {
       o.message = *e;
       return o;
     }
-    const auto& ev = std::get<std::vector<TimedEvent>>(r);
+    const auto& ev = std::get<std::vector<devices::TimedEvent>>(r);
     if (ev.empty()) {
       o.message = path + ": no events in the file";
       return o;
     }
     std::size_t devices = 0;
-    for (const TimedEvent& e : ev) devices += e.event.type == DeviceEvent::Type::Added;
+    for (const devices::TimedEvent& e : ev) devices += e.event.type == input::DeviceEvent::Type::Added;
     o.ok = true;
     o.message = path + ": device replay (" + std::to_string(ev.size()) + " events, " + std::to_string(devices) +
                 " plug-in(s), " + seconds(ev.back().time) + ")";
@@ -290,7 +290,7 @@ class Checker {
     o.message = path + ": glTF model (" + std::to_string(m.meshes.size()) + " meshes, " + std::to_string(targets) +
                 " morph targets, " + std::to_string(m.nodes.size()) + " nodes)";
     if (s_.profile.empty()) return o;  // the bundled head's profile is for the bundled head
-    const RigProfile* p = face(o);
+    const core::RigProfile* p = face(o);
     if (!p) {
       o.ok = false;
       o.message = o.notes.back();
@@ -315,7 +315,7 @@ class Checker {
 
   const CheckSettings& s_;
   bool faceLoaded_ = false;
-  std::unique_ptr<RigProfile> face_;
+  std::unique_ptr<core::RigProfile> face_;
   std::string faceError_;
 };
 
@@ -353,4 +353,4 @@ CommandEntry addCheckCommand(CLI::App& app) {
   return {sub, [s] { return runCheck(*s); }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

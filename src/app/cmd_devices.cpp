@@ -9,7 +9,7 @@
 #include "devices/replay_source.hpp"
 #include "devices/sdl_gamepad_source.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 struct DevicesSettings {
@@ -23,34 +23,34 @@ std::string hex4(unsigned v) {
   return b;
 }
 
-void print(const DeviceInfo& d, const std::vector<Mapping>& ms) {
-  std::cout << "  " << vidPidString(d.vendorId, d.productId) << "  \"" << d.name << "\"";
+void print(const input::DeviceInfo& d, const std::vector<input::Mapping>& ms) {
+  std::cout << "  " << input::vidPidString(d.vendorId, d.productId) << "  \"" << d.name << "\"";
   if (!d.manufacturer.empty()) std::cout << " by \"" << d.manufacturer << "\"";
   std::cout << "\n";
-  if (d.kind == DeviceKind::Hid)
+  if (d.kind == input::DeviceKind::Hid)
     std::cout << "      usage page " << hex4(d.usagePage) << " usage " << hex4(d.usage) << ", interface " << d.interfaceNumber << "\n";
   if (!d.guid.empty()) std::cout << "      SDL GUID " << d.guid << "\n";
   if (!d.serial.empty()) std::cout << "      serial " << d.serial << "\n";
   if (!d.path.empty()) std::cout << "      path " << d.path << "\n";
-  const Mapping* m = findMapping(ms, d);
+  const input::Mapping* m = findMapping(ms, d);
   std::cout << "      mapping: " << (m ? "\"" + m->name + "\" (" + m->file + ")" : std::string("none matches")) << "\n";
 }
 
 int runDevices(const DevicesSettings& s) {
-  std::vector<Mapping> ms;
+  std::vector<input::Mapping> ms;
   std::string error;
-  if (!loadMappingSet(s.mappings, true, ms, &error)) {
+  if (!plugins::devices::loadMappingSet(s.mappings, true, ms, &error)) {
     std::cerr << "facsrig devices: " << error << "\n";
     return 1;
   }
   // A mappings file the user names must be there, whatever SDL can do.
-  if (!s.gcdb.empty() && !SdlGamepadSource::checkDatabase(s.gcdb, &error)) {
+  if (!s.gcdb.empty() && !devices::SdlGamepadSource::checkDatabase(s.gcdb, &error)) {
     std::cerr << "facsrig devices: " << error << "\n";
     return 1;
   }
   std::cout << "Gamepads (SDL game controllers):\n";
-  std::vector<DeviceEvent> events;
-  auto pads = SdlGamepadSource::open(s.gcdb, &error);
+  std::vector<input::DeviceEvent> events;
+  auto pads = devices::SdlGamepadSource::open(s.gcdb, &error);
   if (!pads && !s.gcdb.empty()) {
     std::cerr << "facsrig devices: " << error << "\n";
     return 1;
@@ -60,8 +60,8 @@ int runDevices(const DevicesSettings& s) {
   } else {
     pads->poll(0.0, events);
     int n = 0;
-    for (const DeviceEvent& e : events)
-      if (e.type == DeviceEvent::Type::Added) {
+    for (const input::DeviceEvent& e : events)
+      if (e.type == input::DeviceEvent::Type::Added) {
         print(e.info, ms);
         ++n;
       }
@@ -72,27 +72,27 @@ int runDevices(const DevicesSettings& s) {
     if (!n) std::cout << "  none found\n";
   }
   std::cout << "HID devices (hidapi):\n";
-  HidapiBackend hid;
+  devices::HidapiBackend hid;
   const auto list = hid.enumerate();
   if (!hid.ok()) std::cout << "  unavailable: hid_init failed\n";
   else if (list.empty()) std::cout << "  none found (no /dev/hidraw* readable by this user?)\n";
-  for (const DeviceInfo& d : list) print(d, ms);
+  for (const input::DeviceInfo& d : list) print(d, ms);
   if (!s.replay.empty()) {
-    auto r = ReplaySource::load(s.replay);
+    auto r = devices::ReplaySource::load(s.replay);
     if (auto* e = std::get_if<std::string>(&r)) {
       std::cerr << "facsrig devices: --device-replay " << *e << "\n";
       return 1;
     }
     std::cout << "Devices in " << s.replay << ":\n";
     events.clear();
-    auto& replay = *std::get<std::unique_ptr<ReplaySource>>(r);
+    auto& replay = *std::get<std::unique_ptr<devices::ReplaySource>>(r);
     replay.poll(0.0, events);  // the replay's clock starts at its first poll
     replay.poll(1e12, events);
-    for (const DeviceEvent& e : events)
-      if (e.type == DeviceEvent::Type::Added) print(e.info, ms);
+    for (const input::DeviceEvent& e : events)
+      if (e.type == input::DeviceEvent::Type::Added) print(e.info, ms);
   }
   std::cout << "Mappings loaded:\n";
-  for (const Mapping& m : ms) std::cout << "  \"" << m.name << "\" (" << deviceKindName(m.kind) << ") " << m.file << "\n";
+  for (const input::Mapping& m : ms) std::cout << "  \"" << m.name << "\" (" << deviceKindName(m.kind) << ") " << m.file << "\n";
   return 0;
 }
 
@@ -107,4 +107,4 @@ CommandEntry addDevicesCommand(CLI::App& app) {
   return {sub, [s] { return runDevices(*s); }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

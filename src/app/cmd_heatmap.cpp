@@ -14,11 +14,11 @@
 #include "runtime/run_options.hpp"
 #include "session/text_table.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 struct HeatmapSettings {
-  EngineOptions engine;
+  runtime::EngineOptions engine;
   std::vector<std::string> inputs;
   std::string out;
   std::string valuesCsv;
@@ -27,21 +27,21 @@ struct HeatmapSettings {
   std::vector<std::string> aus;
 };
 
-std::optional<Timeline> load(const std::string& path, const HeatmapSettings& s, bool* openface) {
-  OpenFaceOptions o;
+std::optional<session::Timeline> load(const std::string& path, const HeatmapSettings& s, bool* openface) {
+  session::OpenFaceOptions o;
   o.minConfidence = s.confidence;
-  auto loaded = loadPerformance(path, PerformanceKind::Detect, o);
+  auto loaded = loadPerformance(path, session::PerformanceKind::Detect, o);
   if (auto* err = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig heatmap: " << *err << "\n";
     return std::nullopt;
   }
-  Performance& p = std::get<Performance>(loaded);
-  for (const auto& w : p.warnings) logWarn(w);
+  session::Performance& p = std::get<session::Performance>(loaded);
+  for (const auto& w : p.warnings) core::logWarn(w);
   *openface = p.openface;
   return std::move(p.timeline);
 }
 
-bool writeValues(const std::string& path, const std::vector<ActivationMap>& maps, const std::vector<std::string>& names) {
+bool writeValues(const std::string& path, const std::vector<session::ActivationMap>& maps, const std::vector<std::string>& names) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) {
     std::cerr << "facsrig heatmap: " << path << ": cannot write\n";
@@ -58,7 +58,7 @@ bool writeValues(const std::string& path, const std::vector<ActivationMap>& maps
 
 int heatmap(HeatmapSettings& s) {
   if (!s.engine.applyLogLevel()) return 2;
-  std::vector<Timeline> timelines;
+  std::vector<session::Timeline> timelines;
   std::vector<std::string> titles;
   for (const std::string& path : s.inputs) {
     bool openface = false;
@@ -69,20 +69,20 @@ int heatmap(HeatmapSettings& s) {
   }
   std::vector<int> aus;
   if (s.aus.empty()) {
-    std::vector<const Timeline*> ptrs;
+    std::vector<const session::Timeline*> ptrs;
     for (const auto& t : timelines) ptrs.push_back(&t);
     aus = defaultMapAus(ptrs);
   } else {
     for (const std::string& key : s.aus) {
-      auto ids = resolveAuKey(key.rfind("AU", 0) == 0 || key.rfind("au", 0) == 0 ? key : "AU" + key);
-      if (!ids || (channel(ids->front()).side != Side::Both && ids->size() != 2)) {
+      auto ids = core::resolveAuKey(key.rfind("AU", 0) == 0 || key.rfind("au", 0) == 0 ? key : "AU" + key);
+      if (!ids || (core::channel(ids->front()).side != core::Side::Both && ids->size() != 2)) {
         std::cerr << "facsrig heatmap: --aus: unknown AU \"" << key << "\" (give AU numbers; rows show both sides)\n";
         return 2;
       }
-      aus.push_back(channel(ids->front()).code);
+      aus.push_back(core::channel(ids->front()).code);
     }
   }
-  ControllerConfig config;
+  core::ControllerConfig config;
   config.tickHz = s.engine.tickHz;
   config.seed = s.engine.seedOrRandom();
   config.defaultSpeed = s.engine.defaultSpeed;
@@ -91,7 +91,7 @@ int heatmap(HeatmapSettings& s) {
       std::cerr << "facsrig heatmap: " << e << "\n";
       return 1;
     }
-  std::vector<ActivationMap> maps;
+  std::vector<session::ActivationMap> maps;
   for (const auto& t : timelines) maps.push_back(buildActivationMap(t, config, s.rate, aus));
 
   std::string caption;
@@ -107,14 +107,14 @@ int heatmap(HeatmapSettings& s) {
     std::cout << caption << "\n";
   }
   if (!s.valuesCsv.empty() && !writeValues(s.valuesCsv, maps, s.inputs)) return 1;
-  std::vector<HeatmapPanel> panels;
+  std::vector<session::HeatmapPanel> panels;
   for (std::size_t i = 0; i < maps.size(); ++i) panels.push_back({&maps[i], titles[i]});
   std::string error;
   if (!writePng(drawHeatmaps(panels, caption), s.out, &error)) {
     std::cerr << "facsrig heatmap: " << error << "\n";
     return 1;
   }
-  logInfo("heatmap: wrote " + s.out);
+  core::logInfo("heatmap: wrote " + s.out);
   return 0;
 }
 
@@ -139,4 +139,4 @@ CommandEntry addHeatmapCommand(CLI::App& app) {
   return {sub, [s] { return heatmap(*s); }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -12,7 +12,7 @@
 #include "input/mapping.hpp"
 #include "input/report_learner.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 volatile std::sig_atomic_t gStop = 0;
@@ -38,12 +38,12 @@ struct LearnSettings {
 
 }  // namespace
 
-int runHidLearn(HidBackend& backend, const HidLearnOptions& o, std::ostream& out, std::ostream& err,
+int runHidLearn(devices::HidBackend& backend, const HidLearnOptions& o, std::ostream& out, std::ostream& err,
                 const std::function<bool()>& keepGoing) {
-  const std::string id = vidPidString(o.vendorId, o.productId);
-  DeviceInfo dev;
+  const std::string id = input::vidPidString(o.vendorId, o.productId);
+  input::DeviceInfo dev;
   bool found = false;
-  for (const DeviceInfo& d : backend.enumerate())
+  for (const input::DeviceInfo& d : backend.enumerate())
     if (d.vendorId == o.vendorId && d.productId == o.productId) {
       dev = d;
       found = true;
@@ -60,7 +60,7 @@ int runHidLearn(HidBackend& backend, const HidLearnOptions& o, std::ostream& out
     return 1;
   }
   out << "Listening to " << id << " \"" << dev.name << "\" (" << dev.path << "). Move one control at a time; Ctrl-C ends.\n";
-  std::unique_ptr<ReportLearner> learner;
+  std::unique_ptr<input::ReportLearner> learner;
   std::vector<std::uint8_t> buf(4096);
   while (keepGoing()) {
     const int n = h->read(buf);
@@ -78,14 +78,14 @@ int runHidLearn(HidBackend& backend, const HidLearnOptions& o, std::ostream& out
       // a rest report starting with a non-zero byte usually means it does.
       const bool numbered = o.numbering == HidLearnOptions::Numbering::Numbered ||
                             (o.numbering == HidLearnOptions::Numbering::Auto && r[0] != 0);
-      learner = std::make_unique<ReportLearner>(numbered);
+      learner = std::make_unique<input::ReportLearner>(numbered);
       out << "first report (" << n << " bytes" << (numbered ? ", numbered: byte 0 is the report id" : ", unnumbered")
           << "): " << hex(r) << "\n";
     }
     const auto changes = learner->feed(r);
     if (changes.empty()) continue;
     out << "report: " << hex(r) << "\n";
-    for (const ByteChange& c : changes) out << "  " << describeChange(c) << "\n";
+    for (const input::ByteChange& c : changes) out << "  " << describeChange(c) << "\n";
   }
   if (!learner) {
     out << "No input reports received.\n";
@@ -93,7 +93,7 @@ int runHidLearn(HidBackend& backend, const HidLearnOptions& o, std::ostream& out
   }
   const auto fields = learner->fields();
   out << "Fields (from every bit that moved, " << learner->reportsSeen() << " reports):\n";
-  for (const HidField& f : fields)
+  for (const input::HidField& f : fields)
     out << "  " << f.name << ": report " << f.report << " byte " << f.byte << " bit " << f.bit << ", " << f.bits << " bits\n";
   if (fields.empty()) {
     out << "  none: nothing changed. Move a control while hid-learn runs.\n";
@@ -121,7 +121,7 @@ CommandEntry addHidLearnCommand(CLI::App& app) {
   sub->add_flag("--numbered", s->numbered, "The device numbers its reports (byte 0 is the report id)");
   sub->add_flag("--unnumbered", s->unnumbered, "The device does not number its reports");
   return {sub, [s] {
-            if (!parseVidPid(s->device, &s->o.vendorId, &s->o.productId)) {
+            if (!devices::parseVidPid(s->device, &s->o.vendorId, &s->o.productId)) {
               std::cerr << "facsrig hid-learn: \"" << s->device << "\" is not VID:PID (hex, e.g. 16c0:05df)\n";
               return 2;
             }
@@ -134,11 +134,11 @@ CommandEntry addHidLearnCommand(CLI::App& app) {
             std::signal(SIGINT, onSignal);
             std::signal(SIGTERM, onSignal);
             const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(s->duration);
-            HidapiBackend backend;
+            devices::HidapiBackend backend;
             return runHidLearn(backend, s->o, std::cout, std::cerr, [&] {
               return !gStop && (s->duration <= 0.0 || std::chrono::steady_clock::now() < end);
             });
           }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -13,7 +13,7 @@
 #include "app/render_setup.hpp"
 #include "runtime/run_options.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 struct InspectSettings {
@@ -94,12 +94,12 @@ struct Driveability {
   std::vector<std::string> can, partly, cannot, absent;
 };
 
-Driveability driveability(const RigProfile& p, const render::PoseBinding& binding) {
+Driveability driveability(const core::RigProfile& p, const render::PoseBinding& binding) {
   Driveability d;
   const auto& targets = p.targetNames();
   const auto& nodes = p.nodeNames();
-  for (ChannelId c = 0; c < channelCount(); ++c) {
-    const std::string& name = channel(c).name;
+  for (core::ChannelId c = 0; c < core::channelCount(); ++c) {
+    const std::string& name = core::channel(c).name;
     const auto& mapping = p.mapping(c);
     if (!mapping) {
       d.absent.push_back(name);
@@ -126,7 +126,7 @@ Driveability driveability(const RigProfile& p, const render::PoseBinding& bindin
   return d;
 }
 
-void printProfile(const RigProfile& p, const render::PoseBinding& binding, std::ostream& out) {
+void printProfile(const core::RigProfile& p, const render::PoseBinding& binding, std::ostream& out) {
   out << "\nprofile " << p.source() << (p.name().empty() ? "" : " (" + p.name() + ")") << "\n";
   const Driveability d = driveability(p, binding);
   auto list = [&](const char* title, const std::vector<std::string>& v, bool wrap) {
@@ -164,12 +164,12 @@ int runInspect(const InspectSettings& s) {
   printSummary(m, s.model, std::cout);
   printTargets(m, std::cout);
   printNodesAndMaterials(m, std::cout);
-  auto profile = loadProfile(s.profile);
+  auto profile = runtime::loadProfile(s.profile);
   if (auto* e = std::get_if<std::string>(&profile)) {
     std::cerr << "facsrig inspect: " << *e << "\n";
     return 1;
   }
-  const RigProfile& p = std::get<RigProfile>(profile);
+  const core::RigProfile& p = std::get<core::RigProfile>(profile);
   printProfile(p, render::PoseBinding(m, p), std::cout);
   return 0;
 }
@@ -184,4 +184,4 @@ CommandEntry addInspectCommand(CLI::App& app) {
   return {sub, [s] { return runInspect(*s); }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -14,7 +14,7 @@
 #include "session/timeline_player.hpp"
 #include "plugins/speech/timeline_say.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 struct PlaySettings {
@@ -23,30 +23,30 @@ struct PlaySettings {
   double confidence = 0.8;
   double openfaceSpeed = 1.0;
   bool hold = false;
-  RigSession session{"facsrig play", makePlugins()};
+  runtime::RigSession session{"facsrig play", runtime::makePlugins()};
   LiveFrontEnd window;
 };
 
 // The timeline to play, with every warning logged; nothing after printing the error.
-std::optional<Timeline> loadInput(const PlaySettings& s) {
-  OpenFaceOptions o;
+std::optional<session::Timeline> loadInput(const PlaySettings& s) {
+  session::OpenFaceOptions o;
   o.minConfidence = s.confidence;
   o.speed = s.openfaceSpeed;
   const bool openface = !s.openface.empty();
-  auto loaded = loadPerformance(openface ? s.openface : s.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o,
+  auto loaded = loadPerformance(openface ? s.openface : s.timeline, openface ? session::PerformanceKind::OpenFace : session::PerformanceKind::Timeline, o,
                                 "facsrig play");
   if (auto* err = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig play: " << *err << "\n";
     return std::nullopt;
   }
-  Performance& p = std::get<Performance>(loaded);
-  for (const auto& w : p.warnings) logWarn(w);
-  if (openface) logInfo(describeOpenFace(p, s.confidence));
+  session::Performance& p = std::get<session::Performance>(loaded);
+  for (const auto& w : p.warnings) core::logWarn(w);
+  if (openface) core::logInfo(describeOpenFace(p, s.confidence));
   return std::move(p.timeline);
 }
 
 int play(PlaySettings& s) {
-  RigSession& session = s.session;
+  runtime::RigSession& session = s.session;
   if (s.timeline.empty() == s.openface.empty()) {
     std::cerr << "facsrig play: give a timeline FILE or --openface FILE.csv (one of them)\n";
     return 2;
@@ -54,7 +54,7 @@ int play(PlaySettings& s) {
   if (auto code = session.build()) return *code;
   auto timeline = loadInput(s);
   if (!timeline) return 1;
-  RigRuntime& rig = session.rig();
+  runtime::RigRuntime& rig = session.rig();
   // A scripted stimulus must play completely or not at all; a human performance
   // is retargeted onto whatever AUs this face has.
   if (!s.openface.empty()) {
@@ -62,7 +62,7 @@ int play(PlaySettings& s) {
     if (!dropped.empty()) {
       std::string names;
       for (const auto& n : dropped) names += (names.empty() ? "" : " ") + n;
-      logInfo("openface: this face does not show " + names + "; those AUs are left out");
+      core::logInfo("openface: this face does not show " + names + "; those AUs are left out");
     }
   } else if (std::string err = checkTimeline(*timeline, rig.controllerForSetup()); !err.empty()) {
     std::cerr << "facsrig play: " << err << "\n";
@@ -75,23 +75,23 @@ int play(PlaySettings& s) {
   const std::size_t rows = timeline->rows.size();
   const double duration = timeline->duration();
   const int tickHz = session.engine().tickHz;
-  const SourceId source = rig.registerSource((s.openface.empty() ? "timeline:" : "openface:") + name);
+  const core::SourceId source = rig.registerSource((s.openface.empty() ? "timeline:" : "openface:") + name);
   // Say events are synthesised now: an unknown voice stops here, before anything plays.
-  if (std::string err = prepareSayEvents(rig, *timeline, source); !err.empty()) {
+  if (std::string err = plugins::speech::prepareSayEvents(rig, *timeline, source); !err.empty()) {
     std::cerr << "facsrig play: " << err << "\n";
     return 1;
   }
-  auto player = std::make_shared<TimelinePlayer>(std::move(*timeline), tickHz, source);
-  playSayEvents(rig, *player, source);
+  auto player = std::make_shared<session::TimelinePlayer>(std::move(*timeline), tickHz, source);
+  plugins::speech::playSayEvents(rig, *player, source);
   auto done = std::make_shared<std::atomic<bool>>(false);
-  rig.addTickHook([player, done](AuController& c) {
+  rig.addTickHook([player, done](core::AuController& c) {
     player->step(c);
     if (player->finished(c.tickCount())) done->store(true);
   });
   rig.setStatus("play", name);
   char seconds[32];
   std::snprintf(seconds, sizeof seconds, "%.3f", duration);
-  logInfo("play: " + name + ": " + std::to_string(rows) + " rows over " + seconds + " s at " + std::to_string(tickHz) +
+  core::logInfo("play: " + name + ": " + std::to_string(rows) + " rows over " + seconds + " s at " + std::to_string(tickHz) +
           " Hz (seed " + std::to_string(rig.controllerForSetup().config().seed) + ")" +
           (s.hold ? "; holding at the end until Ctrl-C" : ""));
   // The timeline's end stops the run unless --hold; announced once when holding.
@@ -99,12 +99,12 @@ int play(PlaySettings& s) {
   const std::function<bool()> finished = [done, hold = s.hold, announced] {
     if (!done->load()) return false;
     if (!hold) return true;
-    if (!*announced) logInfo("play: timeline finished; holding (Ctrl-C stops)");
+    if (!*announced) core::logInfo("play: timeline finished; holding (Ctrl-C stops)");
     *announced = true;
     return false;
   };
   session.run(s.window.frontEnd(session.duration(), finished), finished);
-  logInfo(std::string("play: ") + (done->load() ? "finished" : "interrupted") + " after " +
+  core::logInfo(std::string("play: ") + (done->load() ? "finished" : "interrupted") + " after " +
           std::to_string(rig.latest().tick) + " ticks, " + std::to_string(player->rowsApplied()) + " of " +
           std::to_string(rows) + " rows applied" +
           (player->refused().empty() ? "" : ", " + std::to_string(player->refused().size()) + " refused"));
@@ -131,4 +131,4 @@ CommandEntry addPlayCommand(CLI::App& app) {
   return {sub, [s] { return play(*s); }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

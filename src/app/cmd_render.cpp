@@ -21,11 +21,11 @@
 #include "plugins/speech/speech_render.hpp"
 #include "session/timeline_render.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 struct RenderSettings {
-  EngineOptions engine;
+  runtime::EngineOptions engine;
   AppearanceOptions appearance;
   std::string aus;
   std::string out;
@@ -38,18 +38,18 @@ struct RenderSettings {
   int frames = 0;
   double fps = 30.0;
   std::optional<double> speed;
-  TimelineRenderOptions timeline;  // --timeline / --openface / --video (render_timeline.cpp)
-  SpeechRenderOptions say;         // --say / --voice / --rate (plugins/speech/speech_render.cpp)
+  TimelineRenderOptions timeline;            // --timeline / --openface / --video (render_timeline.cpp)
+  plugins::speech::SpeechRenderOptions say;  // --say / --voice / --rate (plugins/speech/speech_render.cpp)
 };
 
 // A face state with the given AUs exactly at target and idle motion off.
-FaceState stillState(const std::vector<AuValue>& values) {
-  FaceState f;
-  const std::size_t n = channelCount();
+core::FaceState stillState(const std::vector<core::AuValue>& values) {
+  core::FaceState f;
+  const std::size_t n = core::channelCount();
   f.target.assign(n, 0.0);
   f.current.assign(n, 0.0);
   f.output.assign(n, 0.0);
-  for (const AuValue& v : values) f.target[v.channel] = f.current[v.channel] = f.output[v.channel] = v.value;
+  for (const core::AuValue& v : values) f.target[v.channel] = f.current[v.channel] = f.output[v.channel] = v.value;
   return f;
 }
 
@@ -60,9 +60,9 @@ int fail(int status, const std::string& message) {
 
 // --size, --camera, --aa and --aus into renderer options and AU values; an
 // exit status when one of them is wrong.
-std::optional<int> readOptions(const RenderSettings& s, render::OffscreenOptions& o, std::vector<AuValue>& aus) {
+std::optional<int> readOptions(const RenderSettings& s, render::OffscreenOptions& o, std::vector<core::AuValue>& aus) {
   std::string error;
-  if (!parseSize(s.size, o.width, o.height, &error)) return fail(2, "--size " + error);
+  if (!core::parseSize(s.size, o.width, o.height, &error)) return fail(2, "--size " + error);
   auto view = render::cameraViewByName(s.camera);
   if (!view) return fail(2, "--camera '" + s.camera + "': expected front, three-quarter or profile");
   o.camera = *view;
@@ -70,9 +70,9 @@ std::optional<int> readOptions(const RenderSettings& s, render::OffscreenOptions
   if (!aa) return fail(2, "--aa '" + s.aa + "': expected none, fxaa or msaa");
   o.antialiasing = *aa;
   o.allowMissing = s.allowMissing;
-  auto values = parseAuList(s.aus);
+  auto values = core::parseAuList(s.aus);
   if (auto* e = std::get_if<std::string>(&values)) return fail(2, "--aus " + *e);
-  aus = std::get<std::vector<AuValue>>(values);
+  aus = std::get<std::vector<core::AuValue>>(values);
   if (s.out.empty() && (s.timeline.video.empty() || !(s.timeline.active() || s.say.active())))
     return fail(2, "--out is required (a .png file, or a directory with --frames)");
   return std::nullopt;
@@ -83,20 +83,20 @@ std::optional<int> readOptions(const RenderSettings& s, render::OffscreenOptions
 // other profile's missing targets are an error that names the way out.
 struct PreparedRenderer {
   std::unique_ptr<render::OffscreenRenderer> renderer;
-  RigProfile profile;
+  core::RigProfile profile;
 };
 std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, render::OffscreenOptions o,
-                                                   const std::vector<AuValue>& aus) {
+                                                   const std::vector<core::AuValue>& aus) {
   auto loaded = loadCharacter(s.model, s.engine.profile);
   if (auto* e = std::get_if<std::string>(&loaded)) return fail(1, *e);
   auto& character = std::get<LoadedCharacter>(loaded);
   render::AppearanceRuntime appearance;
   if (auto e = s.appearance.apply(character.model, s.model, appearance)) return fail(1, *e);
-  for (const AuValue& v : aus)
+  for (const core::AuValue& v : aus)
     if (!character.profile.supports(v.channel))
-      return fail(1, "--aus: " + std::string(channel(v.channel).name) + " is not driven by the profile " +
+      return fail(1, "--aus: " + std::string(core::channel(v.channel).name) + " is not driven by the profile " +
                          character.profile.source());
-  RigProfile profile = character.profile;
+  core::RigProfile profile = character.profile;
   const bool generic = isGenericProfile(s.engine.profile);
   if (const render::PoseBinding pre(character.model, character.profile); !pre.problems().empty()) {
     const ProfileCoverage cov = profileCoverage(pre, character.profile);
@@ -104,7 +104,7 @@ std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, rend
       return fail(1, nothingBoundMessage(pre.problems(), s.engine.profile, character.model.source));
     if (generic) {
       o.allowMissing = true;
-      logInfo("render: " + coverageSummary(cov, s.engine.profile, character.model.source));
+      core::logInfo("render: " + coverageSummary(cov, s.engine.profile, character.model.source));
     } else if (!s.allowMissing) {
       return fail(1, bindingProblemsMessage(pre.problems()));
     }
@@ -113,56 +113,56 @@ std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, rend
   if (auto* e = std::get_if<std::string>(&created)) return fail(1, *e);
   auto renderer = std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(created));
   if (!generic)
-    for (const auto& p : renderer->binding().problems()) logWarn("render: " + p + " (ignored: --allow-missing)");
+    for (const auto& p : renderer->binding().problems()) core::logWarn("render: " + p + " (ignored: --allow-missing)");
   return PreparedRenderer{std::move(renderer), std::move(profile)};
 }
 
 // One PNG of the AUs at target; with --idle, as the face looks one second
 // into a run with this seed.
-int renderStill(const RenderSettings& s, const std::vector<AuValue>& aus, const RigProfile& profile,
+int renderStill(const RenderSettings& s, const std::vector<core::AuValue>& aus, const core::RigProfile& profile,
                 render::OffscreenRenderer& renderer) {
-  FaceState state = stillState(aus);
+  core::FaceState state = stillState(aus);
   if (s.idle) {
-    ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), 1.0};
-    AuController c(cc);
+    core::ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), 1.0};
+    core::AuController c(cc);
     c.setSupported(profile.supportedChannels());
-    c.apply(TargetRequest{aus, 1.0, false, kApiSource, std::nullopt});
+    c.apply(core::TargetRequest{aus, 1.0, false, core::kApiSource, std::nullopt});
     for (int t = 0; t < s.engine.tickHz; ++t) c.tick();
     state = c.snapshot();
   }
-  Image image;
+  image::Image image;
   std::string error;
   if (!renderer.render(state, image, &error)) return fail(1, error);
   if (!writePng(image, s.out, &error)) return fail(1, error);
-  logInfo("render: wrote " + s.out + " (" + s.size + ", " +
+  core::logInfo("render: wrote " + s.out + " (" + s.size + ", " +
           std::string(render::cameraViewName(*render::cameraViewByName(s.camera))) + ")");
   return 0;
 }
 
 // A sequence: the engine runs at its tick rate; frames sample it at --fps
 // (the frame stepper and PNG sink of --timeline).
-int renderSequence(const RenderSettings& s, const std::vector<AuValue>& aus, const RigProfile& profile,
+int renderSequence(const RenderSettings& s, const std::vector<core::AuValue>& aus, const core::RigProfile& profile,
                    render::OffscreenRenderer& renderer) {
   const std::uint64_t seed = s.engine.seedOrRandom();
-  ControllerConfig cc{s.engine.tickHz, seed, s.engine.defaultSpeed};
-  AuController c(cc);
+  core::ControllerConfig cc{s.engine.tickHz, seed, s.engine.defaultSpeed};
+  core::AuController c(cc);
   c.setSupported(profile.supportedChannels());
   const bool idle = !s.noIdle;
   if (!idle) c.idle().setAllEnabled(false);
   // Start at the expression (or approach it from neutral at --speed); a
   // 1 s pre-roll settles idle motion first, so frame 0 is already "alive".
-  if (!s.speed) c.apply(TargetRequest{aus, 1.0, false, kApiSource, std::nullopt});
+  if (!s.speed) c.apply(core::TargetRequest{aus, 1.0, false, core::kApiSource, std::nullopt});
   for (int t = 0; t < s.engine.tickHz; ++t) c.tick();
-  if (s.speed) c.apply(TargetRequest{aus, *s.speed, false, kApiSource, std::nullopt});
-  TimelinePlayer nothing(Timeline{}, s.engine.tickHz);
-  FrameStepper frames(c, nothing, s.fps, std::uint64_t(s.frames));
+  if (s.speed) c.apply(core::TargetRequest{aus, *s.speed, false, core::kApiSource, std::nullopt});
+  session::TimelinePlayer nothing(session::Timeline{}, s.engine.tickHz);
+  session::FrameStepper frames(c, nothing, s.fps, std::uint64_t(s.frames));
   std::string error;
-  auto sink = makePngDirectorySink(s.out, frames.frames(), &error);
+  auto sink = session::makePngDirectorySink(s.out, frames.frames(), &error);
   if (!sink) return fail(1, error);
-  ProgressBar progress(std::cerr, frames.frames(), "frames", stderrIsTerminal());
-  const FrameRenderer draw = [&](const FaceState& st, Image& img, std::string* e) { return renderer.render(st, img, e); };
+  session::ProgressBar progress(std::cerr, frames.frames(), "frames", session::stderrIsTerminal());
+  const session::FrameRenderer draw = [&](const core::FaceState& st, image::Image& img, std::string* e) { return renderer.render(st, img, e); };
   if (!renderTimeline(frames, draw, *sink, &progress, nullptr, &error)) return fail(1, error);
-  logInfo("render: wrote " + std::to_string(s.frames) + " frames to " + s.out + " at " + std::to_string(s.fps) +
+  core::logInfo("render: wrote " + std::to_string(s.frames) + " frames to " + s.out + " at " + std::to_string(s.fps) +
           " fps, seed " + std::to_string(seed) + (idle ? "" : ", idle off"));
   return 0;
 }
@@ -170,14 +170,14 @@ int renderSequence(const RenderSettings& s, const std::vector<AuValue>& aus, con
 int runRender(RenderSettings& s) {
   if (!s.engine.applyLogLevel()) return 2;
   render::OffscreenOptions o;
-  std::vector<AuValue> aus;
+  std::vector<core::AuValue> aus;
   if (auto status = readOptions(s, o, aus)) return *status;
   auto created = createRenderer(s, o, aus);
   if (auto* status = std::get_if<int>(&created)) return *status;
   auto& [rendererPtr, profile] = std::get<PreparedRenderer>(created);
   render::OffscreenRenderer& renderer = *rendererPtr;
 
-  const ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
+  const core::ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
   if (s.say.active()) {
     if (s.timeline.active()) return fail(2, "give --say or --timeline/--openface, not both");
     return renderSpeechJob(s.say, aus, cc, !s.noIdle, s.fps, s.out, s.timeline.video, renderer);
@@ -217,4 +217,4 @@ CommandEntry addRenderCommand(CLI::App& app) {
   return {sub, [s] { return runRender(*s); }};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -6,11 +6,11 @@
 #include "app/live_front_end.hpp"
 #include "runtime/rig_session.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 namespace {
 
 struct RunSettings {
-  RigSession session{"facsrig", makePlugins()};
+  runtime::RigSession session{"facsrig", runtime::makePlugins()};
   LiveFrontEnd window;
 };
 
@@ -31,4 +31,4 @@ CommandRunner addRunCommand(CLI::App& app) {
   return [s] { return runRig(*s); };
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
-namespace facsrig {
+namespace facsrig::app {
 
 using CommandRunner = std::function<int()>;
 
@@ -31,4 +31,4 @@ CommandEntry addHeatmapCommand(CLI::App& app);
 // `facsrig check FILE...`: validates files with the messages the commands give.
 CommandEntry addCheckCommand(CLI::App& app);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

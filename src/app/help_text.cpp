@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <map>
 
-namespace facsrig {
+namespace facsrig::app {
 
 std::string docPage(const std::string& name) {
   namespace fs = std::filesystem;
@@ -70,4 +70,4 @@ void addHelpFooters(CLI::App& app) {
   }
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

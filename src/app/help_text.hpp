@@ -3,7 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
-namespace facsrig {
+namespace facsrig::app {
 
 // Sets the footer of the top-level app and of every subcommand it knows.
 void addHelpFooters(CLI::App& app);
@@ -11,4 +11,4 @@ void addHelpFooters(CLI::App& app);
 // else docs/NAME (the source tree).
 std::string docPage(const std::string& name);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -8,7 +8,7 @@
 
 #include "devices/hid_backend.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 struct HidLearnOptions {
   std::uint16_t vendorId = 0, productId = 0;
@@ -19,7 +19,7 @@ struct HidLearnOptions {
 // Opens the first interface with that VID:PID, prints reports as they change
 // and which bytes/bits moved, and when `keepGoing` says stop prints the
 // candidate fields and writes the skeleton. Returns the exit status.
-int runHidLearn(HidBackend& backend, const HidLearnOptions& o, std::ostream& out, std::ostream& err,
+int runHidLearn(devices::HidBackend& backend, const HidLearnOptions& o, std::ostream& out, std::ostream& err,
                 const std::function<bool()>& keepGoing);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

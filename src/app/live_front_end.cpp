@@ -14,7 +14,7 @@
 #include "app/render_setup.hpp"
 #include "render/sdl_window.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 void LiveFrontEnd::addOptions(CLI::App& app) {
   app.add_flag("--headless", headless_, "No window even when a display is available");
@@ -35,7 +35,7 @@ void LiveFrontEnd::addOptions(CLI::App& app) {
   appearanceOptions_.add(app);
 }
 
-std::optional<int> LiveFrontEnd::prepare(RigRuntime& rig, const std::string& who, const std::string& profileSpec) {
+std::optional<int> LiveFrontEnd::prepare(runtime::RigRuntime& rig, const std::string& who, const std::string& profileSpec) {
   if (headless_ || !(render::displayAvailable() || std::getenv("SDL_VIDEODRIVER"))) return std::nullopt;
   const std::string path = model_.empty() ? defaultModelPath() : model_;
   auto m = model::loadModel(path);
@@ -44,7 +44,7 @@ std::optional<int> LiveFrontEnd::prepare(RigRuntime& rig, const std::string& who
       std::cerr << who << ": " << *e << "\n";
       return 1;
     }
-    logInfo("no bundled head at " + path + "; running headless");
+    core::logInfo("no bundled head at " + path + "; running headless");
     return std::nullopt;
   }
   character_ = std::move(std::get<model::Model>(m));
@@ -64,14 +64,14 @@ std::optional<int> LiveFrontEnd::prepare(RigRuntime& rig, const std::string& who
                 << "\n";
       return 1;
     }
-    logInfo(coverageSummary(cov, profileSpec, path));
+    core::logInfo(coverageSummary(cov, profileSpec, path));
   }
   return std::nullopt;
 }
 
-RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::function<bool()> done) {
+runtime::RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::function<bool()> done) {
   if (!character_) return {};
-  return [this, duration, done = std::move(done)](RigRuntime& rig, const sigset_t& signals, std::string* error) {
+  return [this, duration, done = std::move(done)](runtime::RigRuntime& rig, const sigset_t& signals, std::string* error) {
     WindowSettings ws;
     ws.model = &*character_;
     ws.antialiasing = aa_;
@@ -87,4 +87,4 @@ RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::function<bool(
   };
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

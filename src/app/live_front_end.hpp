@@ -12,7 +12,7 @@
 #include "model/model.hpp"
 #include "runtime/rig_session.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 class LiveFrontEnd {
  public:
@@ -22,10 +22,10 @@ class LiveFrontEnd {
   // `profileSpec` is --profile as given (a generic one drives what is there).
   // The identity, skin and eye options apply here, and the API gains the
   // commands that change them live (applied by the window between frames).
-  std::optional<int> prepare(RigRuntime& rig, const std::string& who, const std::string& profileSpec);
+  std::optional<int> prepare(runtime::RigRuntime& rig, const std::string& who, const std::string& profileSpec);
   // The front end to run, or an empty function for headless runs; it stops
   // at `duration` seconds (0: never) or when `done` says so.
-  RigSession::FrontEnd frontEnd(double duration, std::function<bool()> done = {});
+  runtime::RigSession::FrontEnd frontEnd(double duration, std::function<bool()> done = {});
 
  private:
   bool headless_ = false;
@@ -39,4 +39,4 @@ class LiveFrontEnd {
   std::optional<model::Model> character_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::app

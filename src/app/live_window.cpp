@@ -13,43 +13,43 @@
 #include "render/sdl_window.hpp"
 #include "app/window_overlay.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 namespace {
 
 // OpenFACS's hotkeys: 1 all idle off, 2 all on, 3-6 toggle one behaviour.
-void postHotkey(RigRuntime& rig, char key) {
-  auto toggle = [&](IdleBehaviour b) {
-    rig.post([b](AuController& c) { c.idle().setEnabled(b, !c.idle().enabled(b)); });
+void postHotkey(runtime::RigRuntime& rig, char key) {
+  auto toggle = [&](core::IdleBehaviour b) {
+    rig.post([b](core::AuController& c) { c.idle().setEnabled(b, !c.idle().enabled(b)); });
   };
   switch (key) {
     case '1':
     case '2':
-      rig.post([on = key == '2'](AuController& c) {
+      rig.post([on = key == '2'](core::AuController& c) {
         c.idle().setAllEnabled(on);
       });
       break;
-    case '3': toggle(IdleBehaviour::Blink); break;
-    case '4': toggle(IdleBehaviour::Neck); break;
-    case '5': toggle(IdleBehaviour::Mouth); break;
-    case '6': toggle(IdleBehaviour::Eyelids); break;
+    case '3': toggle(core::IdleBehaviour::Blink); break;
+    case '4': toggle(core::IdleBehaviour::Neck); break;
+    case '5': toggle(core::IdleBehaviour::Mouth); break;
+    case '6': toggle(core::IdleBehaviour::Eyelids); break;
     default: break;
   }
 }
 
 void writeScreenshot(render::Renderer& renderer, int w, int h, const std::string& path) {
-  Image shot;
+  image::Image shot;
   shot.width = w;
   shot.height = h;
   renderer.readPixels(0, w, h, shot.rgba);
   std::string err;
-  if (writePng(shot, path, &err)) logInfo("window: screenshot " + path);
-  else logError("window: " + err);
+  if (writePng(shot, path, &err)) core::logInfo("window: screenshot " + path);
+  else core::logError("window: " + err);
 }
 
 // The face's camera for this frame: the front ends' view, orbit and zoom,
 // framed into the part of the window they leave free.
-render::Camera faceCamera(const model::Bounds& bounds, const WindowFrame& f) {
+render::Camera faceCamera(const model::Bounds& bounds, const runtime::WindowFrame& f) {
   const int faceWidth = std::max(1, f.width - f.faceLeft);
   const auto view = render::cameraViewByName(f.cameraView).value_or(render::CameraView::Front);
   render::Camera c = render::frameBounds(bounds, view, float(faceWidth) / float(f.height));
@@ -65,16 +65,16 @@ void logRate(std::uint64_t frames, std::uint64_t ticks, double seconds) {
   std::snprintf(line, sizeof line, "window: %llu frames in %.1f s (%.1f fps), %llu ticks (%.1f per s)",
                 static_cast<unsigned long long>(frames), seconds, seconds > 0 ? frames / seconds : 0.0,
                 static_cast<unsigned long long>(ticks), seconds > 0 ? ticks / seconds : 0.0);
-  logInfo(line);
+  core::logInfo(line);
 }
 
 // Opens the plug-ins' front ends (the panel); one that cannot open is left out.
-std::vector<WindowFrontEnd*> openFrontEnds(RigRuntime& rig, render::SdlWindow& window) {
-  std::vector<WindowFrontEnd*> open;
+std::vector<runtime::WindowFrontEnd*> openFrontEnds(runtime::RigRuntime& rig, render::SdlWindow& window) {
+  std::vector<runtime::WindowFrontEnd*> open;
   for (const auto& f : rig.windowFrontEnds()) {
     std::string err;
     if (f->open(window.sdlWindow(), window.glContext(), &err)) open.push_back(f.get());
-    else logError("window: " + err);
+    else core::logError("window: " + err);
   }
   return open;
 }
@@ -105,7 +105,7 @@ class FpsMeter {
 class LiveWindow {
  public:
   using Clock = std::chrono::steady_clock;
-  LiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& signals)
+  LiveWindow(runtime::RigRuntime& rig, const WindowSettings& s, const sigset_t& signals)
       : rig_(rig), s_(s), signals_(signals), binding_(*s.model, rig.profile()) {}
 
   bool open(std::string* error) {
@@ -121,7 +121,7 @@ class LiveWindow {
       return false;
     }
     renderer_ = std::move(std::get<std::unique_ptr<render::Renderer>>(created));
-    logInfo("window: " + window_->version() + "; H shows the overlay, F11 fullscreen, Esc quits");
+    core::logInfo("window: " + window_->version() + "; H shows the overlay, F11 fullscreen, Esc quits");
     bounds_ = s_.model->framingBounds();  // the first identity's: the camera stays put when it changes
     pose_ = render::restPose(*s_.model);
     overlay_ = s_.overlay;
@@ -175,13 +175,13 @@ class LiveWindow {
 
   // One frame; `drawn` is false when the window has no area (minimised).
   bool drawFrame(bool last, bool& drawn, std::string* error) {
-    const FaceState state = rig_.latest();
+    const core::FaceState state = rig_.latest();
     rig_.profile().evaluate(state, rigPose_);
     binding_.apply(rigPose_, pose_);
     // A new identity is baked here, between frames, never in the tick loop.
     if (s_.appearance && s_.appearance->update(*s_.model)) renderer_->restChanged();
     renderer_->setPose(pose_);
-    WindowFrame frame;
+    runtime::WindowFrame frame;
     window_->drawableSize(frame.width, frame.height);
     window_->windowSize(frame.windowWidth, frame.windowHeight);
     frame.fps = fps_.fps();
@@ -195,7 +195,7 @@ class LiveWindow {
       return false;
     }
     if (overlay_) {
-      const Image o = drawOverlay(state, {fps_.fps(), rig_.status()}, h >= 1400 ? 3 : h >= 800 ? 2 : 1);
+      const image::Image o = drawOverlay(state, {fps_.fps(), rig_.status()}, h >= 1400 ? 3 : h >= 800 ? 2 : 1);
       renderer_->drawOverlay(o.rgba.data(), o.width, o.height, frame.faceLeft + 8, 8, w, h, 0);
     }
     for (auto* f : frontEnds_) f->draw(frame);
@@ -207,7 +207,7 @@ class LiveWindow {
     return true;
   }
 
-  RigRuntime& rig_;
+  runtime::RigRuntime& rig_;
   const WindowSettings& s_;
   const sigset_t& signals_;
   const render::PoseBinding binding_;
@@ -215,18 +215,18 @@ class LiveWindow {
   std::unique_ptr<render::SdlWindow> window_;
   std::unique_ptr<render::Renderer> renderer_;
   model::Bounds bounds_;
-  RigPose rigPose_;
+  core::RigPose rigPose_;
   render::ModelPose pose_;
   bool overlay_ = false;
   FpsMeter fps_;
-  std::vector<WindowFrontEnd*> frontEnds_;
+  std::vector<runtime::WindowFrontEnd*> frontEnds_;
 };
 
 }  // namespace
 
-bool runLiveWindow(RigRuntime& rig, const WindowSettings& s, const sigset_t& signals, std::string* error) {
+bool runLiveWindow(runtime::RigRuntime& rig, const WindowSettings& s, const sigset_t& signals, std::string* error) {
   LiveWindow window(rig, s, signals);
   return window.open(error) && window.run(error);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -10,9 +10,11 @@
 #include "render/appearance.hpp"
 #include "model/model.hpp"
 
-namespace facsrig {
-
+namespace facsrig::runtime {
 class RigRuntime;
+}
+
+namespace facsrig::app {
 
 struct WindowSettings {
   model::Model* model = nullptr;  // required
@@ -27,6 +29,6 @@ struct WindowSettings {
 
 // Runs until Esc, the window's close button, a signal in `signals`, the
 // duration or `done`. Returns false (with *error) when no window could be opened.
-bool runLiveWindow(RigRuntime& rig, const WindowSettings& settings, const sigset_t& signals, std::string* error);
+bool runLiveWindow(runtime::RigRuntime& rig, const WindowSettings& settings, const sigset_t& signals, std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

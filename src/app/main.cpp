@@ -16,20 +16,20 @@ int main(int argc, char** argv) {
 
   CLI::App app{"facsrig " FACSRIG_VERSION ": FACS Action Unit face rig with an OpenFACS-compatible UDP API", "facsrig"};
   // Says where the data comes from, so an install is easy to check.
-  app.set_version_flag("--version", [] { return "facsrig " FACSRIG_VERSION "\n" + facsrig::dataLocationReport(); });
+  app.set_version_flag("--version", [] { return "facsrig " FACSRIG_VERSION "\n" + facsrig::runtime::dataLocationReport(); });
   app.require_subcommand(0, 1);
-  const facsrig::CommandRunner runRig = facsrig::addRunCommand(app);
-  std::vector<facsrig::CommandEntry> subcommands;
+  const facsrig::app::CommandRunner runRig = facsrig::app::addRunCommand(app);
+  std::vector<facsrig::app::CommandEntry> subcommands;
   // Subcommands register here (render, inspect, devices, play, ...).
-  subcommands.push_back(facsrig::addRenderCommand(app));
-  subcommands.push_back(facsrig::addInspectCommand(app));
-  subcommands.push_back(facsrig::addBenchCommand(app));
-  subcommands.push_back(facsrig::addPlayCommand(app));
-  subcommands.push_back(facsrig::addHeatmapCommand(app));
-  subcommands.push_back(facsrig::addDevicesCommand(app));
-  subcommands.push_back(facsrig::addHidLearnCommand(app));
-  subcommands.push_back(facsrig::addCheckCommand(app));
-  facsrig::addHelpFooters(app);
+  subcommands.push_back(facsrig::app::addRenderCommand(app));
+  subcommands.push_back(facsrig::app::addInspectCommand(app));
+  subcommands.push_back(facsrig::app::addBenchCommand(app));
+  subcommands.push_back(facsrig::app::addPlayCommand(app));
+  subcommands.push_back(facsrig::app::addHeatmapCommand(app));
+  subcommands.push_back(facsrig::app::addDevicesCommand(app));
+  subcommands.push_back(facsrig::app::addHidLearnCommand(app));
+  subcommands.push_back(facsrig::app::addCheckCommand(app));
+  facsrig::app::addHelpFooters(app);
 
   try {
     app.parse(argc, argv);

@@ -1,14 +1,14 @@
 #include "app/profile_coverage.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 bool isGenericProfile(const std::string& spec) { return spec == "arkit" || spec == "openfacs"; }
 
-ProfileCoverage profileCoverage(const render::PoseBinding& binding, const RigProfile& profile) {
+ProfileCoverage profileCoverage(const render::PoseBinding& binding, const core::RigProfile& profile) {
   ProfileCoverage c;
   const auto& nodes = profile.nodeNames();
-  for (std::size_t ch = 0; ch < channelCount(); ++ch) {
-    const auto& m = profile.mapping(ChannelId(ch));
+  for (std::size_t ch = 0; ch < core::channelCount(); ++ch) {
+    const auto& m = profile.mapping(core::ChannelId(ch));
     if (!m) continue;
     std::size_t total = 0, bound = 0;
     for (const auto& [t, _] : m->targets) {
@@ -28,7 +28,7 @@ ProfileCoverage profileCoverage(const render::PoseBinding& binding, const RigPro
       ++c.partly;
     } else {
       ++c.notDriven;
-      c.notDrivenNames.push_back(channel(ChannelId(ch)).name);
+      c.notDrivenNames.push_back(core::channel(core::ChannelId(ch)).name);
     }
   }
   return c;
@@ -64,4 +64,4 @@ std::string nothingBoundMessage(const std::vector<std::string>& problems, const 
          ": none of its morph targets or nodes are in the model; is it the right profile? (`facsrig inspect " + modelName + "`)";
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -10,7 +10,7 @@
 
 #include "render/pose_binding.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 struct ProfileCoverage {
   std::size_t driven = 0, partly = 0, notDriven = 0;
@@ -19,7 +19,7 @@ struct ProfileCoverage {
   bool nothing() const { return driven == 0 && partly == 0; }
 };
 
-ProfileCoverage profileCoverage(const render::PoseBinding& binding, const RigProfile& profile);
+ProfileCoverage profileCoverage(const render::PoseBinding& binding, const core::RigProfile& profile);
 // "profile arkit on x.glb: 24 AU channels driven, 3 partly, 28 not driven (AU9L AU9R ...)"
 std::string coverageSummary(const ProfileCoverage& c, const std::string& profileName, const std::string& modelName);
 // A built-in generic profile name as given to --profile ("arkit", "openfacs").
@@ -31,4 +31,4 @@ std::string bindingProblemsMessage(const std::vector<std::string>& problems);
 std::string nothingBoundMessage(const std::vector<std::string>& problems, const std::string& profileName,
                                 const std::string& modelName);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

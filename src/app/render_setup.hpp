@@ -10,18 +10,18 @@
 #include "model/model.hpp"
 #include "core/rig_profile.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 // --model FILE (default: the bundled head).
 std::string defaultModelPath();
 
 struct LoadedCharacter {
   model::Model model;
-  RigProfile profile;
+  core::RigProfile profile;
 };
 
 // Loads the model and the profile (--profile spec; empty: the bundled
 // head's). Errors name the file and the place.
 std::variant<LoadedCharacter, std::string> loadCharacter(const std::string& modelPath, const std::string& profileSpec);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

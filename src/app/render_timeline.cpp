@@ -11,15 +11,15 @@
 #include "session/timeline_render.hpp"
 #include "plugins/speech/timeline_speech_render.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 namespace {
 
 // Writes every frame to all of its sinks (PNG directory and video).
-class TeeSink : public FrameSink {
+class TeeSink : public session::FrameSink {
  public:
-  void add(std::unique_ptr<FrameSink> s) { sinks_.push_back(std::move(s)); }
-  bool write(const Image& f, std::string* error) override {
+  void add(std::unique_ptr<session::FrameSink> s) { sinks_.push_back(std::move(s)); }
+  bool write(const image::Image& f, std::string* error) override {
     for (auto& s : sinks_)
       if (!s->write(f, error)) return false;
     return true;
@@ -36,7 +36,7 @@ class TeeSink : public FrameSink {
   }
 
  private:
-  std::vector<std::unique_ptr<FrameSink>> sinks_;
+  std::vector<std::unique_ptr<session::FrameSink>> sinks_;
 };
 
 }  // namespace
@@ -51,48 +51,48 @@ void TimelineRenderOptions::add(CLI::App& sub) {
   sub.add_flag("--overwrite", overwrite, "Replace an existing --video file or frames in --out (refused otherwise)");
 }
 
-int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& config, bool idle, double fps,
+int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConfig& config, bool idle, double fps,
                       const std::string& outDir, render::OffscreenRenderer& renderer) {
   if (!t.timeline.empty() && !t.openface.empty()) {
     std::cerr << "facsrig render: give --timeline or --openface, not both\n";
     return 2;
   }
-  OpenFaceOptions o;
+  session::OpenFaceOptions o;
   o.minConfidence = t.confidence;
   const bool openface = !t.openface.empty();
-  auto loaded = loadPerformance(openface ? t.openface : t.timeline, openface ? PerformanceKind::OpenFace : PerformanceKind::Timeline, o,
+  auto loaded = loadPerformance(openface ? t.openface : t.timeline, openface ? session::PerformanceKind::OpenFace : session::PerformanceKind::Timeline, o,
                                 "facsrig render");
   if (auto* e = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig render: " << *e << "\n";
     return 1;
   }
-  Performance& p = std::get<Performance>(loaded);
-  for (const auto& w : p.warnings) logWarn(w);
-  if (openface) logInfo(describeOpenFace(p, t.confidence));
-  Timeline timeline = std::move(p.timeline);
-  AuController face(config);
+  session::Performance& p = std::get<session::Performance>(loaded);
+  for (const auto& w : p.warnings) core::logWarn(w);
+  if (openface) core::logInfo(describeOpenFace(p, t.confidence));
+  session::Timeline timeline = std::move(p.timeline);
+  core::AuController face(config);
   face.setSupported(renderer.profile().supportedChannels());
   if (!idle) {
     face.idle().setAllEnabled(false);
     face.idle().settle();  // frame 0 already still
   }
   if (!t.openface.empty()) {
-    for (const auto& n : dropUnsupported(timeline, face)) logInfo("render: the face does not show " + n + "; left out");
+    for (const auto& n : dropUnsupported(timeline, face)) core::logInfo("render: the face does not show " + n + "; left out");
   } else if (std::string err = checkTimeline(timeline, face); !err.empty()) {
     std::cerr << "facsrig render: " << err << "\n";
     return 1;
   }
   if (hasSayEvents(timeline))  // the voices too: plugins/speech/timeline_speech_render.cpp
-    return renderSpokenTimeline(std::move(timeline), face, fps,
+    return plugins::speech::renderSpokenTimeline(std::move(timeline), face, fps,
                                 {outDir, t.video, t.overwrite, std::uint64_t(std::max(0, t.maxFrames))}, renderer);
-  TimelinePlayer player(std::move(timeline), config.tickHz);
-  FrameStepper frames(face, player, fps);
+  session::TimelinePlayer player(std::move(timeline), config.tickHz);
+  session::FrameStepper frames(face, player, fps);
   if (t.maxFrames > 0) frames.limit(std::uint64_t(t.maxFrames));
 
   std::string error;
   TeeSink sink;
   if (!outDir.empty()) {
-    auto png = makePngDirectorySink(outDir, frames.frames(), &error, t.overwrite);
+    auto png = session::makePngDirectorySink(outDir, frames.frames(), &error, t.overwrite);
     if (!png) {
       std::cerr << "facsrig render: " << error << "\n";
       return 1;
@@ -107,24 +107,24 @@ int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& co
       return 1;
     }
     std::signal(SIGPIPE, SIG_IGN);  // ffmpeg exiting early is an error message, not a crash
-    auto video = makeFfmpegSink(t.video, renderer.options().width, renderer.options().height, fps, &error);
+    auto video = session::makeFfmpegSink(t.video, renderer.options().width, renderer.options().height, fps, &error);
     if (!video) {
       std::cerr << "facsrig render: " << error << "\n";
       return 1;
     }
     sink.add(std::move(video));
   }
-  ProgressBar progress(std::cerr, frames.frames(), "frames", stderrIsTerminal());
-  const FrameRenderer draw = [&](const FaceState& s, Image& img, std::string* e) { return renderer.render(s, img, e); };
-  TimelineRenderStats stats;
+  session::ProgressBar progress(std::cerr, frames.frames(), "frames", session::stderrIsTerminal());
+  const session::FrameRenderer draw = [&](const core::FaceState& s, image::Image& img, std::string* e) { return renderer.render(s, img, e); };
+  session::TimelineRenderStats stats;
   if (!renderTimeline(frames, draw, sink, &progress, &stats, &error)) {
     std::cerr << "facsrig render: " << error << "\n";
     return 1;
   }
-  logInfo("render: " + std::to_string(stats.frames) + " frames of " + (t.openface.empty() ? t.timeline : t.openface) +
+  core::logInfo("render: " + std::to_string(stats.frames) + " frames of " + (t.openface.empty() ? t.timeline : t.openface) +
           " at " + std::to_string(fps) + " fps to " + sink.describe() +
           (player.refused().empty() ? "" : " (" + std::to_string(player.refused().size()) + " rows refused)"));
   return 0;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -9,11 +9,11 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
-
-namespace render {
+namespace facsrig::render {
 class OffscreenRenderer;
 }
+
+namespace facsrig::app {
 
 struct TimelineRenderOptions {
   std::string timeline;
@@ -29,7 +29,7 @@ struct TimelineRenderOptions {
 
 // Renders the timeline's frames at `fps` to numbered PNGs in `outDir` (and/or
 // a video through ffmpeg); returns the exit status, having printed any error.
-int renderTimelineJob(const TimelineRenderOptions& t, const ControllerConfig& config, bool idle, double fps,
+int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConfig& config, bool idle, double fps,
                       const std::string& outDir, render::OffscreenRenderer& renderer);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -10,7 +10,7 @@
 #include "core/au_controller.hpp"
 #include "image/image.hpp"
 
-namespace facsrig {
+namespace facsrig::app {
 
 struct OverlayInfo {
   double fps = 0.0;
@@ -19,6 +19,6 @@ struct OverlayInfo {
 
 // An RGBA image (transparent where nothing is drawn) sized to its content;
 // `scale` enlarges the font for big windows.
-Image drawOverlay(const FaceState& state, const OverlayInfo& info, int scale);
+image::Image drawOverlay(const core::FaceState& state, const OverlayInfo& info, int scale);
 
-}  // namespace facsrig
+}  // namespace facsrig::app

@@ -7,7 +7,7 @@
 #include "core/timing_json.hpp"
 #include "core/presets.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 using nlohmann::json;
 
@@ -95,9 +95,17 @@ struct CurrentScope {
   T*& slot_;
   T* previous_;
 };
+
+// What a command changes is owned by `source` while it runs, then by the API again.
+struct SourceScope {
+  SourceScope(SourceId& slot, SourceId source) : slot_(slot) { slot_ = source; }
+  ~SourceScope() { slot_ = kApiSource; }
+  SourceId& slot_;
+};
 }  // namespace
 
-std::optional<std::string> Api::handle(std::string_view datagram, const LaterRoute* later) {
+std::optional<std::string> Api::handle(std::string_view datagram, const Caller& caller) {
+  const SourceScope owner(source_, caller.source);
   ++stats_.datagrams;
   json msg;
   std::string problem;
@@ -133,7 +141,7 @@ std::optional<std::string> Api::handle(std::string_view datagram, const LaterRou
     }
     id = &*it;
   }
-  Current current{id, later, nullptr};
+  Current current{id, caller.later, nullptr};
   const CurrentScope scope(current_, &current);
   try {
     json body = run(msg);
@@ -163,15 +171,6 @@ json Api::run(const json& msg) {
   body["ok"] = true;
   return body;
 }
-
-namespace {
-// What a command changes is owned by `source` while it runs, then by the API again.
-struct SourceScope {
-  SourceScope(SourceId& slot, SourceId source) : slot_(slot) { slot_ = source; }
-  ~SourceScope() { slot_ = kApiSource; }
-  SourceId& slot_;
-};
-}  // namespace
 
 json Api::command(const json& request, SourceId source, std::function<void(const json&)> later) {
   const SourceScope scope(source_, source);
@@ -232,11 +231,6 @@ std::optional<std::string> Api::handleLegacy(const json& msg) {
       logWarn("api: rejected OpenFACS message (" + std::to_string(legacyLog_.count()) + " so far): " + clip(e.what()));
   }
   return std::nullopt;
-}
-
-std::optional<std::string> Api::handleAs(std::string_view datagram, SourceId source) {
-  const SourceScope scope(source_, source);
-  return handle(datagram);
 }
 
 void Api::registerCoreCommands() {
@@ -347,4 +341,4 @@ json Api::helpCommand(const json&) {
   return json{{"commands", names}, {"version", FACSRIG_VERSION}};
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

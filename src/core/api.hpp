@@ -22,7 +22,7 @@
 #include "core/log.hpp"
 #include "core/parse_error.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 inline constexpr std::size_t kMaxDatagram = kMaxDatagramBytes;
 inline constexpr std::size_t kMaxReply = 4096;
@@ -54,12 +54,17 @@ class Api {
   // (the runtime's: back through the UDP socket); asked inside handle().
   using LaterRoute = std::function<std::function<void(std::string reply)>()>;
 
+  // Who sent a datagram: what it changes is owned by `source` (the API's, or
+  // a named source such as the control panel's, so owner tracking and
+  // recordings show who), and a reply its handler defers goes by `later`
+  // (without one, a deferred reply is dropped).
+  struct Caller {
+    SourceId source = kApiSource;
+    const LaterRoute* later = nullptr;
+  };
   // Handles one datagram; returns the reply to send, if any (never more than kMaxReply bytes).
-  // A handler that defers its reply gets `later` to send it.
-  std::optional<std::string> handle(std::string_view datagram, const LaterRoute* later = nullptr);
-  // The same, with the changes owned by `source` (the control panel's named
-  // source) instead of the API's, so owner tracking and recordings show who.
-  std::optional<std::string> handleAs(std::string_view datagram, SourceId source);
+  std::optional<std::string> handle(std::string_view datagram, const Caller& caller);
+  std::optional<std::string> handle(std::string_view datagram) { return handle(datagram, Caller{}); }
 
   // Runs one extended command already parsed (the OSC address space enters
   // here), as `source`: the same keys, checks and handlers as a datagram.
@@ -127,4 +132,4 @@ class Api {
   std::vector<std::function<nlohmann::json()>> replyFields_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

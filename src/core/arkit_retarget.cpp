@@ -6,7 +6,7 @@
 
 #include "core/intensity.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 namespace {
 
 constexpr int kCurveSamples = 100;  // intensity steps of 0.05 for the curve table
@@ -220,4 +220,4 @@ void ArkitRetarget::solve(const std::vector<double>& weights, std::vector<double
   }
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

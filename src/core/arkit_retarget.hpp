@@ -22,7 +22,7 @@
 #include "core/au_controller.hpp"
 #include "core/rig_profile.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 class ArkitRetarget {
  public:
@@ -85,4 +85,4 @@ class ArkitRetarget {
 // "eyeBlink_L" -> "eyeblinkleft": the spelling-independent key of an ARKit name.
 std::string arkitKey(std::string_view name);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

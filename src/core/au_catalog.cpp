@@ -5,7 +5,7 @@
 #include <cctype>
 #include <charconv>
 
-namespace facsrig {
+namespace facsrig::core {
 namespace {
 
 using R = AuRegion;
@@ -123,4 +123,4 @@ std::optional<std::vector<ChannelId>> resolveAuKey(std::string_view key) {
   return ids;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

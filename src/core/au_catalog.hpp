@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::core {
 
 enum class AuRegion : std::uint8_t { UpperFace, LowerFace, Eyelids, Head, Eyes };
 
@@ -49,4 +49,4 @@ std::optional<ChannelId> channelByName(std::string_view name);
 // Returns the channels it addresses, or nothing for an unknown key.
 std::optional<std::vector<ChannelId>> resolveAuKey(std::string_view key);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -9,7 +9,7 @@
 #include "core/limits.hpp"
 #include "core/timing_json.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 AuController::AuController(ControllerConfig config)
     : config_(config),
@@ -174,4 +174,4 @@ void AuController::snapshot(FaceState& f) const {
   }
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -19,7 +19,7 @@
 #include "core/envelope.hpp"
 #include "core/idle_motion.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 using SourceId = std::uint32_t;
 inline constexpr SourceId kApiSource = 0;
@@ -150,4 +150,4 @@ class AuController {
   ChannelId au45_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

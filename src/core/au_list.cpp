@@ -5,7 +5,7 @@
 
 #include "core/intensity.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 std::variant<std::vector<AuValue>, std::string> parseAuList(const std::string& text) {
   std::vector<AuValue> out;
@@ -54,4 +54,4 @@ bool parseSize(const std::string& text, int& width, int& height, std::string* er
   return false;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -7,7 +7,7 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 // Parses a comma-separated KEY=INTENSITY list (keys as resolveAuKey takes
 // them, intensities 0-5 or A-E). Errors name the item: "'AU99=3': unknown AU".
@@ -16,4 +16,4 @@ std::variant<std::vector<AuValue>, std::string> parseAuList(const std::string& t
 // "WxH" -> width, height (1-8192 each).
 bool parseSize(const std::string& text, int& width, int& height, std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace facsrig {
+namespace facsrig::core {
 
 inline constexpr double kSpeedReferenceHz = 60.0;
 
@@ -28,4 +28,4 @@ inline double approach(double current, double target, double fraction) {
   return std::abs(target - next) < 1e-9 ? target : next;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

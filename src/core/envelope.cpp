@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace facsrig {
+namespace facsrig::core {
 
 std::optional<Easing> easingByName(std::string_view name) {
   if (name == "linear") return Easing::Linear;
@@ -41,4 +41,4 @@ double Envelope::valueAtTick(std::uint64_t t, int tickHz, bool* done) const {
   return rest;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

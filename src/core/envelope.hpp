@@ -12,7 +12,7 @@
 #include <optional>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::core {
 
 enum class Easing : std::uint8_t { Linear, EaseIn, EaseOut, EaseInOut };
 std::optional<Easing> easingByName(std::string_view name);  // "linear", "ease-in", ...
@@ -33,4 +33,4 @@ struct Envelope {
   double valueAtTick(std::uint64_t elapsed, int tickHz, bool* done) const;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace facsrig {
+namespace facsrig::core {
 
 std::string_view idleBehaviourName(IdleBehaviour b) {
   switch (b) {
@@ -105,4 +105,4 @@ void IdleMotion::tick(std::uint64_t tick) {
   }
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

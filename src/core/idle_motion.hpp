@@ -10,7 +10,7 @@
 
 #include "core/random.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 enum class IdleBehaviour : std::uint8_t { Blink, Mouth, Eyelids, Neck };
 inline constexpr std::size_t kIdleBehaviourCount = 4;
@@ -82,4 +82,4 @@ class IdleMotion {
   std::uint64_t walkSteps_ = 0;  // walks step at 60 Hz of simulated time
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -9,7 +9,7 @@
 
 #include "core/parse_error.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 namespace {
 
@@ -67,4 +67,4 @@ std::optional<std::string> readInputFile(const std::string& path, std::uint64_t 
   return text;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -12,10 +12,10 @@
 #include <string>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::core {
 
 // `what` names the kind in the size message ("a timeline", "a rig profile").
 std::optional<std::string> readInputFile(const std::string& path, std::uint64_t maxBytes, std::string_view what,
                                          std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -5,7 +5,7 @@
 
 #include "core/parse_error.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 std::variant<double, std::string> parseIntensity(const nlohmann::json& value) {
   if (value.is_string()) {
@@ -30,4 +30,4 @@ std::string intensityLetter(double intensity) {
   return std::string(1, static_cast<char>('A' + std::min(level, 5L) - 1));
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

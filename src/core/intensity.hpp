@@ -5,7 +5,7 @@
 #include <string>
 #include <variant>
 
-namespace facsrig {
+namespace facsrig::core {
 
 inline constexpr double kMaxIntensity = 5.0;
 
@@ -16,4 +16,4 @@ std::variant<double, std::string> parseIntensity(const nlohmann::json& value);
 // The FACS letter for an intensity, rounded to the nearest level ("" for 0).
 std::string intensityLetter(double intensity);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

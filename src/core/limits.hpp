@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::core {
 
 // Timed envelopes (onset, apex, offset), in seconds: an hour.
 inline constexpr double kMaxEnvelopeSeconds = 3600.0;
@@ -36,4 +36,4 @@ inline constexpr std::uint64_t kMaxReplayBytes = std::uint64_t(256) << 20;
 inline constexpr double kMaxMapSeconds = 4 * 3600.0;
 inline constexpr std::uint64_t kMaxMapCells = std::uint64_t(8) << 20;
 
-}  // namespace facsrig
+}  // namespace facsrig::core

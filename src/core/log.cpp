@@ -6,7 +6,7 @@
 
 #include "core/parse_error.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 namespace {
 std::atomic<LogLevel> gLevel{LogLevel::Info};
 std::mutex gMutex;
@@ -52,4 +52,4 @@ void log(LogLevel level, std::string_view message) {
   std::fprintf(stderr, "facsrig: %s: %.*s\n", label(level), int(text.size()), text.data());
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

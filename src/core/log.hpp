@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::core {
 
 enum class LogLevel : std::uint8_t { Error, Warn, Info, Debug };
 
@@ -39,4 +39,4 @@ class LogLimiter {
   std::uint64_t burst_, every_, count_ = 0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -1,6 +1,6 @@
 #include "core/parse_error.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 ParseError::ParseError(std::string where, std::string reason)
     : std::runtime_error(printable(where.empty() ? std::string("/") : where) + ": " + printable(reason)),
@@ -39,4 +39,4 @@ std::string printable(std::string_view text, std::size_t max) {
 
 std::string quotedText(std::string_view text, std::size_t max) { return "\"" + printable(text, max) + "\""; }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::core {
 
 class ParseError : public std::runtime_error {
  public:
@@ -32,4 +32,4 @@ std::string printable(std::string_view text, std::size_t max = std::string_view:
 // `"text"` with printable() applied, for naming a bad value in a message.
 std::string quotedText(std::string_view text, std::size_t max = 40);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace facsrig {
+namespace facsrig::core {
 namespace {
 
 const std::vector<Preset>& table() {
@@ -46,4 +46,4 @@ std::vector<AuValue> presetValues(const Preset& p, double intensity) {
   return out;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -11,7 +11,7 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 struct Preset {
   std::string_view name;
@@ -25,4 +25,4 @@ const Preset* findPreset(std::string_view name);
 // The channel values of a preset at intensity 0-5.
 std::vector<AuValue> presetValues(const Preset& p, double intensity = 5.0);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

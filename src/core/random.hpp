@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <numbers>
 
-namespace facsrig {
+namespace facsrig::core {
 
 // xoshiro256** seeded through splitmix64 (Blackman & Vigna).
 class Random {
@@ -65,4 +65,4 @@ class Random {
   double spareValue_ = 0.0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -9,7 +9,7 @@
 #include "core/input_file.hpp"
 #include "core/strict_json.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 using nlohmann::json;
 
@@ -329,4 +329,4 @@ void RigProfile::evaluate(const FaceState& state, RigPose& out) const {
     out.weights[t] = float(std::clamp(sum[t], ranges_[t].first, ranges_[t].second));
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

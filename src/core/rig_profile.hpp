@@ -17,7 +17,7 @@
 #include "core/au_controller.hpp"
 #include "core/idle_motion.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 // Piecewise-linear intensity curve: intensity 0-5 -> factor.
 struct IntensityCurve {
@@ -103,4 +103,4 @@ class RigProfile {
   friend class ProfileParser;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

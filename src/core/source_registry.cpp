@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace facsrig {
+namespace facsrig::core {
 
 SourceRegistry::SourceRegistry() { names_.push_back("api"); }
 
@@ -32,4 +32,4 @@ std::size_t SourceRegistry::size() const {
   return names_.size();
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

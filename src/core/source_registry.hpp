@@ -13,7 +13,7 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 class SourceRegistry {
  public:
@@ -35,4 +35,4 @@ class SourceRegistry {
   std::vector<std::string> names_;  // index = SourceId
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::core

@@ -5,7 +5,7 @@
 #include <unordered_set>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::core {
 
 using nlohmann::json;
 
@@ -175,4 +175,4 @@ double boundedNumber(const json& v, const std::string& path, double lo, double h
   return d + 0.0;  // -0 is 0
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

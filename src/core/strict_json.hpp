@@ -13,7 +13,7 @@
 #include "core/limits.hpp"
 #include "core/parse_error.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 // Parses `text` as JSON. On failure returns false and sets `error` to
 // "line L, column C (byte B): reason" for every kind of failure (syntax,
@@ -44,4 +44,4 @@ void checkKeys(const nlohmann::json& o, const std::string& path, std::initialize
 // A finite JSON number (not a boolean) in [lo, hi]; else "must be <rule>".
 double boundedNumber(const nlohmann::json& v, const std::string& path, double lo, double hi, std::string_view rule);
 
-}  // namespace facsrig
+}  // namespace facsrig::core

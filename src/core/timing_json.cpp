@@ -5,7 +5,7 @@
 #include "core/limits.hpp"
 #include "core/strict_json.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 using nlohmann::json;
 
@@ -31,4 +31,4 @@ std::optional<TargetRequest::Timing> parseTiming(const json& o, const std::strin
   return t;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::core

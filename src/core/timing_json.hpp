@@ -10,7 +10,7 @@
 #include "core/au_controller.hpp"
 #include "core/limits.hpp"
 
-namespace facsrig {
+namespace facsrig::core {
 
 // Seconds of an envelope phase (kEnvelopeSecondsRule), shared by the CSV parser
 // and the controller's own check.
@@ -23,4 +23,4 @@ std::optional<TargetRequest::Timing> parseTiming(const nlohmann::json& o, const 
 inline constexpr std::string_view kTimedHasNoSpeed = "a timed envelope (onset/apex/offset/easing) has no speed";
 inline constexpr std::string_view kEasingRule = "must be one of linear, ease-in, ease-out, ease-in-out";
 
-}  // namespace facsrig
+}  // namespace facsrig::core

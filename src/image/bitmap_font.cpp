@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <limits>
 
-namespace facsrig {
+namespace facsrig::image {
 namespace {
 
 // Glyphs are drawn as text so they can be read and reviewed: 5 columns, rows 0-6 above and
@@ -206,4 +206,4 @@ int textWidth(std::string_view text, int scale) {
   return static_cast<int>(std::min<std::int64_t>(pixels, std::numeric_limits<int>::max()));
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::image

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::image {
 
 struct Rgba8 {
   std::uint8_t r, g, b, a;
@@ -21,4 +21,4 @@ void drawText(std::uint8_t* rgba, int width, int height, int x, int y, std::stri
 // Width in pixels of the longest line, counting the spacing column after its last character.
 int textWidth(std::string_view text, int scale = 1);
 
-}  // namespace facsrig
+}  // namespace facsrig::image

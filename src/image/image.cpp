@@ -11,7 +11,7 @@
 #include <limits>
 #include <memory>
 
-namespace facsrig {
+namespace facsrig::image {
 namespace {
 
 bool fail(std::string* error, std::string message) {
@@ -118,4 +118,4 @@ std::optional<Image> readPng(const std::string& path, std::string* error) {
   return image;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::image

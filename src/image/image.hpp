@@ -8,7 +8,7 @@
 
 #include "image/bitmap_font.hpp"
 
-namespace facsrig {
+namespace facsrig::image {
 
 struct Image {
   int width = 0, height = 0;
@@ -26,4 +26,4 @@ bool writePng(const Image& image, const std::string& path, std::string* error);
 // sets *error (if given) to "<path>: <reason>".
 std::optional<Image> readPng(const std::string& path, std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::image

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <memory>
 
-namespace facsrig {
+namespace facsrig::image {
 
 bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* error, const PngSettings& settings) {
   auto fail = [&](const std::string& why) {
@@ -38,4 +38,4 @@ bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* 
   return true;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::image

@@ -10,7 +10,7 @@
 
 #include "image/image.hpp"
 
-namespace facsrig {
+namespace facsrig::image {
 
 struct PngSettings {
   int level = 1;    // zlib level 0-9
@@ -21,4 +21,4 @@ struct PngSettings {
 bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* error,
                const PngSettings& settings = {});
 
-}  // namespace facsrig
+}  // namespace facsrig::image

@@ -21,7 +21,7 @@ namespace {
 
 namespace tg = tinygltf;
 
-[[noreturn]] void fail(const std::string& where, const std::string& reason) { throw ParseError(where, reason); }
+[[noreturn]] void fail(const std::string& where, const std::string& reason) { throw core::ParseError(where, reason); }
 
 // File access for tinygltf (buffer and image uris): regular files only, within
 // what is left of the byte budget (a uri naming a directory, a FIFO or
@@ -41,7 +41,7 @@ std::string expandPath(const std::string& path, void*) { return path; }
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto* access = static_cast<FileAccess*>(user);
   std::string error;
-  auto text = readInputFile(path, access->budget, "the buffers and images of a glTF file", &error);
+  auto text = core::readInputFile(path, access->budget, "the buffers and images of a glTF file", &error);
   if (!text) {
     if (err) *err += error + "\n";
     return false;
@@ -804,7 +804,7 @@ std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint
     if (!e.empty()) return name + ": " + e;
     // tinygltf recurses into nested JSON: check the depth before it sees the text.
     const std::string_view json(reinterpret_cast<const char*>(bytes.data()) + 20, le32(&bytes[12]));
-    if (auto deep = jsonDepthError(json, limits.maxJsonDepth); !deep.empty()) return name + ": JSON chunk: " + deep;
+    if (auto deep = core::jsonDepthError(json, limits.maxJsonDepth); !deep.empty()) return name + ": JSON chunk: " + deep;
     ok = loader.LoadBinaryFromMemory(&g, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir);
   } else {
     std::size_t first = 0;
@@ -812,20 +812,20 @@ std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint
     if (first == bytes.size() || bytes[first] != '{')
       return name + ": not a glTF file (neither a GLB header nor a JSON object)";
     const std::string text(bytes.begin(), bytes.end());
-    if (auto deep = jsonDepthError(text, limits.maxJsonDepth); !deep.empty()) return name + ": " + deep;
+    if (auto deep = core::jsonDepthError(text, limits.maxJsonDepth); !deep.empty()) return name + ": " + deep;
     ok = loader.LoadASCIIFromString(&g, &err, &warn, text.c_str(), unsigned(text.size()), baseDir);
   }
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     for (auto& c : err)
       if (c == '\n') c = ';';
-    return name + ": not valid glTF 2.0: " + (err.empty() ? "parse failed" : printable(err, 400));
+    return name + ": not valid glTF 2.0: " + (err.empty() ? "parse failed" : core::printable(err, 400));
   }
   try {
     Model m = Converter(g, limits).run();
     m.source = name;
     return m;
-  } catch (const ParseError& e) {
+  } catch (const core::ParseError& e) {
     return name + ": " + e.what();
   } catch (const std::bad_alloc&) {
     return name + ": out of memory while loading";
@@ -836,7 +836,7 @@ std::variant<Model, std::string> loadModelFromMemory(const std::vector<std::uint
 
 std::variant<Model, std::string> loadModel(const std::string& path, const LoadLimits& limits) {
   std::string error;
-  auto text = readInputFile(path, limits.maxFileBytes, "a glTF model", &error);
+  auto text = core::readInputFile(path, limits.maxFileBytes, "a glTF model", &error);
   if (!text) return error;
   const std::vector<std::uint8_t> bytes(text->begin(), text->end());
   text.reset();

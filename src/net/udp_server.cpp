@@ -12,7 +12,7 @@
 #include <charconv>
 #include <cstring>
 
-namespace facsrig {
+namespace facsrig::net {
 
 std::optional<Endpoint> parseEndpoint(std::string_view text, std::string* error) {
   Endpoint e;
@@ -199,4 +199,4 @@ bool UdpServer::wait(int timeoutMs) const {
   return ::poll(&p, 1, timeoutMs) > 0;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::net

@@ -20,7 +20,7 @@
 #include <string>
 #include <string_view>
 
-namespace facsrig {
+namespace facsrig::net {
 
 struct Endpoint {
   std::string host = "127.0.0.1";
@@ -97,4 +97,4 @@ class UdpServer {
   std::size_t requestSize_ = 0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::net

@@ -3,7 +3,7 @@
 namespace facsrig::render {
 
 std::variant<std::unique_ptr<OffscreenRenderer>, std::string> OffscreenRenderer::create(
-    model::Model model, RigProfile profile, const OffscreenOptions& options) {
+    model::Model model, core::RigProfile profile, const OffscreenOptions& options) {
   if (options.width <= 0 || options.height <= 0 || options.width > 8192 || options.height > 8192)
     return "image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
            " is out of range (1-8192 per side)";
@@ -83,13 +83,13 @@ void OffscreenRenderer::setCamera(CameraView view) {
   camera_ = frameBounds(model_->framingBounds(), view, float(options_.width) / float(options_.height));
 }
 
-bool OffscreenRenderer::render(const FaceState& state, Image& out, std::string* error) {
+bool OffscreenRenderer::render(const core::FaceState& state, image::Image& out, std::string* error) {
   profile_.evaluate(state, rigPose_);
   binding_->apply(rigPose_, modelPose_);
   return renderPose(modelPose_, out, error);
 }
 
-bool OffscreenRenderer::renderPose(const ModelPose& pose, Image& out, std::string* error) {
+bool OffscreenRenderer::renderPose(const ModelPose& pose, image::Image& out, std::string* error) {
   renderer_->setPose(pose);
   if (!renderer_->draw(camera_, options_.width, options_.height, fbo_, options_.antialiasing, error)) return false;
   out.width = options_.width;

@@ -31,14 +31,14 @@ struct OffscreenOptions {
 
 class OffscreenRenderer {
  public:
-  static std::variant<std::unique_ptr<OffscreenRenderer>, std::string> create(model::Model model, RigProfile profile,
+  static std::variant<std::unique_ptr<OffscreenRenderer>, std::string> create(model::Model model, core::RigProfile profile,
                                                                              const OffscreenOptions& options);
   ~OffscreenRenderer();
 
   // The face in `state` (AU outputs and idle values, through the profile).
-  bool render(const FaceState& state, Image& out, std::string* error = nullptr);
+  bool render(const core::FaceState& state, image::Image& out, std::string* error = nullptr);
   // A pose given directly (bypassing the profile).
-  bool renderPose(const ModelPose& pose, Image& out, std::string* error = nullptr);
+  bool renderPose(const ModelPose& pose, image::Image& out, std::string* error = nullptr);
 
   void setCamera(CameraView view);
   void setAntialiasing(Antialiasing aa) { options_.antialiasing = aa; }
@@ -49,7 +49,7 @@ class OffscreenRenderer {
   bool resize(int width, int height, std::string* error);
 
   const model::Model& model() const { return *model_; }
-  const RigProfile& profile() const { return profile_; }
+  const core::RigProfile& profile() const { return profile_; }
   const PoseBinding& binding() const { return *binding_; }
   const OffscreenOptions& options() const { return options_; }
   Renderer& renderer() { return *renderer_; }
@@ -57,18 +57,18 @@ class OffscreenRenderer {
   const GlApi& glApi() const { return context_->gl(); }
 
  private:
-  OffscreenRenderer(RigProfile profile) : profile_(std::move(profile)) {}
+  OffscreenRenderer(core::RigProfile profile) : profile_(std::move(profile)) {}
   bool makeOutput(std::string* error);
   void freeOutput();
 
   std::unique_ptr<model::Model> model_;
-  RigProfile profile_;
+  core::RigProfile profile_;
   OffscreenOptions options_;
   std::unique_ptr<OsMesaContext> context_;
   std::unique_ptr<PoseBinding> binding_;
   std::unique_ptr<Renderer> renderer_;
   Camera camera_;
-  RigPose rigPose_;
+  core::RigPose rigPose_;
   ModelPose modelPose_;
   unsigned fbo_ = 0, color_ = 0, depth_ = 0;
 };

@@ -17,9 +17,9 @@ ModelPose restPose(const model::Model& m) {
 }
 
 // The ARKit spelling rule core uses to read streams (eyeBlink_L = eyeBlinkLeft).
-std::string canonicalTargetName(std::string_view name) { return arkitKey(name); }
+std::string canonicalTargetName(std::string_view name) { return core::arkitKey(name); }
 
-PoseBinding::PoseBinding(const model::Model& model, const RigProfile& profile) : model_(model) {
+PoseBinding::PoseBinding(const model::Model& model, const core::RigProfile& profile) : model_(model) {
   std::map<std::string, std::vector<Slot>> exact, canonical;
   for (std::size_t m = 0; m < model.meshes.size(); ++m)
     for (std::size_t t = 0; t < model.meshes[m].targetNames.size(); ++t) {
@@ -60,7 +60,7 @@ std::string PoseBinding::modelTargetName(std::size_t profileTarget) const {
   return model_.meshes[s.mesh].targetNames[s.target];
 }
 
-void PoseBinding::apply(const RigPose& pose, ModelPose& out) const {
+void PoseBinding::apply(const core::RigPose& pose, ModelPose& out) const {
   if (out.weights.size() != model_.meshes.size()) out = restPose(model_);
   for (std::size_t m = 0; m < model_.meshes.size(); ++m) out.weights[m] = model_.meshes[m].defaultWeights;
   for (std::size_t t = 0; t < targets_.size() && t < pose.weights.size(); ++t)

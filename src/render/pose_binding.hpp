@@ -30,7 +30,7 @@ std::string canonicalTargetName(std::string_view name);
 
 class PoseBinding {
  public:
-  PoseBinding(const model::Model& model, const RigProfile& profile);
+  PoseBinding(const model::Model& model, const core::RigProfile& profile);
 
   // Profile targets and nodes the model lacks, as the profile's own errors
   // ("arkit.json: /channels/AU12L/targets/mouthSmileLeft: morph target ... not in model x.glb").
@@ -41,7 +41,7 @@ class PoseBinding {
   // The model's name for a profile target (first match), empty when unbound.
   std::string modelTargetName(std::size_t profileTarget) const;
 
-  void apply(const RigPose& pose, ModelPose& out) const;
+  void apply(const core::RigPose& pose, ModelPose& out) const;
 
  private:
   struct Slot {

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace facsrig {
+namespace facsrig::runtime {
 namespace {
 
 namespace fs = std::filesystem;
@@ -78,4 +78,4 @@ std::string dataLocationReport() {
   return "data: " + l.assets + " (" + l.origin + ")\nmappings: " + l.mappings;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 struct DataLocation {
   std::string assets;    // directory with face/, profiles/
@@ -24,4 +24,4 @@ std::string assetPath(const std::string& relative);
 // The lines `facsrig --version` adds after the version: where data comes from.
 std::string dataLocationReport();
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 struct ControlReading {
   std::string control;  // "lefty", "a", a HID field name
@@ -62,4 +62,4 @@ class DeviceReadingsBoard {
   std::shared_ptr<const DeviceReadings> latest_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

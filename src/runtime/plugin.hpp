@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 class RigRuntime;
 
@@ -38,4 +38,4 @@ class Plugin {
 // (defined by the table, plugins/plugin_table.cpp, target facsrig_plugins).
 std::vector<std::unique_ptr<Plugin>> makePlugins();
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -5,11 +5,11 @@
 
 #include "core/log.hpp"
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 using Clock = std::chrono::steady_clock;
 
-RigRuntime::RigRuntime(RuntimeOptions options, RigProfile profile)
+RigRuntime::RigRuntime(RuntimeOptions options, core::RigProfile profile)
     : options_(std::move(options)),
       profile_(std::move(profile)),
       controller_(options_.controller),
@@ -25,10 +25,10 @@ RigRuntime::~RigRuntime() { stop(); }
 bool RigRuntime::open(std::string* error) {
   if (!options_.udp) return true;
   if (!server_.open(options_.listen, error)) return false;
-  if (isLoopback(options_.listen.host))
-    logInfo("api: listening on udp " + options_.listen.host + ":" + std::to_string(server_.port()) + " (loopback)");
+  if (net::isLoopback(options_.listen.host))
+    core::logInfo("api: listening on udp " + options_.listen.host + ":" + std::to_string(server_.port()) + " (loopback)");
   else
-    logWarn("api: listening on udp " + options_.listen.host + ":" + std::to_string(server_.port()) +
+    core::logWarn("api: listening on udp " + options_.listen.host + ":" + std::to_string(server_.port()) +
             " - NOT loopback: any host that can reach this address can drive the face");
   return true;
 }
@@ -44,35 +44,35 @@ void RigRuntime::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-void RigRuntime::post(std::function<void(AuController&)> action) {
+void RigRuntime::post(std::function<void(core::AuController&)> action) {
   std::lock_guard lock(postMutex_);
   posted_.push_back(std::move(action));
 }
 
 // Hooks and observers are read by the simulation thread without a lock, so
 // they are fixed before it starts.
-void RigRuntime::addTickHook(std::function<void(AuController&)> hook) {
+void RigRuntime::addTickHook(std::function<void(core::AuController&)> hook) {
   if (running_) throw std::logic_error("RigRuntime::addTickHook after start()");
   hooks_.push_back(std::move(hook));
 }
 
-void RigRuntime::addFrameObserver(std::function<void(const FaceState&)> observer) {
+void RigRuntime::addFrameObserver(std::function<void(const core::FaceState&)> observer) {
   if (running_) throw std::logic_error("RigRuntime::addFrameObserver after start()");
   frameObservers_.push_back(std::move(observer));
 }
 
-FaceState RigRuntime::latest() const {
+core::FaceState RigRuntime::latest() const {
   std::lock_guard lock(stateMutex_);
   return published_;
 }
 
-FaceState RigRuntime::waitForTickAfter(std::uint64_t tick, int timeoutMs) const {
+core::FaceState RigRuntime::waitForTickAfter(std::uint64_t tick, int timeoutMs) const {
   std::unique_lock lock(stateMutex_);
   stateCv_.wait_for(lock, std::chrono::milliseconds(timeoutMs), [&] { return published_.tick > tick; });
   return published_;
 }
 
-ApiStats RigRuntime::apiStats() const {
+core::ApiStats RigRuntime::apiStats() const {
   std::lock_guard lock(stateMutex_);
   return publishedStats_;
 }
@@ -109,10 +109,11 @@ void RigRuntime::loop() {
       std::chrono::duration<double>(1.0 / options_.controller.tickHz));
   // A deferred reply (speech's "say") goes back through the socket to the
   // sender of the datagram being handled.
-  const Api::LaterRoute later = [this] {
+  const core::Api::LaterRoute later = [this] {
     return [this, to = server_.replyTo()](std::string reply) { server_.sendReply(to, reply); };
   };
-  const auto handler = [this, &later](std::string_view d) { return api_.handle(d, &later); };
+  const core::Api::Caller api{core::kApiSource, &later};
+  const auto handler = [this, &api](std::string_view d) { return api_.handle(d, api); };
   auto next = Clock::now() + period;
   std::uint64_t lateTicks = 0;
   while (running_) {
@@ -127,7 +128,7 @@ void RigRuntime::loop() {
       }
     }
     {
-      std::vector<std::function<void(AuController&)>> actions;
+      std::vector<std::function<void(core::AuController&)>> actions;
       {
         std::lock_guard lock(postMutex_);
         actions.swap(posted_);
@@ -141,9 +142,9 @@ void RigRuntime::loop() {
     // Fell far behind (suspended, debugger): resynchronise rather than race.
     if (Clock::now() - next > std::chrono::milliseconds(250)) {
       next = Clock::now() + period;
-      if (++lateTicks <= 3) logWarn("engine: tick loop fell behind; resynchronised");
+      if (++lateTicks <= 3) core::logWarn("engine: tick loop fell behind; resynchronised");
     }
   }
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -27,18 +27,18 @@
 #include "net/udp_server.hpp"
 #include "runtime/window_front_end.hpp"
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 struct RuntimeOptions {
-  ControllerConfig controller;
-  Endpoint listen;
+  core::ControllerConfig controller;
+  net::Endpoint listen;
   bool udp = true;
   bool idle = true;
 };
 
 class RigRuntime {
  public:
-  RigRuntime(RuntimeOptions options, RigProfile profile);
+  RigRuntime(RuntimeOptions options, core::RigProfile profile);
   ~RigRuntime();
 
   // Binds the API socket; false with a message on failure.
@@ -49,13 +49,13 @@ class RigRuntime {
   bool running() const { return running_; }
 
   // Runs `action` on the simulation thread before the next tick.
-  void post(std::function<void(AuController&)> action);
+  void post(std::function<void(core::AuController&)> action);
   // Called on the simulation thread before every tick (device polling,
   // timelines, stream inputs). Only before start().
-  void addTickHook(std::function<void(AuController&)> hook);
+  void addTickHook(std::function<void(core::AuController&)> hook);
   // Called on the simulation thread after every tick's state is published
   // (stream outputs, the recorder). Only before start().
-  void addFrameObserver(std::function<void(const FaceState&)> observer);
+  void addFrameObserver(std::function<void(const core::FaceState&)> observer);
   // Shown by the live window, on the main thread (the control panel). Only
   // before start(); the window reads them when it opens.
   void addWindowFrontEnd(std::shared_ptr<WindowFrontEnd> frontEnd) { windowFrontEnds_.push_back(std::move(frontEnd)); }
@@ -63,15 +63,15 @@ class RigRuntime {
 
   // The SourceId for a named source ("gamepad:...", "osc:...", "timeline:...");
   // the same name gets the same id. Any thread.
-  SourceId registerSource(std::string_view name) { return sources_.registerSource(name); }
-  std::string sourceName(SourceId id) const { return sources_.name(id); }
+  core::SourceId registerSource(std::string_view name) { return sources_.registerSource(name); }
+  std::string sourceName(core::SourceId id) const { return sources_.name(id); }
   std::size_t sourceCount() const { return sources_.size(); }
-  const SourceRegistry& sources() const { return sources_; }
+  const core::SourceRegistry& sources() const { return sources_; }
 
   // The latest published state (copy); blocks only for the copy.
-  FaceState latest() const;
+  core::FaceState latest() const;
   // Waits until a tick after `tick` has been published, or timeout.
-  FaceState waitForTickAfter(std::uint64_t tick, int timeoutMs) const;
+  core::FaceState waitForTickAfter(std::uint64_t tick, int timeoutMs) const;
 
   // Short named status lines for displays (the window overlay): "bank", "mode", ...
   void setStatus(const std::string& key, const std::string& value);
@@ -79,40 +79,40 @@ class RigRuntime {
   // Live device controls for displays (published by the devices plug-in).
   DeviceReadingsBoard& deviceReadings() { return deviceReadings_; }
 
-  const RigProfile& profile() const { return profile_; }
+  const core::RigProfile& profile() const { return profile_; }
   std::uint16_t port() const { return server_.port(); }
-  ApiStats apiStats() const;
-  Api& api() { return api_; }  // add commands before start()
+  core::ApiStats apiStats() const;
+  core::Api& api() { return api_; }  // add commands before start()
   // Direct access for setup (observers, supported channels) before start();
   // afterwards use post() or a tick hook, which run on the simulation thread.
-  AuController& controllerForSetup() { return controller_; }
+  core::AuController& controllerForSetup() { return controller_; }
 
  private:
   void loop();
   void publish();
 
   RuntimeOptions options_;
-  RigProfile profile_;
-  AuController controller_;
-  Api api_;
-  UdpServer server_;
+  core::RigProfile profile_;
+  core::AuController controller_;
+  core::Api api_;
+  net::UdpServer server_;
   std::thread thread_;
   std::atomic<bool> running_{false};
 
   std::mutex postMutex_;
-  std::vector<std::function<void(AuController&)>> posted_;
-  std::vector<std::function<void(AuController&)>> hooks_;
-  std::vector<std::function<void(const FaceState&)>> frameObservers_;
+  std::vector<std::function<void(core::AuController&)>> posted_;
+  std::vector<std::function<void(core::AuController&)>> hooks_;
+  std::vector<std::function<void(const core::FaceState&)>> frameObservers_;
   std::vector<std::shared_ptr<WindowFrontEnd>> windowFrontEnds_;
-  FaceState frame_;  // the simulation thread's copy of what it published
-  SourceRegistry sources_;
+  core::FaceState frame_;  // the simulation thread's copy of what it published
+  core::SourceRegistry sources_;
   DeviceReadingsBoard deviceReadings_;
 
   mutable std::mutex stateMutex_;
   mutable std::condition_variable stateCv_;
-  FaceState published_;
+  core::FaceState published_;
   std::vector<std::pair<std::string, std::string>> status_;
-  ApiStats publishedStats_;
+  core::ApiStats publishedStats_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -9,7 +9,7 @@
 #include "core/log.hpp"
 #include "runtime/stop_signals.hpp"
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 RigSession::RigSession(std::string who, std::vector<std::unique_ptr<Plugin>> plugins)
     : who_(std::move(who)), plugins_(std::move(plugins)) {}
@@ -38,7 +38,7 @@ const sigset_t& RigSession::stopSignals() {
 std::optional<int> RigSession::build() {
   if (!engine_.applyLogLevel()) return 2;
   std::string error;
-  auto endpoint = parseEndpoint(listen_, &error);
+  auto endpoint = net::parseEndpoint(listen_, &error);
   if (!endpoint) {
     std::cerr << who_ << ": --listen " << listen_ << ": " << error << "\n";
     return 2;
@@ -57,7 +57,7 @@ std::optional<int> RigSession::build() {
   // Blocked before any thread starts, so only sigwait on the main thread sees
   // them and the simulation thread is never interrupted.
   pthread_sigmask(SIG_BLOCK, &stopSignals(), nullptr);
-  rig_ = std::make_unique<RigRuntime>(o, std::move(std::get<RigProfile>(profile)));
+  rig_ = std::make_unique<RigRuntime>(o, std::move(std::get<core::RigProfile>(profile)));
   return std::nullopt;
 }
 
@@ -73,8 +73,8 @@ std::optional<int> RigSession::open() {
       std::cerr << who_ << ": " << error << "\n";
       return 1;
     }
-  const ControllerConfig& c = rig_->controllerForSetup().config();
-  logInfo("engine: " + std::to_string(c.tickHz) + " Hz, seed " + std::to_string(c.seed) + ", profile " +
+  const core::ControllerConfig& c = rig_->controllerForSetup().config();
+  core::logInfo("engine: " + std::to_string(c.tickHz) + " Hz, seed " + std::to_string(c.seed) + ", profile " +
           rig_->profile().source() + (noIdle_ ? ", idle motion off" : ""));
   return std::nullopt;
 }
@@ -102,10 +102,10 @@ bool RigSession::run(const FrontEnd& frontEnd, const std::function<bool()>& done
   if (frontEnd) {
     std::string error;
     windowed = frontEnd(*rig_, stopSignals(), &error);
-    if (!windowed) logWarn(error + "; running headless");
+    if (!windowed) core::logWarn(error + "; running headless");
   }
   if (!windowed) {
-    logInfo("running headless; Ctrl-C stops");
+    core::logInfo("running headless; Ctrl-C stops");
     interrupted = waitForStop(duration_, done);
   }
   rig_->stop();
@@ -114,11 +114,11 @@ bool RigSession::run(const FrontEnd& frontEnd, const std::function<bool()>& done
     exitStatus_ = std::max(exitStatus_, p->exitStatus());
   }
   attached_ = false;
-  const ApiStats st = rig_->apiStats();
-  logInfo("stopped after " + std::to_string(rig_->latest().tick) + " ticks; datagrams " + std::to_string(st.datagrams) +
+  const core::ApiStats st = rig_->apiStats();
+  core::logInfo("stopped after " + std::to_string(rig_->latest().tick) + " ticks; datagrams " + std::to_string(st.datagrams) +
           " (OpenFACS applied " + std::to_string(st.legacyApplied) + ", rejected " + std::to_string(st.legacyRejected) +
           "; commands ok " + std::to_string(st.commandsOk) + ", failed " + std::to_string(st.commandsFailed) + ")");
   return interrupted;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -21,7 +21,7 @@
 #include "runtime/rig_runtime.hpp"
 #include "runtime/run_options.hpp"
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 class RigSession {
  public:
@@ -67,4 +67,4 @@ class RigSession {
   int exitStatus_ = 0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

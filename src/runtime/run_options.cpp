@@ -7,7 +7,7 @@
 #include "runtime/assets.hpp"
 #include "core/log.hpp"
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 void EngineOptions::add(CLI::App& app) {
   app.add_option("--seed", seed, "Seed for idle motion and any randomness (default: random, logged)");
@@ -24,12 +24,12 @@ void EngineOptions::add(CLI::App& app) {
 }
 
 bool EngineOptions::applyLogLevel() const {
-  auto level = logLevelByName(logLevel);
+  auto level = core::logLevelByName(logLevel);
   if (!level) {
     std::cerr << "facsrig: --log-level: expected error, warn, info or debug\n";
     return false;
   }
-  setLogLevel(*level);
+  core::setLogLevel(*level);
   return true;
 }
 
@@ -39,22 +39,22 @@ std::uint64_t EngineOptions::seedOrRandom() const {
   return (std::uint64_t(rd()) << 32) ^ rd();
 }
 
-std::variant<RigProfile, std::string> loadProfile(const std::string& spec) {
+std::variant<core::RigProfile, std::string> loadProfile(const std::string& spec) {
   if (!spec.empty()) {
     // Built-in names resolve to bundled files.
     if (spec.find('/') == std::string::npos && spec.find('.') == std::string::npos) {
       const std::string builtin = assetPath("profiles/" + spec + ".json");
-      if (std::filesystem::exists(builtin)) return RigProfile::load(builtin);
+      if (std::filesystem::exists(builtin)) return core::RigProfile::load(builtin);
       return "--profile " + spec + ": no such built-in profile (" + builtin + ")";
     }
-    return RigProfile::load(spec);
+    return core::RigProfile::load(spec);
   }
   const std::string def = assetPath("face/profile.json");
   if (!std::filesystem::exists(def)) {
-    logInfo("no bundled face profile at " + def + "; every AU is accepted and drives nothing");
-    return RigProfile::permissive();
+    core::logInfo("no bundled face profile at " + def + "; every AU is accepted and drives nothing");
+    return core::RigProfile::permissive();
   }
-  return RigProfile::load(def);
+  return core::RigProfile::load(def);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -8,7 +8,7 @@
 
 #include "core/rig_profile.hpp"
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 struct EngineOptions {
   std::optional<std::uint64_t> seed;
@@ -25,6 +25,6 @@ struct EngineOptions {
 
 // Loads --profile (a path; empty = the bundled default head's profile). A
 // missing default head falls back to a permissive profile with a note.
-std::variant<RigProfile, std::string> loadProfile(const std::string& spec);
+std::variant<core::RigProfile, std::string> loadProfile(const std::string& spec);
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -4,7 +4,7 @@
 
 #include <initializer_list>
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 sigset_t blockStopSignals() {
   sigset_t set;
@@ -16,4 +16,4 @@ sigset_t blockStopSignals() {
   return set;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -9,11 +9,11 @@
 
 #include <csignal>
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 // Blocks the stop signals in the calling thread (call before any thread
 // starts: threads inherit the mask), ignores SIGPIPE and SIGXFSZ, and returns
 // the set to sigwait on.
 sigset_t blockStopSignals();
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -16,7 +16,7 @@
 union SDL_Event;
 struct SDL_Window;
 
-namespace facsrig {
+namespace facsrig::runtime {
 
 // One frame of the window, filled by the window and adjusted by front ends.
 struct WindowFrame {
@@ -47,4 +47,4 @@ class WindowFrontEnd {
   virtual void close() = 0;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::runtime

@@ -7,40 +7,40 @@
 #include "session/frame_stepper.hpp"
 #include "core/limits.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 std::vector<int> defaultMapAus(const std::vector<const Timeline*>& timelines) {
   std::set<int> codes{1, 2, 4, 5, 6, 7, 9, 10, 12, 14, 15, 17, 20, 23, 25, 26, 28, 45};
   for (const Timeline* t : timelines)
     for (const TimelineRow& r : t->rows)
-      for (const AuValue& v : r.values)
-        if (v.value > 0.0) codes.insert(channel(v.channel).code);
+      for (const core::AuValue& v : r.values)
+        if (v.value > 0.0) codes.insert(core::channel(v.channel).code);
   std::vector<int> out;
-  for (const AuInfo& au : auCatalog())
+  for (const core::AuInfo& au : core::auCatalog())
     if (codes.count(au.code)) out.push_back(au.code);
   return out;
 }
 
-ActivationMap buildActivationMap(const Timeline& t, ControllerConfig config, double columnsPerSecond,
+ActivationMap buildActivationMap(const Timeline& t, core::ControllerConfig config, double columnsPerSecond,
                                  const std::vector<int>& aus) {
-  AuController face(config);
+  core::AuController face(config);
   face.idle().setAllEnabled(false);
   TimelinePlayer player(t, config.tickHz);
   FrameStepper frames(face, player, columnsPerSecond);
 
-  std::vector<std::vector<ChannelId>> rowChannels;
-  for (int code : aus) rowChannels.push_back(resolveAuKey("AU" + std::to_string(code)).value_or(std::vector<ChannelId>{}));
+  std::vector<std::vector<core::ChannelId>> rowChannels;
+  for (int code : aus) rowChannels.push_back(core::resolveAuKey("AU" + std::to_string(code)).value_or(std::vector<core::ChannelId>{}));
 
   ActivationMap m;
   m.aus = aus;
   m.columns = frames.frames();
   m.duration = double(m.columns) / columnsPerSecond;
   m.values.assign(aus.size() * m.columns, 0.0);
-  FaceState s;
+  core::FaceState s;
   for (std::size_t col = 0; frames.next(s); ++col) {
     for (std::size_t r = 0; r < aus.size(); ++r) {
       double sum = 0.0;
-      for (ChannelId c : rowChannels[r]) sum += s.current[c];
+      for (core::ChannelId c : rowChannels[r]) sum += s.current[c];
       m.values[r * m.columns + col] = rowChannels[r].empty() ? 0.0 : sum / double(rowChannels[r].size());
     }
   }
@@ -49,13 +49,13 @@ ActivationMap buildActivationMap(const Timeline& t, ControllerConfig config, dou
 
 std::string checkActivationMapSize(const Timeline& t, double columnsPerSecond, std::size_t rows) {
   const double seconds = t.duration();
-  if (seconds > kMaxMapSeconds)
+  if (seconds > core::kMaxMapSeconds)
     return t.name + ": lasts " + std::to_string(std::llround(seconds)) + " s; an activation map covers at most " +
-           std::to_string(std::llround(kMaxMapSeconds)) + " s";
+           std::to_string(std::llround(core::kMaxMapSeconds)) + " s";
   const double cells = std::ceil(seconds * columnsPerSecond) * double(std::max<std::size_t>(rows, 1));
-  if (cells > double(kMaxMapCells))
+  if (cells > double(core::kMaxMapCells))
     return t.name + ": " + std::to_string(std::llround(cells)) + " map cells (AUs x columns) exceed the limit of " +
-           std::to_string(kMaxMapCells) + "; lower --rate or give fewer --aus";
+           std::to_string(core::kMaxMapCells) + "; lower --rate or give fewer --aus";
   return {};
 }
 
@@ -102,4 +102,4 @@ std::optional<double> correlation2d(const ActivationMap& a0, const ActivationMap
   return std::clamp(sab / std::sqrt(saa * sbb), -1.0, 1.0);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

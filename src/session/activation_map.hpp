@@ -11,7 +11,7 @@
 #include "core/au_controller.hpp"
 #include "session/timeline.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 struct ActivationMap {
   std::vector<int> aus;        // AU codes, one row each, in FACS order
@@ -30,7 +30,7 @@ std::vector<int> defaultMapAus(const std::vector<const Timeline*>& timelines);
 // Simulates the timeline on a fresh controller (idle motion off) and samples
 // the current intensities at `columnsPerSecond` (frame k at k / rate, as the
 // frame stepper does). A lateral AU's row is the mean of its two sides.
-ActivationMap buildActivationMap(const Timeline& t, ControllerConfig config, double columnsPerSecond,
+ActivationMap buildActivationMap(const Timeline& t, core::ControllerConfig config, double columnsPerSecond,
                                  const std::vector<int>& aus);
 
 // Why a map of `t` would be too costly to build (longer than kMaxMapSeconds,
@@ -46,4 +46,4 @@ ActivationMap resampleColumns(const ActivationMap& m, std::size_t columns);
 // map is constant (the coefficient is undefined) or the rows differ.
 std::optional<double> correlation2d(const ActivationMap& a, const ActivationMap& b);
 
-}  // namespace facsrig
+}  // namespace facsrig::session

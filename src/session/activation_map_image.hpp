@@ -10,7 +10,7 @@
 #include "session/activation_map.hpp"
 #include "image/image.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 struct HeatmapPanel {
   const ActivationMap* map;
@@ -18,9 +18,9 @@ struct HeatmapPanel {
 };
 
 // The colour of an intensity 0-5 (monotonic in brightness).
-Rgba8 heatColor(double intensity);
+image::Rgba8 heatColor(double intensity);
 
 // One panel per map, side by side; `caption` (e.g. "r = 0.87") under the panels.
-Image drawHeatmaps(const std::vector<HeatmapPanel>& panels, const std::string& caption);
+image::Image drawHeatmaps(const std::vector<HeatmapPanel>& panels, const std::string& caption);
 
-}  // namespace facsrig
+}  // namespace facsrig::session

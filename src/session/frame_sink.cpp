@@ -11,7 +11,7 @@
 
 #include "session/png_directory_sink.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 namespace fs = std::filesystem;
 
@@ -36,7 +36,7 @@ class FfmpegSink : public FrameSink {
   ~FfmpegSink() override {
     if (pipe_) ::pclose(pipe_);
   }
-  bool write(const Image& frame, std::string* error) override {
+  bool write(const image::Image& frame, std::string* error) override {
     if (frame.width != w_ || frame.height != h_) {
       if (error) *error = out_ + ": frame size changed";
       return false;
@@ -106,4 +106,4 @@ std::unique_ptr<FrameSink> makeFfmpegSink(const std::string& outPath, int width,
   return std::make_unique<FfmpegSink>(p, outPath, width, height);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -9,13 +9,13 @@
 
 #include "image/image.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
   // Frames arrive in order, all the same size; false with *error on failure.
-  virtual bool write(const Image& frame, std::string* error) = 0;
+  virtual bool write(const image::Image& frame, std::string* error) = 0;
   // Completes the output (closes the video); false with *error on failure.
   virtual bool finish(std::string* error) = 0;
   virtual std::string describe() const = 0;
@@ -35,4 +35,4 @@ bool ffmpegAvailable();
 std::unique_ptr<FrameSink> makeFfmpegSink(const std::string& outPath, int width, int height, double fps,
                                           std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::session

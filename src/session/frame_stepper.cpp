@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace facsrig {
+namespace facsrig::session {
 
 namespace {
 // Frame times are k / fps exactly; the epsilon keeps k * tickHz / fps = 2.0000000001 from
@@ -20,15 +20,15 @@ std::uint64_t tickOfFrame(std::uint64_t frame, double fps, int tickHz) {
   return std::uint64_t(std::floor(double(frame) * tickHz / fps + kEps));
 }
 
-FrameStepper::FrameStepper(AuController& face, TimelinePlayer& player, double fps)
+FrameStepper::FrameStepper(core::AuController& face, TimelinePlayer& player, double fps)
     : FrameStepper(face, player, fps, frameCount(player.timeline().duration(), fps)) {}
 
-FrameStepper::FrameStepper(AuController& face, TimelinePlayer& player, double fps, std::uint64_t frames)
+FrameStepper::FrameStepper(core::AuController& face, TimelinePlayer& player, double fps, std::uint64_t frames)
     : face_(face), player_(player), fps_(fps), frames_(frames), start_(face.tickCount()) {
   player_.start(start_);
 }
 
-bool FrameStepper::next(FaceState& out) {
+bool FrameStepper::next(core::FaceState& out) {
   if (next_ >= frames_) return false;
   const std::uint64_t target = start_ + tickOfFrame(next_, fps_, face_.config().tickHz);
   for (;;) {
@@ -41,4 +41,4 @@ bool FrameStepper::next(FaceState& out) {
   return true;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -11,7 +11,7 @@
 
 #include "session/timeline_player.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 // Number of frames of a timeline `duration` seconds long at `fps`.
 std::uint64_t frameCount(double duration, double fps);
@@ -21,22 +21,22 @@ std::uint64_t tickOfFrame(std::uint64_t frame, double fps, int tickHz);
 class FrameStepper {
  public:
   // `face` should start neutral (a fresh controller); its config gives the tick rate.
-  FrameStepper(AuController& face, TimelinePlayer& player, double fps);
+  FrameStepper(core::AuController& face, TimelinePlayer& player, double fps);
   // A fixed number of frames whatever the timeline's length (`render --frames`).
-  FrameStepper(AuController& face, TimelinePlayer& player, double fps, std::uint64_t frames);
+  FrameStepper(core::AuController& face, TimelinePlayer& player, double fps, std::uint64_t frames);
 
   std::uint64_t frames() const { return frames_; }
   // Stops after at most n frames (render --frames with a timeline).
   void limit(std::uint64_t n) { frames_ = n < frames_ ? n : frames_; }
   std::uint64_t nextFrame() const { return next_; }
   // Steps to the next frame and copies its state; false after the last frame.
-  bool next(FaceState& out);
+  bool next(core::FaceState& out);
 
  private:
-  AuController& face_;
+  core::AuController& face_;
   TimelinePlayer& player_;
   double fps_;
   std::uint64_t frames_, next_ = 0, start_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -11,14 +11,14 @@
 #include "core/parse_error.hpp"
 #include "session/text_table.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 namespace {
 
 struct AuColumn {
   std::size_t index;
   std::string name;
-  std::vector<ChannelId> channels;
+  std::vector<core::ChannelId> channels;
   bool presence;  // _c column standing in for a missing _r
 };
 
@@ -62,7 +62,7 @@ std::variant<OpenFaceHeader, std::string> readHeader(const TextLine& line, const
   for (std::size_t c = 0; c < h.cells.size(); ++c) {
     auto au = auColumnName(h.cells[c].text);
     if (!au) continue;
-    auto ids = resolveAuKey("AU" + std::to_string(au->first));
+    auto ids = core::resolveAuKey("AU" + std::to_string(au->first));
     if (!ids) {
       if (warnings) warnings->push_back(placeOf(name, line.number, h.cells[c].column) + "column " +
                                         std::string(h.cells[c].text) + ": AU unknown to facsrig; ignored");
@@ -93,9 +93,9 @@ class RowReader {
     double time = 0.0;
     if (!number(*h_.timestamp, time)) return bad_;
     const std::size_t tc = cells[*h_.timestamp].column;
-    if (time < 0.0 || time > kMaxTimelineSeconds)
-      return placeOf(name_, line.number, tc) + "column timestamp: must be " + std::string(kTimelineSecondsRule) +
-             ", got " + quotedText(cells[*h_.timestamp].text);
+    if (time < 0.0 || time > core::kMaxTimelineSeconds)
+      return placeOf(name_, line.number, tc) + "column timestamp: must be " + std::string(core::kTimelineSecondsRule) +
+             ", got " + core::quotedText(cells[*h_.timestamp].text);
     if (time < lastTime_) return placeOf(name_, line.number, tc) + "column timestamp: time goes backwards";
     if (h_.faceId) {
       double face = 0.0;
@@ -116,8 +116,8 @@ class RowReader {
       double v = 0.0;
       if (!number(col.index, v)) return bad_;
       const double value =
-          col.presence ? (v >= 0.5 ? options_.presenceIntensity : 0.0) : std::clamp(v, 0.0, kMaxIntensity);
-      for (ChannelId c : col.channels) row.values.push_back({c, value});
+          col.presence ? (v >= 0.5 ? options_.presenceIntensity : 0.0) : std::clamp(v, 0.0, core::kMaxIntensity);
+      for (core::ChannelId c : col.channels) row.values.push_back({c, value});
     }
     return RowFate::used;
   }
@@ -129,7 +129,7 @@ class RowReader {
     auto v = parseNumber((*cells_)[c].text);
     if (!v)
       bad_ = placeOf(name_, line_->number, (*cells_)[c].column) + "column " + std::string(h_.cells[c].text) +
-             ": not a number: " + quotedText((*cells_)[c].text);
+             ": not a number: " + core::quotedText((*cells_)[c].text);
     out = v.value_or(0.0);
     return v.has_value();
   }
@@ -215,9 +215,9 @@ bool looksLikeOpenFace(std::string_view text) {
 TimelineResult readOpenFace(const std::string& path, const OpenFaceOptions& options, OpenFaceStats* stats,
                             std::vector<std::string>* warnings) {
   std::string error;
-  auto text = readInputFile(path, kMaxOpenFaceBytes, "an OpenFace CSV", &error);
+  auto text = core::readInputFile(path, core::kMaxOpenFaceBytes, "an OpenFace CSV", &error);
   if (!text) return error;
   return parseOpenFace(*text, path, options, stats, warnings);
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

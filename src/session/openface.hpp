@@ -18,7 +18,7 @@
 
 #include "session/timeline.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 struct OpenFaceOptions {
   double minConfidence = 0.8;
@@ -43,4 +43,4 @@ bool looksLikeOpenFace(std::string_view text);
 TimelineResult readOpenFace(const std::string& path, const OpenFaceOptions& options, OpenFaceStats* stats,
                             std::vector<std::string>* warnings);
 
-}  // namespace facsrig
+}  // namespace facsrig::session

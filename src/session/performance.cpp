@@ -4,7 +4,7 @@
 
 #include "session/text_table.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 std::variant<Performance, std::string> loadPerformance(const std::string& path, PerformanceKind kind,
                                                        const OpenFaceOptions& openface, const std::string& command) {
@@ -38,4 +38,4 @@ std::string describeOpenFace(const Performance& p, double minConfidence) {
          (st.otherFaces ? ", " + std::to_string(st.otherFaces) + " rows of other faces ignored" : "");
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

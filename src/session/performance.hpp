@@ -10,7 +10,7 @@
 #include "session/openface.hpp"
 #include "session/timeline.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 enum class PerformanceKind {
   Detect,    // by content: an OpenFace header, else a timeline
@@ -35,4 +35,4 @@ std::variant<Performance, std::string> loadPerformance(const std::string& path, 
 // confidence threshold, other faces.
 std::string describeOpenFace(const Performance& p, double minConfidence);
 
-}  // namespace facsrig
+}  // namespace facsrig::session

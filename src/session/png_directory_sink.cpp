@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-namespace facsrig {
+namespace facsrig::session {
 
 PngDirectorySink::PngDirectorySink(std::string dir, std::uint64_t frameCount, std::size_t queued)
     : dir_(std::move(dir)), count_(frameCount), queued_(std::max<std::size_t>(queued, 1)) {
@@ -20,7 +20,7 @@ void PngDirectorySink::stop() {
   if (encoder_.joinable()) encoder_.join();
 }
 
-bool PngDirectorySink::write(const Image& frame, std::string* error) {
+bool PngDirectorySink::write(const image::Image& frame, std::string* error) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return jobs_.size() < queued_ || !failure_.empty(); });
   if (!failure_.empty() || closing_) {
@@ -79,4 +79,4 @@ bool PngDirectorySink::finish(std::string* error) {
 
 std::string PngDirectorySink::describe() const { return dir_ + "/" + pngFrameName(0, count_) + " ..."; }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -16,7 +16,7 @@
 
 #include "session/frame_sink.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 class PngDirectorySink : public FrameSink {
  public:
@@ -26,14 +26,14 @@ class PngDirectorySink : public FrameSink {
   PngDirectorySink(const PngDirectorySink&) = delete;
   PngDirectorySink& operator=(const PngDirectorySink&) = delete;
 
-  bool write(const Image& frame, std::string* error) override;
+  bool write(const image::Image& frame, std::string* error) override;
   bool finish(std::string* error) override;
   std::string describe() const override;
 
  private:
   struct Job {
     std::uint64_t index = 0;
-    Image image;
+    image::Image image;
   };
   void encodeLoop();
   void stop();
@@ -45,10 +45,10 @@ class PngDirectorySink : public FrameSink {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> jobs_;
-  std::vector<Image> spare_;  // recycled pixel buffers
+  std::vector<image::Image> spare_;  // recycled pixel buffers
   bool closing_ = false;
   std::string failure_;  // the first failed file's error
   std::thread encoder_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace facsrig {
+namespace facsrig::session {
 
 using Clock = std::chrono::steady_clock;
 
@@ -47,4 +47,4 @@ void ProgressBar::finish() {
   out_ << (interactive_ ? "\r" : "") << line(done_, s) << (interactive_ ? "\x1b[K\n" : "\n") << std::flush;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

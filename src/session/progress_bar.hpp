@@ -8,7 +8,7 @@
 #include <ostream>
 #include <string>
 
-namespace facsrig {
+namespace facsrig::session {
 
 class ProgressBar {
  public:
@@ -32,4 +32,4 @@ class ProgressBar {
 // True when stderr is a terminal.
 bool stderrIsTerminal();
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -13,7 +13,7 @@
 #include "core/log.hpp"
 #include "session/timeline.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 namespace {
 
@@ -23,17 +23,17 @@ std::string shortest(double v) {
   return ec == std::errc{} ? std::string(buf, ptr) : std::to_string(v);
 }
 
-std::string_view easingName(Easing e) {
+std::string_view easingName(core::Easing e) {
   switch (e) {
-    case Easing::Linear: return "linear";
-    case Easing::EaseIn: return "ease-in";
-    case Easing::EaseOut: return "ease-out";
-    case Easing::EaseInOut: return "ease-in-out";
+    case core::Easing::Linear: return "linear";
+    case core::Easing::EaseIn: return "ease-in";
+    case core::Easing::EaseOut: return "ease-out";
+    case core::Easing::EaseInOut: return "ease-in-out";
   }
   return "linear";
 }
 
-bool sameTiming(const std::optional<TargetRequest::Timing>& a, const std::optional<TargetRequest::Timing>& b) {
+bool sameTiming(const std::optional<core::TargetRequest::Timing>& a, const std::optional<core::TargetRequest::Timing>& b) {
   if (a.has_value() != b.has_value()) return false;
   return !a || (a->onset == b->onset && a->apex == b->apex && a->offset == b->offset && a->easing == b->easing);
 }
@@ -64,7 +64,7 @@ std::unique_ptr<Recorder> Recorder::create(const std::string& path, int tickHz, 
                        "\n# Every change of AU targets from any source; replay: facsrig play " + path +
                        "\n# source: who set the row (api, a device, a timeline, a stream; informative, ignored on replay)\n"
                        "time,source,speed,onset,apex,offset,easing";
-  for (const Channel& c : channels()) header += "," + c.name;
+  for (const core::Channel& c : core::channels()) header += "," + c.name;
   header += "\n";
   if (!r->check(std::fputs(header.c_str(), f) >= 0 && std::fflush(f) == 0)) {
     if (error) *error = r->error_;
@@ -84,21 +84,21 @@ bool Recorder::check(bool ok) {
   if (!ok && error_.empty()) {
     error_ = path_ + ": write failed: " + std::strerror(errno);
     lastReminder_ = lastTick_;
-    logError("recorder: RECORDING FAILED, changes are no longer recorded: " + error_);
+    core::logError("recorder: RECORDING FAILED, changes are no longer recorded: " + error_);
   }
   return ok;
 }
 
-bool Recorder::fits(const Row& row, const TargetChange& c) const {
+bool Recorder::fits(const Row& row, const core::TargetChange& c) const {
   return row.tick == c.tick && row.source == c.source && row.speed == c.speed && sameTiming(row.envelope, c.envelope) &&
          !row.values[c.channel];
 }
 
-void Recorder::observe(const TargetChange& c) {
-  if (!file_ || failed() || c.channel >= channelCount()) return;
+void Recorder::observe(const core::TargetChange& c) {
+  if (!file_ || failed() || c.channel >= core::channelCount()) return;
   lastTick_ = std::max(lastTick_, c.tick);
   if (pending_.empty() || !fits(pending_.back(), c))
-    pending_.push_back(Row{c.tick, c.source, c.speed, c.envelope, std::vector<std::optional<double>>(channelCount())});
+    pending_.push_back(Row{c.tick, c.source, c.speed, c.envelope, std::vector<std::optional<double>>(core::channelCount())});
   pending_.back().values[c.channel] = c.target;
 }
 
@@ -132,7 +132,7 @@ bool Recorder::flush(std::uint64_t controllerTick) {
     pending_.clear();
     if (controllerTick >= lastReminder_ + 5 * std::uint64_t(tickHz_)) {
       lastReminder_ = controllerTick;
-      logError("recorder: RECORDING FAILED, changes are not being recorded: " + error_);
+      core::logError("recorder: RECORDING FAILED, changes are not being recorded: " + error_);
     }
     return false;
   }
@@ -166,7 +166,7 @@ bool Recorder::close(std::uint64_t endTick) {
   char time[48];
   std::snprintf(time, sizeof time, "%.6f", double(t) / tickHz_);
   std::string line = std::string(time) + ",,,,,,";
-  for (std::size_t i = 0; i < channelCount(); ++i) line += ",";
+  for (std::size_t i = 0; i < core::channelCount(); ++i) line += ",";
   line += "\n";
   check(std::fputs(line.c_str(), file_) >= 0);
   bool ok = check(std::fflush(file_) == 0);
@@ -176,4 +176,4 @@ bool Recorder::close(std::uint64_t endTick) {
   return ok && error_.empty();
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -26,7 +26,7 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 class Recorder {
  public:
@@ -40,8 +40,8 @@ class Recorder {
 
   // Names the source column ("api", "sdl:...", "timeline:x.csv"); without
   // it the column holds the numeric SourceId.
-  void setSourceNames(std::function<std::string(SourceId)> names) { names_ = std::move(names); }
-  void observe(const TargetChange& change);
+  void setSourceNames(std::function<std::string(core::SourceId)> names) { names_ = std::move(names); }
+  void observe(const core::TargetChange& change);
   // Writes pending rows; `controllerTick` paces the once-a-second fdatasync.
   bool flush(std::uint64_t controllerTick);
   // Writes pending rows and a blank end row at `endTick` (the session's length;
@@ -59,12 +59,12 @@ class Recorder {
   Recorder(std::FILE* f, std::string path, int tickHz, std::uint64_t startTick);
   struct Row {
     std::uint64_t tick;
-    SourceId source;
+    core::SourceId source;
     double speed;
-    std::optional<TargetRequest::Timing> envelope;
+    std::optional<core::TargetRequest::Timing> envelope;
     std::vector<std::optional<double>> values;  // per channel
   };
-  bool fits(const Row& row, const TargetChange& c) const;
+  bool fits(const Row& row, const core::TargetChange& c) const;
   void writeRow(const Row& row);
   bool check(bool ok);
 
@@ -76,7 +76,7 @@ class Recorder {
   std::uint64_t rows_ = 0;
   bool dirty_ = false;
   std::string error_;
-  std::function<std::string(SourceId)> names_;
+  std::function<std::string(core::SourceId)> names_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -6,7 +6,7 @@
 #include "core/input_file.hpp"
 #include "core/limits.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -54,7 +54,7 @@ std::optional<double> parseNumber(std::string_view cell) {
 }
 
 std::optional<std::string> readTextFile(const std::string& path, std::string* error) {
-  return readInputFile(path, kMaxOpenFaceBytes, "a timeline or OpenFace CSV", error);
+  return core::readInputFile(path, core::kMaxOpenFaceBytes, "a timeline or OpenFace CSV", error);
 }
 
 std::string placeOf(const std::string& name, std::size_t line, std::size_t column) {
@@ -63,4 +63,4 @@ std::string placeOf(const std::string& name, std::size_t line, std::size_t colum
   return s + ": ";
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

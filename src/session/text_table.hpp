@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace facsrig {
+namespace facsrig::session {
 
 struct TextCell {
   std::string_view text;  // trimmed
@@ -38,4 +38,4 @@ std::optional<std::string> readTextFile(const std::string& path, std::string* er
 // "path:line:column: " for messages.
 std::string placeOf(const std::string& name, std::size_t line, std::size_t column = 0);
 
-}  // namespace facsrig
+}  // namespace facsrig::session

@@ -12,12 +12,12 @@
 #include "core/timing_json.hpp"
 #include "session/text_table.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 using nlohmann::json;
 
-TargetRequest TimelineRow::request(SourceId source) const {
-  TargetRequest r;
+core::TargetRequest TimelineRow::request(core::SourceId source) const {
+  core::TargetRequest r;
   r.values = values;
   r.speed = speed;
   r.merge = true;
@@ -37,10 +37,10 @@ enum class Column { Time, Au, Speed, Onset, Apex, Offset, Easing, Source, Say, V
 struct ColumnSpec {
   Column kind;
   std::string name;
-  std::vector<ChannelId> channels;  // for AU columns
+  std::vector<core::ChannelId> channels;  // for AU columns
 };
 
-std::string quoted(std::string_view s) { return quotedText(s, 40); }
+std::string quoted(std::string_view s) { return core::quotedText(s, 40); }
 
 std::optional<Column> knownColumn(std::string_view n) {
   std::string lower(n);
@@ -89,7 +89,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
   TimelineRow row;
   row.line = line.number;
   bool timed = false;
-  TargetRequest::Timing timing;
+  core::TargetRequest::Timing timing;
   for (std::size_t i = 0; i < cols.size(); ++i) {
     const ColumnSpec& col = cols[i];
     const TextCell& cell = cells[i];
@@ -104,7 +104,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
       continue;
     }
     if (col.kind == Column::Easing) {
-      auto e = easingByName(cell.text);
+      auto e = core::easingByName(cell.text);
       if (!e) return at + "unknown easing " + quoted(cell.text) + " (linear, ease-in, ease-out, ease-in-out)";
       timing.easing = *e;
       timed = true;
@@ -115,16 +115,16 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
       json j;
       if (auto n = parseNumber(cell.text)) j = *n;
       else j = std::string(cell.text);
-      auto v = parseIntensity(j);
+      auto v = core::parseIntensity(j);
       if (auto* err = std::get_if<std::string>(&v)) return at + *err;
-      for (ChannelId c : col.channels) row.values.push_back({c, std::get<double>(v)});
+      for (core::ChannelId c : col.channels) row.values.push_back({c, std::get<double>(v)});
       continue;
     }
     auto n = parseNumber(cell.text);
     if (!n) return at + "not a number: " + quoted(cell.text);
     switch (col.kind) {
       case Column::Time:
-        if (*n < 0.0 || *n > kMaxTimelineSeconds) return at + "time must be 0 to 604800 seconds, got " + quoted(cell.text);
+        if (*n < 0.0 || *n > core::kMaxTimelineSeconds) return at + "time must be 0 to 604800 seconds, got " + quoted(cell.text);
         row.time = *n;
         break;
       case Column::Speed:
@@ -134,7 +134,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
       case Column::Onset:
       case Column::Apex:
       case Column::Offset:
-        if (!validEnvelopeSeconds(*n)) return at + "must be " + std::string(kEnvelopeSecondsRule) + ", got " + quoted(cell.text);
+        if (!core::validEnvelopeSeconds(*n)) return at + "must be " + std::string(core::kEnvelopeSecondsRule) + ", got " + quoted(cell.text);
         (col.kind == Column::Onset ? timing.onset : col.kind == Column::Apex ? timing.apex : timing.offset) = *n;
         timed = true;
         break;
@@ -152,7 +152,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
 
 }  // namespace
 
-TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
+facsrig::session::TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
   Timeline t;
   t.name = name;
   const std::vector<TextLine> lines = splitLines(text);
@@ -171,7 +171,7 @@ TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, 
     if (cols.empty()) {
       // The header.
       headerLine = line.number;
-      std::set<ChannelId> covered;
+      std::set<core::ChannelId> covered;
       bool hasTime = false;
       for (const TextCell& c : cells) {
         const std::string at = placeOf(name, line.number, c.column);
@@ -182,10 +182,10 @@ TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, 
         if (auto k = knownColumn(c.text)) {
           spec.kind = *k;
           if (*k == Column::Time) hasTime = true;
-        } else if (auto ids = resolveAuKey(c.text)) {
-          for (ChannelId id : *ids)
+        } else if (auto ids = core::resolveAuKey(c.text)) {
+          for (core::ChannelId id : *ids)
             if (!covered.insert(id).second)
-              return at + "column " + quoted(c.text) + " sets " + channel(id).name + ", which another column already sets";
+              return at + "column " + quoted(c.text) + " sets " + core::channel(id).name + ", which another column already sets";
           spec.channels = *ids;
         } else {
           return at + "unknown column " + quoted(c.text) +
@@ -231,52 +231,52 @@ TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, 
 namespace {
 
 // "say", "voice", "rate" of a row: a say event.
-void parseJsonSay(const json& r, const std::string& path, TimelineRow& row) {
+void parseJsonSay(const json& r, const std::string& path, facsrig::session::TimelineRow& row) {
   if (!r.contains("say")) {
-    if (r.contains("voice") || r.contains("rate")) throw ParseError(path, "voice or rate without say (the text to speak)");
+    if (r.contains("voice") || r.contains("rate")) throw core::ParseError(path, "voice or rate without say (the text to speak)");
     return;
   }
-  TimelineSay say;
-  if (!r["say"].is_string() || trim(r["say"].get_ref<const std::string&>()).empty())
-    throw ParseError(path + "/say", "must be the text to speak (a non-empty string)");
+  facsrig::session::TimelineSay say;
+  if (!r["say"].is_string() || facsrig::session::trim(r["say"].get_ref<const std::string&>()).empty())
+    throw core::ParseError(path + "/say", "must be the text to speak (a non-empty string)");
   say.text = r["say"].get<std::string>();
   if (r.contains("voice")) {
-    if (!r["voice"].is_string()) throw ParseError(path + "/voice", "must be a string (an espeak-ng voice, e.g. \"en-us\")");
+    if (!r["voice"].is_string()) throw core::ParseError(path + "/voice", "must be a string (an espeak-ng voice, e.g. \"en-us\")");
     say.voice = r["voice"].get<std::string>();
   }
   if (r.contains("rate")) {
-    auto rate = r["rate"].is_number() ? wholeRate(r["rate"].get<double>()) : std::nullopt;
-    if (!rate) throw ParseError(path + "/rate", "must be whole words per minute");
+    auto rate = r["rate"].is_number() ? facsrig::session::wholeRate(r["rate"].get<double>()) : std::nullopt;
+    if (!rate) throw core::ParseError(path + "/rate", "must be whole words per minute");
     say.rate = *rate;
   }
   row.say = std::move(say);
 }
 
-TimelineRow parseJsonRow(const json& r, const std::string& path, std::size_t index) {
-  if (!r.is_object()) throw ParseError(path, "must be an object");
-  checkKeys(r, path, {"time", "aus", "speed", "onset", "apex", "offset", "easing", "source", "say", "voice", "rate"});
+facsrig::session::TimelineRow parseJsonRow(const json& r, const std::string& path, std::size_t index) {
+  if (!r.is_object()) throw core::ParseError(path, "must be an object");
+  core::checkKeys(r, path, {"time", "aus", "speed", "onset", "apex", "offset", "easing", "source", "say", "voice", "rate"});
   TimelineRow row;
   row.line = index + 1;
-  if (!r.contains("time")) throw ParseError(path + "/time", "missing or not " + std::string(kTimelineSecondsRule));
-  row.time = boundedNumber(r["time"], path + "/time", 0.0, kMaxTimelineSeconds, kTimelineSecondsRule);
-  if (r.contains("aus")) row.values = Api::parseAus(r["aus"], path + "/aus");
-  if (r.contains("speed")) row.speed = Api::parseSpeed(r["speed"], path + "/speed");
-  row.envelope = parseTiming(r, path);
-  if (row.envelope && row.speed) throw ParseError(path + "/speed", std::string(kTimedHasNoSpeed));
+  if (!r.contains("time")) throw core::ParseError(path + "/time", "missing or not " + std::string(core::kTimelineSecondsRule));
+  row.time = core::boundedNumber(r["time"], path + "/time", 0.0, core::kMaxTimelineSeconds, core::kTimelineSecondsRule);
+  if (r.contains("aus")) row.values = core::Api::parseAus(r["aus"], path + "/aus");
+  if (r.contains("speed")) row.speed = core::Api::parseSpeed(r["speed"], path + "/speed");
+  row.envelope = core::parseTiming(r, path);
+  if (row.envelope && row.speed) throw core::ParseError(path + "/speed", std::string(core::kTimedHasNoSpeed));
   parseJsonSay(r, path, row);
   return row;
 }
 
 }  // namespace
 
-TimelineResult parseTimelineJson(std::string_view text, const std::string& name) {
+facsrig::session::TimelineResult parseTimelineJson(std::string_view text, const std::string& name) {
   json doc;
   std::string error;
-  if (!parseJson(text, doc, &error)) return name + ": " + error;
+  if (!core::parseJson(text, doc, &error)) return name + ": " + error;
   if (!doc.is_object()) return name + ": the top level must be an object with \"rows\"";
   try {
-    checkKeys(doc, "", {"rows", "description", "format"});
-  } catch (const ParseError& e) {
+    core::checkKeys(doc, "", {"rows", "description", "format"});
+  } catch (const core::ParseError& e) {
     return name + ": " + e.what();
   }
   if (!doc.contains("rows") || !doc["rows"].is_array()) return name + ": /rows: missing or not an array";
@@ -285,56 +285,56 @@ TimelineResult parseTimelineJson(std::string_view text, const std::string& name)
   t.json = true;
   const json& rows = doc["rows"];
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string path = jsonPath("/rows", std::to_string(i));
+    const std::string path = core::jsonPath("/rows", std::to_string(i));
     const json& r = rows[i];
     try {
       t.rows.push_back(parseJsonRow(r, path, i));
       if (t.rows.size() > 1 && t.rows.back().time < t.rows[t.rows.size() - 2].time)
-        throw ParseError(path + "/time", "time goes backwards");
-    } catch (const ParseError& e) {
+        throw core::ParseError(path + "/time", "time goes backwards");
+    } catch (const core::ParseError& e) {
       return name + ": " + e.what();
     }
   }
   return t;
 }
 
-TimelineResult readTimelineFile(const std::string& path, std::vector<std::string>* warnings) {
+facsrig::session::TimelineResult readTimelineFile(const std::string& path, std::vector<std::string>* warnings) {
   std::string error;
-  auto text = readInputFile(path, kMaxTimelineBytes, "a timeline", &error);
+  auto text = core::readInputFile(path, core::kMaxTimelineBytes, "a timeline", &error);
   if (!text) return error;
   const auto first = text->find_first_not_of(" \t\r\n");
   if (first != std::string::npos && (*text)[first] == '{') return parseTimelineJson(*text, path);
   return parseTimelineCsv(*text, path, warnings);
 }
 
-std::string placeOfRow(const Timeline& t, const TimelineRow& row) {
+std::string placeOfRow(const facsrig::session::Timeline& t, const facsrig::session::TimelineRow& row) {
   if (t.json) return t.name + ": /rows/" + std::to_string(row.line - 1) + ": ";
-  return placeOf(t.name, row.line);
+  return facsrig::session::placeOf(t.name, row.line);
 }
 
-std::string checkTimeline(const Timeline& t, const AuController& face) {
+std::string checkTimeline(const facsrig::session::Timeline& t, const core::AuController& face) {
   for (const TimelineRow& row : t.rows) {
-    std::string err = face.check(row.request(kApiSource));
+    std::string err = face.check(row.request(core::kApiSource));
     if (!err.empty()) return placeOfRow(t, row) + err;
   }
   return {};
 }
 
-bool hasSayEvents(const Timeline& t) {
-  return std::any_of(t.rows.begin(), t.rows.end(), [](const TimelineRow& r) { return r.say.has_value(); });
+bool hasSayEvents(const facsrig::session::Timeline& t) {
+  return std::any_of(t.rows.begin(), t.rows.end(), [](const facsrig::session::TimelineRow& r) { return r.say.has_value(); });
 }
 
-std::vector<std::string> dropUnsupported(Timeline& t, const AuController& face) {
-  std::set<ChannelId> dropped;
+std::vector<std::string> dropUnsupported(facsrig::session::Timeline& t, const core::AuController& face) {
+  std::set<core::ChannelId> dropped;
   for (TimelineRow& row : t.rows)
-    std::erase_if(row.values, [&](const AuValue& v) {
+    std::erase_if(row.values, [&](const core::AuValue& v) {
       if (face.supported(v.channel)) return false;
       dropped.insert(v.channel);
       return true;
     });
   std::vector<std::string> names;
-  for (ChannelId c : dropped) names.push_back(channel(c).name);
+  for (core::ChannelId c : dropped) names.push_back(core::channel(c).name);
   return names;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

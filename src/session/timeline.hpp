@@ -20,7 +20,7 @@
 
 #include "core/au_controller.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 // A say event: the speech plug-in speaks `text` from the row's time
 // (docs/speech.md). Checked fully (voice, text limit, rate) by the speech
@@ -32,14 +32,14 @@ struct TimelineSay {
 };
 
 struct TimelineRow {
-  double time = 0.0;             // seconds from the start of the timeline
-  std::vector<AuValue> values;   // channels this row sets; others keep their targets
-  std::optional<double> speed;   // per 1/60 s (OpenFACS); default: the engine's
-  std::optional<TargetRequest::Timing> envelope;  // a timed envelope instead of a speed
+  double time = 0.0;                  // seconds from the start of the timeline
+  std::vector<core::AuValue> values;  // channels this row sets; others keep their targets
+  std::optional<double> speed;        // per 1/60 s (OpenFACS); default: the engine's
+  std::optional<core::TargetRequest::Timing> envelope;  // a timed envelope instead of a speed
   std::optional<TimelineSay> say;  // speech from this row's time
   std::size_t line = 0;          // CSV line or JSON row index (1-based), for messages
 
-  TargetRequest request(SourceId source) const;
+  core::TargetRequest request(core::SourceId source) const;
 };
 
 struct Timeline {
@@ -66,10 +66,10 @@ std::uint64_t tickOf(double seconds, int tickHz);
 
 // Checks every row against a face (its supported channels); the first problem
 // as "file:line: reason", empty when the timeline can play on it.
-std::string checkTimeline(const Timeline& t, const AuController& face);
+std::string checkTimeline(const Timeline& t, const core::AuController& face);
 // Removes values for channels the face does not show (for retargeting human
 // performances onto a face with fewer AUs); returns the names dropped.
-std::vector<std::string> dropUnsupported(Timeline& t, const AuController& face);
+std::vector<std::string> dropUnsupported(Timeline& t, const core::AuController& face);
 
 // True when a row of `t` says something.
 bool hasSayEvents(const Timeline& t);
@@ -78,4 +78,4 @@ bool hasSayEvents(const Timeline& t);
 // cut row (from a crash or kill), skipped with a warning.
 inline constexpr std::string_view kRecordingMarker = "# facsrig recording";
 
-}  // namespace facsrig
+}  // namespace facsrig::session

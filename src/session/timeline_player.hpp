@@ -14,18 +14,18 @@
 
 #include "session/timeline.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
 // The SourceId of timeline playback ("TL"), distinct from the API (0) and devices.
-inline constexpr SourceId kTimelineSource = 0x544C;
+inline constexpr core::SourceId kTimelineSource = 0x544C;
 
 class TimelinePlayer {
  public:
-  TimelinePlayer(Timeline timeline, int tickHz, SourceId source = kTimelineSource);
+  TimelinePlayer(Timeline timeline, int tickHz, core::SourceId source = kTimelineSource);
 
   // Applies every row due at or before the controller's present tick. The
   // first call fixes the start (tick 0 of the timeline) unless start() was called.
-  void step(AuController& face);
+  void step(core::AuController& face);
   void start(std::uint64_t controllerTick) { start_ = controllerTick; }
   // Called for a row's say event on the row's tick, after its AUs are applied
   // (the speech plug-in starts the utterance). Without one, say events are ignored.
@@ -44,7 +44,7 @@ class TimelinePlayer {
   Timeline timeline_;
   std::vector<std::uint64_t> rowTicks_;
   int tickHz_;
-  SourceId source_;
+  core::SourceId source_;
   std::optional<std::uint64_t> start_;
   std::size_t next_ = 0;
   std::uint64_t endTick_;
@@ -52,4 +52,4 @@ class TimelinePlayer {
   std::function<void(const TimelineRow&)> onSay_;
 };
 
-}  // namespace facsrig
+}  // namespace facsrig::session

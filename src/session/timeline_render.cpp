@@ -2,13 +2,13 @@
 
 #include <chrono>
 
-namespace facsrig {
+namespace facsrig::session {
 
 bool renderTimeline(FrameStepper& frames, const FrameRenderer& render, FrameSink& sink, ProgressBar* progress,
                     TimelineRenderStats* stats, std::string* error) {
   const auto start = std::chrono::steady_clock::now();
-  FaceState state;
-  Image image;
+  core::FaceState state;
+  image::Image image;
   std::uint64_t done = 0;
   while (frames.next(state)) {
     std::string e;
@@ -29,4 +29,4 @@ bool renderTimeline(FrameStepper& frames, const FrameRenderer& render, FrameSink
   return true;
 }
 
-}  // namespace facsrig
+}  // namespace facsrig::session

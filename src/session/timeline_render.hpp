@@ -11,9 +11,9 @@
 #include "session/frame_stepper.hpp"
 #include "session/progress_bar.hpp"
 
-namespace facsrig {
+namespace facsrig::session {
 
-using FrameRenderer = std::function<bool(const FaceState& state, Image& out, std::string* error)>;
+using FrameRenderer = std::function<bool(const core::FaceState& state, image::Image& out, std::string* error)>;
 
 struct TimelineRenderStats {
   std::uint64_t frames = 0;
@@ -25,4 +25,4 @@ struct TimelineRenderStats {
 bool renderTimeline(FrameStepper& frames, const FrameRenderer& render, FrameSink& sink, ProgressBar* progress,
                     TimelineRenderStats* stats, std::string* error);
 
-}  // namespace facsrig
+}  // namespace facsrig::session

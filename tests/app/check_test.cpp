@@ -16,7 +16,7 @@ namespace {
 const std::string kSrc = FACSRIG_SOURCE_DIR;
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = facsrig::testing::tempDir() + "/" + name;
+  const std::string path = facsrig::test::tempDir() + "/" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -103,11 +103,11 @@ TEST(Check, DeviceReplays) {
 }
 
 TEST(Check, Models) {
-  facsrig::testing::PanelScene s;
+  facsrig::test::PanelScene s;
   s.targets = {"mouthSmileLeft", "jawOpen"};
   s.panelMoves = {{0.1f, 0, 0}, {0, 0.1f, 0}};
-  const std::string glb = facsrig::testing::tempDir() + "/two_shapes.glb";
-  ASSERT_TRUE(facsrig::testing::writeFile(glb, facsrig::testing::panelGlb(s)));
+  const std::string glb = facsrig::test::tempDir() + "/two_shapes.glb";
+  ASSERT_TRUE(facsrig::test::writeFile(glb, facsrig::test::panelGlb(s)));
   Result good = runFacsrig("check " + glb);
   EXPECT_EQ(good.status, 0) << good.output;
   EXPECT_TRUE(has(good, glb + ": glTF model (")) << good.output;

@@ -28,6 +28,11 @@
 #include "render/sdl_window.hpp"
 
 namespace facsrig {
+using namespace facsrig::app;
+using namespace facsrig::core;
+using namespace facsrig::render;
+using namespace facsrig::plugins::panel;
+using namespace facsrig::runtime;
 namespace {
 
 namespace fs = std::filesystem;

@@ -14,6 +14,11 @@
 #include "test_glb.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::plugins::devices;
+using namespace facsrig::devices;
+using namespace facsrig::runtime;
+using namespace facsrig::input;
 
 namespace {
 
@@ -60,7 +65,7 @@ FaceState runRig(const std::string& args, std::uint64_t ticks) {
 
 TEST(RecordDevices, ATakeRecordsAsAReplayThatPlaysTheSame) {
   const std::string take = FACSRIG_APP_DATA "/take_hold.jsonl";
-  const std::string rec = facsrig::testing::tempDir() + "/recorded.jsonl";
+  const std::string rec = facsrig::test::tempDir() + "/recorded.jsonl";
   const std::string map = " --no-devices --mapping " FACSRIG_APP_DATA "/fader4.json";
   const FaceState first = runRig(map + " --device-replay " + take + " --record-devices " + rec, 90);
 
@@ -116,7 +121,7 @@ TEST(RecordDevices, GamepadControlsAndUnplugRoundTrip) {
 }
 
 TEST(RecordDevices, AnExistingFileIsNeverOverwritten) {
-  const std::string rec = facsrig::testing::tempDir() + "/exists.jsonl";
+  const std::string rec = facsrig::test::tempDir() + "/exists.jsonl";
   std::ofstream(rec) << "keep\n";
   auto r = facsrig::test::runFacsrig("--headless --no-devices --listen 127.0.0.1:0 --duration 0.1 --record-devices " + rec);
   EXPECT_EQ(r.status, 1) << r.output;

@@ -12,6 +12,9 @@
 #include "test_glb.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::input;
+using namespace facsrig::devices;
 using facsrig::test::Result;
 using facsrig::test::runFacsrig;
 
@@ -94,7 +97,7 @@ TEST(RoughEdges, InvertedFaderWritesNothingBeforeTheDevicesFirstReport) {
 
 // "render --openface F.csv --frames 60 ignores --frames."
 TEST(RoughEdges, RenderOpenFaceStopsAtFrames) {
-  const std::string dir = facsrig::testing::tempDir() + "/of_frames";
+  const std::string dir = facsrig::test::tempDir() + "/of_frames";
   Result r = runFacsrig("render --openface " + kSrc + "/tests/data/session/openface_messy.csv --frames 2 --fps 30 --size 32x32 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.output;
   std::size_t n = 0;
@@ -105,7 +108,7 @@ TEST(RoughEdges, RenderOpenFaceStopsAtFrames) {
 
 // "--video out.mp4 overwrites an existing file silently."
 TEST(RoughEdges, VideoRefusesAnExistingFileUnlessOverwrite) {
-  const std::string video = facsrig::testing::tempDir() + "/exists.mp4";
+  const std::string video = facsrig::test::tempDir() + "/exists.mp4";
   std::ofstream(video) << "keep me";
   const std::string args = "render --timeline " + kSrc + "/examples/surprise_then_smile.csv --size 32x32 --fps 10 --frames 3 --video " + video;
   Result r = runFacsrig(args);
@@ -114,7 +117,7 @@ TEST(RoughEdges, VideoRefusesAnExistingFileUnlessOverwrite) {
   std::ifstream in(video);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "keep me");
   // Frames in a directory: refused the same way, and --overwrite for both.
-  const std::string dir = facsrig::testing::tempDir() + "/frames_twice";
+  const std::string dir = facsrig::test::tempDir() + "/frames_twice";
   const std::string pngArgs = "render --timeline " + kSrc + "/examples/surprise_then_smile.csv --size 32x32 --fps 10 --frames 2 --out " + dir;
   ASSERT_EQ(runFacsrig(pngArgs).status, 0);
   EXPECT_EQ(runFacsrig(pngArgs).status, 1);
@@ -130,12 +133,12 @@ TEST(RoughEdges, VideoRefusesAnExistingFileUnlessOverwrite) {
 // "--profile arkit on a character with only some ARKit shapes fails with 28
 // 'morph target not in model' lines and no hint of --allow-missing."
 TEST(RoughEdges, GenericProfileDrivesWhatACharacterHasAndSaysSoOnce) {
-  facsrig::testing::PanelScene s;
+  facsrig::test::PanelScene s;
   s.targets = {"mouthSmileLeft", "mouthSmileRight", "jawOpen", "eyeBlinkLeft"};
   s.panelMoves = {{0.2f, 0, 0}, {0.2f, 0, 0}, {0, 0.1f, 0}, {0, 0, 0}};
-  const std::string dir = facsrig::testing::tempDir();
+  const std::string dir = facsrig::test::tempDir();
   const std::string glb = dir + "/partial_arkit.glb";
-  ASSERT_TRUE(facsrig::testing::writeFile(glb, facsrig::testing::panelGlb(s)));
+  ASSERT_TRUE(facsrig::test::writeFile(glb, facsrig::test::panelGlb(s)));
   Result r = runFacsrig("render --model " + glb + " --profile arkit --aus AU12=3,AU26=2 --size 32x32 --out " + dir + "/partial.png");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(count(r.output, "AU channels driven"), 1u) << r.output;
@@ -152,9 +155,9 @@ TEST(RoughEdges, GenericProfileDrivesWhatACharacterHasAndSaysSoOnce) {
   EXPECT_EQ(runFacsrig("render --model " + glb + " --profile " + dir + "/my_profile.json --allow-missing --size 32x32 --out " +
                        dir + "/own.png").status, 0);
   // None of ARKit's shapes: the wrong profile, not a partial character.
-  facsrig::testing::PanelScene none;
+  facsrig::test::PanelScene none;
   const std::string bare = dir + "/no_arkit.glb";
-  ASSERT_TRUE(facsrig::testing::writeFile(bare, facsrig::testing::panelGlb(none)));
+  ASSERT_TRUE(facsrig::test::writeFile(bare, facsrig::test::panelGlb(none)));
   Result wrong = runFacsrig("render --model " + bare + " --profile arkit --size 32x32 --out " + dir + "/wrong.png");
   EXPECT_EQ(wrong.status, 1) << wrong.output;
   EXPECT_TRUE(has(wrong, "profile arkit drives nothing on " + bare)) << wrong.output;

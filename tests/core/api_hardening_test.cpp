@@ -7,6 +7,7 @@
 #include "core/api.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 using nlohmann::json;
 
 namespace {

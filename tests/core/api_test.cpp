@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 using namespace facsrig;
+using namespace facsrig::core;
 using nlohmann::json;
 
 namespace {
@@ -207,4 +208,46 @@ TEST_F(ApiFixture, PresetsScaleByIntensity) {
   EXPECT_EQ(call(R"({"cmd":"preset","name":"glee"})")["error"], "/name: unknown preset \"glee\"");
   EXPECT_EQ(call(R"({"cmd":"preset","name":"fear","intensity":9})")["ok"], false);
   EXPECT_GE(call(R"({"cmd":"presets"})")["presets"].size(), 10u);
+}
+
+// The caller of a datagram owns what it changes, and a deferred reply goes
+// back along the caller's route with the request's id, once.
+TEST_F(ApiFixture, TheCallerOwnsItsChangesAndGetsItsDeferredReply) {
+  Api::Responder pending;
+  api.addCommand("later", {}, [this, &pending](const json&) {
+    pending = api.deferReply();
+    return json{{"ignored", true}};
+  });
+  std::vector<std::string> routed;
+  const Api::LaterRoute route = [&routed] { return [&routed](std::string reply) { routed.push_back(std::move(reply)); }; };
+  const SourceId panel = 7;
+
+  const auto set = api.handle(R"({"cmd":"set","aus":{"AU12":3}})", {panel, &route});
+  ASSERT_TRUE(set);
+  EXPECT_EQ(json::parse(*set)["ok"], true) << *set;
+  const auto au12 = channelByName("AU12L"), au6 = channelByName("AU6L");
+  ASSERT_TRUE(au12 && au6);
+  EXPECT_EQ(controller.owner(*au12), panel);
+  call(R"({"cmd":"set","aus":{"AU6":2}})");
+  EXPECT_EQ(controller.owner(*au6), kApiSource);  // the API's again after the caller's datagram
+
+  const auto now = api.handle(R"({"cmd":"later","id":42})", {panel, &route});
+  EXPECT_FALSE(now);  // the reply is deferred: nothing to send yet
+  ASSERT_TRUE(pending);
+  EXPECT_TRUE(routed.empty());
+  pending(json{{"done", true}});
+  ASSERT_EQ(routed.size(), 1u);
+  const json r = json::parse(routed[0]);
+  EXPECT_EQ(r["ok"], true);
+  EXPECT_EQ(r["id"], 42);
+  EXPECT_EQ(r["done"], true);
+  EXPECT_FALSE(r.contains("ignored"));
+
+  // Without a route the deferred reply is dropped, and nothing else breaks.
+  pending = nullptr;
+  EXPECT_FALSE(api.handle(R"({"cmd":"later"})"));
+  ASSERT_TRUE(pending);
+  pending(json{{"error", "too late"}});
+  EXPECT_EQ(routed.size(), 1u);
+  EXPECT_EQ(api.stats().commandsFailed, 1u);
 }

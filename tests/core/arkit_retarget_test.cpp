@@ -12,6 +12,7 @@
 #include "core/au_catalog.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
 namespace {
 
 RigProfile arkitProfile() {

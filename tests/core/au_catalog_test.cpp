@@ -8,6 +8,7 @@
 #include "core/intensity.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 
 TEST(AuCatalog, KnowsEveryFacsMainCode) {
   const std::vector<int> expected{1,  2,  4,  5,  6,  7,  9,  10, 11, 12, 13, 14, 15, 16, 17, 18, 20, 22, 23, 24, 25, 26,

@@ -7,6 +7,7 @@
 #include "core/au_controller.hpp"
 
 namespace facsrig {
+using namespace facsrig::core;
 namespace {
 
 ControllerConfig quiet() {

@@ -6,6 +6,7 @@
 #include "core/dynamics.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 
 namespace {
 ChannelId ch(const char* name) { return channelByName(name).value(); }

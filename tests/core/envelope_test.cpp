@@ -7,6 +7,7 @@
 #include "core/au_controller.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 
 TEST(Envelope, ReachesApexAtTheRightTick) {
   AuController c(ControllerConfig{60, 1, 0.1});

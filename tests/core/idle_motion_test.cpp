@@ -8,6 +8,7 @@
 #include "core/au_controller.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 
 namespace {
 void only(IdleMotion& idle, IdleBehaviour keep) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 using namespace facsrig;
+using namespace facsrig::core;
 
 namespace {
 RigProfile ok(const std::string& text) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace facsrig {
+using namespace facsrig::core;
 namespace {
 
 TEST(SourceRegistry, TheApiIsSourceZeroAndNamesKeepTheirIds) {

@@ -12,6 +12,7 @@
 #include "core/timing_json.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 using nlohmann::json;
 namespace fs = std::filesystem;
 

@@ -9,6 +9,9 @@
 #include "runtime/rig_runtime.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::plugins::devices;
+using namespace facsrig::runtime;
 
 namespace {
 std::string statusOf(const RigRuntime& rig, const std::string& key) {

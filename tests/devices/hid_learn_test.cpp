@@ -10,6 +10,10 @@
 #include "devices/testing/mock_hid_backend.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::app;
+using namespace facsrig::input;
+using namespace facsrig::devices;
 
 TEST(HidLearn, ShowsChangedBitsAndWritesASkeleton) {
   MockHidBackend b;

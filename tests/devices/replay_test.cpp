@@ -7,6 +7,9 @@
 #include "test_mappings.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::input;
+using namespace facsrig::devices;
 using namespace facsrig::test;
 
 namespace {

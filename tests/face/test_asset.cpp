@@ -20,6 +20,9 @@
 #include "core/rig_profile.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::model;
+using namespace facsrig::render;
 
 namespace {
 

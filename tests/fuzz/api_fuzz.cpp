@@ -9,6 +9,7 @@
 #include "core/intensity.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static bool quiet = [] {

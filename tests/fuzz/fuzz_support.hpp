@@ -13,7 +13,7 @@ namespace facsrig::fuzz {
 
 inline void quietLog() {
   static const bool once = [] {
-    setLogSink([](LogLevel, std::string_view) {});
+    setLogSink([](core::LogLevel, std::string_view) {});
     return true;
   }();
   (void)once;

@@ -7,6 +7,8 @@
 #include "input/mapping.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::input;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::quietLog();

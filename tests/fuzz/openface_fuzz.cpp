@@ -9,6 +9,8 @@
 #include "session/openface.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::quietLog();

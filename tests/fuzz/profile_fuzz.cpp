@@ -9,6 +9,7 @@
 #include "core/rig_profile.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::quietLog();

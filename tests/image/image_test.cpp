@@ -16,6 +16,7 @@
 #include "image/image.hpp"
 
 namespace facsrig {
+using namespace facsrig::image;
 namespace {
 
 constexpr Rgba8 kInk{200, 40, 10, 255};

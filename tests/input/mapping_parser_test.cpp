@@ -5,7 +5,9 @@
 #include "test_mappings.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
 using namespace facsrig::test;
+using namespace facsrig::input;
 
 namespace {
 // A valid HID mapping to break in one place per test.

@@ -4,6 +4,8 @@
 #include "test_mappings.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::input;
 
 TEST(ReportLearner, DiffNamesTheBytesAndBitsThatMoved) {
   const std::vector<std::uint8_t> a{1, 0x00, 0x10, 0x00}, b{1, 0x7f, 0x10, 0x04};

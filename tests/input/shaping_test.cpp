@@ -3,6 +3,7 @@
 #include "input/shaping.hpp"
 
 using namespace facsrig;
+using namespace facsrig::input;
 
 TEST(Shaping, DeadZoneRescalesSoThereIsNoStep) {
   Shaping s;

@@ -9,30 +9,30 @@
 
 namespace facsrig::test {
 
-inline Mapping shippedMapping(const std::string& name) {
-  auto m = loadMapping(std::string(FACSRIG_MAPPINGS_DIR) + "/" + name);
+inline input::Mapping shippedMapping(const std::string& name) {
+  auto m = input::loadMapping(std::string(FACSRIG_MAPPINGS_DIR) + "/" + name);
   if (auto* e = std::get_if<std::string>(&m)) {
     ADD_FAILURE() << *e;
     return {};
   }
-  return std::get<Mapping>(m);
+  return std::get<input::Mapping>(m);
 }
 
-inline Mapping mappingFrom(const std::string& text) {
-  auto m = parseMapping(text, "test.json");
+inline input::Mapping mappingFrom(const std::string& text) {
+  auto m = input::parseMapping(text, "test.json");
   if (auto* e = std::get_if<std::string>(&m)) {
     ADD_FAILURE() << *e;
     return {};
   }
-  return std::get<Mapping>(m);
+  return std::get<input::Mapping>(m);
 }
 
 inline std::string mappingError(const std::string& text) {
-  auto m = parseMapping(text, "bad.json");
+  auto m = input::parseMapping(text, "bad.json");
   if (auto* e = std::get_if<std::string>(&m)) return *e;
   return "(accepted)";
 }
 
-inline ChannelId ch(const char* name) { return *channelByName(name); }
+inline core::ChannelId ch(const char* name) { return *core::channelByName(name); }
 
 }  // namespace facsrig::test

@@ -10,6 +10,9 @@
 #include "udp_client.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::runtime;
+using namespace facsrig::net;
 using nlohmann::json;
 
 namespace {

@@ -13,6 +13,9 @@
 #include "net/udp_server.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::runtime;
+using namespace facsrig::net;
 using nlohmann::json;
 
 namespace {

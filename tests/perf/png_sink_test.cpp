@@ -11,7 +11,9 @@
 #include "session/png_directory_sink.hpp"
 #include "image/png_encoder.hpp"
 
-namespace facsrig::testing {
+namespace facsrig::test {
+using namespace facsrig::image;
+using namespace facsrig::session;
 namespace {
 
 namespace fs = std::filesystem;
@@ -114,4 +116,4 @@ TEST(PngDirectorySink, OneFrameQueueStillWritesEverything) {
 }
 
 }  // namespace
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

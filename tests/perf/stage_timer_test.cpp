@@ -9,7 +9,9 @@
 #include "render/offscreen_renderer.hpp"
 #include "render/stage_timer.hpp"
 
-namespace facsrig::testing {
+namespace facsrig::test {
+using namespace facsrig::core;
+using namespace facsrig::image;
 namespace {
 
 using render::Stage;
@@ -79,4 +81,4 @@ TEST(StageTimer, OffMeansNoTime) {
 }
 
 }  // namespace
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

@@ -11,7 +11,7 @@
 
 #include "test_glb.hpp"
 
-namespace facsrig::testing {
+namespace facsrig::test {
 namespace {
 
 struct CliResult {
@@ -145,4 +145,4 @@ TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
 }
 
 }  // namespace
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

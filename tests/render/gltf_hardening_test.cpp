@@ -12,6 +12,7 @@
 
 using namespace facsrig;
 using namespace facsrig::model;
+using namespace facsrig::model;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
@@ -41,7 +42,7 @@ TEST(GltfHardening, DeepJsonIsRefusedBeforeTinygltfSeesIt) {
   EXPECT_EQ(errorOf(loadModelFromMemory(bytesOf(deep), "deep.gltf", ".")),
             "deep.gltf: line 1, column 100 (byte 100): nested deeper than 64 levels");
   // The same in a GLB's JSON chunk.
-  facsrig::testing::GlbBuilder b;
+  facsrig::test::GlbBuilder b;
   b.doc()["extras"] = json::array();
   json* at = &b.doc()["extras"];
   for (int i = 0; i < 200; ++i) {
@@ -53,7 +54,7 @@ TEST(GltfHardening, DeepJsonIsRefusedBeforeTinygltfSeesIt) {
 }
 
 TEST(GltfHardening, BufferUrisMustBeRegularFiles) {
-  const std::string dir = facsrig::testing::tempDir() + "/uris";
+  const std::string dir = facsrig::test::tempDir() + "/uris";
   fs::create_directories(dir + "/adir");
   const std::string fifo = dir + "/fifo.bin";
   fs::remove(fifo);
@@ -74,7 +75,7 @@ TEST(GltfHardening, BufferUrisMustBeRegularFiles) {
 
 TEST(GltfHardening, DeclaredSizesAreBudgetedBeforeDecoding) {
   // 5.5 KB of sparse accessors claiming 4 M vertices x 64 meshes grew to 3.9 GB.
-  facsrig::testing::GlbBuilder b;
+  facsrig::test::GlbBuilder b;
   const int pos = b.sparseVec3(4u << 20, {0}, {{1, 0, 0}});
   for (int m = 0; m < 64; ++m)
     b.doc()["meshes"].push_back({{"primitives", json::array({{{"attributes", {{"POSITION", pos}}}}})}});
@@ -83,7 +84,7 @@ TEST(GltfHardening, DeclaredSizesAreBudgetedBeforeDecoding) {
   EXPECT_EQ(errorOf(loadModelFromMemory(glb, "huge.glb", ".")),
             "huge.glb: /meshes: decoding needs 3072 MiB (declared accessor counts), more than the budget of 1024 MiB");
   // 256 sparse morph targets on 4 M vertices: refused before 17-26 s of work.
-  facsrig::testing::GlbBuilder t;
+  facsrig::test::GlbBuilder t;
   const int p = t.sparseVec3(4u << 20, {0}, {{1, 0, 0}});
   json targets = json::array();
   for (int k = 0; k < 256; ++k) targets.push_back({{"POSITION", p}});
@@ -93,7 +94,7 @@ TEST(GltfHardening, DeclaredSizesAreBudgetedBeforeDecoding) {
 }
 
 TEST(GltfHardening, ALongNodeChainLoadsAndACycleIsFound) {
-  facsrig::testing::GlbBuilder b;
+  facsrig::test::GlbBuilder b;
   const int pos = b.vec3Accessor({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, true);
   b.doc()["meshes"].push_back({{"primitives", json::array({{{"attributes", {{"POSITION", pos}}}}})}});
   const int n = 65535;  // the quadratic cycle check took 9.6 s
@@ -110,7 +111,7 @@ TEST(GltfHardening, ALongNodeChainLoadsAndACycleIsFound) {
 
 TEST(GltfHardening, ModelFilesAreBoundedAndTyped) {
   EXPECT_EQ(errorOf(loadModel("/dev/zero")), "/dev/zero: cannot open file: Is a character device, not a regular file");
-  const std::string dir = facsrig::testing::tempDir() + "/models";
+  const std::string dir = facsrig::test::tempDir() + "/models";
   fs::create_directories(dir);
   EXPECT_EQ(errorOf(loadModel(dir)), dir + ": cannot open file: Is a directory");
   // A 2 GB sparse file was read in full; now refused by its size.

@@ -9,7 +9,7 @@
 #include "model/gltf_loader.hpp"
 #include "test_glb.hpp"
 
-namespace facsrig::testing {
+namespace facsrig::test {
 namespace {
 
 using model::loadModel;
@@ -185,4 +185,4 @@ TEST(GltfLoader, FuzzedCopiesNeverCrash) {
 }
 
 }  // namespace
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

@@ -12,7 +12,9 @@
 #include "render/offscreen_renderer.hpp"
 #include "test_glb.hpp"
 
-namespace facsrig::testing {
+namespace facsrig::test {
+using namespace facsrig::core;
+using namespace facsrig::image;
 namespace {
 
 using render::OffscreenOptions;
@@ -339,4 +341,4 @@ TEST_F(DefaultHead, HeadAndEyeNodesFollowTheEngine) {
 }
 
 }  // namespace
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

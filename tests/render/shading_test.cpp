@@ -9,7 +9,7 @@
 #include "model/model.hpp"
 #include "render/shading.hpp"
 
-namespace facsrig::testing {
+namespace facsrig::test {
 namespace {
 
 using render::Shading;
@@ -92,4 +92,4 @@ TEST(WorldMatrices, PosedLocalsReplaceTheRestOnesAndTheOutputIsResized) {
 }
 
 }  // namespace
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace facsrig::testing {
+namespace facsrig::test {
 
 using nlohmann::json;
 
@@ -164,4 +164,4 @@ std::string tempDir() {
   return dir;
 }
 
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace facsrig::testing {
+namespace facsrig::test {
 
 class GlbBuilder {
  public:
@@ -46,4 +46,4 @@ std::string spell(const std::string& appleName, ArkitSpelling s);
 bool writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes);
 std::string tempDir();  // a fresh directory under the system temp dir, per test process
 
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

@@ -10,6 +10,9 @@
 #include "session/openface.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
+using namespace facsrig::image;
 
 namespace {
 

@@ -54,14 +54,14 @@ TEST(PlayCommand, PlaysATimelineToItsEndAndRecordsIt) {
   EXPECT_NE(r.output.find("3 of 3 rows applied"), std::string::npos) << r.output;
   // The recording of the playback is itself a timeline with the same rows.
   std::vector<std::string> warnings;
-  auto t = facsrig::readTimelineFile(rec, &warnings);
-  ASSERT_TRUE(std::holds_alternative<facsrig::Timeline>(t)) << std::get<std::string>(t);
-  const auto& rows = std::get<facsrig::Timeline>(t).rows;
+  auto t = facsrig::session::readTimelineFile(rec, &warnings);
+  ASSERT_TRUE(std::holds_alternative<facsrig::session::Timeline>(t)) << std::get<std::string>(t);
+  const auto& rows = std::get<facsrig::session::Timeline>(t).rows;
   ASSERT_GE(rows.size(), 3u);
   EXPECT_EQ(rows[0].time, 0.0);
   EXPECT_EQ(rows[0].values.size(), 2u);  // AU12L, AU12R
   EXPECT_EQ(rows[0].speed, 0.2);
-  EXPECT_EQ(facsrig::tickOf(rows[1].time, 60), 12u);
+  EXPECT_EQ(facsrig::session::tickOf(rows[1].time, 60), 12u);
   EXPECT_TRUE(warnings.empty());
   fs::remove(timeline);
   fs::remove(rec);
@@ -109,10 +109,10 @@ TEST(HeatmapCommand, TwoInputsPrintTheirCorrelation) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("2-D correlation r = 0.2548 (Pearson over 2 AUs x 3 columns)"), std::string::npos) << r.output;
   std::string error;
-  auto img = facsrig::readPng(png, &error);
+  auto img = facsrig::image::readPng(png, &error);
   ASSERT_TRUE(img) << error;
   EXPECT_GT(img->width, 1300);  // two panels
-  const std::string text = facsrig::readTextFile(values, &error).value();
+  const std::string text = facsrig::session::readTextFile(values, &error).value();
   EXPECT_NE(text.find(a + ",AU12,2,2.000000,4.0000"), std::string::npos) << text;
   r = run("heatmap " + a + " --out " + png + " --aus 1,99");
   EXPECT_EQ(r.status, 2);
@@ -125,7 +125,7 @@ TEST(RecordOption, TheLiveRigRecordsAndRefusesToOverwrite) {
   Result r = run("--listen 127.0.0.1:0 --duration 0.3 --record " + rec);
   EXPECT_EQ(r.status, 0) << r.output;
   std::string error;
-  const std::string text = facsrig::readTextFile(rec, &error).value();
+  const std::string text = facsrig::session::readTextFile(rec, &error).value();
   EXPECT_EQ(text.rfind("# facsrig recording v1, tick-hz 60", 0), 0u) << text;
   r = run("--listen 127.0.0.1:0 --duration 0.1 --record " + rec);
   EXPECT_EQ(r.status, 1);
@@ -180,9 +180,9 @@ TEST(RecordOption, SurvivesKillDashNine) {
   EXPECT_TRUE(WIFSIGNALED(status));
 
   std::vector<std::string> warnings;
-  auto t = facsrig::readTimelineFile(rec, &warnings);
-  ASSERT_TRUE(std::holds_alternative<facsrig::Timeline>(t)) << std::get<std::string>(t);
-  const auto& rows = std::get<facsrig::Timeline>(t).rows;
+  auto t = facsrig::session::readTimelineFile(rec, &warnings);
+  ASSERT_TRUE(std::holds_alternative<facsrig::session::Timeline>(t)) << std::get<std::string>(t);
+  const auto& rows = std::get<facsrig::session::Timeline>(t).rows;
   ASSERT_EQ(rows.size(), 8u) << [&] {  // every acknowledged change; no end row (killed)
     std::ifstream in(rec);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -212,7 +212,7 @@ TEST(RenderCommand, ATwoSecondTimelineAtThirtyFpsWritesSixtyFrames) {
   EXPECT_TRUE(fs::exists(fs::path(dir) / "frame_000059.png"));
   EXPECT_FALSE(fs::exists(fs::path(dir) / "frame_000060.png"));
   std::string error;
-  auto frame = [&](int k) { return facsrig::readPng((fs::path(dir) / facsrig::pngFrameName(k, 60)).string(), &error).value(); };
+  auto frame = [&](int k) { return facsrig::image::readPng((fs::path(dir) / facsrig::session::pngFrameName(k, 60)).string(), &error).value(); };
   // Frame k is time k/30: the row at 1 s shows from frame 31 (one tick after it applies).
   EXPECT_EQ(frame(0).rgba, frame(30).rgba);
   EXPECT_NE(frame(30).rgba, frame(31).rgba);
@@ -233,7 +233,7 @@ TEST(RenderCommand, TimelineErrorsAndVideoWithoutFfmpeg) {
   EXPECT_NE(r.output.find(timeline + ":2:3: field AU26: intensity must be a number"), std::string::npos) << r.output;
   std::ofstream(timeline, std::ios::trunc) << "time,AU26\n0,1\n0.1,\n";
   r = run("render --timeline " + timeline + " --video " + temp("x.mp4") + " --size 64x64");
-  if (facsrig::ffmpegAvailable()) {
+  if (facsrig::session::ffmpegAvailable()) {
     EXPECT_EQ(r.status, 0) << r.output;
   } else {
     EXPECT_EQ(r.status, 1);

@@ -11,6 +11,9 @@
 #include "session/timeline_render.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
+using namespace facsrig::image;
 namespace fs = std::filesystem;
 
 TEST(FrameSink, PngDirectoryWritesNumberedFramesAndNeverOverwrites) {

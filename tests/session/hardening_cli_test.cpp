@@ -114,9 +114,9 @@ TEST(Durability, KillDashNineLosesNoAcknowledgedSet) {
   ::kill(rig.pid, SIGKILL);
   EXPECT_TRUE(WIFSIGNALED(rig.wait()));
   std::vector<std::string> warnings;
-  auto t = facsrig::readTimelineFile(rec, &warnings);
-  ASSERT_TRUE(std::holds_alternative<facsrig::Timeline>(t)) << std::get<std::string>(t);
-  const auto& rows = std::get<facsrig::Timeline>(t).rows;
+  auto t = facsrig::session::readTimelineFile(rec, &warnings);
+  ASSERT_TRUE(std::holds_alternative<facsrig::session::Timeline>(t)) << std::get<std::string>(t);
+  const auto& rows = std::get<facsrig::session::Timeline>(t).rows;
   ASSERT_EQ(rows.size(), std::size_t(sets)) << readAll(rec);
   for (int i = 1; i <= sets; ++i) {
     EXPECT_EQ(rows[std::size_t(i - 1)].speed, (i % 9 + 1) / 10.0) << i;

@@ -6,6 +6,8 @@
 #include "session/timeline_player.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
 
 namespace {
 

@@ -8,6 +8,8 @@
 #include "session/frame_stepper.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
 
 namespace {
 

@@ -16,6 +16,10 @@
 #include "session/timeline_player.hpp"
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
+using namespace facsrig::net;
+using namespace facsrig::runtime;
 
 namespace {
 

@@ -6,6 +6,8 @@
 #include <fstream>
 
 using namespace facsrig;
+using namespace facsrig::core;
+using namespace facsrig::session;
 
 namespace {
 

@@ -13,8 +13,8 @@
 
 namespace facsrig::test {
 
-inline RuntimeOptions quietRuntimeOptions() {
-  RuntimeOptions o;
+inline runtime::RuntimeOptions quietRuntimeOptions() {
+  runtime::RuntimeOptions o;
   o.udp = false;
   o.idle = false;
   o.controller.seed = 1;
@@ -22,7 +22,7 @@ inline RuntimeOptions quietRuntimeOptions() {
 }
 
 // `args` without the program name; throws CLI::ParseError as the command line would.
-inline void parsePluginOptions(Plugin& plugin, std::vector<std::string> args) {
+inline void parsePluginOptions(runtime::Plugin& plugin, std::vector<std::string> args) {
   CLI::App app;
   plugin.addOptions(app);
   args.insert(args.begin(), "facsrig");
@@ -33,7 +33,7 @@ inline void parsePluginOptions(Plugin& plugin, std::vector<std::string> args) {
 
 class PluginRig {
  public:
-  explicit PluginRig(std::unique_ptr<Plugin> plugin) : plugin_(std::move(plugin)) {}
+  explicit PluginRig(std::unique_ptr<runtime::Plugin> plugin) : plugin_(std::move(plugin)) {}
   PluginRig(const PluginRig&) = delete;
   PluginRig& operator=(const PluginRig&) = delete;
   ~PluginRig() { stop(); }
@@ -41,7 +41,7 @@ class PluginRig {
   // Parses, attaches and starts; false with the attach error.
   bool start(const std::vector<std::string>& args, std::string* error) {
     parsePluginOptions(*plugin_, args);
-    rig_ = std::make_unique<RigRuntime>(quietRuntimeOptions(), RigProfile::permissive());
+    rig_ = std::make_unique<runtime::RigRuntime>(quietRuntimeOptions(), core::RigProfile::permissive());
     if (!plugin_->attach(*rig_, error)) return false;
     rig_->start();
     started_ = true;
@@ -53,12 +53,12 @@ class PluginRig {
     started_ = false;
     rig_.reset();
   }
-  RigRuntime& rig() { return *rig_; }
+  runtime::RigRuntime& rig() { return *rig_; }
   bool running() const { return started_; }
 
  private:
-  std::unique_ptr<Plugin> plugin_;
-  std::unique_ptr<RigRuntime> rig_;
+  std::unique_ptr<runtime::Plugin> plugin_;
+  std::unique_ptr<runtime::RigRuntime> rig_;
   bool started_ = false;
 };
 

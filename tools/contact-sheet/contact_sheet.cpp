@@ -13,8 +13,8 @@
 
 namespace {
 
-using facsrig::Image;
-using facsrig::Rgba8;
+using facsrig::image::Image;
+using facsrig::image::Rgba8;
 
 // "AU12" -> "AU12 Lip Corner Puller"; other labels unchanged.
 std::string caption(const std::string& label) {
@@ -22,7 +22,7 @@ std::string caption(const std::string& label) {
     int code = 0;
     auto [p, ec] = std::from_chars(label.data() + 2, label.data() + label.size(), code);
     if (ec == std::errc() && p == label.data() + label.size())
-      if (const facsrig::AuInfo* au = facsrig::findAu(code)) return label + " " + std::string(au->name);
+      if (const facsrig::core::AuInfo* au = facsrig::core::findAu(code)) return label + " " + std::string(au->name);
   }
   return label;
 }
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
       return fail("argument " + std::to_string(i) + " '" + arg + "': expected <label>=<tile.png>");
     std::string err;
-    auto img = facsrig::readPng(arg.substr(eq + 1), &err);
+    auto img = facsrig::image::readPng(arg.substr(eq + 1), &err);
     if (!img) return fail(err);
     if (!tiles.empty() && (img->width != tiles[0].image.width || img->height != tiles[0].image.height))
       return fail(arg.substr(eq + 1) + ": " + std::to_string(img->width) + "x" + std::to_string(img->height) +
@@ -64,16 +64,16 @@ int main(int argc, char** argv) {
     tiles.push_back({caption(arg.substr(0, eq)), std::move(*img)});
   }
   const int tw = tiles[0].image.width, th = tiles[0].image.height;
-  const int band = facsrig::kGlyphHeight + 6, titleH = 2 * facsrig::kGlyphHeight + 8, gap = 4;
+  const int band = facsrig::image::kGlyphHeight + 6, titleH = 2 * facsrig::image::kGlyphHeight + 8, gap = 4;
   const int rows = (static_cast<int>(tiles.size()) + cols - 1) / cols;
   const int ncols = std::min<int>(cols, static_cast<int>(tiles.size()));
   Image sheet;
   sheet.width = gap + ncols * (tw + gap);
   sheet.height = titleH + rows * (th + band + gap);
   sheet.rgba.assign(static_cast<std::size_t>(sheet.width) * sheet.height * 4, 0);
-  facsrig::fillRect(sheet, 0, 0, sheet.width, sheet.height, Rgba8{32, 32, 36, 255});
+  facsrig::image::fillRect(sheet, 0, 0, sheet.width, sheet.height, Rgba8{32, 32, 36, 255});
   const Rgba8 white{235, 235, 235, 255};
-  facsrig::drawText(sheet.rgba.data(), sheet.width, sheet.height, gap, 4, title, white, 2);
+  facsrig::image::drawText(sheet.rgba.data(), sheet.width, sheet.height, gap, 4, title, white, 2);
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     const int x0 = gap + static_cast<int>(i % cols) * (tw + gap);
     const int y0 = titleH + static_cast<int>(i / cols) * (th + band + gap);
@@ -82,12 +82,12 @@ int main(int argc, char** argv) {
       std::copy_n(&t.rgba[static_cast<std::size_t>(y) * tw * 4], tw * 4,
                   &sheet.rgba[(static_cast<std::size_t>(y0 + y) * sheet.width + x0) * 4]);
     std::string cap = tiles[i].caption;
-    const std::size_t maxChars = static_cast<std::size_t>(tw / facsrig::kGlyphWidth);
+    const std::size_t maxChars = static_cast<std::size_t>(tw / facsrig::image::kGlyphWidth);
     if (cap.size() > maxChars) cap.resize(maxChars);  // never spill into the next tile
-    facsrig::drawText(sheet.rgba.data(), sheet.width, sheet.height, x0 + 1, y0 + th + 3, cap, white);
+    facsrig::image::drawText(sheet.rgba.data(), sheet.width, sheet.height, x0 + 1, y0 + th + 3, cap, white);
   }
   std::string err;
-  if (!facsrig::writePng(sheet, out, &err)) return fail(err);
+  if (!facsrig::image::writePng(sheet, out, &err)) return fail(err);
   std::printf("contact-sheet: wrote %s (%dx%d, %zu tiles)\n", out.c_str(), sheet.width, sheet.height, tiles.size());
   return 0;
 }
