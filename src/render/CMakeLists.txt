@@ -11,6 +11,8 @@ add_library(facsrig_render STATIC
   pose_binding.cpp
   morph_blender.cpp
   stage_timer.cpp
+  gl_program.cpp
+  surface_programs.cpp
   renderer.cpp
   appearance.cpp
 )

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/gl_program.hpp"
 #include "render/shaders.hpp"
 #include "render/shading.hpp"
 
@@ -15,19 +16,6 @@ namespace facsrig::render {
 
 namespace {
 
-enum Loc {
-  kModel, kNormalMatrix, kViewProjection, kShading, kBaseColor, kHasBase, kBaseTex, kHasNormal, kNormalTex,
-  kNormalScale, kWrinkleCount, kWrinkle0, kWrinkle1, kWrinkle2, kWrinkle3, kWrinkleWeight, kRoughness, kOcclusion,
-  kEmissive, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kCatchLight, kLocCount
-};
-const char* const kLocNames[kLocCount] = {
-    "uModel", "uNormalMatrix", "uViewProjection", "uShading", "uBaseColor", "uHasBaseTexture", "uBaseTexture",
-    "uHasNormalTexture", "uNormalTexture", "uNormalScale", "uWrinkleCount", "uWrinkle0", "uWrinkle1", "uWrinkle2",
-    "uWrinkle3", "uWrinkleWeight", "uRoughness", "uOcclusion", "uEmissive", "uAlphaCutoff",
-    "uCameraPosition", "uLightDirection", "uLightColor", "uSky", "uGround", "uCatchLight"};
-static_assert(kLocCount <= 40);
-
-constexpr int kMaxWrinkles = 4;
 constexpr GLenum kPackInvertMesa = 0x8758;  // GL_PACK_INVERT_MESA
 
 // The bench's draw group of a primitive; masked and blended parts are layers.
@@ -68,56 +56,15 @@ std::variant<std::unique_ptr<Renderer>, std::string> Renderer::create(const GlAp
   return r;
 }
 
-namespace {
-
-// Whether shader or program `id` compiled or linked (`status`); else its GL
-// log after `what` in *error.
-template <class GetIv, class GetLog>
-bool passed(GetIv getiv, GetLog getLog, unsigned id, GLenum status, const std::string& what, std::string* error) {
-  GLint ok = 0;
-  getiv(id, status, &ok);
-  if (ok) return true;
-  char log[2048] = {};
-  getLog(id, sizeof log, nullptr, log);
-  *error = what + log;
-  return false;
-}
-
-}  // namespace
-
 unsigned Renderer::compile(const char* vs, const char* fs, const char* name, std::string* error) {
-  auto stage = [&](GLenum type, const char* src) -> unsigned {
-    const unsigned s = gl_.CreateShader(type);
-    gl_.ShaderSource(s, 1, &src, nullptr);
-    gl_.CompileShader(s);
-    const std::string what = std::string(name) + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader: ";
-    if (passed(gl_.GetShaderiv, gl_.GetShaderInfoLog, s, GL_COMPILE_STATUS, what, error)) return s;
-    gl_.DeleteShader(s);
-    return 0;
-  };
-  const unsigned v = stage(GL_VERTEX_SHADER, vs);
-  if (!v) return 0;
-  const unsigned f = stage(GL_FRAGMENT_SHADER, fs);
-  if (!f) {
-    gl_.DeleteShader(v);
-    return 0;
-  }
-  const unsigned p = gl_.CreateProgram();
-  gl_.AttachShader(p, v);
-  gl_.AttachShader(p, f);
-  gl_.LinkProgram(p);
-  gl_.DeleteShader(v);
-  gl_.DeleteShader(f);
-  if (passed(gl_.GetProgramiv, gl_.GetProgramInfoLog, p, GL_LINK_STATUS, std::string(name) + " program: ", error))
-    return p;
-  gl_.DeleteProgram(p);
-  return 0;
+  return compileProgram(gl_, vs, fs, name, error);
 }
 
 bool Renderer::init(std::string* error) {
   if (!createPrograms(error)) return false;
   createTextures();
   createMeshes();
+  if (!prepareSurfaces(error)) return false;
   pose_ = restPose(model_);
   bounds_ = model_.restBounds();
   setPose(pose_);
@@ -128,32 +75,39 @@ bool Renderer::init(std::string* error) {
   return true;
 }
 
-// The surface shader comes in two variants: only the masked one discards, so
-// opaque parts keep early depth tests. Both get the Shading constants.
+// The post-process and backdrop programs; surface variants come with the meshes.
 bool Renderer::createPrograms(std::string* error) {
-  const std::string prefix = "#version 330 core\n" + shadingDefines();
-  const std::string opaque = prefix + shaders::kSurfaceFragment;
-  const std::string masked = prefix + "#define ALPHA_MASK 1\n" + shaders::kSurfaceFragment;
-  surface_ = compile(shaders::kSurfaceVertex, opaque.c_str(), "surface", error);
-  if (!surface_) return false;
-  masked_ = compile(shaders::kSurfaceVertex, masked.c_str(), "masked surface", error);
-  if (!masked_) return false;
   background_ = compile(shaders::kFullscreenVertex, shaders::kBackgroundFragment, "background", error);
   if (!background_) return false;
   fxaa_ = compile(shaders::kFullscreenVertex, shaders::kFxaaFragment, "fxaa", error);
   if (!fxaa_) return false;
   overlay_ = compile(shaders::kFullscreenVertex, shaders::kOverlayFragment, "overlay", error);
   if (!overlay_) return false;
-  for (int v = 0; v < 2; ++v) {
-    const unsigned prog = v == 0 ? surface_ : masked_;
-    for (int i = 0; i < kLocCount; ++i) loc_[v][i] = uniform(prog, kLocNames[i]);
-    gl_.UseProgram(prog);
-    gl_.Uniform1i(loc_[v][kBaseTex], 0);
-    gl_.Uniform1i(loc_[v][kNormalTex], 1);
-    for (int k = 0; k < kMaxWrinkles; ++k) gl_.Uniform1i(loc_[v][kWrinkle0 + k], 2 + k);
-  }
   gl_.GenVertexArrays(1, &emptyVao_);
   return true;
+}
+
+// Every surface variant a primitive can draw with, compiled at start so no
+// frame waits for a compile: skin with 0..kMaxWrinkles active wrinkle maps.
+bool Renderer::prepareSurfaces(std::string* error) {
+  for (const GpuPrimitive& p : primitives_) {
+    const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
+    const bool masked = m && m->alphaMode == model::AlphaMode::Mask;
+    const int most = p.shading == Shading::Skin ? std::min<int>(kMaxWrinkles, int(model_.meshes[p.mesh].wrinkles.size())) : 0;
+    for (int k = 0; k <= most; ++k)
+      if (!surfaces_.prepare(variantOf(p, m, masked, k), error)) return false;
+  }
+  return true;
+}
+
+SurfaceVariant Renderer::variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, int wrinkles) {
+  SurfaceVariant v;
+  v.shading = p.shading;
+  v.masked = masked;
+  v.baseTexture = m && m->baseColorTexture >= 0;
+  v.normalTexture = m && m->normalTexture >= 0;
+  v.wrinkles = wrinkles;
+  return v;
 }
 
 // Textures once at start: base colours are sRGB, normal and wrinkle maps
@@ -276,7 +230,7 @@ Renderer::~Renderer() {
   gl_.DeleteTextures(1, &whiteTexture_);
   if (overlayTexture_) gl_.DeleteTextures(1, &overlayTexture_);
   gl_.DeleteVertexArrays(1, &emptyVao_);
-  for (unsigned p : {surface_, masked_, background_, fxaa_, overlay_})
+  for (unsigned p : {background_, fxaa_, overlay_})
     if (p) gl_.DeleteProgram(p);
   deleteTargets();
 }
@@ -407,11 +361,11 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
   setLights(cam);
   const std::vector<DrawItem> order = drawOrder(cam);
   timer_->mark(Stage::Setup);
-  int current = -1;  // the surface variant in use; -1 after another program
+  unsigned current = 0;  // the surface program in use; 0 after another program
   for (const DrawItem& item : order) {
     if (item.pass == kBackdropPass) {
       drawBackdrop();
-      current = -1;
+      current = 0;
     } else {
       drawPrimitive(item, current);
     }
@@ -432,18 +386,18 @@ void Renderer::setLights(const Camera& cam) {
                              glm::normalize(0.45f * cam.right + 0.55f * cam.up - 0.7f * back)};
   const glm::vec3 colors[3] = {glm::vec3(1.0f, 0.95f, 0.88f) * 1.75f, glm::vec3(0.78f, 0.84f, 0.95f) * 0.42f,
                                glm::vec3(1.0f, 0.98f, 0.95f) * 0.9f};
-  for (int v = 0; v < 2; ++v) {
-    const int* L = loc_[v];
-    gl_.UseProgram(v == 0 ? surface_ : masked_);
+  const glm::vec3 catchLight = glm::normalize(-0.3f * cam.right + 0.35f * cam.up + back);
+  surfaces_.forEach([&](const SurfaceProgram& prog) {
+    const int* L = prog.loc;
+    gl_.UseProgram(prog.id);
     gl_.UniformMatrix4fv(L[kViewProjection], 1, GL_FALSE, glm::value_ptr(vp));
     gl_.Uniform3fv(L[kCameraPos], 1, glm::value_ptr(cam.position));
     gl_.Uniform3fv(L[kLightDir], 3, glm::value_ptr(dirs[0]));
     gl_.Uniform3fv(L[kLightColor], 3, glm::value_ptr(colors[0]));
     gl_.Uniform3f(L[kSky], 0.17f, 0.18f, 0.21f);
     gl_.Uniform3f(L[kGround], 0.085f, 0.07f, 0.06f);
-    const glm::vec3 catchLight = glm::normalize(-0.3f * cam.right + 0.35f * cam.up + back);
     gl_.Uniform3fv(L[kCatchLight], 1, glm::value_ptr(catchLight));
-  }
+  });
 }
 
 // Skin first (it hides the mouth interior and eyeball backs, so early depth
@@ -487,19 +441,23 @@ void Renderer::drawBackdrop() {
   timer_->mark(Stage::Backdrop);
 }
 
-// One primitive: its program variant, material, wrinkles, culling and
+// One primitive: its wrinkle maps, program variant, material, culling and
 // blending state, then one draw per node that shows its mesh.
-void Renderer::drawPrimitive(const DrawItem& item, int& current) {
+void Renderer::drawPrimitive(const DrawItem& item, unsigned& current) {
   const GpuPrimitive& p = primitives_[item.primitive];
   const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-  const int variant = item.pass == kMaskedPass ? 1 : 0;
-  if (variant != current) {
-    gl_.UseProgram(variant == 0 ? surface_ : masked_);
-    current = variant;
+  float weights[kMaxWrinkles] = {};
+  const int wrinkles = bindWrinkles(p, weights);
+  const SurfaceProgram* prog = surfaces_.find(variantOf(p, m, item.pass == kMaskedPass, wrinkles));
+  if (!prog) return;  // not prepared: cannot happen after init
+  if (prog->id != current) {
+    gl_.UseProgram(prog->id);
+    current = prog->id;
   }
-  const int* L = loc_[variant];
+  const int* L = prog->loc;
   gl_.BindVertexArray(p.vao);
   setMaterial(L, p, m);
+  gl_.Uniform1fv(L[kWrinkleWeight], kMaxWrinkles, weights);
   if (m && m->doubleSided) gl_.Disable(GL_CULL_FACE);
   else gl_.Enable(GL_CULL_FACE);
   if (item.pass == kBlendedPass) {
@@ -515,47 +473,45 @@ void Renderer::drawPrimitive(const DrawItem& item, int& current) {
 }
 
 // The material's factors and textures (white where it has none) and the
-// primitive's shading; glTF defaults for primitives without a material.
+// primitive's occlusion; glTF defaults for primitives without a material.
+// Per-draw constants of the lighting (the specular exponent) are worked out
+// here once instead of on every pixel.
 void Renderer::setMaterial(const int* L, const GpuPrimitive& p, const model::Material* m) {
-  gl_.Uniform1i(L[kShading], int(p.shading));
   gl_.Uniform4fv(L[kBaseColor], 1, glm::value_ptr(m ? m->baseColor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)));
-  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.ActiveTexture(GL_TEXTURE0 + kBaseUnit);
   const bool hasBase = m && m->baseColorTexture >= 0;
   gl_.BindTexture(GL_TEXTURE_2D, hasBase ? textures_[std::size_t(m->baseColorTexture)] : whiteTexture_);
-  gl_.Uniform1i(L[kHasBase], hasBase ? 1 : 0);
   const bool hasNormal = m && m->normalTexture >= 0;
-  gl_.ActiveTexture(GL_TEXTURE1);
+  gl_.ActiveTexture(GL_TEXTURE0 + kNormalUnit);
   gl_.BindTexture(GL_TEXTURE_2D, hasNormal ? textures_[std::size_t(m->normalTexture)] : whiteTexture_);
-  gl_.Uniform1i(L[kHasNormal], hasNormal ? 1 : 0);
   gl_.Uniform1f(L[kNormalScale], m ? m->normalScale : 1.0f);
-  setWrinkles(L, p);
-  gl_.Uniform1f(L[kRoughness], m ? m->roughness : 0.6f);
+  const float rough = std::clamp(m ? m->roughness : 0.6f, 0.04f, 1.0f);
+  const float shininess = 2.0f / (rough * rough * rough * rough) - 2.0f;
+  gl_.Uniform1f(L[kShininess], shininess);
+  gl_.Uniform1f(L[kSpecularNorm], (shininess + 8.0f) / 25.13f);
   gl_.Uniform1f(L[kOcclusion], p.occlusion);
   gl_.Uniform3fv(L[kEmissive], 1, glm::value_ptr(m ? m->emissive : glm::vec3(0.0f)));
   gl_.Uniform1f(L[kAlphaCutoff], m ? m->alphaCutoff : 0.5f);
 }
 
-// Wrinkle maps: the strongest few with non-zero weight, on skin only (the
-// shader samples at most kMaxWrinkles).
-void Renderer::setWrinkles(const int* L, const GpuPrimitive& p) {
+// Wrinkle maps: binds the strongest few with non-zero weight, on skin only,
+// and returns how many (the variant samples exactly that many).
+int Renderer::bindWrinkles(const GpuPrimitive& p, float* weights) {
   int wrinkles = 0;
-  float weights[kMaxWrinkles] = {};
-  if (p.shading == Shading::Skin && p.mesh < pose_.weights.size()) {
-    std::vector<std::pair<float, int>> active;
-    for (const auto& wr : model_.meshes[p.mesh].wrinkles) {
-      const float wgt = wr.target < pose_.weights[p.mesh].size() ? pose_.weights[p.mesh][wr.target] : 0.0f;
-      if (wgt > 0.01f) active.emplace_back(std::min(wgt, 1.0f), wr.texture);
-    }
-    std::stable_sort(active.begin(), active.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (const auto& [wgt, tex] : active) {
-      if (wrinkles == kMaxWrinkles) break;
-      gl_.ActiveTexture(GLenum(GL_TEXTURE2 + wrinkles));
-      gl_.BindTexture(GL_TEXTURE_2D, textures_[std::size_t(tex)]);
-      weights[wrinkles++] = wgt;
-    }
+  if (p.shading != Shading::Skin || p.mesh >= pose_.weights.size()) return 0;
+  std::vector<std::pair<float, int>> active;
+  for (const auto& wr : model_.meshes[p.mesh].wrinkles) {
+    const float wgt = wr.target < pose_.weights[p.mesh].size() ? pose_.weights[p.mesh][wr.target] : 0.0f;
+    if (wgt > 0.01f) active.emplace_back(std::min(wgt, 1.0f), wr.texture);
   }
-  gl_.Uniform1i(L[kWrinkleCount], wrinkles);
-  gl_.Uniform1fv(L[kWrinkleWeight], kMaxWrinkles, weights);
+  std::stable_sort(active.begin(), active.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [wgt, tex] : active) {
+    if (wrinkles == kMaxWrinkles) break;
+    gl_.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstWrinkleUnit + wrinkles));
+    gl_.BindTexture(GL_TEXTURE_2D, textures_[std::size_t(tex)]);
+    weights[wrinkles++] = wgt;
+  }
+  return wrinkles;
 }
 
 // Every node showing this mesh draws it with its own transform; a mirroring

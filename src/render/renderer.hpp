@@ -20,6 +20,7 @@
 #include "render/pose_binding.hpp"
 #include "render/shading.hpp"
 #include "render/stage_timer.hpp"
+#include "render/surface_programs.hpp"
 
 namespace facsrig::render {
 
@@ -92,10 +93,12 @@ class Renderer {
     unsigned msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
   };
 
-  Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model) {}
+  Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model), surfaces_(gl) {}
   bool init(std::string* error);
   // Start-up stages: programs, textures, then meshes (vertex streams and primitives).
   bool createPrograms(std::string* error);
+  bool prepareSurfaces(std::string* error);
+  static SurfaceVariant variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, int wrinkles);
   unsigned compile(const char* vs, const char* fs, const char* name, std::string* error);
   void createTextures();
   void createMeshes();
@@ -108,9 +111,9 @@ class Renderer {
   void setLights(const Camera& camera);
   std::vector<DrawItem> drawOrder(const Camera& camera) const;
   void drawBackdrop();
-  void drawPrimitive(const DrawItem& item, int& currentProgram);
+  void drawPrimitive(const DrawItem& item, unsigned& currentProgram);
   void setMaterial(const int* loc, const GpuPrimitive& p, const model::Material* m);
-  void setWrinkles(const int* loc, const GpuPrimitive& p);
+  int bindWrinkles(const GpuPrimitive& p, float* weights);
   void drawInstances(const int* loc, const GpuPrimitive& p);
   void computeWorld();
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that can show the model.
@@ -119,7 +122,8 @@ class Renderer {
 
   const GlApi& gl_;
   const model::Model& model_;
-  unsigned surface_ = 0, masked_ = 0, background_ = 0, fxaa_ = 0, overlay_ = 0;
+  SurfacePrograms surfaces_;
+  unsigned background_ = 0, fxaa_ = 0, overlay_ = 0;
   unsigned emptyVao_ = 0, overlayTexture_ = 0, whiteTexture_ = 0;
   std::vector<unsigned> textures_;
   std::vector<GpuStream> streams_;                    // flattened over meshes
@@ -129,7 +133,6 @@ class Renderer {
   ModelPose pose_;
   model::Bounds bounds_;
   Targets targets_;
-  int loc_[2][40] = {};  // uniform locations of the opaque and masked surface programs (renderer.cpp)
   FrameStats stats_;
   int packInvert_ = -1;  // GL_MESA_pack_invert: -1 untried, 0 absent, 1 works
   StageTimer noTimer_;

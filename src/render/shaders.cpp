@@ -24,9 +24,12 @@ void main() {
 }
 )";
 
-// uShading is one of the SHADING_* constants the renderer prepends from its
-// Shading enum (shading.hpp: skin, generic, eye, cornea, mouth interior, hair,
-// unlit shadow overlay).
+// Compiled once per material variant (surface_programs.cpp): the prefix
+// defines SHADING (one of the SHADING_* constants from shading.hpp),
+// HAS_BASE_TEXTURE, HAS_NORMAL_TEXTURE, WRINKLES (0-4) and, for masked
+// parts, ALPHA_MASK. Choosing with the preprocessor, not with uniforms,
+// matters on llvmpipe: it runs both sides of every branch with a lane
+// mask, so a uniform `if` costs what its body costs on every pixel.
 // Lighting is in linear space with three lights (key, fill, rim) and a sky /
 // ground ambient; skin uses per-channel wrap diffuse (red light travels
 // further under the skin) and a Schlick-weighted Blinn-Phong lobe.
@@ -36,20 +39,17 @@ in vec3 vNormal;
 in vec2 vUv;
 in vec4 vTangent;
 out vec4 fragColor;
-uniform int uShading;
 uniform vec4 uBaseColor;
-uniform int uHasBaseTexture;
 uniform sampler2D uBaseTexture;
-uniform int uHasNormalTexture;
 uniform sampler2D uNormalTexture;
 uniform float uNormalScale;
-uniform int uWrinkleCount;
 uniform sampler2D uWrinkle0;
 uniform sampler2D uWrinkle1;
 uniform sampler2D uWrinkle2;
 uniform sampler2D uWrinkle3;
 uniform float uWrinkleWeight[4];
-uniform float uRoughness;
+uniform float uShininess;     // Blinn-Phong exponent from the roughness
+uniform float uSpecularNorm;  // (shininess + 8) / 8pi
 uniform float uOcclusion;
 uniform vec3 uEmissive;
 uniform float uAlphaCutoff;
@@ -60,96 +60,123 @@ uniform vec3 uSky;
 uniform vec3 uCatchLight;
 uniform vec3 uGround;
 
+#define PERTURBED (HAS_NORMAL_TEXTURE || WRINKLES > 0)
+
 vec3 wrinkled(vec3 n) {
-  if (uHasNormalTexture == 0 && uWrinkleCount == 0) return n;
+#if PERTURBED
   vec3 t = vTangent.xyz;
   if (dot(t, t) < 1e-8) return n;
   t = normalize(t - n * dot(n, t));
   vec3 b = cross(n, t) * (vTangent.w < 0.0 ? -1.0 : 1.0);
+#if HAS_NORMAL_TEXTURE
+  vec3 m = texture(uNormalTexture, vUv).xyz * 2.0 - 1.0;
+  m.xy *= uNormalScale;
+#else
   vec3 m = vec3(0.0, 0.0, 1.0);
-  if (uHasNormalTexture != 0) {
-    m = texture(uNormalTexture, vUv).xyz * 2.0 - 1.0;
-    m.xy *= uNormalScale;
-  }
+#endif
   // Each wrinkle map is a tangent-space normal faded in by its target's weight.
-  if (uWrinkleCount > 0) m.xy += (texture(uWrinkle0, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[0];
-  if (uWrinkleCount > 1) m.xy += (texture(uWrinkle1, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[1];
-  if (uWrinkleCount > 2) m.xy += (texture(uWrinkle2, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[2];
-  if (uWrinkleCount > 3) m.xy += (texture(uWrinkle3, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[3];
+#if WRINKLES > 0
+  m.xy += (texture(uWrinkle0, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[0];
+#endif
+#if WRINKLES > 1
+  m.xy += (texture(uWrinkle1, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[1];
+#endif
+#if WRINKLES > 2
+  m.xy += (texture(uWrinkle2, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[2];
+#endif
+#if WRINKLES > 3
+  m.xy += (texture(uWrinkle3, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[3];
+#endif
   return normalize(t * m.x + b * m.y + n * max(m.z, 0.05));
+#else
+  return n;
+#endif
 }
 
 void main() {
   vec4 base = uBaseColor;
-  if (uHasBaseTexture != 0) base *= texture(uBaseTexture, vUv);
+#if HAS_BASE_TEXTURE
+  base *= texture(uBaseTexture, vUv);
+#endif
 #ifdef ALPHA_MASK
   // Only the masked variant has a discard, so opaque parts keep early depth tests.
   if (base.a < uAlphaCutoff) discard;
 #endif
+#if SHADING == SHADING_SHADOW_OVERLAY
+  fragColor = base;  // unlit: colour and alpha as given
+#else
   vec3 albedo = base.rgb;
   vec3 n = normalize(vNormal);
   vec3 v = normalize(uCameraPosition - vWorld);
-  if (dot(n, v) < 0.0 && uShading != SHADING_CORNEA) n = -n;  // back faces of double-sided parts
+#if SHADING != SHADING_CORNEA
+  if (dot(n, v) < 0.0) n = -n;  // back faces of double-sided parts
+#endif
   n = wrinkled(n);
   float nv = max(dot(n, v), 0.0);
-  float rough = clamp(uRoughness, 0.04, 1.0);
-  float shininess = 2.0 / (rough * rough * rough * rough) - 2.0;
-  float f0 = uShading == SHADING_EYE || uShading == SHADING_CORNEA ? 0.04 : 0.028;
+#if SHADING == SHADING_EYE || SHADING == SHADING_CORNEA
+  const float f0 = 0.04;
+#else
+  const float f0 = 0.028;
+#endif
   float fresnel = f0 + (1.0 - f0) * pow(1.0 - nv, 5.0);
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   for (int i = 0; i < 3; ++i) {
     vec3 l = uLightDirection[i];
     float nl = dot(n, l);
-    vec3 d;
-    if (uShading == SHADING_SKIN) {
-      // Wrap lighting per channel: a soft terminator that warms toward red.
-      vec3 w = vec3(0.55, 0.32, 0.25);
-      d = clamp((vec3(nl) + w) / ((1.0 + w) * (1.0 + w)), 0.0, 1.0);
-    } else if (uShading == SHADING_HAIR) {
-      d = vec3(clamp((nl + 0.5) / 2.25, 0.0, 1.0));
-    } else {
-      d = vec3(max(nl, 0.0));
-    }
+#if SHADING == SHADING_SKIN
+    // Wrap lighting per channel: a soft terminator that warms toward red.
+    const vec3 w = vec3(0.55, 0.32, 0.25);
+    vec3 d = clamp((vec3(nl) + w) / ((1.0 + w) * (1.0 + w)), 0.0, 1.0);
+#elif SHADING == SHADING_HAIR
+    vec3 d = vec3(clamp((nl + 0.5) / 2.25, 0.0, 1.0));
+#else
+    vec3 d = vec3(max(nl, 0.0));
+#endif
     diffuse += d * uLightColor[i];
     if (nl > 0.0) {
       vec3 h = normalize(l + v);
-      float s = pow(max(dot(n, h), 0.0), shininess) * (shininess + 8.0) / 25.13;
+      float s = pow(max(dot(n, h), 0.0), uShininess) * uSpecularNorm;
       specular += uLightColor[i] * s * nl;
     }
   }
-  if (uShading == SHADING_EYE || uShading == SHADING_CORNEA) {
-    // The wet highlight: a catch light near the camera reflected by the cornea,
-    // as a portrait photographer's key gives.
-    vec3 h = normalize(uCatchLight + v);
-    specular += uLightColor[0] * pow(max(dot(n, h), 0.0), 400.0) * 6.0;
-  }
+#if SHADING == SHADING_EYE || SHADING == SHADING_CORNEA
+  // The wet highlight: a catch light near the camera reflected by the cornea,
+  // as a portrait photographer's key gives.
+  vec3 hc = normalize(uCatchLight + v);
+  specular += uLightColor[0] * pow(max(dot(n, hc), 0.0), 400.0) * 6.0;
+#endif
+#if SHADING == SHADING_CORNEA
+  // Cornea: clear, only reflections; alpha follows the Fresnel term.
+  vec3 refl = mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5);
+  vec3 color = specular * fresnel * 4.0 + refl * fresnel;
+  float alpha = clamp(base.a + fresnel + dot(specular, vec3(0.3)) * 0.5, 0.0, 1.0);
+  fragColor = vec4(color / max(alpha, 1e-3), alpha);
+#else
   vec3 ambient = mix(uGround, uSky, n.y * 0.5 + 0.5);
-  vec3 color;
-  float alpha = base.a;
-  if (uShading == SHADING_SHADOW_OVERLAY) {
-    fragColor = base;
-    return;
-  }
-  if (uShading == SHADING_CORNEA) {
-    // Cornea: clear, only reflections; alpha follows the Fresnel term.
-    vec3 refl = mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5);
-    color = specular * fresnel * 4.0 + refl * fresnel;
-    alpha = clamp(base.a + fresnel + dot(specular, vec3(0.3)) * 0.5, 0.0, 1.0);
-    fragColor = vec4(color / max(alpha, 1e-3), alpha);
-  } else {
-    float occlusion = uOcclusion;
-    float specScale = uShading == SHADING_HAIR ? 0.15 : (uShading == SHADING_MOUTH_INTERIOR ? 0.4 : 1.0);
-    color = albedo * (diffuse + ambient) * occlusion + specular * fresnel * specScale * occlusion;
-    if (uShading == SHADING_SKIN) color += albedo * vec3(0.9, 0.3, 0.2) * 0.04 * occlusion;  // light bleeding through
-    if (uShading == SHADING_EYE) color += mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5) * fresnel * 0.8;  // wet sheen
-    color += uEmissive;
-    fragColor = vec4(color, alpha);
-  }
+#if SHADING == SHADING_HAIR
+  const float specScale = 0.15;
+#elif SHADING == SHADING_MOUTH_INTERIOR
+  const float specScale = 0.4;
+#else
+  const float specScale = 1.0;
+#endif
+  float occlusion = uOcclusion;
+  vec3 color = albedo * (diffuse + ambient) * occlusion + specular * fresnel * specScale * occlusion;
+#if SHADING == SHADING_SKIN
+  color += albedo * vec3(0.9, 0.3, 0.2) * 0.04 * occlusion;  // light bleeding through
+#endif
+#if SHADING == SHADING_EYE
+  color += mix(uGround, uSky, reflect(-v, n).y * 0.5 + 0.5) * fresnel * 0.8;  // wet sheen
+#endif
+  color += uEmissive;
+  fragColor = vec4(color, base.a);
+#endif
   // Filmic tone curve (Narkowicz ACES fit), then display gamma.
   vec3 c = fragColor.rgb * 0.8;
   c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
   fragColor.rgb = pow(c, vec3(1.0 / 2.2));
+#endif
 }
 )";
 

@@ -5,7 +5,7 @@
 namespace facsrig::render::shaders {
 
 extern const char* const kSurfaceVertex;
-extern const char* const kSurfaceFragment;  // no #version line: compiled with a prefix (version, SHADING_* defines)
+extern const char* const kSurfaceFragment;  // no #version line: compiled with a prefix (surface_programs.cpp)
 extern const char* const kFullscreenVertex;
 extern const char* const kBackgroundFragment;
 extern const char* const kFxaaFragment;
