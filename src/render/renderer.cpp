@@ -487,7 +487,7 @@ void Renderer::setMaterial(const int* L, const GpuPrimitive& p, const model::Mat
   gl_.Uniform1f(L[kNormalScale], m ? m->normalScale : 1.0f);
   const float rough = std::clamp(m ? m->roughness : 0.6f, 0.04f, 1.0f);
   const float shininess = 2.0f / (rough * rough * rough * rough) - 2.0f;
-  gl_.Uniform1f(L[kShininess], shininess);
+  gl_.Uniform1f(L[kShininess], shininess * 1.442695f);  // the shader raises 2, not e
   gl_.Uniform1f(L[kSpecularNorm], (shininess + 8.0f) / 25.13f);
   gl_.Uniform1f(L[kOcclusion], p.occlusion);
   gl_.Uniform3fv(L[kEmissive], 1, glm::value_ptr(m ? m->emissive : glm::vec3(0.0f)));

@@ -48,7 +48,7 @@ uniform sampler2D uWrinkle1;
 uniform sampler2D uWrinkle2;
 uniform sampler2D uWrinkle3;
 uniform float uWrinkleWeight[4];
-uniform float uShininess;     // Blinn-Phong exponent from the roughness
+uniform float uShininess;     // Blinn-Phong exponent from the roughness, times log2(e)
 uniform float uSpecularNorm;  // (shininess + 8) / 8pi
 uniform float uOcclusion;
 uniform vec3 uEmissive;
@@ -118,7 +118,8 @@ void main() {
 #else
   const float f0 = 0.028;
 #endif
-  float fresnel = f0 + (1.0 - f0) * pow(1.0 - nv, 5.0);
+  float r1 = 1.0 - nv, r2 = r1 * r1;
+  float fresnel = f0 + (1.0 - f0) * (r2 * r2 * r1);  // Schlick, (1 - nv)^5 by multiplies
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   for (int i = 0; i < 3; ++i) {
@@ -136,7 +137,9 @@ void main() {
     diffuse += d * uLightColor[i];
     if (nl > 0.0) {
       vec3 h = normalize(l + v);
-      float s = pow(max(dot(n, h), 0.0), uShininess) * uSpecularNorm;
+      // pow(nh, shininess) as exp(shininess * (nh - 1)): one exp2 instead of
+      // exp2 and log2; the lobe is the same within a few per cent.
+      float s = exp2(uShininess * (max(dot(n, h), 0.0) - 1.0)) * uSpecularNorm;
       specular += uLightColor[i] * s * nl;
     }
   }
@@ -175,7 +178,10 @@ void main() {
   // Filmic tone curve (Narkowicz ACES fit), then display gamma.
   vec3 c = fragColor.rgb * 0.8;
   c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-  fragColor.rgb = pow(c, vec3(1.0 / 2.2));
+  // Display gamma 1/2.2 as a least-squares fit in c, c^1/2 and c^1/4 (within
+  // one 8-bit level): two square roots instead of exp2 and log2 per channel.
+  vec3 s1 = sqrt(c), s2 = sqrt(s1);
+  fragColor.rgb = clamp(-0.05115982 * c + 0.955033113 * s1 + 0.095506765 * s2, 0.0, 1.0);
 #endif
 }
 )";
