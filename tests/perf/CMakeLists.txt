@@ -4,6 +4,7 @@
 facsrig_test(perf_tests
   stage_timer_test.cpp
   png_sink_test.cpp
+  surface_programs_test.cpp
   LIBS facsrig_render_offscreen facsrig_model facsrig_session
   ENV ASAN_OPTIONS=detect_leaks=0
 )
