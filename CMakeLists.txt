@@ -11,6 +11,7 @@ endif()
 option(FACSRIG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FACSRIG_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(FACSRIG_BENCH "Build benchmarks" ON)
+option(FACSRIG_DLIB "Build tools/landmark-check when dlib (libdlib-dev) is installed" ON)
 option(FACSRIG_TESTS "Build tests" ON)
 
 # Rebuilds (the test command builds three trees) reuse ccache where it is installed.
@@ -67,6 +68,9 @@ add_subdirectory(plugins)
 add_subdirectory(src/app)
 add_subdirectory(tools/facegen)
 add_subdirectory(tools/contact-sheet)
+if(FACSRIG_DLIB)
+  add_subdirectory(tools/landmark-check)  # optional: only when dlib-1 is found
+endif()
 include(cmake/Install.cmake)  # install rules, man page, completion, cpack -G DEB
 
 if(FACSRIG_TESTS)

@@ -1,0 +1,28 @@
+# landmark-check: dlib's 68-point predictor reads the default head's renders
+# (docs/face-landmarks.md). Optional: built only when Debian's libdlib-dev is
+# installed (its CMake package, dlib::dlib) and FACSRIG_DLIB is not OFF.
+find_package(dlib CONFIG QUIET)
+if(NOT dlib_FOUND)
+  message(STATUS "landmark-check: dlib not found (apt-get install libdlib-dev libdlib-data): not built")
+  return()
+endif()
+message(STATUS "landmark-check: dlib ${dlib_VERSION}: built")
+
+# The pure direction logic, apart, for its unit tests.
+add_library(landmark_check_lib STATIC au_reading.cpp)
+target_include_directories(landmark_check_lib PUBLIC ${FACSRIG_INCLUDE_ROOTS})
+target_link_libraries(landmark_check_lib PUBLIC glm::glm)
+
+add_executable(landmark-check main.cpp survey.cpp report.cpp face_reader.cpp)
+target_link_libraries(landmark-check PRIVATE landmark_check_lib facsrig_render_offscreen facsrig_runtime
+                      dlib::dlib CLI11::CLI11)
+
+if(FACSRIG_TESTS)
+  facsrig_test(landmark_check_tests SOURCES au_reading_test.cpp LIBS landmark_check_lib LABELS dlib)
+  # The tool on the real head: 2 identities, a few AUs; detection and FACS direction asserted (--strict).
+  add_test(NAME landmark_check.dlib_reads_the_head
+    COMMAND landmark-check --identities 0,3 --tones 5 --detect-tones 1,10 --lateral-identities 0
+            --aus 1,4,12,15,26,45 --strict --out ${CMAKE_CURRENT_BINARY_DIR}/quick-report.md)
+  set_tests_properties(landmark_check.dlib_reads_the_head PROPERTIES
+    LABELS dlib ENVIRONMENT "FACSRIG_ASSETS=${FACSRIG_SOURCE_ASSETS}" TIMEOUT 600)
+endif()
