@@ -22,7 +22,7 @@ if(FACSRIG_TESTS)
   # The tool on the real head: 2 identities, a few AUs; detection and FACS direction asserted (--strict).
   add_test(NAME landmark_check.dlib_reads_the_head
     COMMAND landmark-check --identities 0,3 --tones 5 --detect-tones 1,10 --lateral-identities 0
-            --aus 1,4,12,15,26,45 --strict --out ${CMAKE_CURRENT_BINARY_DIR}/quick-report.md)
+            --aus 9,10,12,16,26,53 --strict --out ${CMAKE_CURRENT_BINARY_DIR}/quick-report.md)
   set_tests_properties(landmark_check.dlib_reads_the_head PROPERTIES
     LABELS dlib ENVIRONMENT "FACSRIG_ASSETS=${FACSRIG_SOURCE_ASSETS}" TIMEOUT 600)
 endif()

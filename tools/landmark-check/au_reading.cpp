@@ -95,6 +95,8 @@ class Checks {
 
  private:
   void note(Measure m, double c, double t) {
+    if (noted_[std::size_t(m)]) return;
+    noted_[std::size_t(m)] = true;
     add(std::string(measureName(m)) + " " + figure(c, iod_));
     if (std::abs(c) / t > bestRatio_) bestRatio_ = std::abs(c) / t, best_ = int(m);
   }
@@ -108,6 +110,7 @@ class Checks {
   std::string detail_, fails_;
   double bestRatio_ = 0;
   int best_ = -1;
+  std::array<bool, kMeasureCount> noted_{};
 };
 
 }  // namespace
@@ -138,8 +141,10 @@ double measure(const Shape68& s, Measure m, FaceSide side) {
     case Measure::LateralUpperLipRise: return sided(s, {{50}, {52}}, side, rise);
     case Measure::CornerRise: return sided(s, {{48}, {54}}, side, rise);
     case Measure::MouthWidth:
-      if (side == FaceSide::Right) return double(s[51].x - s[48].x);
-      if (side == FaceSide::Left) return double(s[54].x - s[51].x);
+      // One side: corner to the nose bridge (27), which a one-sided pull leaves
+      // in place while it drags the lip's midline (51) along.
+      if (side == FaceSide::Right) return double(s[27].x - s[48].x);
+      if (side == FaceSide::Left) return double(s[54].x - s[27].x);
       return dist(s, 48, 54);
     case Measure::LowerLipRise: return rise(s, {57});
     case Measure::LipHeight: return dist(s, 51, 57);
@@ -204,7 +209,9 @@ AuReading readAu(int code, FaceSide side, const Shape68& r, const Shape68& x, co
     case 39: e = "nostrils narrower (1 mm: below dlib's resolution)"; c.moves(M::NostrilWidth, -1); break;
     case 41: e = "upper lid lower, eye still open"; c.moves(M::EyeOpening, -1); c.eyeRatio(0.2, false); break;
     case 42: e = "eye a slit"; c.moves(M::EyeOpening, -1); c.eyeRatio(0.6, true); break;
-    case 43: case 45: case 46: e = "eye closed"; c.moves(M::EyeOpening, -1); c.eyeRatio(0.3, true); break;
+    // dlib's predictor, trained on open eyes, never brings its lid points
+    // together: a closed render reads 35-45 % open (docs/face-landmarks.md).
+    case 43: case 45: case 46: e = "eye closed (dlib: under half the neutral opening)"; c.moves(M::EyeOpening, -1); c.eyeRatio(0.5, true); break;
     case 44: e = "squint: eye narrowed"; c.moves(M::EyeOpening, -1); break;
     case 51: e = "face turns to its left (image right)"; c.moves(M::NoseTipX, +1); break;
     case 52: e = "face turns to its right (image left)"; c.moves(M::NoseTipX, -1); break;

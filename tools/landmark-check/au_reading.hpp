@@ -38,7 +38,7 @@ enum class Measure {
   UpperLipRise,   // 51
   LateralUpperLipRise,  // 50, 52
   CornerRise,     // 48, 54
-  MouthWidth,     // 48-54 (one side: corner to the midline at 51)
+  MouthWidth,     // 48-54 (one side: corner to the nose bridge, 27)
   LowerLipRise,   // 57
   LipHeight,      // 51-57: the red parts' height
   LipGap,         // 62-66

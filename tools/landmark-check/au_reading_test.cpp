@@ -80,8 +80,8 @@ TEST(AuReading, EyeClosureIsARatioOfTheNeutralOpening) {
   EXPECT_EQ(verdict(41, shut), Verdict::Fail);  // a droop leaves the eye open
   Shape68 half = moved(neutral(), {37, 38, 43, 44}, 0, 4);  // 16 -> 12 px
   EXPECT_EQ(verdict(41, half), Verdict::Pass);
-  EXPECT_EQ(verdict(45, half), Verdict::Fail);
-  EXPECT_EQ(verdict(42, half), Verdict::Fail);  // 75 % open is no slit
+  EXPECT_EQ(verdict(45, half), Verdict::Fail);  // 75 % open is not closed
+  EXPECT_EQ(verdict(42, half), Verdict::Fail);  // nor a slit
 }
 
 TEST(AuReading, MovementWithinTheNoiseFloorDoesNotCount) {

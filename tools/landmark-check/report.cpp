@@ -1,5 +1,6 @@
 #include "tools/landmark-check/report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -35,12 +36,22 @@ void detectionTable(const SurveyPlan& plan, const Survey& s, std::ostringstream&
 }
 
 void noiseTable(const Survey& s, std::ostringstream& o) {
-  o << "## Noise floor\n\nThe largest change of each reading between readings of the same face (" << s.noiseSamples
-    << " pairs: a second render, a render without antialiasing, copies shifted by (1,1), (3,0) and (0,5) px, on "
-       "every face of the AU survey). Two renders of one face gave "
+  o << "## Noise floor\n\nPer face, the largest change of each reading between readings of its neutral face ("
+    << s.noiseSamples
+    << " pairs in all: a second render, a render without antialiasing, copies shifted by (1,1), (3,0) and (0,5) "
+       "px). Two renders of one face gave "
     << (s.rendersRepeat ? "identical pixels" : "DIFFERENT pixels")
-    << ". A movement counts when it is larger than twice this and 0.5 px.\n\n| reading | noise (px) |\n|---|---|\n";
-  for (int m = 0; m < kMeasureCount; ++m) o << "| " << measureName(Measure(m)) << " | " << fmt("%.2f", s.noise.px[std::size_t(m)]) << " |\n";
+    << ". A movement counts when it is larger than twice the face's noise and 0.5 px.\n\n"
+       "| face | pairs | median over readings (px) | largest (px) |\n|---|---|---|---|\n";
+  for (const FaceRun& f : s.faces) {
+    if (!f.neutral) continue;
+    std::vector<double> v(f.noise.px.begin(), f.noise.px.end());
+    const auto worst = std::max_element(v.begin(), v.end());
+    const std::string worstName = measureName(Measure(worst - v.begin()));
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    o << "| " << faceName(f.identity, f.tone) << " | " << f.noiseSamples << " | " << fmt("%.2f", v[v.size() / 2])
+      << " | " << fmt("%.2f", *std::max_element(v.begin(), v.end())) << " (" << worstName << ") |\n";
+  }
   o << "\n";
 }
 
@@ -70,7 +81,7 @@ void auTable(const Survey& s, std::ostringstream& o, Tally& t) {
         r.failing += faceName(f.identity, f.tone) + ": no face; ";
         continue;
       }
-      const AuReading rd = readAu(a.code, a.side, f.neutral->shape, a.found->shape, s.noise);
+      const AuReading rd = readAu(a.code, a.side, f.neutral->shape, a.found->shape, f.noise);
       if (r.expectation.empty()) r.expectation = rd.expectation, r.first = rd.detail;
       if (rd.verdict == Verdict::Pass) ++r.pass;
       if (rd.verdict == Verdict::Unseen) ++r.unseen;
@@ -94,7 +105,7 @@ void auTable(const Survey& s, std::ostringstream& o, Tally& t) {
 
 void lateralTable(const Survey& s, std::ostringstream& o, Tally& t) {
   o << "## L/R channels\n\nThe channel's own side read alone, and the mean landmark movement on the subject's "
-       "left / right half (the driven side must move more).\n\n"
+       "left / right half (the driven side must move more; judged when the AU itself reads right).\n\n"
        "| channel | face | verdict | side movement L / R (px) | reading |\n|---|---|---|---|---|\n";
   for (const FaceRun& f : s.faces) {
     if (!f.neutral) continue;
@@ -105,12 +116,13 @@ void lateralTable(const Survey& s, std::ostringstream& o, Tally& t) {
         ++t.facesMissed;
         continue;
       }
-      const AuReading rd = readAu(a.code, a.side, f.neutral->shape, a.found->shape, s.noise);
+      const AuReading rd = readAu(a.code, a.side, f.neutral->shape, a.found->shape, f.noise);
       const SideMovement m = sideMovement(f.neutral->shape, a.found->shape);
       const bool sideOk = a.side == FaceSide::Left ? m.left > m.right : m.right > m.left;
       std::string verdict = verdictName(rd.verdict);
       if (rd.verdict == Verdict::Fail) ++t.auFailures;
-      if (dlibCanSee(a.code) && !sideOk) verdict += ", WRONG SIDE", ++t.auFailures;
+      // The side counts once the AU itself is read; a failed reading is already counted.
+      if (rd.verdict == Verdict::Pass && !sideOk) verdict += ", WRONG SIDE", ++t.auFailures;
       o << "| " << a.channel << " | " << faceName(f.identity, f.tone) << " | " << verdict << " | "
         << fmt("%.2f", m.left) << " / " << fmt("%.2f", m.right) << " | " << cell(rd.detail) << " |\n";
     }

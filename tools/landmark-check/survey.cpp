@@ -111,14 +111,14 @@ class Session {
     if (!run.neutral) return std::nullopt;
     if (auto e = render("", b)) return e;
     if (a.rgba != b.rgba) survey_.rendersRepeat = false;
-    cover(*run.neutral, read(b, "neutral-again"), 0, 0);
+    cover(run, read(b, "neutral-again"), 0, 0);
     renderer_->setAntialiasing(render::Antialiasing::None);
     auto e = render("", b);
     renderer_->setAntialiasing(render::Antialiasing::Fxaa);
     if (e) return e;
-    cover(*run.neutral, reader_->read(b), 0, 0);
+    cover(run, reader_->read(b), 0, 0);
     for (auto [dx, dy] : {std::pair{1, 1}, std::pair{3, 0}, std::pair{0, 5}})
-      cover(*run.neutral, reader_->read(shifted(a, dx, dy)), dx, dy);
+      cover(run, reader_->read(shifted(a, dx, dy)), dx, dy);
     return std::nullopt;
   }
 
@@ -137,12 +137,12 @@ class Session {
   }
 
  private:
-  void cover(const FaceFound& ref, const std::optional<FaceFound>& other, int dx, int dy) {
+  void cover(FaceRun& run, const std::optional<FaceFound>& other, int dx, int dy) {
     if (!other) return;
     Shape68 back = other->shape;
     for (glm::vec2& p : back.p) p -= glm::vec2(float(dx), float(dy));
-    survey_.noise.cover(ref.shape, back);
-    ++survey_.noiseSamples;
+    run.noise.cover(run.neutral->shape, back);
+    ++run.noiseSamples, ++survey_.noiseSamples;
   }
 
   const SurveyPlan& plan_;
@@ -171,7 +171,8 @@ std::variant<Survey, std::string> runSurvey(const SurveyPlan& plan) {
   for (int id : plan.identities)
     for (int tone : plan.tones) {
       s.setFace(id, tone);
-      FaceRun run{id, tone, std::nullopt, {}};
+      FaceRun run;
+      run.identity = id, run.tone = tone;
       if (auto e = s.neutral(run)) return *e;
       const bool lateral = tone == plan.tones.front() &&
           std::find(plan.lateralIdentities.begin(), plan.lateralIdentities.end(), id) != plan.lateralIdentities.end();

@@ -35,6 +35,8 @@ struct FaceRun {
   int identity = 0, tone = 0;
   std::optional<FaceFound> neutral;
   std::vector<AuRender> aus;
+  Noise noise;  // this face's noise floor (readings of its neutral)
+  int noiseSamples = 0;
 };
 
 struct Detection {
@@ -45,8 +47,7 @@ struct Detection {
 struct Survey {
   std::vector<FaceRun> faces;
   std::vector<Detection> detection;
-  Noise noise;
-  int noiseSamples = 0;      // readings compared for the noise floor
+  int noiseSamples = 0;      // readings compared for the noise floors
   bool rendersRepeat = true; // two renders of one face gave the same pixels
   int renders = 0;
   double renderSeconds = 0, readSeconds = 0, totalSeconds = 0;
