@@ -25,4 +25,11 @@ if(FACSRIG_TESTS)
             --aus 9,10,12,16,26,53 --strict --out ${CMAKE_CURRENT_BINARY_DIR}/quick-report.md)
   set_tests_properties(landmark_check.dlib_reads_the_head PROPERTIES
     LABELS dlib ENVIRONMENT "FACSRIG_ASSETS=${FACSRIG_SOURCE_ASSETS}" TIMEOUT 600)
+  # A code outside the catalog is refused, naming the option.
+  add_test(NAME landmark_check.unknown_au COMMAND landmark-check --aus 3 --identities 0 --tones 5)
+  set_tests_properties(landmark_check.unknown_au PROPERTIES LABELS dlib
+    ENVIRONMENT "FACSRIG_ASSETS=${FACSRIG_SOURCE_ASSETS}" PASS_REGULAR_EXPRESSION "--aus: AU3 is not in the catalog")
+  add_test(NAME landmark_check.missing_predictor COMMAND landmark-check --predictor ${CMAKE_CURRENT_BINARY_DIR}/no.dat --aus 12)
+  set_tests_properties(landmark_check.missing_predictor PROPERTIES LABELS dlib
+    ENVIRONMENT "FACSRIG_ASSETS=${FACSRIG_SOURCE_ASSETS}" PASS_REGULAR_EXPRESSION "no.dat: cannot open the 68-point model")
 endif()

@@ -61,10 +61,10 @@ std::string cell(const std::string& s) {
   return out;
 }
 
-void auTable(const Survey& s, std::ostringstream& o, Tally& t) {
+void auTable(const SurveyPlan& plan, const Survey& s, std::ostringstream& o, Tally& t) {
   struct Row {
     std::string expectation, first;
-    int pass = 0, fail = 0, unseen = 0, missed = 0;
+    int pass = 0, fail = 0, unseen = 0, missed = 0, darkFail = 0;
     std::string failing;
   };
   std::map<int, Row> rows;
@@ -78,6 +78,7 @@ void auTable(const Survey& s, std::ostringstream& o, Tally& t) {
       Row& r = rows[a.code];
       if (!a.found) {
         ++r.missed, ++t.facesMissed;
+        if (f.tone == plan.tones.back()) ++r.darkFail;
         r.failing += faceName(f.identity, f.tone) + ": no face; ";
         continue;
       }
@@ -87,6 +88,7 @@ void auTable(const Survey& s, std::ostringstream& o, Tally& t) {
       if (rd.verdict == Verdict::Unseen) ++r.unseen;
       if (rd.verdict == Verdict::Fail) {
         ++r.fail, ++t.auFailures;
+        if (f.tone == plan.tones.back()) ++r.darkFail;
         r.failing += faceName(f.identity, f.tone) + "; ";
       }
     }
@@ -95,11 +97,11 @@ void auTable(const Survey& s, std::ostringstream& o, Tally& t) {
        "Pass: the FACS direction read beyond the noise floor; unseen: dlib's 68 points cannot show it (the "
        "figures are reported, not judged). IOD: inter-ocular distance of the neutral face. The reading column "
        "is the first face of the survey.\n\n"
-       "| AU | FACS, as dlib can see it | pass | fail | unseen | no face | reading (first face) | failing faces |\n"
-       "|---|---|---|---|---|---|---|---|\n";
+       "| AU | FACS, as dlib can see it | pass | fail | unseen | no face | of fail + no face, on skin " << plan.tones.back()
+    << " | reading (first face) | failing faces |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [code, r] : rows)
     o << "| AU" << code << " | " << cell(r.expectation) << " | " << r.pass << " | " << r.fail << " | " << r.unseen
-      << " | " << r.missed << " | " << cell(r.first) << " | " << cell(r.failing) << " |\n";
+      << " | " << r.missed << " | " << r.darkFail << " | " << cell(r.first) << " | " << cell(r.failing) << " |\n";
   o << "\n";
 }
 
@@ -168,7 +170,7 @@ std::string writeReport(const SurveyPlan& plan, const Survey& s, Tally& t) {
     << ", front camera; " << s.glVersion << " -->\n\n";
   detectionTable(plan, s, o, t);
   noiseTable(s, o);
-  auTable(s, o, t);
+  auTable(plan, s, o, t);
   rankTable(s, o, t);
   lateralTable(s, o, t);
   o << "Time: " << fmt("%.1f", s.totalSeconds) << " s in all; rendering " << fmt("%.1f", s.renderSeconds)

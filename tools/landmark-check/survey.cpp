@@ -1,5 +1,6 @@
 #include "tools/landmark-check/survey.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -168,6 +169,9 @@ std::variant<Survey, std::string> runSurvey(const SurveyPlan& plan) {
   Session s(plan, survey);
   if (auto e = s.open()) return *e;
   const auto aus = planAus(plan);
+  for (int code : plan.aus)
+    if (std::none_of(aus.begin(), aus.end(), [code](const AuInfo* a) { return a->code == code; }))
+      return "--aus: AU" + std::to_string(code) + " is not in the catalog";
   for (int id : plan.identities)
     for (int tone : plan.tones) {
       s.setFace(id, tone);
