@@ -16,6 +16,15 @@
 
 namespace facsrig::test {
 
+// The panel fixtures' window: hidden, at the live window's default size.
+inline std::unique_ptr<render::SdlWindow> hiddenPanelWindow(std::string* error) {
+  render::SdlWindow::Options wo;
+  wo.width = 1280;
+  wo.height = 720;
+  wo.hidden = true;
+  return render::SdlWindow::create(wo, error);
+}
+
 class PanelPointer {
  public:
   // The fixture's window and panel, read when used (set up after this is made).

@@ -52,11 +52,7 @@ class PanelTest : public ::testing::Test {
     ASSERT_EQ(rig_.windowFrontEnds().size(), 1u);
     panel_ = dynamic_cast<PanelFrontEnd*>(rig_.windowFrontEnds()[0].get());
     ASSERT_NE(panel_, nullptr);
-    render::SdlWindow::Options wo;
-    wo.width = 1280;
-    wo.height = 720;
-    wo.hidden = true;
-    window_ = render::SdlWindow::create(wo, &error);
+    window_ = test::hiddenPanelWindow(&error);
     ASSERT_TRUE(window_) << error;
     ASSERT_TRUE(panel_->open(window_->sdlWindow(), window_->glContext(), &error)) << error;
     rig_.start();

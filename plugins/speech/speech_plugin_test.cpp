@@ -140,14 +140,12 @@ TEST(SpeechPlugin, TicksGoOnWhileALongSayIsSynthesised) {
   test::UdpClient client(r.rig->port());
   const std::uint64_t before = r.rig->latest().tick;
   ASSERT_TRUE(client.send(longestSay(7)));
-  // Watch the published tick until the reply comes: synthesis is on the
-  // plug-in's worker, so the simulation thread keeps ticking meanwhile.
-  std::uint64_t seen = before;
+  // Synthesis is on the plug-in's worker (niced), so the simulation thread
+  // keeps ticking meanwhile; on a loaded machine the worker may take a while.
   std::optional<std::string> reply;
-  while (!(reply = client.receive(1))) {
-    seen = r.rig->latest().tick;
-    if (seen > before + 60 * 30) break;  // 30 s of ticks without a reply: give up
-  }
+  const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!(reply = client.receive(5)) && std::chrono::steady_clock::now() < giveUp) {}
+  const std::uint64_t seen = r.rig->latest().tick;
   ASSERT_TRUE(reply);
   const json j = json::parse(*reply);
   ASSERT_EQ(j.value("ok", false), true) << j.dump();

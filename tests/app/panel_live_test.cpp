@@ -107,11 +107,7 @@ class PanelLiveTest : public ::testing::Test {
     for (const auto& f : rig_->windowFrontEnds())
       if (auto* p = dynamic_cast<PanelFrontEnd*>(f.get())) panel_ = p;
     ASSERT_NE(panel_, nullptr);
-    render::SdlWindow::Options wo;
-    wo.width = 1280;
-    wo.height = 720;
-    wo.hidden = true;
-    window_ = render::SdlWindow::create(wo, &error);
+    window_ = test::hiddenPanelWindow(&error);
     ASSERT_TRUE(window_) << error;
     if (withFace) {
       auto r = render::Renderer::create(window_->gl(), character_->model);

@@ -8,7 +8,7 @@
 #include "render/osmesa_context.hpp"
 #include "render/surface_programs.hpp"
 
-namespace facsrig::testing {
+namespace facsrig::test {
 namespace {
 
 using render::Shading;
@@ -53,4 +53,4 @@ TEST(SurfacePrograms, EveryVariantCompilesIntoItsOwnProgram) {
 }
 
 }  // namespace
-}  // namespace facsrig::testing
+}  // namespace facsrig::test

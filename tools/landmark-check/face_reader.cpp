@@ -29,7 +29,7 @@ std::variant<std::unique_ptr<FaceReader>, std::string> FaceReader::create(const 
   return std::unique_ptr<FaceReader>(new FaceReader(std::move(impl)));
 }
 
-std::optional<FaceFound> FaceReader::read(const Image& image) {
+std::optional<FaceFound> FaceReader::read(const image::Image& image) {
   // Grey, as dlib's HOG detector and the predictor work on intensity.
   dlib::array2d<unsigned char> grey(image.height, image.width);
   for (int y = 0; y < image.height; ++y)
@@ -53,9 +53,9 @@ std::optional<FaceFound> FaceReader::read(const Image& image) {
   return out;
 }
 
-Image markLandmarks(const Image& image, const FaceFound& face) {
-  Image out = image;
-  const Rgba8 point{40, 255, 60, 255}, box{255, 200, 0, 200};
+image::Image markLandmarks(const image::Image& image, const FaceFound& face) {
+  image::Image out = image;
+  const image::Rgba8 point{40, 255, 60, 255}, box{255, 200, 0, 200};
   fillRect(out, face.boxX, face.boxY, face.boxW, 2, box);
   fillRect(out, face.boxX, face.boxY + face.boxH - 2, face.boxW, 2, box);
   fillRect(out, face.boxX, face.boxY, 2, face.boxH, box);

@@ -29,7 +29,7 @@ class FaceReader {
   static std::variant<std::unique_ptr<FaceReader>, std::string> create(const std::string& predictorPath);
   ~FaceReader();
   // nullopt when no face is detected.
-  std::optional<FaceFound> read(const Image& image);
+  std::optional<FaceFound> read(const image::Image& image);
 
  private:
   struct Impl;
@@ -38,6 +38,6 @@ class FaceReader {
 };
 
 // Draws the 68 points (and the face box) into a copy of the image, for looking.
-Image markLandmarks(const Image& image, const FaceFound& face);
+image::Image markLandmarks(const image::Image& image, const FaceFound& face);
 
 }  // namespace facsrig::landmark_check

@@ -21,19 +21,19 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Every channel of `key` ("AU12", "AU12L") at 5, the rest at 0; "" = neutral.
-FaceState stillState(const std::string& key) {
-  FaceState st;
-  st.output.assign(channelCount(), 0.0);
+core::FaceState stillState(const std::string& key) {
+  core::FaceState st;
+  st.output.assign(core::channelCount(), 0.0);
   st.target = st.current = st.output;
   if (key.empty()) return st;
-  const auto ids = resolveAuKey(key);
-  for (ChannelId c : ids.value_or(std::vector<ChannelId>{})) st.output[c] = st.target[c] = st.current[c] = 5.0;
+  const auto ids = core::resolveAuKey(key);
+  for (core::ChannelId c : ids.value_or(std::vector<core::ChannelId>{})) st.output[c] = st.target[c] = st.current[c] = 5.0;
   return st;
 }
 
 // The image moved by (dx, dy) pixels, the uncovered edge filled with the corner colour.
-Image shifted(const Image& in, int dx, int dy) {
-  Image out = in;
+image::Image shifted(const image::Image& in, int dx, int dy) {
+  image::Image out = in;
   const std::uint8_t* corner = in.rgba.data();
   for (int y = 0; y < in.height; ++y)
     for (int x = 0; x < in.width; ++x) {
@@ -51,11 +51,11 @@ class Session {
   Session(const SurveyPlan& plan, Survey& survey) : plan_(plan), survey_(survey) {}
 
   std::optional<std::string> open() {
-    const std::string modelPath = plan_.model.empty() ? assetPath("face/face.glb") : plan_.model;
-    const std::string profilePath = plan_.profile.empty() ? assetPath("face/profile.json") : plan_.profile;
+    const std::string modelPath = plan_.model.empty() ? runtime::assetPath("face/face.glb") : plan_.model;
+    const std::string profilePath = plan_.profile.empty() ? runtime::assetPath("face/profile.json") : plan_.profile;
     auto m = model::loadModel(modelPath);
     if (auto* e = std::get_if<std::string>(&m)) return *e;
-    auto p = RigProfile::load(profilePath);
+    auto p = core::RigProfile::load(profilePath);
     if (auto* e = std::get_if<std::string>(&p)) return *e;
     model::Model model = std::get<model::Model>(std::move(m));
     const std::string ids = (std::filesystem::path(modelPath).parent_path() / "identity.bin").string();
@@ -63,7 +63,7 @@ class Session {
     render::OffscreenOptions o;
     o.width = o.height = plan_.size;
     o.camera = render::CameraView::Front;
-    auto r = render::OffscreenRenderer::create(std::move(model), std::get<RigProfile>(std::move(p)), o);
+    auto r = render::OffscreenRenderer::create(std::move(model), std::get<core::RigProfile>(std::move(p)), o);
     if (auto* e = std::get_if<std::string>(&r)) return *e;
     renderer_ = std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(r));
     survey_.glVersion = renderer_->glVersion();
@@ -81,7 +81,7 @@ class Session {
     identity_ = identity, tone_ = tone;
   }
 
-  std::optional<std::string> render(const std::string& key, Image& image) {
+  std::optional<std::string> render(const std::string& key, image::Image& image) {
     const auto t = Clock::now();
     std::string error;
     if (!renderer_->render(stillState(key), image, &error)) return "render " + key + ": " + error;
@@ -90,7 +90,7 @@ class Session {
     return std::nullopt;
   }
 
-  std::optional<FaceFound> read(const Image& image, const std::string& label) {
+  std::optional<FaceFound> read(const image::Image& image, const std::string& label) {
     const auto t = Clock::now();
     auto found = reader_->read(image);
     survey_.readSeconds += since(t);
@@ -98,7 +98,7 @@ class Session {
       const std::string path = plan_.pngDir + "/id" + std::to_string(identity_) + "-skin" + std::to_string(tone_) +
                                "-" + (label.empty() ? "neutral" : label) + ".png";
       std::string error;
-      if (!writePng(found ? markLandmarks(image, *found) : image, path, &error)) logWarn("landmark-check: " + error);
+      if (!image::writePng(found ? markLandmarks(image, *found) : image, path, &error)) core::logWarn("landmark-check: " + error);
     }
     return found;
   }
@@ -106,7 +106,7 @@ class Session {
   // Neutral, plus the noise floor: a second render, a render without
   // antialiasing and three shifted copies, each against the first reading.
   std::optional<std::string> neutral(FaceRun& run) {
-    Image a, b;
+    image::Image a, b;
     if (auto e = render("", a)) return e;
     run.neutral = read(a, "");
     if (!run.neutral) return std::nullopt;
@@ -125,14 +125,14 @@ class Session {
 
   std::optional<std::string> au(FaceRun& run, int code, FaceSide side) {
     std::string key = "AU" + std::to_string(code) + (side == FaceSide::Left ? "L" : side == FaceSide::Right ? "R" : "");
-    Image image;
+    image::Image image;
     if (auto e = render(key, image)) return e;
     run.aus.push_back(AuRender{key, code, side, read(image, key)});
     return std::nullopt;
   }
 
   std::optional<FaceFound> detectNeutral() {
-    Image image;
+    image::Image image;
     if (render("", image)) return std::nullopt;
     return reader_->read(image);
   }
@@ -154,9 +154,9 @@ class Session {
   int identity_ = 0, tone_ = 0;
 };
 
-std::vector<const AuInfo*> planAus(const SurveyPlan& plan) {
-  std::vector<const AuInfo*> out;
-  for (const AuInfo& a : auCatalog())
+std::vector<const core::AuInfo*> planAus(const SurveyPlan& plan) {
+  std::vector<const core::AuInfo*> out;
+  for (const core::AuInfo& a : core::auCatalog())
     if (plan.aus.empty() || std::find(plan.aus.begin(), plan.aus.end(), a.code) != plan.aus.end()) out.push_back(&a);
   return out;
 }
@@ -170,7 +170,7 @@ std::variant<Survey, std::string> runSurvey(const SurveyPlan& plan) {
   if (auto e = s.open()) return *e;
   const auto aus = planAus(plan);
   for (int code : plan.aus)
-    if (std::none_of(aus.begin(), aus.end(), [code](const AuInfo* a) { return a->code == code; }))
+    if (std::none_of(aus.begin(), aus.end(), [code](const core::AuInfo* a) { return a->code == code; }))
       return "--aus: AU" + std::to_string(code) + " is not in the catalog";
   for (int id : plan.identities)
     for (int tone : plan.tones) {
@@ -180,13 +180,13 @@ std::variant<Survey, std::string> runSurvey(const SurveyPlan& plan) {
       if (auto e = s.neutral(run)) return *e;
       const bool lateral = tone == plan.tones.front() &&
           std::find(plan.lateralIdentities.begin(), plan.lateralIdentities.end(), id) != plan.lateralIdentities.end();
-      for (const AuInfo* a : aus) {
+      for (const core::AuInfo* a : aus) {
         if (auto e = s.au(run, a->code, FaceSide::Both)) return *e;
         if (lateral && a->lateral)
           for (FaceSide side : {FaceSide::Left, FaceSide::Right})
             if (auto e = s.au(run, a->code, side)) return *e;
       }
-      logInfo("landmark-check: identity " + std::to_string(id) + ", skin " + std::to_string(tone) + ": " +
+      core::logInfo("landmark-check: identity " + std::to_string(id) + ", skin " + std::to_string(tone) + ": " +
               (run.neutral ? "face found" : "NO FACE"));
       survey.faces.push_back(std::move(run));
     }
