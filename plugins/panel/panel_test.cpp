@@ -133,13 +133,13 @@ class PanelTest : public ::testing::Test {
 TEST_F(PanelTest, DraggingTheAu12SliderSetsAu12AsThePanel) {
   search("au12");
   drag("AU12", 0.1f, 0.6f);
-  ASSERT_TRUE(waitFor([](const FaceState& f) { return f.target[*channelByName("AU12L")] > 0.0; }));
-  const double l = target("AU12L"), r = target("AU12R");
+  // `get` is posted after the drag's commands, so it sees them all (the
+  // published state may still show a step of the drag on a loaded machine).
+  const auto g = get();
+  const double l = g["target"].value("AU12L", 0.0), r = g["target"].value("AU12R", 0.0);
   EXPECT_NEAR(l, 3.0, 0.5);  // 60% along 0-5
   EXPECT_DOUBLE_EQ(l, r);    // linked
-  EXPECT_DOUBLE_EQ(target("AU1L"), 0.0);
-  const auto g = get();
-  EXPECT_NEAR(g["target"]["AU12L"].get<double>(), l, 1e-3);
+  EXPECT_DOUBLE_EQ(g["target"].value("AU1L", 0.0), 0.0);
   const ChannelId au12l = *channelByName("AU12L");
   rig_.stop();
   EXPECT_EQ(rig_.sourceName(rig_.controllerForSetup().owner(au12l)), "panel");
