@@ -93,6 +93,43 @@ vec3 wrinkled(vec3 n) {
 #endif
 }
 
+// The three lights: diffuse (wrapped on skin and hair) and Blinn-Phong specular.
+void lightSum(vec3 n, vec3 v, out vec3 diffuse, out vec3 specular) {
+  diffuse = vec3(0.0);
+  specular = vec3(0.0);
+  for (int i = 0; i < 3; ++i) {
+    vec3 l = uLightDirection[i];
+    float nl = dot(n, l);
+#if SHADING == SHADING_SKIN
+    // Wrap lighting per channel: a soft terminator that warms toward red.
+    const vec3 w = vec3(0.55, 0.32, 0.25);
+    vec3 d = clamp((vec3(nl) + w) / ((1.0 + w) * (1.0 + w)), 0.0, 1.0);
+#elif SHADING == SHADING_HAIR
+    vec3 d = vec3(clamp((nl + 0.5) / 2.25, 0.0, 1.0));
+#else
+    vec3 d = vec3(max(nl, 0.0));
+#endif
+    diffuse += d * uLightColor[i];
+    if (nl > 0.0) {
+      vec3 h = normalize(l + v);
+      // pow(nh, shininess) as exp(shininess * (nh - 1)): one exp2 instead of
+      // exp2 and log2; the lobe is the same within a few per cent.
+      float s = exp2(uShininess * (max(dot(n, h), 0.0) - 1.0)) * uSpecularNorm;
+      specular += uLightColor[i] * s * nl;
+    }
+  }
+}
+
+// Filmic tone curve (Narkowicz ACES fit), then display gamma.
+vec3 toDisplay(vec3 linear) {
+  vec3 c = linear * 0.8;
+  c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+  // Display gamma 1/2.2 as a least-squares fit in c, c^1/2 and c^1/4 (within
+  // one 8-bit level): two square roots instead of exp2 and log2 per channel.
+  vec3 s1 = sqrt(c), s2 = sqrt(s1);
+  return clamp(-0.05115982 * c + 0.955033113 * s1 + 0.095506765 * s2, 0.0, 1.0);
+}
+
 void main() {
   vec4 base = uBaseColor;
 #if HAS_BASE_TEXTURE
@@ -120,29 +157,8 @@ void main() {
 #endif
   float r1 = 1.0 - nv, r2 = r1 * r1;
   float fresnel = f0 + (1.0 - f0) * (r2 * r2 * r1);  // Schlick, (1 - nv)^5 by multiplies
-  vec3 diffuse = vec3(0.0);
-  vec3 specular = vec3(0.0);
-  for (int i = 0; i < 3; ++i) {
-    vec3 l = uLightDirection[i];
-    float nl = dot(n, l);
-#if SHADING == SHADING_SKIN
-    // Wrap lighting per channel: a soft terminator that warms toward red.
-    const vec3 w = vec3(0.55, 0.32, 0.25);
-    vec3 d = clamp((vec3(nl) + w) / ((1.0 + w) * (1.0 + w)), 0.0, 1.0);
-#elif SHADING == SHADING_HAIR
-    vec3 d = vec3(clamp((nl + 0.5) / 2.25, 0.0, 1.0));
-#else
-    vec3 d = vec3(max(nl, 0.0));
-#endif
-    diffuse += d * uLightColor[i];
-    if (nl > 0.0) {
-      vec3 h = normalize(l + v);
-      // pow(nh, shininess) as exp(shininess * (nh - 1)): one exp2 instead of
-      // exp2 and log2; the lobe is the same within a few per cent.
-      float s = exp2(uShininess * (max(dot(n, h), 0.0) - 1.0)) * uSpecularNorm;
-      specular += uLightColor[i] * s * nl;
-    }
-  }
+  vec3 diffuse, specular;
+  lightSum(n, v, diffuse, specular);
 #if SHADING == SHADING_EYE || SHADING == SHADING_CORNEA
   // The wet highlight: a catch light near the camera reflected by the cornea,
   // as a portrait photographer's key gives.
@@ -175,13 +191,7 @@ void main() {
   color += uEmissive;
   fragColor = vec4(color, base.a);
 #endif
-  // Filmic tone curve (Narkowicz ACES fit), then display gamma.
-  vec3 c = fragColor.rgb * 0.8;
-  c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-  // Display gamma 1/2.2 as a least-squares fit in c, c^1/2 and c^1/4 (within
-  // one 8-bit level): two square roots instead of exp2 and log2 per channel.
-  vec3 s1 = sqrt(c), s2 = sqrt(s1);
-  fragColor.rgb = clamp(-0.05115982 * c + 0.955033113 * s1 + 0.095506765 * s2, 0.0, 1.0);
+  fragColor.rgb = toDisplay(fragColor.rgb);
 #endif
 }
 )";
