@@ -13,7 +13,7 @@ namespace facsrig::fuzz {
 
 inline void quietLog() {
   static const bool once = [] {
-    setLogSink([](core::LogLevel, std::string_view) {});
+    core::setLogSink([](core::LogLevel, std::string_view) {});
     return true;
   }();
   (void)once;
