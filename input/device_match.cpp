@@ -36,7 +36,7 @@ bool globMatch(std::string_view pat, std::string_view s) {
   return pi == pat.size();
 }
 
-bool DeviceMatch::matches(facsrig::input::DeviceKind kind, const DeviceInfo& d) const {
+bool DeviceMatch::matches(DeviceKind kind, const DeviceInfo& d) const {
   if (kind != d.kind) return false;
   if (vendorId && *vendorId != d.vendorId) return false;
   if (productId && *productId != d.productId) return false;

@@ -66,19 +66,19 @@ struct Action {
 };
 
 struct EmotionModify {
-  std::string emotion;                               // the initial emotion (a preset name)
-  std::optional<facsrig::input::Binding> intensity;  // a control scaling the emotion 0..1 (no drives)
-  std::vector<std::string> emotions;                 // every emotion this bank can select
+  std::string emotion;                 // the initial emotion (a preset name)
+  std::optional<Binding> intensity;    // a control scaling the emotion 0..1 (no drives)
+  std::vector<std::string> emotions;   // every emotion this bank can select
 };
 
 struct Bank {
   std::string name;
-  facsrig::input::BankMode mode = BankMode::Direct;
+  BankMode mode = BankMode::Direct;
   bool releaseOnLeave = false;  // false: its AUs keep their values when another bank is chosen
-  std::vector<facsrig::input::Binding> bindings;
-  std::vector<facsrig::input::Wheel> wheels;
+  std::vector<Binding> bindings;
+  std::vector<Wheel> wheels;
   std::optional<EmotionModify> modify;
-  std::vector<facsrig::input::Action> actions;
+  std::vector<Action> actions;
   std::string path;
 };
 
@@ -92,24 +92,24 @@ struct DeviceMatch {
   std::optional<std::uint16_t> vendorId, productId, usagePage, usage;
   std::string name;  // glob, case-insensitive: * and ?
   std::string guid, serial;
-  bool matches(facsrig::input::DeviceKind kind, const facsrig::input::DeviceInfo& d) const;
+  bool matches(DeviceKind kind, const DeviceInfo& d) const;
   int specificity() const;  // higher wins when several mappings match
 };
 
 struct Mapping {
   std::string file;
   std::string name, description;
-  facsrig::input::DeviceKind kind = DeviceKind::Gamepad;
+  DeviceKind kind = DeviceKind::Gamepad;
   DeviceMatch match;
   double speed = 0.5;         // per 1/60 s (OpenFACS semantics)
   double releaseSpeed = 0.1;  // on unplug and bank release
   std::vector<HidReportLayout> reports;
-  std::vector<facsrig::input::HidField> fields;
-  std::vector<facsrig::input::Action> actions;  // global: whatever bank is active
+  std::vector<HidField> fields;
+  std::vector<Action> actions;  // global: whatever bank is active
   std::vector<Bank> banks;
   std::size_t initialBank = 0;
 
-  bool matches(const facsrig::input::DeviceInfo& d) const { return match.matches(kind, d); }
+  bool matches(const DeviceInfo& d) const { return match.matches(kind, d); }
 };
 
 // Parses and validates a mapping; the error names `source`, the JSON path and the reason.
@@ -117,7 +117,7 @@ std::variant<Mapping, std::string> parseMapping(std::string_view text, const std
 std::variant<Mapping, std::string> loadMapping(const std::string& path);
 
 // The most specific mapping that matches, or null.
-const Mapping* findMapping(std::span<const Mapping> mappings, const facsrig::input::DeviceInfo& d);
+const Mapping* findMapping(std::span<const Mapping> mappings, const DeviceInfo& d);
 
 bool globMatch(std::string_view pattern, std::string_view text);  // case-insensitive
 

@@ -152,7 +152,7 @@ std::variant<TimelineRow, std::string> parseRow(const std::vector<ColumnSpec>& c
 
 }  // namespace
 
-facsrig::session::TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
+TimelineResult parseTimelineCsv(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
   Timeline t;
   t.name = name;
   const std::vector<TextLine> lines = splitLines(text);
@@ -231,13 +231,13 @@ facsrig::session::TimelineResult parseTimelineCsv(std::string_view text, const s
 namespace {
 
 // "say", "voice", "rate" of a row: a say event.
-void parseJsonSay(const json& r, const std::string& path, facsrig::session::TimelineRow& row) {
+void parseJsonSay(const json& r, const std::string& path, TimelineRow& row) {
   if (!r.contains("say")) {
     if (r.contains("voice") || r.contains("rate")) throw core::ParseError(path, "voice or rate without say (the text to speak)");
     return;
   }
-  facsrig::session::TimelineSay say;
-  if (!r["say"].is_string() || facsrig::session::trim(r["say"].get_ref<const std::string&>()).empty())
+  TimelineSay say;
+  if (!r["say"].is_string() || trim(r["say"].get_ref<const std::string&>()).empty())
     throw core::ParseError(path + "/say", "must be the text to speak (a non-empty string)");
   say.text = r["say"].get<std::string>();
   if (r.contains("voice")) {
@@ -245,14 +245,14 @@ void parseJsonSay(const json& r, const std::string& path, facsrig::session::Time
     say.voice = r["voice"].get<std::string>();
   }
   if (r.contains("rate")) {
-    auto rate = r["rate"].is_number() ? facsrig::session::wholeRate(r["rate"].get<double>()) : std::nullopt;
+    auto rate = r["rate"].is_number() ? wholeRate(r["rate"].get<double>()) : std::nullopt;
     if (!rate) throw core::ParseError(path + "/rate", "must be whole words per minute");
     say.rate = *rate;
   }
   row.say = std::move(say);
 }
 
-facsrig::session::TimelineRow parseJsonRow(const json& r, const std::string& path, std::size_t index) {
+TimelineRow parseJsonRow(const json& r, const std::string& path, std::size_t index) {
   if (!r.is_object()) throw core::ParseError(path, "must be an object");
   core::checkKeys(r, path, {"time", "aus", "speed", "onset", "apex", "offset", "easing", "source", "say", "voice", "rate"});
   TimelineRow row;
@@ -269,7 +269,7 @@ facsrig::session::TimelineRow parseJsonRow(const json& r, const std::string& pat
 
 }  // namespace
 
-facsrig::session::TimelineResult parseTimelineJson(std::string_view text, const std::string& name) {
+TimelineResult parseTimelineJson(std::string_view text, const std::string& name) {
   json doc;
   std::string error;
   if (!core::parseJson(text, doc, &error)) return name + ": " + error;
@@ -298,7 +298,7 @@ facsrig::session::TimelineResult parseTimelineJson(std::string_view text, const 
   return t;
 }
 
-facsrig::session::TimelineResult readTimelineFile(const std::string& path, std::vector<std::string>* warnings) {
+TimelineResult readTimelineFile(const std::string& path, std::vector<std::string>* warnings) {
   std::string error;
   auto text = core::readInputFile(path, core::kMaxTimelineBytes, "a timeline", &error);
   if (!text) return error;
@@ -307,12 +307,12 @@ facsrig::session::TimelineResult readTimelineFile(const std::string& path, std::
   return parseTimelineCsv(*text, path, warnings);
 }
 
-std::string placeOfRow(const facsrig::session::Timeline& t, const facsrig::session::TimelineRow& row) {
+std::string placeOfRow(const Timeline& t, const TimelineRow& row) {
   if (t.json) return t.name + ": /rows/" + std::to_string(row.line - 1) + ": ";
-  return facsrig::session::placeOf(t.name, row.line);
+  return placeOf(t.name, row.line);
 }
 
-std::string checkTimeline(const facsrig::session::Timeline& t, const core::AuController& face) {
+std::string checkTimeline(const Timeline& t, const core::AuController& face) {
   for (const TimelineRow& row : t.rows) {
     std::string err = face.check(row.request(core::kApiSource));
     if (!err.empty()) return placeOfRow(t, row) + err;
@@ -320,11 +320,11 @@ std::string checkTimeline(const facsrig::session::Timeline& t, const core::AuCon
   return {};
 }
 
-bool hasSayEvents(const facsrig::session::Timeline& t) {
-  return std::any_of(t.rows.begin(), t.rows.end(), [](const facsrig::session::TimelineRow& r) { return r.say.has_value(); });
+bool hasSayEvents(const Timeline& t) {
+  return std::any_of(t.rows.begin(), t.rows.end(), [](const TimelineRow& r) { return r.say.has_value(); });
 }
 
-std::vector<std::string> dropUnsupported(facsrig::session::Timeline& t, const core::AuController& face) {
+std::vector<std::string> dropUnsupported(Timeline& t, const core::AuController& face) {
   std::set<core::ChannelId> dropped;
   for (TimelineRow& row : t.rows)
     std::erase_if(row.values, [&](const core::AuValue& v) {
