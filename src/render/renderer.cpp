@@ -92,12 +92,21 @@ bool Renderer::createPrograms(std::string* error) {
 bool Renderer::prepareSurfaces(std::string* error) {
   for (const GpuPrimitive& p : primitives_) {
     const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-    const bool masked = m && m->alphaMode == model::AlphaMode::Mask;
+    const bool masked = maskedPassOf(p, m);
     const int most = p.shading == Shading::Skin ? std::min<int>(kMaxWrinkles, int(model_.meshes[p.mesh].wrinkles.size())) : 0;
     for (int k = 0; k <= most; ++k)
       if (!surfaces_.prepare(variantOf(p, m, masked, k), error)) return false;
   }
   return true;
+}
+
+// Blended (drawn last, far to near): glTF BLEND materials and the cornea.
+bool Renderer::blendedOf(const GpuPrimitive& p, const model::Material* m) {
+  return (m && m->alphaMode == model::AlphaMode::Blend) || p.shading == Shading::Cornea;
+}
+
+bool Renderer::maskedPassOf(const GpuPrimitive& p, const model::Material* m) {
+  return !blendedOf(p, m) && m && m->alphaMode == model::AlphaMode::Mask;
 }
 
 SurfaceVariant Renderer::variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, int wrinkles) {
@@ -408,8 +417,7 @@ std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     const GpuPrimitive& p = primitives_[i];
     const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-    const bool blended = (m && m->alphaMode == model::AlphaMode::Blend) || p.shading == Shading::Cornea;
-    const bool masked = m && m->alphaMode == model::AlphaMode::Mask;
+    const bool blended = blendedOf(p, m);
     float depth = 0.0f;
     if (blended) {
       int node = -1;
@@ -418,7 +426,7 @@ std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
       const glm::vec3 wc = node >= 0 ? glm::vec3(world_[std::size_t(node)] * glm::vec4(p.center, 1.0f)) : p.center;
       depth = -glm::dot(wc - cam.position, cam.forward);  // farther first
     }
-    const int pass = blended ? kBlendedPass : masked ? kMaskedPass : p.shading == Shading::Skin ? kSkinPass : kOpaquePass;
+    const int pass = blended ? kBlendedPass : maskedPassOf(p, m) ? kMaskedPass : p.shading == Shading::Skin ? kSkinPass : kOpaquePass;
     order.push_back({pass, depth, i});
   }
   order.push_back({kBackdropPass, 0.0f, primitives_.size()});

@@ -99,6 +99,9 @@ class Renderer {
   bool createPrograms(std::string* error);
   bool prepareSurfaces(std::string* error);
   static SurfaceVariant variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, int wrinkles);
+  // The pass a primitive draws in: it decides the masked variant (prepared and drawn alike).
+  static bool blendedOf(const GpuPrimitive& p, const model::Material* m);
+  static bool maskedPassOf(const GpuPrimitive& p, const model::Material* m);
   unsigned compile(const char* vs, const char* fs, const char* name, std::string* error);
   void createTextures();
   void createMeshes();
