@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "session/frame_stepper.hpp"
 #include "core/log.hpp"
+#include "core/still_face.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "render/pose_binding.hpp"
 #include "app/profile_coverage.hpp"
@@ -41,17 +42,6 @@ struct RenderSettings {
   TimelineRenderOptions timeline;            // --timeline / --openface / --video (render_timeline.cpp)
   plugins::speech::SpeechRenderOptions say;  // --say / --voice / --rate (plugins/speech/speech_render.cpp)
 };
-
-// A face state with the given AUs exactly at target and idle motion off.
-core::FaceState stillState(const std::vector<core::AuValue>& values) {
-  core::FaceState f;
-  const std::size_t n = core::channelCount();
-  f.target.assign(n, 0.0);
-  f.current.assign(n, 0.0);
-  f.output.assign(n, 0.0);
-  for (const core::AuValue& v : values) f.target[v.channel] = f.current[v.channel] = f.output[v.channel] = v.value;
-  return f;
-}
 
 int fail(int status, const std::string& message) {
   std::cerr << "facsrig render: " << message << "\n";
@@ -121,7 +111,7 @@ std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, rend
 // into a run with this seed.
 int renderStill(const RenderSettings& s, const std::vector<core::AuValue>& aus, const core::RigProfile& profile,
                 render::OffscreenRenderer& renderer) {
-  core::FaceState state = stillState(aus);
+  core::FaceState state = core::stillFace(aus);
   if (s.idle) {
     core::ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), 1.0};
     core::AuController c(cc);

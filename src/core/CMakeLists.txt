@@ -18,6 +18,7 @@ add_library(facsrig_core STATIC
   idle_motion.cpp
   envelope.cpp
   au_controller.cpp
+  still_face.cpp
   timing_json.cpp
   rig_profile.cpp
   log.cpp

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/au_catalog.hpp"
+#include "core/still_face.hpp"
 #include "core/log.hpp"
 #include "model/gltf_loader.hpp"
 #include "model/identity.hpp"
@@ -22,13 +23,10 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 // Every channel of `key` ("AU12", "AU12L") at 5, the rest at 0; "" = neutral.
 core::FaceState stillState(const std::string& key) {
-  core::FaceState st;
-  st.output.assign(core::channelCount(), 0.0);
-  st.target = st.current = st.output;
-  if (key.empty()) return st;
-  const auto ids = core::resolveAuKey(key);
-  for (core::ChannelId c : ids.value_or(std::vector<core::ChannelId>{})) st.output[c] = st.target[c] = st.current[c] = 5.0;
-  return st;
+  std::vector<core::AuValue> held;
+  if (!key.empty())
+    for (core::ChannelId c : core::resolveAuKey(key).value_or(std::vector<core::ChannelId>{})) held.push_back({c, 5.0});
+  return core::stillFace(held);
 }
 
 // The image moved by (dx, dy) pixels, the uncovered edge filled with the corner colour.
