@@ -554,6 +554,23 @@ class Converter {
     for (glm::vec3& n : vs.normals) n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
   }
 
+  // Dense morph targets (exporters write every vertex, and scanned shapes
+  // such as ICT-FaceKit's move every vertex a little) would be blended in
+  // full every frame. A vertex is kept in a target when its delta could show:
+  // a position delta over a millionth of the rest bounds' diagonal (a
+  // hundredth of a pixel at 8192 px across the model, the largest image
+  // facsrig renders) or a normal delta over 1e-4 (a fortieth of an 8-bit
+  // shading level); smaller ones are dropped on load.
+  struct MorphTolerance {
+    float position = 0.0f, normal = 1e-4f;
+  };
+  static MorphTolerance morphTolerance(const std::vector<glm::vec3>& positions) {
+    if (positions.empty()) return {};
+    glm::vec3 lo = positions.front(), hi = positions.front();
+    for (const glm::vec3& p : positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    return {glm::length(hi - lo) * 1e-6f, 1e-4f};
+  }
+
   VertexStream stream(const tg::Primitive& gp, const std::vector<int>& key, const std::string& pw) const {
     VertexStream s;
     s.positions = vec3s(readFloats(key[0], 3, pw + "/attributes/POSITION", limits_.maxVertices));
@@ -582,6 +599,7 @@ class Converter {
       s.tangents.resize(n);
       for (std::size_t i = 0; i < n; ++i) s.tangents[i] = {f[4 * i], f[4 * i + 1], f[4 * i + 2], f[4 * i + 3]};
     }
+    const MorphTolerance tol = morphTolerance(s.positions);
     for (std::size_t t = 0; t < gp.targets.size(); ++t) {
       const std::string tw = idx(pw + "/targets", t);
       std::vector<glm::vec3> dp(n, glm::vec3(0.0f)), dn;
@@ -596,8 +614,8 @@ class Converter {
       }
       MorphDelta d;
       for (std::size_t v = 0; v < n; ++v) {
-        const bool movesP = dp[v] != glm::vec3(0.0f);
-        const bool movesN = !dn.empty() && dn[v] != glm::vec3(0.0f);
+        const bool movesP = glm::length(dp[v]) > tol.position;
+        const bool movesN = !dn.empty() && glm::length(dn[v]) > tol.normal;
         if (!movesP && !movesN) continue;
         d.vertex.push_back(std::uint32_t(v));
         d.position.push_back(dp[v]);

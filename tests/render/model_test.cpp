@@ -60,6 +60,37 @@ TEST(GltfLoader, ReadsMeshesTargetsMaterialsAndNodes) {
   }
 }
 
+// Dense targets (every vertex written, most moving a hair's breadth, as
+// scanned shapes do) keep only the vertices whose delta could show: over a
+// millionth of the bounds' diagonal in position, or over 1e-4 in normal.
+TEST(GltfLoader, DenseTargetsDropDeltasNoImageCouldShow) {
+  GlbBuilder b;
+  const std::vector<glm::vec3> pos{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};  // diagonal sqrt(2)
+  const std::vector<glm::vec3> nrm(4, glm::vec3(0, 0, 1));
+  const std::vector<glm::vec3> dp{{1e-8f, 0, 0}, {0, 1e-3f, 0}, {0, 0, 0}, {0, 0, 2e-6f}};
+  const std::vector<glm::vec3> dn{{1e-6f, 0, 0}, {0, 0, 0}, {0.01f, 0, 0}, {0, 0, 0}};
+  nlohmann::json prim = {{"attributes", {{"POSITION", b.vec3Accessor(pos, true)}, {"NORMAL", b.vec3Accessor(nrm, false)}}},
+                         {"indices", b.indexAccessor({0, 1, 2, 0, 2, 3})},
+                         {"targets", {{{"POSITION", b.vec3Accessor(dp, true)}, {"NORMAL", b.vec3Accessor(dn, false)}}}}};
+  nlohmann::json& j = b.doc();
+  j["meshes"] = nlohmann::json::array({{{"name", "quad"}, {"primitives", {prim}}}});
+  j["nodes"] = nlohmann::json::array({{{"name", "quad"}, {"mesh", 0}}});
+  j["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
+  j["scene"] = 0;
+  const Model m = load(b.build());
+  ASSERT_EQ(m.meshes.size(), 1u);
+  const auto& t = m.meshes[0].streams[0].targets.at(0);
+  // Vertex 0 moves 1e-8 (under 1.4e-6) with a 1e-6 normal change: dropped.
+  // Vertex 1 moves 1 mm, vertex 3 moves 2e-6 (over the tolerance), vertex 2
+  // stays put but its normal turns: all three kept, with both deltas.
+  EXPECT_EQ(t.vertex, (std::vector<std::uint32_t>{1, 2, 3}));
+  ASSERT_EQ(t.position.size(), 3u);
+  ASSERT_EQ(t.normal.size(), 3u);
+  EXPECT_FLOAT_EQ(t.position[0].y, 1e-3f);
+  EXPECT_FLOAT_EQ(t.normal[1].x, 0.01f);
+  EXPECT_FLOAT_EQ(t.position[2].z, 2e-6f);
+}
+
 TEST(GltfLoader, ReadsTextGltfWithExternalBuffer) {
   // The same scene as .gltf + .bin: JSON from the GLB's first chunk.
   const auto glb = panelGlb({});
