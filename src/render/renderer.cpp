@@ -201,9 +201,14 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   const MaterialShading ms = shadingOf(p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr);
   gp.shading = ms.shading;
   gp.occlusion = ms.occlusion;
+  gp.mouth = ms.mouth;
   const auto& s = model_.meshes[mesh].streams[p.stream];
   glm::vec3 c(0.0f);
-  for (std::uint32_t i : p.indices) c += s.positions[i];
+  gp.depth = glm::vec2(-1e30f, 1e30f);
+  for (std::uint32_t i : p.indices) {
+    c += s.positions[i];
+    gp.depth = glm::vec2(std::max(gp.depth.x, s.positions[i].z), std::min(gp.depth.y, s.positions[i].z));
+  }
   if (!p.indices.empty()) gp.center = c / float(p.indices.size());
   const GpuStream& g = streams_[gp.stream];
   gl_.GenVertexArrays(1, &gp.vao);
@@ -532,8 +537,26 @@ void Renderer::drawInstances(const int* L, const GpuPrimitive& p) {
     gl_.FrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
     gl_.UniformMatrix4fv(L[kModel], 1, GL_FALSE, glm::value_ptr(world));
     gl_.UniformMatrix3fv(L[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
+    if (p.mouth) gl_.Uniform4fv(L[kMouthDepth], 1, glm::value_ptr(mouthDepthPlane(p, world)));
     gl_.DrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
   }
+}
+
+// The mouth's depth: from the front of its front-most part (the teeth) to
+// the back of its deepest (the throat), along the model's forward axis (+z,
+// as glTF faces), over every mouth part of the mesh; as a plane in world
+// space giving 0 at the front and 1 at the back.
+glm::vec4 Renderer::mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const {
+  float front = -1e30f, back = 1e30f;
+  for (const GpuPrimitive& q : primitives_)
+    if (q.mouth && q.mesh == p.mesh) front = std::max(front, q.depth.x), back = std::min(back, q.depth.y);
+  if (!(front > back)) return glm::vec4(0.0f);
+  const glm::vec3 axis = glm::vec3(world * glm::vec4(0, 0, 1, 0));
+  const float scale = glm::length(axis), range = (front - back) * scale;
+  if (scale <= 0.0f || range <= 0.0f) return glm::vec4(0.0f);
+  const glm::vec3 f = axis / scale;
+  const glm::vec3 atFront = glm::vec3(world * glm::vec4(0, 0, front, 1));
+  return glm::vec4(-f / range, glm::dot(f, atFront) / range);
 }
 
 std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) const {

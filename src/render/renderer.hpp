@@ -78,6 +78,8 @@ class Renderer {
     int material = -1;
     Shading shading = Shading::Generic;
     float occlusion = 1.0f;
+    bool mouth = false;
+    glm::vec2 depth{0};   // model space: the front-most and back-most z
     glm::vec3 center{0};  // model space, for sorting blended parts
   };
   // Draw passes in order (see drawOrder); the backdrop is a pass of its own.
@@ -118,6 +120,7 @@ class Renderer {
   void setMaterial(const int* loc, const GpuPrimitive& p, const model::Material* m);
   int bindWrinkles(const GpuPrimitive& p, float* weights);
   void drawInstances(const int* loc, const GpuPrimitive& p);
+  glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
   void computeWorld();
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that can show the model.
   std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;

@@ -59,6 +59,9 @@ uniform vec3 uLightColor[3];
 uniform vec3 uSky;
 uniform vec3 uCatchLight;
 uniform vec3 uGround;
+// Mouth parts: depth behind the front of the teeth, as a fraction of the
+// mouth's depth, is dot(xyz, world) + w (all zero: no darkening).
+uniform vec4 uMouthDepth;
 
 #define PERTURBED (HAS_NORMAL_TEXTURE || WRINKLES > 0)
 
@@ -181,6 +184,11 @@ void main() {
   const float specScale = 1.0;
 #endif
   float occlusion = uOcclusion;
+#if SHADING == SHADING_MOUTH_INTERIOR
+  // Little light reaches into the mouth: the teeth's fronts catch it, the
+  // tongue's back and the throat fall dark, as in a photograph.
+  occlusion *= mix(1.0, 0.1, smoothstep(0.0, 0.35, dot(uMouthDepth.xyz, vWorld) + uMouthDepth.w));
+#endif
   vec3 color = albedo * (diffuse + ambient) * occlusion + specular * fresnel * specScale * occlusion;
 #if SHADING == SHADING_SKIN
   color += albedo * vec3(0.9, 0.3, 0.2) * 0.04 * occlusion;  // light bleeding through

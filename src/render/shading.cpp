@@ -39,11 +39,11 @@ MaterialShading shadingOf(const model::Material* m) {
   if (has(n, "cornea")) return {Shading::Cornea, 1.0f};
   if (has(n, "occlusion") || has(n, "eye_blend") || has(n, "lacrimal")) return {Shading::ShadowOverlay, 1.0f};
   if (has(n, "lash") || has(n, "hair") || has(n, "beard")) return {Shading::Hair, 1.0f};
-  if (has(n, "teeth") || has(n, "tooth")) return {Shading::MouthInterior, 0.75f};
-  if (has(n, "tongue")) return {Shading::MouthInterior, 0.4f};
+  if (has(n, "teeth") || has(n, "tooth")) return {Shading::MouthInterior, 0.75f, true};
+  if (has(n, "tongue")) return {Shading::MouthInterior, 0.4f, true};
   if (has(n, "socket") && has(n, "eye")) return {Shading::MouthInterior, 0.6f};
-  if (has(n, "gum")) return {Shading::MouthInterior, 0.45f};
-  if (has(n, "cavity") || has(n, "mouth")) return {Shading::MouthInterior, 0.4f};
+  if (has(n, "gum")) return {Shading::MouthInterior, 0.45f, true};
+  if (has(n, "cavity") || has(n, "mouth")) return {Shading::MouthInterior, 0.4f, true};
   if (has(n, "eye") || has(n, "iris") || has(n, "sclera") || has(n, "pupil")) return {Shading::Eye, 1.0f};
   if (has(n, "skin") || has(n, "lip") || has(n, "brow") || has(n, "face") || has(n, "head") || has(n, "body"))
     return {Shading::Skin, 1.0f};

@@ -25,6 +25,7 @@ std::string shadingDefines();
 struct MaterialShading {
   Shading shading = Shading::Generic;
   float occlusion = 1.0f;  // ambient and direct light scale (mouth interior parts)
+  bool mouth = false;      // inside the mouth: darkens with depth behind the teeth
 };
 // From the material name (default head: skin, lips, skin_head, sclera, iris,
 // lacrimal_fluid, eye_blend, eye_occlusion, eye_socket, teeth, gums, tongue,

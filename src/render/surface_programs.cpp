@@ -10,7 +10,7 @@ namespace {
 const char* const kUniformNames[kSurfaceUniformCount] = {
     "uModel", "uNormalMatrix", "uViewProjection", "uBaseColor", "uNormalScale", "uWrinkleWeight", "uShininess",
     "uSpecularNorm", "uOcclusion", "uEmissive", "uAlphaCutoff", "uCameraPosition", "uLightDirection",
-    "uLightColor", "uSky", "uGround", "uCatchLight"};
+    "uLightColor", "uSky", "uGround", "uCatchLight", "uMouthDepth"};
 
 std::string defines(const SurfaceVariant& v) {
   std::string d = "#version 330 core\n" + shadingDefines();

@@ -27,7 +27,7 @@ struct SurfaceVariant {
 enum SurfaceUniform {
   kModel, kNormalMatrix, kViewProjection, kBaseColor, kNormalScale, kWrinkleWeight, kShininess, kSpecularNorm,
   kOcclusion, kEmissive, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kCatchLight,
-  kSurfaceUniformCount
+  kMouthDepth, kSurfaceUniformCount
 };
 // Texture units: base colour, normal map, then the wrinkle maps.
 constexpr int kBaseUnit = 0, kNormalUnit = 1, kFirstWrinkleUnit = 2;

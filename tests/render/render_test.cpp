@@ -3,6 +3,8 @@
 // default head's) drive the face where FACS says.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
@@ -328,6 +330,29 @@ TEST_F(DefaultHead, TeethShowWhenTheJawDrops) {
       teeth += differs(neutral, open, x, y, 20) && luma(c) > 120.0f && c.r - c.b < 40.0f;
     }
   EXPECT_GT(teeth, 15);
+}
+
+// Inside the open mouth little light arrives: the cavity behind the teeth is
+// dark (as in a photograph), not a lit pink wall of tongue and throat.
+TEST_F(DefaultHead, OpenMouthFallsDarkBehindTheTeeth) {
+  constexpr int size = 512;
+  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  Image neutral, open;
+  ASSERT_TRUE(r->render(face({}), neutral));
+  ASSERT_TRUE(r->render(face({{"AU26", 5}}), open));
+  const glm::vec2 c0 = project(landmark(5708), size), c1 = project(landmark(6213), size);
+  const glm::vec2 top = project(landmark(0), size);
+  std::vector<float> opened;  // pixels the jaw drop changed, inner half of the mouth's width
+  const float x0 = std::min(c0.x, c1.x), x1 = std::max(c0.x, c1.x), w = x1 - x0;
+  for (int y = int(top.y); y < int(top.y + 0.06f * size); ++y)
+    for (int x = int(x0 + 0.25f * w); x < int(x1 - 0.25f * w); ++x)
+      if (differs(neutral, open, x, y, 20)) opened.push_back(luma(rgb(open, glm::vec2(x, y))));
+  ASSERT_GT(opened.size(), 100u);
+  std::sort(opened.begin(), opened.end());
+  const float dark = opened[opened.size() / 4];  // the darkest quarter: the cavity
+  const float lip = luma(rgb(open, project(landmark(0), size) + glm::vec2(0.0f, -0.004f * size)));
+  EXPECT_LT(dark, 45.0f);
+  EXPECT_LT(dark * 2.5f, lip) << "upper lip " << lip;
 }
 
 TEST_F(DefaultHead, HeadAndEyeNodesFollowTheEngine) {
