@@ -70,9 +70,13 @@ void printTargets(const model::Model& m, std::ostream& out) {
       out << (t % 6 == 0 ? "\n    " : "  ") << mesh.targetNames[t] << " (" << moved << ")";
     }
     out << "\n";
-    if (!mesh.wrinkles.empty()) {
-      out << "    wrinkle maps:";
-      for (const auto& w : mesh.wrinkles) out << " " << mesh.targetNames[w.target] << "->texture " << w.texture;
+    if (mesh.wrinkleMap.texture >= 0) {
+      out << "    wrinkle map: texture " << mesh.wrinkleMap.texture << ", regions:";
+      for (const auto& r : mesh.wrinkleMap.regions) {
+        out << " " << r.name << " (" << r.vertex.size() << " vertices;";
+        for (const auto& d : r.drives) out << " " << mesh.targetNames[d.target] << " x" << d.gain;
+        out << ")";
+      }
       out << "\n";
     }
   }

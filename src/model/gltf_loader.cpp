@@ -192,6 +192,20 @@ class Converter {
   // it: a few kilobytes of sparse accessors can claim gigabytes of vertices.
   // Every accessor element read is counted (a shared accessor once per use),
   // which bounds both the memory and the time of the decode.
+  // The mask accessors of a mesh's wrinkle map, as far as they are well formed
+  // (the rest is reported when the map is read).
+  static std::vector<int> wrinkleMasks(const tg::Mesh& gm) {
+    std::vector<int> out;
+    if (!gm.extras.IsObject() || !gm.extras.Has("wrinkleMap")) return out;
+    const tg::Value& v = gm.extras.Get("wrinkleMap");
+    if (!v.IsObject() || !v.Has("regions") || !v.Get("regions").IsArray()) return out;
+    const tg::Value& r = v.Get("regions");
+    for (std::size_t k = 0; k < r.ArrayLen(); ++k)
+      if (r.Get(int(k)).IsObject() && r.Get(int(k)).Has("mask") && r.Get(int(k)).Get("mask").IsInt())
+        out.push_back(r.Get(int(k)).Get("mask").Get<int>());
+    return out;
+  }
+
   void checkBudget() const {
     std::uint64_t bytes = 0;
     auto add = [&](int accessor, std::size_t maxCount) {
@@ -214,6 +228,7 @@ class Converter {
         add(gp.indices, limits_.maxIndices);
         add(gp.indices, limits_.maxIndices);  // the triangle list is as large again
       }
+      for (int mask : wrinkleMasks(gm)) add(mask, limits_.maxVertices);
     }
     if (bytes > limits_.maxDecodedBytes)
       fail("/meshes", "decoding needs " + std::to_string(bytes >> 20) + " MiB (declared accessor counts), more than the budget of " +
@@ -521,7 +536,7 @@ class Converter {
     }
     for (std::size_t s = 0; s < out.streams.size(); ++s)
       if (!hasNormals[s]) generateNormals(out, s);
-    wrinkles(gm, w, out, m);
+    wrinkleMap(gm, w, out, m);
     return out;
   }
 
@@ -608,33 +623,61 @@ class Converter {
     return s;
   }
 
-  void wrinkles(const tg::Mesh& gm, const std::string& w, Mesh& out, const Model& m) const {
-    if (!gm.extras.IsObject() || !gm.extras.Has("wrinkles")) return;
-    const tg::Value& v = gm.extras.Get("wrinkles");
-    const std::string ww = w + "/extras/wrinkles";
-    if (!v.IsArray()) fail(ww, "must be an array of {target, normalTexture}");
-    for (std::size_t k = 0; k < v.ArrayLen(); ++k) {
-      const tg::Value& e = v.Get(int(k));
-      const std::string ew = idx(ww, k);
-      if (!e.IsObject() || !e.Has("target") || !e.Has("normalTexture"))
-        fail(ew, "must be an object with \"target\" and \"normalTexture\"");
-      const tg::Value& t = e.Get("target");
-      Wrinkle wr;
-      if (t.IsString()) {
-        auto it = std::find(out.targetNames.begin(), out.targetNames.end(), t.Get<std::string>());
-        if (it == out.targetNames.end()) fail(ew + "/target", "no morph target named \"" + t.Get<std::string>() + "\"");
-        wr.target = std::size_t(it - out.targetNames.begin());
-      } else if (t.IsInt() && t.Get<int>() >= 0 && std::size_t(t.Get<int>()) < out.targetNames.size()) {
-        wr.target = std::size_t(t.Get<int>());
-      } else {
-        fail(ew + "/target", "must be a morph target name or index");
-      }
-      const tg::Value& tex = e.Get("normalTexture");
-      if (!tex.IsInt() || tex.Get<int>() < 0 || std::size_t(tex.Get<int>()) >= m.textures.size())
-        fail(ew + "/normalTexture", "must be a texture index (0-" + std::to_string(int(m.textures.size()) - 1) + ")");
-      wr.texture = tex.Get<int>();
-      out.wrinkles.push_back(wr);
+  // mesh.extras.wrinkleMap (docs/face.md "Wrinkle map"): {normalTexture, regions:
+  // [{name, targets: {name: gain}, mask: accessor}]}; the mask is a SCALAR
+  // accessor with one weight in [0, 1] per vertex of the mesh's stream.
+  void wrinkleMap(const tg::Mesh& gm, const std::string& w, Mesh& out, const Model& m) const {
+    if (!gm.extras.IsObject()) return;
+    if (gm.extras.Has("wrinkles"))
+      fail(w + "/extras/wrinkles", "per-target wrinkle maps are no longer read; use extras.wrinkleMap (docs/face.md)");
+    if (!gm.extras.Has("wrinkleMap")) return;
+    const tg::Value& v = gm.extras.Get("wrinkleMap");
+    const std::string ww = w + "/extras/wrinkleMap";
+    if (!v.IsObject() || !v.Has("normalTexture") || !v.Has("regions"))
+      fail(ww, "must be an object with \"normalTexture\" and \"regions\"");
+    const tg::Value& tex = v.Get("normalTexture");
+    if (!tex.IsInt() || tex.Get<int>() < 0 || std::size_t(tex.Get<int>()) >= m.textures.size())
+      fail(ww + "/normalTexture", "must be a texture index (0-" + std::to_string(int(m.textures.size()) - 1) + ")");
+    if (out.streams.empty()) fail(ww, "the mesh has no triangles to wrinkle");
+    const std::size_t nv = out.streams.front().positions.size();
+    for (const VertexStream& st : out.streams)
+      if (st.positions.size() != nv)
+        fail(ww, "the mesh's primitives must share one vertex count (the masks index it), found " +
+                     std::to_string(nv) + " and " + std::to_string(st.positions.size()));
+    const tg::Value& regions = v.Get("regions");
+    if (!regions.IsArray()) fail(ww + "/regions", "must be an array of {name, targets, mask}");
+    out.wrinkleMap.texture = tex.Get<int>();
+    for (std::size_t k = 0; k < regions.ArrayLen(); ++k)
+      out.wrinkleMap.regions.push_back(wrinkleRegion(regions.Get(int(k)), idx(ww + "/regions", k), out, nv));
+  }
+
+  WrinkleRegion wrinkleRegion(const tg::Value& e, const std::string& rw, const Mesh& out, std::size_t nv) const {
+    if (!e.IsObject() || !e.Has("name") || !e.Has("targets") || !e.Has("mask"))
+      fail(rw, "must be an object with \"name\", \"targets\" and \"mask\"");
+    WrinkleRegion r;
+    if (!e.Get("name").IsString()) fail(rw + "/name", "must be a string");
+    r.name = e.Get("name").Get<std::string>();
+    const tg::Value& t = e.Get("targets");
+    if (!t.IsObject() || t.Keys().empty()) fail(rw + "/targets", "must be an object of target name: gain");
+    for (const std::string& name : t.Keys()) {
+      auto it = std::find(out.targetNames.begin(), out.targetNames.end(), name);
+      if (it == out.targetNames.end()) fail(rw + "/targets/" + name, "no morph target named \"" + name + "\"");
+      const tg::Value& g = t.Get(name);
+      if (!g.IsNumber() || !std::isfinite(g.GetNumberAsDouble()) || std::abs(g.GetNumberAsDouble()) > 100.0)
+        fail(rw + "/targets/" + name, "gain must be a number in [-100, 100]");
+      r.drives.push_back({std::size_t(it - out.targetNames.begin()), float(g.GetNumberAsDouble())});
     }
+    const tg::Value& mk = e.Get("mask");
+    if (!mk.IsInt() || mk.Get<int>() < 0) fail(rw + "/mask", "must be an accessor index");
+    const std::vector<float> mask = readFloats(mk.Get<int>(), 1, rw + "/mask", limits_.maxVertices);
+    if (mask.size() != nv)
+      fail(rw + "/mask", std::to_string(mask.size()) + " elements, but the mesh has " + std::to_string(nv) + " vertices");
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (!(mask[i] >= 0.0f && mask[i] <= 1.0f))
+        fail(rw + "/mask", "weight " + std::to_string(mask[i]) + " at vertex " + std::to_string(i) + " is outside [0, 1]");
+      if (mask[i] > 0.0f) r.vertex.push_back(std::uint32_t(i)), r.weight.push_back(mask[i]);
+    }
+    return r;
   }
 
   // Nodes in named steps: each node's fields, the parent links, the forest

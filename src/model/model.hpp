@@ -63,10 +63,24 @@ struct Primitive {
   int material = -1;                   // -1: the default material
 };
 
-// facsrig extension: a tangent-space normal map faded in by a target's weight.
-struct Wrinkle {
+// facsrig extension (mesh.extras.wrinkleMap, docs/face.md "Wrinkle map"):
+// one tangent-space normal map holding every crease of the mesh at full
+// depth, faded in per vertex. A region is a smooth per-vertex mask driven by
+// a few morph targets; a vertex's wrinkle amount is min(1, sum over regions
+// of mask x clamp(sum of gain x target weight, 0, 1)) (render/wrinkle_amounts).
+struct WrinkleDrive {
   std::size_t target = 0;
-  int texture = -1;
+  float gain = 1.0f;
+};
+struct WrinkleRegion {
+  std::string name;
+  std::vector<WrinkleDrive> drives;
+  std::vector<std::uint32_t> vertex;  // the mask, sparse: vertices with a weight > 0
+  std::vector<float> weight;          // in (0, 1], one per vertex entry
+};
+struct WrinkleMap {
+  int texture = -1;  // index into Model::textures; -1: the mesh has no wrinkle map
+  std::vector<WrinkleRegion> regions;
 };
 
 struct Mesh {
@@ -75,7 +89,7 @@ struct Mesh {
   std::vector<float> defaultWeights;
   std::vector<VertexStream> streams;
   std::vector<Primitive> primitives;
-  std::vector<Wrinkle> wrinkles;
+  WrinkleMap wrinkleMap;  // masks index the vertices of every stream (one count)
 };
 
 struct Node {

@@ -27,6 +27,19 @@ Stage stageOf(bool layer, Shading s) {
                                        : Stage::Other;
 }
 
+// Whether a primitive's triangles touch a vertex under one of the wrinkle masks.
+bool masksAny(const model::WrinkleMap& map, const std::vector<std::uint32_t>& indices) {
+  std::vector<bool> used;
+  for (std::uint32_t i : indices) {
+    if (i >= used.size()) used.resize(std::size_t(i) + 1, false);
+    used[i] = true;
+  }
+  for (const auto& r : map.regions)
+    for (std::uint32_t v : r.vertex)
+      if (v < used.size() && used[v]) return true;
+  return false;
+}
+
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
@@ -88,14 +101,13 @@ bool Renderer::createPrograms(std::string* error) {
 }
 
 // Every surface variant a primitive can draw with, compiled at start so no
-// frame waits for a compile: skin with 0..kMaxWrinkles active wrinkle maps.
+// frame waits for a compile: wrinkled skin with and without the wrinkle map.
 bool Renderer::prepareSurfaces(std::string* error) {
   for (const GpuPrimitive& p : primitives_) {
     const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
     const bool masked = maskedPassOf(p, m);
-    const int most = p.shading == Shading::Skin ? std::min<int>(kMaxWrinkles, int(model_.meshes[p.mesh].wrinkles.size())) : 0;
-    for (int k = 0; k <= most; ++k)
-      if (!surfaces_.prepare(variantOf(p, m, masked, k), error)) return false;
+    for (bool wrinkleMap : {false, true})
+      if ((!wrinkleMap || p.wrinkled) && !surfaces_.prepare(variantOf(p, m, masked, wrinkleMap), error)) return false;
   }
   return true;
 }
@@ -109,13 +121,13 @@ bool Renderer::maskedPassOf(const GpuPrimitive& p, const model::Material* m) {
   return !blendedOf(p, m) && m && m->alphaMode == model::AlphaMode::Mask;
 }
 
-SurfaceVariant Renderer::variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, int wrinkles) {
+SurfaceVariant Renderer::variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, bool wrinkleMap) {
   SurfaceVariant v;
   v.shading = p.shading;
   v.masked = masked;
   v.baseTexture = m && m->baseColorTexture >= 0;
   v.normalTexture = m && m->normalTexture >= 0;
-  v.wrinkles = wrinkles;
+  v.wrinkleMap = wrinkleMap;
   return v;
 }
 
@@ -187,11 +199,20 @@ Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::Vertex
   gl_.GenBuffers(1, &g.statics);
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(statics.size() * sizeof(float)), statics.data(), GL_STATIC_DRAW);
+  const model::WrinkleMap& wm = model_.meshes[mesh].wrinkleMap;
+  if (wm.texture >= 0) {
+    g.amounts = std::make_unique<WrinkleAmounts>(wm, s.positions.size());
+    gl_.GenBuffers(1, &g.wrinkles);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, g.wrinkles);
+    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.positions.size() * sizeof(float)), g.amounts->amounts().data(),
+                   GL_DYNAMIC_DRAW);
+  }
   return g;
 }
 
 // Shading from the material name, the centre for sorting blended parts, and
-// the vertex array: attributes 0-3 = position, normal, uv, tangent.
+// the vertex array: attributes 0-4 = position, normal, uv, tangent, wrinkle
+// amount (left disabled, so 0, without a wrinkle map).
 Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::Primitive& p) {
   GpuPrimitive gp;
   gp.mesh = mesh;
@@ -206,6 +227,7 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   for (std::uint32_t i : p.indices) c += s.positions[i];
   if (!p.indices.empty()) gp.center = c / float(p.indices.size());
   const GpuStream& g = streams_[gp.stream];
+  gp.wrinkled = gp.shading == Shading::Skin && g.amounts && masksAny(model_.meshes[mesh].wrinkleMap, p.indices);
   gl_.GenVertexArrays(1, &gp.vao);
   gl_.BindVertexArray(gp.vao);
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
@@ -219,6 +241,11 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 24, nullptr);
   gl_.EnableVertexAttribArray(3);
   gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(std::uintptr_t(8)));
+  if (gp.wrinkled) {
+    gl_.BindBuffer(GL_ARRAY_BUFFER, g.wrinkles);
+    gl_.EnableVertexAttribArray(4);
+    gl_.VertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, 4, nullptr);
+  }
   gl_.GenBuffers(1, &gp.indices);
   gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, gp.indices);
   gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(p.indices.size() * 4), p.indices.data(), GL_STATIC_DRAW);
@@ -232,8 +259,8 @@ Renderer::~Renderer() {
     gl_.DeleteBuffers(1, &p.indices);
   }
   for (auto& s : streams_) {
-    unsigned b[3] = {s.positions, s.normals, s.statics};
-    gl_.DeleteBuffers(3, b);
+    unsigned b[4] = {s.positions, s.normals, s.statics, s.wrinkles};
+    gl_.DeleteBuffers(s.wrinkles ? 4 : 3, b);
   }
   if (!textures_.empty()) gl_.DeleteTextures(GLsizei(textures_.size()), textures_.data());
   gl_.DeleteTextures(1, &whiteTexture_);
@@ -279,9 +306,12 @@ void Renderer::setPose(const ModelPose& pose) {
   for (std::size_t si = 0; si < streams_.size(); ++si) {
     GpuStream& g = streams_[si];
     static const std::vector<float> none;
+    const std::vector<float>& weights = g.mesh < pose.weights.size() ? pose.weights[g.mesh] : none;
     const auto t0 = std::chrono::steady_clock::now();
-    const bool changed = g.blender->blend(g.mesh < pose.weights.size() ? pose.weights[g.mesh] : none);
+    const bool changed = g.blender->blend(weights);
+    const bool creased = g.amounts && g.amounts->update(weights);
     stats_.blendMs += msSince(t0);
+    if (creased) uploadWrinkles(g);
     if (!changed) continue;
     const auto t1 = std::chrono::steady_clock::now();
     const std::uint32_t first = g.blender->firstMoved(), end = g.blender->endMoved();
@@ -454,9 +484,8 @@ void Renderer::drawBackdrop() {
 void Renderer::drawPrimitive(const DrawItem& item, unsigned& current) {
   const GpuPrimitive& p = primitives_[item.primitive];
   const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-  float weights[kMaxWrinkles] = {};
-  const int wrinkles = bindWrinkles(p, weights);
-  const SurfaceProgram* prog = surfaces_.find(variantOf(p, m, item.pass == kMaskedPass, wrinkles));
+  const bool wrinkleMap = bindWrinkleMap(p);
+  const SurfaceProgram* prog = surfaces_.find(variantOf(p, m, item.pass == kMaskedPass, wrinkleMap));
   if (!prog) return;  // not prepared: cannot happen after init
   if (prog->id != current) {
     gl_.UseProgram(prog->id);
@@ -465,7 +494,6 @@ void Renderer::drawPrimitive(const DrawItem& item, unsigned& current) {
   const int* L = prog->loc;
   gl_.BindVertexArray(p.vao);
   setMaterial(L, p, m);
-  gl_.Uniform1fv(L[kWrinkleWeight], kMaxWrinkles, weights);
   if (m && m->doubleSided) gl_.Disable(GL_CULL_FACE);
   else gl_.Enable(GL_CULL_FACE);
   if (item.pass == kBlendedPass) {
@@ -502,24 +530,22 @@ void Renderer::setMaterial(const int* L, const GpuPrimitive& p, const model::Mat
   gl_.Uniform1f(L[kAlphaCutoff], m ? m->alphaCutoff : 0.5f);
 }
 
-// Wrinkle maps: binds the strongest few with non-zero weight, on skin only,
-// and returns how many (the variant samples exactly that many).
-int Renderer::bindWrinkles(const GpuPrimitive& p, float* weights) {
-  int wrinkles = 0;
-  if (p.shading != Shading::Skin || p.mesh >= pose_.weights.size()) return 0;
-  std::vector<std::pair<float, int>> active;
-  for (const auto& wr : model_.meshes[p.mesh].wrinkles) {
-    const float wgt = wr.target < pose_.weights[p.mesh].size() ? pose_.weights[p.mesh][wr.target] : 0.0f;
-    if (wgt > 0.01f) active.emplace_back(std::min(wgt, 1.0f), wr.texture);
-  }
-  std::stable_sort(active.begin(), active.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [wgt, tex] : active) {
-    if (wrinkles == kMaxWrinkles) break;
-    gl_.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstWrinkleUnit + wrinkles));
-    gl_.BindTexture(GL_TEXTURE_2D, textures_[std::size_t(tex)]);
-    weights[wrinkles++] = wgt;
-  }
-  return wrinkles;
+// The wrinkle map, on wrinkled skin while some vertex of its stream has an
+// amount above 0 (the variant then takes its one tap).
+bool Renderer::bindWrinkleMap(const GpuPrimitive& p) {
+  const GpuStream& g = streams_[p.stream];
+  if (!p.wrinkled || !g.amounts->active()) return false;
+  gl_.ActiveTexture(GL_TEXTURE0 + kWrinkleUnit);
+  gl_.BindTexture(GL_TEXTURE_2D, textures_[std::size_t(model_.meshes[p.mesh].wrinkleMap.texture)]);
+  return true;
+}
+
+// The masked range of the amounts: a few kilobytes when a weight changes.
+void Renderer::uploadWrinkles(GpuStream& g) {
+  const std::uint32_t first = g.amounts->firstMasked(), end = g.amounts->endMasked();
+  if (end <= first) return;
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.wrinkles);
+  gl_.BufferSubData(GL_ARRAY_BUFFER, GLintptr(first) * 4, GLsizeiptr(end - first) * 4, g.amounts->amounts().data() + first);
 }
 
 // Every node showing this mesh draws it with its own transform; a mirroring

@@ -21,6 +21,7 @@
 #include "render/shading.hpp"
 #include "render/stage_timer.hpp"
 #include "render/surface_programs.hpp"
+#include "render/wrinkle_amounts.hpp"
 
 namespace facsrig::render {
 
@@ -68,7 +69,9 @@ class Renderer {
  private:
   struct GpuStream {
     unsigned positions = 0, normals = 0, statics = 0;
+    unsigned wrinkles = 0;  // per-vertex wrinkle amounts; 0 when the mesh has no wrinkle map
     std::unique_ptr<MorphBlender> blender;
+    std::unique_ptr<WrinkleAmounts> amounts;  // null without a wrinkle map
     std::size_t mesh = 0;
   };
   struct GpuPrimitive {
@@ -78,6 +81,7 @@ class Renderer {
     int material = -1;
     Shading shading = Shading::Generic;
     float occlusion = 1.0f;
+    bool wrinkled = false;  // skin with a vertex under a wrinkle mask
     glm::vec3 center{0};  // model space, for sorting blended parts
   };
   // Draw passes in order (see drawOrder); the backdrop is a pass of its own.
@@ -98,7 +102,7 @@ class Renderer {
   // Start-up stages: programs, textures, then meshes (vertex streams and primitives).
   bool createPrograms(std::string* error);
   bool prepareSurfaces(std::string* error);
-  static SurfaceVariant variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, int wrinkles);
+  static SurfaceVariant variantOf(const GpuPrimitive& p, const model::Material* m, bool masked, bool wrinkleMap);
   // The pass a primitive draws in: it decides the masked variant (prepared and drawn alike).
   static bool blendedOf(const GpuPrimitive& p, const model::Material* m);
   static bool maskedPassOf(const GpuPrimitive& p, const model::Material* m);
@@ -116,7 +120,8 @@ class Renderer {
   void drawBackdrop();
   void drawPrimitive(const DrawItem& item, unsigned& currentProgram);
   void setMaterial(const int* loc, const GpuPrimitive& p, const model::Material* m);
-  int bindWrinkles(const GpuPrimitive& p, float* weights);
+  bool bindWrinkleMap(const GpuPrimitive& p);
+  void uploadWrinkles(GpuStream& g);
   void drawInstances(const int* loc, const GpuPrimitive& p);
   void computeWorld();
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that can show the model.

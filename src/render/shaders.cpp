@@ -7,6 +7,7 @@ layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
 layout(location = 3) in vec4 aTangent;
+layout(location = 4) in float aWrinkle;  // wrinkle amount (0 when the attribute is off)
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
 uniform mat4 uViewProjection;
@@ -14,19 +15,21 @@ out vec3 vWorld;
 out vec3 vNormal;
 out vec2 vUv;
 out vec4 vTangent;
+out float vWrinkle;
 void main() {
   vec4 world = uModel * vec4(aPosition, 1.0);
   vWorld = world.xyz;
   vNormal = uNormalMatrix * aNormal;
   vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
   vUv = aUv;
+  vWrinkle = aWrinkle;
   gl_Position = uViewProjection * world;
 }
 )";
 
 // Compiled once per material variant (surface_programs.cpp): the prefix
 // defines SHADING (one of the SHADING_* constants from shading.hpp),
-// HAS_BASE_TEXTURE, HAS_NORMAL_TEXTURE, WRINKLES (0-4) and, for masked
+// HAS_BASE_TEXTURE, HAS_NORMAL_TEXTURE, WRINKLE_MAP (0/1) and, for masked
 // parts, ALPHA_MASK. Choosing with the preprocessor, not with uniforms,
 // matters on llvmpipe: it runs both sides of every branch with a lane
 // mask, so a uniform `if` costs what its body costs on every pixel.
@@ -38,16 +41,13 @@ in vec3 vWorld;
 in vec3 vNormal;
 in vec2 vUv;
 in vec4 vTangent;
+in float vWrinkle;
 out vec4 fragColor;
 uniform vec4 uBaseColor;
 uniform sampler2D uBaseTexture;
 uniform sampler2D uNormalTexture;
 uniform float uNormalScale;
-uniform sampler2D uWrinkle0;
-uniform sampler2D uWrinkle1;
-uniform sampler2D uWrinkle2;
-uniform sampler2D uWrinkle3;
-uniform float uWrinkleWeight[4];
+uniform sampler2D uWrinkleMap;
 uniform float uShininess;     // Blinn-Phong exponent from the roughness, times log2(e)
 uniform float uSpecularNorm;  // (shininess + 8) / 8pi
 uniform float uOcclusion;
@@ -60,34 +60,33 @@ uniform vec3 uSky;
 uniform vec3 uCatchLight;
 uniform vec3 uGround;
 
-#define PERTURBED (HAS_NORMAL_TEXTURE || WRINKLES > 0)
-
-vec3 wrinkled(vec3 n) {
-#if PERTURBED
+vec3 normalMapped(vec3 n) {
+#if HAS_NORMAL_TEXTURE
   vec3 t = vTangent.xyz;
   if (dot(t, t) < 1e-8) return n;
   t = normalize(t - n * dot(n, t));
   vec3 b = cross(n, t) * (vTangent.w < 0.0 ? -1.0 : 1.0);
-#if HAS_NORMAL_TEXTURE
   vec3 m = texture(uNormalTexture, vUv).xyz * 2.0 - 1.0;
   m.xy *= uNormalScale;
-#else
-  vec3 m = vec3(0.0, 0.0, 1.0);
-#endif
-  // Each wrinkle map is a tangent-space normal faded in by its target's weight.
-#if WRINKLES > 0
-  m.xy += (texture(uWrinkle0, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[0];
-#endif
-#if WRINKLES > 1
-  m.xy += (texture(uWrinkle1, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[1];
-#endif
-#if WRINKLES > 2
-  m.xy += (texture(uWrinkle2, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[2];
-#endif
-#if WRINKLES > 3
-  m.xy += (texture(uWrinkle3, vUv).xy * 2.0 - 1.0) * uWrinkleWeight[3];
-#endif
   return normalize(t * m.x + b * m.y + n * max(m.z, 0.05));
+#else
+  return n;
+#endif
+}
+
+// The wrinkle map holds crease slopes along the surface directions in which
+// u and v grow (facegen bakes them so; 128 is flat), faded by the vertex
+// amount. Those directions come from screen derivatives of position and uv
+// (a cotangent frame), so no tangents are needed; one texture tap.
+vec3 wrinkled(vec3 n) {
+#if WRINKLE_MAP
+  vec3 dp1 = dFdx(vWorld), dp2 = dFdy(vWorld);
+  vec2 duv1 = dFdx(vUv), duv2 = dFdy(vUv);
+  vec3 c1 = cross(dp2, n), c2 = cross(n, dp1);
+  vec3 gu = c1 * duv1.x + c2 * duv2.x;
+  vec3 gv = c1 * duv1.y + c2 * duv2.y;
+  vec2 s = (texture(uWrinkleMap, vUv).xy * (255.0 / 127.0) - 128.0 / 127.0) * vWrinkle;
+  return normalize(n + s.x * gu * inversesqrt(max(dot(gu, gu), 1e-30)) + s.y * gv * inversesqrt(max(dot(gv, gv), 1e-30)));
 #else
   return n;
 #endif
@@ -148,7 +147,7 @@ void main() {
 #if SHADING != SHADING_CORNEA
   if (dot(n, v) < 0.0) n = -n;  // back faces of double-sided parts
 #endif
-  n = wrinkled(n);
+  n = wrinkled(normalMapped(n));
   float nv = max(dot(n, v), 0.0);
 #if SHADING == SHADING_EYE || SHADING == SHADING_CORNEA
   const float f0 = 0.04;

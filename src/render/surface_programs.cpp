@@ -8,7 +8,7 @@ namespace facsrig::render {
 namespace {
 
 const char* const kUniformNames[kSurfaceUniformCount] = {
-    "uModel", "uNormalMatrix", "uViewProjection", "uBaseColor", "uNormalScale", "uWrinkleWeight", "uShininess",
+    "uModel", "uNormalMatrix", "uViewProjection", "uBaseColor", "uNormalScale", "uShininess",
     "uSpecularNorm", "uOcclusion", "uEmissive", "uAlphaCutoff", "uCameraPosition", "uLightDirection",
     "uLightColor", "uSky", "uGround", "uCatchLight"};
 
@@ -17,7 +17,7 @@ std::string defines(const SurfaceVariant& v) {
   d += "#define SHADING " + std::to_string(int(v.shading)) + "\n";
   d += "#define HAS_BASE_TEXTURE " + std::to_string(v.baseTexture ? 1 : 0) + "\n";
   d += "#define HAS_NORMAL_TEXTURE " + std::to_string(v.normalTexture ? 1 : 0) + "\n";
-  d += "#define WRINKLES " + std::to_string(v.wrinkles) + "\n";
+  d += "#define WRINKLE_MAP " + std::to_string(v.wrinkleMap ? 1 : 0) + "\n";
   if (v.masked) d += "#define ALPHA_MASK 1\n";
   return d;
 }
@@ -25,7 +25,7 @@ std::string defines(const SurfaceVariant& v) {
 }  // namespace
 
 int SurfaceVariant::key() const {
-  return (((int(shading) * 2 + masked) * 2 + baseTexture) * 2 + normalTexture) * (kMaxWrinkles + 1) + wrinkles;
+  return (((int(shading) * 2 + masked) * 2 + baseTexture) * 2 + normalTexture) * 2 + wrinkleMap;
 }
 
 SurfacePrograms::~SurfacePrograms() {
@@ -36,7 +36,7 @@ bool SurfacePrograms::prepare(const SurfaceVariant& v, std::string* error) {
   if (programs_.count(v.key())) return true;
   const std::string fs = defines(v) + shaders::kSurfaceFragment;
   const std::string name = "surface (shading " + std::to_string(int(v.shading)) + (v.masked ? ", masked" : "") +
-                           ", " + std::to_string(v.wrinkles) + " wrinkle maps)";
+                           (v.wrinkleMap ? ", wrinkle map" : "") + ")";
   SurfaceProgram p;
   p.id = compileProgram(gl_, shaders::kSurfaceVertex, fs.c_str(), name, error);
   if (!p.id) return false;
@@ -44,10 +44,7 @@ bool SurfacePrograms::prepare(const SurfaceVariant& v, std::string* error) {
   gl_.UseProgram(p.id);
   gl_.Uniform1i(gl_.GetUniformLocation(p.id, "uBaseTexture"), kBaseUnit);
   gl_.Uniform1i(gl_.GetUniformLocation(p.id, "uNormalTexture"), kNormalUnit);
-  for (int k = 0; k < kMaxWrinkles; ++k) {
-    const std::string sampler = "uWrinkle" + std::to_string(k);
-    gl_.Uniform1i(gl_.GetUniformLocation(p.id, sampler.c_str()), kFirstWrinkleUnit + k);
-  }
+  gl_.Uniform1i(gl_.GetUniformLocation(p.id, "uWrinkleMap"), kWrinkleUnit);
   programs_.emplace(v.key(), p);
   return true;
 }

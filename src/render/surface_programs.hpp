@@ -1,5 +1,5 @@
 // The surface shader's variants: one program per material kind (shading,
-// alpha mask, which textures, how many wrinkle maps are active), so each
+// alpha mask, which textures, whether the wrinkle map is active), so each
 // material runs only the code it needs. On llvmpipe a uniform branch costs
 // both of its sides on every pixel; a preprocessor choice costs nothing.
 #pragma once
@@ -12,25 +12,23 @@
 
 namespace facsrig::render {
 
-constexpr int kMaxWrinkles = 4;  // wrinkle maps one draw samples at most
-
 struct SurfaceVariant {
   Shading shading = Shading::Generic;
   bool masked = false;         // alpha-masked: the only variant with a discard
   bool baseTexture = false;    // samples the base colour texture
   bool normalTexture = false;  // samples the normal map
-  int wrinkles = 0;            // active wrinkle maps, 0..kMaxWrinkles
+  bool wrinkleMap = false;     // samples the wrinkle map (one tap; only while a wrinkle shows)
   int key() const;
 };
 
 // Uniforms of every variant (a variant that does not use one gets -1).
 enum SurfaceUniform {
-  kModel, kNormalMatrix, kViewProjection, kBaseColor, kNormalScale, kWrinkleWeight, kShininess, kSpecularNorm,
+  kModel, kNormalMatrix, kViewProjection, kBaseColor, kNormalScale, kShininess, kSpecularNorm,
   kOcclusion, kEmissive, kAlphaCutoff, kCameraPos, kLightDir, kLightColor, kSky, kGround, kCatchLight,
   kSurfaceUniformCount
 };
-// Texture units: base colour, normal map, then the wrinkle maps.
-constexpr int kBaseUnit = 0, kNormalUnit = 1, kFirstWrinkleUnit = 2;
+// Texture units: base colour, normal map, wrinkle map.
+constexpr int kBaseUnit = 0, kNormalUnit = 1, kWrinkleUnit = 2;
 
 struct SurfaceProgram {
   unsigned id = 0;

@@ -1,5 +1,5 @@
 // The surface shader is compiled per material variant (shading kind, alpha
-// mask, textures, active wrinkle maps): every variant must compile and link
+// mask, textures, wrinkle map active): every variant must compile and link
 // on llvmpipe, each gets its own program, and keys never collide.
 #include <gtest/gtest.h>
 
@@ -18,8 +18,7 @@ std::vector<SurfaceVariant> allVariants() {
   std::vector<SurfaceVariant> out;
   for (int s = int(Shading::Skin); s <= int(Shading::ShadowOverlay); ++s)
     for (int bits = 0; bits < 8; ++bits)
-      for (int w = 0; w <= render::kMaxWrinkles; ++w)
-        out.push_back({Shading(s), (bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, w});
+      for (bool w : {false, true}) out.push_back({Shading(s), (bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, w});
   return out;
 }
 
@@ -35,9 +34,8 @@ TEST(SurfacePrograms, EveryVariantCompilesIntoItsOwnProgram) {
   ASSERT_TRUE(ctx) << error;
   render::SurfacePrograms programs(ctx->gl());
   std::set<unsigned> ids;
-  // Without and with every texture and the most wrinkle maps: each #if branch once.
+  // Without and with every texture and the wrinkle map: each #if branch once.
   for (const SurfaceVariant& v : allVariants()) {
-    if (v.wrinkles != 0 && v.wrinkles != render::kMaxWrinkles) continue;
     ASSERT_EQ(programs.find(v), nullptr);
     ASSERT_TRUE(programs.prepare(v, &error)) << error;
     const render::SurfaceProgram* p = programs.find(v);

@@ -7,6 +7,7 @@ facsrig_test(render_tests BINARY
   render_test.cpp
   cli_test.cpp
   shading_test.cpp
+  wrinkle_amounts_test.cpp
   LIBS facsrig_render_offscreen facsrig_model nlohmann_json::nlohmann_json
   ENV ASAN_OPTIONS=detect_leaks=0
 )

@@ -137,8 +137,8 @@ TEST(GltfLoader, BadAccessorsIndicesAndCountsNameThePlace) {
       {[](auto& j) { j["nodes"][1]["children"] = {0}; }, "cycle"},
       {[](auto& j) { j["nodes"][0]["children"] = {5}; }, "/nodes/0/children/0"},
       {[](auto& j) { j["accessors"][0]["sparse"]["count"] = 9; }, "/accessors/0/sparse"},
-      {[](auto& j) { j["meshes"][0]["extras"]["wrinkles"] = {{{"target", "nope"}, {"normalTexture", 0}}}; },
-       "/meshes/0/extras/wrinkles/0"},
+      {[](auto& j) { j["meshes"][0]["extras"]["wrinkles"] = {{{"target", "shift"}, {"normalTexture", 0}}}; },
+       "/meshes/0/extras/wrinkles: per-target wrinkle maps are no longer read; use extras.wrinkleMap"},
       {[](auto& j) { j["materials"][0]["alphaMode"] = "SHINY"; }, "/materials/0/alphaMode"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -157,6 +157,69 @@ TEST(GltfLoader, BadAccessorsIndicesAndCountsNameThePlace) {
   EXPECT_NE(error(bad).find("/meshes/0/primitives/0/indices: index 9 at element 0 is out of range (4 vertices)"),
             std::string::npos)
       << error(bad);
+}
+
+// The panel with a 1x1 texture and one wrinkle region driven by "shift", whose
+// mask (0, 0.5, 1, 0.25 per vertex) lives in a second, data-uri buffer.
+void addWrinkleMap(nlohmann::json& j, const char* maskBase64 = "AAAAAAAAAD8AAIA/AACAPg==") {
+  j["buffers"].push_back({{"byteLength", 16}, {"uri", std::string("data:application/octet-stream;base64,") + maskBase64}});
+  j["bufferViews"].push_back({{"buffer", int(j["buffers"].size()) - 1}, {"byteOffset", 0}, {"byteLength", 16}});
+  j["accessors"].push_back(
+      {{"bufferView", int(j["bufferViews"].size()) - 1}, {"componentType", 5126}, {"count", 4}, {"type", "SCALAR"}});
+  j["images"] = {{{"uri", "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNk+M9QDwADhgGAWjR9awAAAABJRU5ErkJggg=="}}};
+  j["textures"] = {{{"source", 0}}};
+  j["meshes"][0]["extras"]["wrinkleMap"] = {
+      {"normalTexture", 0},
+      {"regions", {{{"name", "brow"}, {"targets", {{"shift", 0.5}}}, {"mask", int(j["accessors"].size()) - 1}}}}};
+}
+
+TEST(GltfLoader, ReadsTheWrinkleMap) {
+  const Model m = load(editJson(panelGlb({}), [](auto& j) { addWrinkleMap(j); }));
+  ASSERT_EQ(m.meshes.size(), 1u);
+  const model::WrinkleMap& w = m.meshes[0].wrinkleMap;
+  EXPECT_EQ(w.texture, 0);
+  ASSERT_EQ(w.regions.size(), 1u);
+  EXPECT_EQ(w.regions[0].name, "brow");
+  ASSERT_EQ(w.regions[0].drives.size(), 1u);
+  EXPECT_EQ(w.regions[0].drives[0].target, 0u);
+  EXPECT_FLOAT_EQ(w.regions[0].drives[0].gain, 0.5f);
+  EXPECT_EQ(w.regions[0].vertex, (std::vector<std::uint32_t>{1, 2, 3}));  // only the non-zero weights
+  EXPECT_EQ(w.regions[0].weight, (std::vector<float>{0.5f, 1.0f, 0.25f}));
+}
+
+TEST(GltfLoader, BadWrinkleMapsNameTheJsonPath) {
+  const auto glb = editJson(panelGlb({}), [](auto& j) { addWrinkleMap(j); });
+  struct Case {
+    std::function<void(nlohmann::json&)> edit;
+    std::string expect;
+  };
+  auto map = [](auto& j) -> nlohmann::json& { return j["meshes"][0]["extras"]["wrinkleMap"]; };
+  const std::vector<Case> cases{
+      {[&](auto& j) { map(j) = 3; }, "/meshes/0/extras/wrinkleMap: must be an object with \"normalTexture\" and \"regions\""},
+      {[&](auto& j) { map(j)["normalTexture"] = 4; }, "/meshes/0/extras/wrinkleMap/normalTexture: must be a texture index (0-0)"},
+      {[&](auto& j) { map(j)["regions"] = "brow"; }, "/meshes/0/extras/wrinkleMap/regions: must be an array"},
+      {[&](auto& j) { map(j)["regions"][0].erase("mask"); }, "/meshes/0/extras/wrinkleMap/regions/0: must be an object with"},
+      {[&](auto& j) { map(j)["regions"][0]["name"] = 7; }, "/meshes/0/extras/wrinkleMap/regions/0/name: must be a string"},
+      {[&](auto& j) { map(j)["regions"][0]["targets"] = {{"nope", 1}}; },
+       "/meshes/0/extras/wrinkleMap/regions/0/targets/nope: no morph target named \"nope\""},
+      {[&](auto& j) { map(j)["regions"][0]["targets"] = {{"shift", "a lot"}}; },
+       "/meshes/0/extras/wrinkleMap/regions/0/targets/shift: gain must be a number"},
+      {[&](auto& j) { map(j)["regions"][0]["targets"] = {1, 2}; },
+       "/meshes/0/extras/wrinkleMap/regions/0/targets: must be an object of target name: gain"},
+      {[&](auto& j) { map(j)["regions"][0]["mask"] = -1; }, "/meshes/0/extras/wrinkleMap/regions/0/mask: must be an accessor index"},
+      {[&](auto& j) { map(j)["regions"][0]["mask"] = 999; }, "accessor 999 does not exist"},
+      {[&](auto& j) { map(j)["regions"][0]["mask"] = 0; }, "expected 1 for /meshes/0/extras/wrinkleMap/regions/0/mask"},
+      {[&](auto& j) { j["accessors"].back()["count"] = 3; }, "/meshes/0/extras/wrinkleMap/regions/0/mask: 3 elements, but the mesh has 4 vertices"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string e = error(editJson(glb, cases[i].edit));
+    EXPECT_NE(e.find("bad.glb"), std::string::npos) << "case " << i << ": " << e;
+    EXPECT_NE(e.find(cases[i].expect), std::string::npos) << "case " << i << ": " << e;
+  }
+  const std::string e = error(editJson(panelGlb({}), [](auto& j) { addWrinkleMap(j, "AAAAAAAAAD8AAMA/AACAPg=="); }));
+  EXPECT_NE(e.find("/meshes/0/extras/wrinkleMap/regions/0/mask: weight 1.500000 at vertex 2 is outside [0, 1]"),
+            std::string::npos)
+      << e;
 }
 
 TEST(GltfLoader, FuzzedCopiesNeverCrash) {
