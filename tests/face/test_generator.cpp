@@ -11,6 +11,7 @@
 #include "obj.hpp"
 #include "profile.hpp"
 #include "targets.hpp"
+#include "wrinkle_map.hpp"
 
 using namespace facegen;
 
@@ -161,6 +162,66 @@ TEST(FacegenBake, BakeIsDeterministic) {
   const auto n = vertexNormals(m.f, m.v);
   auto shade = [](const Texel& t) { return glm::vec4(valueNoise(t.p * 7.0f), fbm(t.p, 3), 0.5f, 1.0f); };
   EXPECT_EQ(encodePng(bake(m, n, {0}, 0, 32, 3, true, shade)), encodePng(bake(m, n, {0}, 0, 32, 3, true, shade)));
+}
+
+// A plane z = 0 facing +z whose OBJ uv is its (x, y) / 4: glTF u grows with
+// x, glTF v (down) against y.
+TEST(FacegenWrinkles, BakedFrameIsTheUvGradients) {
+  const ObjMesh m = parseObj("v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n", "p.obj");
+  const auto n = vertexNormals(m.f, m.v);
+  bake(m, n, {0}, 0, 4, 3, false, [](const Texel& t) {
+    EXPECT_NEAR(t.gu.x, 1.0f, 1e-5f);
+    EXPECT_NEAR(t.gv.y, -1.0f, 1e-5f);
+    return glm::vec4(0.0f);
+  });
+}
+
+TEST(FacegenWrinkles, CreaseIsATaperedTroughWithShoulders) {
+  const std::vector<Crease> c{{{{-2.0f, 0.0f}, {2.0f, 0.0f}}, 0.1f, 0.05f}};
+  EXPECT_NEAR(creaseHeight(c, {0.0f, 0.0f}), -0.05f, 1e-4f);  // full depth in the middle
+  EXPECT_GT(creaseHeight(c, {0.0f, 0.2f}), 0.0f);             // a raised shoulder beside it
+  EXPECT_EQ(creaseHeight(c, {0.0f, 1.0f}), 0.0f);             // nothing far away
+  EXPECT_EQ(creaseHeight(c, {-2.0f, 0.0f}), 0.0f);            // tapered to nothing at the ends
+  EXPECT_GT(creaseHeight(c, {-1.8f, 0.0f}), creaseHeight(c, {-1.5f, 0.0f}));
+}
+
+TEST(FacegenWrinkles, TexelsHoldTheSlopeFlatIs128) {
+  const std::vector<Crease> c{{{{-2.0f, 0.0f}, {2.0f, 0.0f}}, 0.1f, 0.05f}};
+  Texel t{};
+  t.n = glm::vec3(0, 0, 1), t.gu = glm::vec3(1, 0, 0), t.gv = glm::vec3(0, -1, 0);
+  auto byte = [](float x) { return int(std::lround(x * 255.0f)); };
+  t.p = glm::vec3(0.0f, 2.0f, 0.0f);  // far: flat
+  EXPECT_EQ(byte(wrinkleTexel(c, t).r), 128);
+  EXPECT_EQ(byte(wrinkleTexel(c, t).g), 128);
+  // Above the trough the skin rises with y, so the normal tilts to -y, which is +v.
+  t.p = glm::vec3(0.0f, 0.06f, 0.0f);
+  EXPECT_EQ(byte(wrinkleTexel(c, t).r), 128);
+  EXPECT_GT(byte(wrinkleTexel(c, t).g), 150);
+  t.p = glm::vec3(0.0f, -0.06f, 0.0f);
+  EXPECT_LT(byte(wrinkleTexel(c, t).g), 106);
+  t.n = glm::vec3(0, 0, -1);  // skin facing away (inside a nostril): flat
+  EXPECT_EQ(byte(wrinkleTexel(c, t).g), 128);
+}
+
+TEST(FacegenWrinkles, EachSideHasItsOwnRegions) {
+  FaceFrame fr{};
+  for (auto& p : fr.lm) p = glm::vec3(0.0f);
+  const auto regions = headWrinkleRegions();
+  ASSERT_EQ(regions.size(), 12u);
+  const glm::vec3 front(0, 0, 1);
+  for (std::size_t r = 0; r < 6; ++r) {
+    EXPECT_EQ(regions[r].name.substr(regions[r].name.size() - 2), "_L");
+    EXPECT_EQ(regions[r + 6].name.substr(regions[r + 6].name.size() - 2), "_R");
+    for (const auto& [target, gain] : regions[r].targets) EXPECT_EQ(target.substr(target.size() - 2), "_L");
+  }
+  // The forehead 2 cm above the brows: the left regions on the left only, halves at the midline.
+  const glm::vec3 left(2.0f, 2.0f, 0.0f), right(-2.0f, 2.0f, 0.0f), mid(0.0f, 2.0f, 0.0f);
+  EXPECT_GT(regionMask(fr, 0, left, front), 0.0f);
+  EXPECT_EQ(regionMask(fr, 0, right, front), 0.0f);
+  EXPECT_GT(regionMask(fr, 6, right, front), 0.0f);
+  EXPECT_EQ(regionMask(fr, 6, left, front), 0.0f);
+  EXPECT_NEAR(regionMask(fr, 0, mid, front) + regionMask(fr, 6, mid, front), 1.0f, 1e-5f);
+  EXPECT_EQ(regionMask(fr, 0, left, glm::vec3(0, 0, -1)), 0.0f);  // not on skin facing away
 }
 
 TEST(FacegenProfile, MirrorsSideNamesOnly) {

@@ -330,6 +330,42 @@ TEST_F(DefaultHead, TeethShowWhenTheJawDrops) {
   EXPECT_GT(teeth, 15);
 }
 
+// The wrinkle map: AU9 creases the nose root against the same face with the
+// map taken out, leaves the forehead alone, and at rest the face is exactly
+// the one without a map (no wrinkle active: the plain skin variant draws).
+TEST_F(DefaultHead, NoseWrinklerCreasesTheNoseRootOnlyWhileActive) {
+  ASSERT_GE(model_.meshes[0].wrinkleMap.texture, 0) << "the bundled head has no wrinkle map";
+  model::Model plain = model_;
+  plain.meshes[0].wrinkleMap = {};
+  constexpr int size = 512;
+  const OffscreenOptions o{size, size, render::CameraView::Front, render::Antialiasing::Fxaa, false};
+  Image restA, restB, au9A, au9B;
+  std::string error;
+  {  // one OSMesa context at a time: each renderer draws with its own
+    auto creased = make(model_, *profile_, o);
+    ASSERT_TRUE(creased->render(face({}), restA, &error)) << error;
+    ASSERT_TRUE(creased->render(face({{"AU9", 5}}), au9A, &error)) << error;
+  }
+  {
+    auto smooth = make(plain, *profile_, o);
+    ASSERT_TRUE(smooth->render(face({}), restB, &error)) << error;
+    ASSERT_TRUE(smooth->render(face({{"AU9", 5}}), au9B, &error)) << error;
+  }
+  EXPECT_TRUE(restA.rgba == restB.rgba) << "the rest face changed";
+  // Boxes in interocular distances from the eyes' midpoint (y down).
+  const float k = float(size) / float(kSize), d = std::abs(eyeL_.x - eyeR_.x) * k;
+  const glm::vec2 mid = (eyeL_ + eyeR_) * 0.5f * k;
+  auto changed = [&](float x0, float x1, float y0, float y1) {
+    int n = 0;
+    for (int y = int(mid.y + y0 * d); y < int(mid.y + y1 * d); ++y)
+      for (int x = int(mid.x + x0 * d); x < int(mid.x + x1 * d); ++x) n += differs(au9A, au9B, x, y, 2);
+    return n;
+  };
+  const int noseRoot = changed(-0.3f, 0.3f, -0.2f, 0.35f), forehead = changed(-0.6f, 0.6f, -1.0f, -0.5f);
+  EXPECT_GT(noseRoot, 100) << "nose root pixels changed by the wrinkle map";  // 210 when written
+  EXPECT_EQ(forehead, 0) << "forehead pixels changed by the wrinkle map";
+}
+
 TEST_F(DefaultHead, HeadAndEyeNodesFollowTheEngine) {
   auto r = make(model_, *profile_, {128, 128, render::CameraView::Front, render::Antialiasing::None, false});
   Image neutral, turned, eyes;

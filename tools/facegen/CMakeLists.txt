@@ -15,7 +15,7 @@ pkg_check_modules(FACEGEN_STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(facegen_lib STATIC obj.cpp ict.cpp targets.cpp bake.cpp glb.cpp profile.cpp
   face_input.cpp face_frame.cpp generated_shapes.cpp head_materials.cpp head_triangles.cpp head_mesh.cpp
-  identity_file.cpp)
+  identity_file.cpp wrinkle_map.cpp)
 target_include_directories(facegen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facegen_lib PUBLIC nlohmann_json::nlohmann_json glm::glm PRIVATE PkgConfig::FACEGEN_STB)
 

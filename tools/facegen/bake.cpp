@@ -65,6 +65,31 @@ float polyDist(glm::vec2 q, const glm::vec2* pts, int n) {
   }
   return inside ? -d : d;
 }
+// The surface gradients of glTF u and v on one triangle (corners c of face f),
+// as unit vectors: the dual basis of dP/du, dP/dv in the triangle's plane.
+void uvGradients(const ObjMesh& m, const ObjFace& f, const int* c, int tile, glm::vec3& gu, glm::vec3& gv) {
+  glm::vec3 p[3];
+  glm::vec2 t[3];
+  for (int i = 0; i < 3; ++i) {
+    p[i] = m.v[std::size_t(f.v[std::size_t(c[i])])];
+    const glm::vec2 uv = m.vt[std::size_t(f.t[std::size_t(c[i])])];
+    t[i] = glm::vec2(uv.x - float(tile), 1.0f - uv.y);
+  }
+  const glm::vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
+  const glm::vec2 d1 = t[1] - t[0], d2 = t[2] - t[0];
+  const float det = d1.x * d2.y - d2.x * d1.y;
+  gu = gv = glm::vec3(0.0f);
+  if (std::abs(det) < 1e-12f) return;
+  const glm::vec3 dPdu = (e1 * d2.y - e2 * d1.y) / det, dPdv = (e2 * d1.x - e1 * d2.x) / det;
+  const glm::vec3 n = glm::cross(e1, e2);
+  if (glm::length(n) < 1e-12f) return;
+  const glm::vec3 nn = glm::normalize(n);
+  gu = glm::cross(dPdv, nn), gv = glm::cross(nn, dPdu);  // dual basis up to the common factor nn.(dPdu x dPdv)
+  const float s = glm::dot(nn, glm::cross(dPdu, dPdv)) < 0.0f ? -1.0f : 1.0f;
+  if (glm::length(gu) > 0.0f) gu = glm::normalize(gu) * s;
+  if (glm::length(gv) > 0.0f) gv = glm::normalize(gv) * s;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encodePng(const Image& img) {
@@ -122,6 +147,8 @@ Image bake(const ObjMesh& m, const std::vector<glm::vec3>& normals, const std::v
       if (!ok) continue;
       const float area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
       if (std::abs(area) < 1e-12f) continue;
+      glm::vec3 gu, gv;
+      uvGradients(m, f, c, tile, gu, gv);
       const int x0 = std::max(0, int(std::floor(std::min({q[0].x, q[1].x, q[2].x})))),
                 x1 = std::min(size - 1, int(std::ceil(std::max({q[0].x, q[1].x, q[2].x})))),
                 y0 = std::max(0, int(std::floor(std::min({q[0].y, q[1].y, q[2].y})))),
@@ -145,6 +172,7 @@ Image bake(const ObjMesh& m, const std::vector<glm::vec3>& normals, const std::v
           const glm::vec2 uv0 = m.vt[std::size_t(f.t[std::size_t(c[0])])], uv1 = m.vt[std::size_t(f.t[std::size_t(c[1])])],
                           uv2 = m.vt[std::size_t(f.t[std::size_t(c[2])])];
           tx.uv = b0 * uv0 + b1 * uv1 + b2 * uv2 - glm::vec2(float(tile), 0.0f);
+          tx.gu = gu, tx.gv = gv;
           col[at] = shade(tx);
           filled[at] = 1;
         }

@@ -30,6 +30,10 @@ struct Texel {
   glm::vec3 n;  // normal
   float s;      // per-vertex scalar, interpolated (0 when none given)
   glm::vec2 uv; // OBJ uv, tile offset removed
+  // Unit directions in which glTF u and v (v down) grow on the texel's
+  // triangle: the frame tangent-space maps are baked in (the renderer's
+  // wrinkle map derives the same frame from screen derivatives).
+  glm::vec3 gu, gv;
 };
 using Shade = std::function<glm::vec4(const Texel&)>;  // linear RGBA in [0, 1]
 

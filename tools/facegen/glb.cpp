@@ -97,6 +97,19 @@ int GlbBuilder::addSparseVec3(std::size_t count, int indexView, std::size_t n, c
   return static_cast<int>(j_["accessors"].size()) - 1;
 }
 
+int GlbBuilder::addSparseScalar(std::size_t count, const std::vector<unsigned>& idx, const std::vector<float>& val) {
+  json a = {{"componentType", 5126}, {"count", count}, {"type", "SCALAR"}};
+  if (!idx.empty()) {
+    const int iv = addView(idx.data(), idx.size() * sizeof(unsigned));
+    const int vv = addView(val.data(), val.size() * sizeof(float));
+    a["sparse"] = {{"count", idx.size()},
+                   {"indices", {{"bufferView", iv}, {"componentType", 5125}}},
+                   {"values", {{"bufferView", vv}}}};
+  }
+  j_["accessors"].push_back(a);
+  return static_cast<int>(j_["accessors"].size()) - 1;
+}
+
 int GlbBuilder::addPng(const std::vector<unsigned char>& png) {
   int view = addView(png.data(), png.size());
   if (!j_.contains("images")) j_["images"] = json::array();

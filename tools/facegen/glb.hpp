@@ -25,6 +25,8 @@ class GlbBuilder {
   // The same, with the indices already in bufferView `indexView` (uint32),
   // so POSITION and NORMAL deltas of one target share them.
   int addSparseVec3(std::size_t count, int indexView, std::size_t n, const std::vector<glm::vec3>& val, bool minmax);
+  // Sparse SCALAR float accessor of `count` elements (zero but at `idx`).
+  int addSparseScalar(std::size_t count, const std::vector<unsigned>& idx, const std::vector<float>& val);
   int addPng(const std::vector<unsigned char>& png);  // returns image index
   std::vector<unsigned char> finish() const;
 

@@ -3,7 +3,7 @@
 // Usage: facegen <FaceXModel dir> <output dir>
 // Stages: read the inputs, measure the face frame, add the generated targets,
 // lay out the render vertices, bake textures, add materials, assign triangles,
-// build the mesh and nodes, then write face.glb, identity.bin and profile.json.
+// build the mesh, its wrinkle map and the nodes, then write face.glb, identity.bin and profile.json.
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -17,6 +17,7 @@
 #include "head_triangles.hpp"
 #include "identity_file.hpp"
 #include "profile.hpp"
+#include "wrinkle_map.hpp"
 
 using namespace facegen;
 
@@ -38,13 +39,14 @@ std::vector<std::uint8_t> buildGlb(const FaceInput& in, const FaceFrame& fr, con
   const HeadMaterials mat = addHeadMaterials(g, tex);
   const TrianglesByMaterial tri = assignTriangles(in, fr, lay, hv.position, pivot, mat);
   const HeadMeshReport r = addHeadMesh(g, in.mesh, lay, hv, shapes, tri);
+  const std::size_t wrinkleBytes = addWrinkleMap(g, in, fr, lay, hv.objNormals);
   addHeadNodes(g, in.mesh, fr, pivot);
   std::vector<std::uint8_t> glb = g.finish();
   std::printf("facegen: %zu vertices (%zu ICT vertices, split at uv seams), %zu triangles, %zu primitives, "
               "%zu morph targets (%zu sparse entries, threshold %.3f mm, largest dropped delta %.4f mm), "
-              "textures %zu bytes, face.glb %zu bytes\n",
+              "textures %zu bytes (wrinkle map %zu), face.glb %zu bytes\n",
               lay.topo.size(), in.mesh.v.size(), r.triangles, r.primitives, shapes.size(), r.sparseEntries,
-              kSparseThreshold * 10.0f, r.maxDropped * 10.0f, tex.bytes, glb.size());
+              kSparseThreshold * 10.0f, r.maxDropped * 10.0f, tex.bytes + wrinkleBytes, wrinkleBytes, glb.size());
   return glb;
 }
 
