@@ -311,11 +311,10 @@ void Renderer::setPose(const ModelPose& pose) {
     const bool changed = g.blender->blend(weights);
     const bool creased = g.amounts && g.amounts->update(weights);
     stats_.blendMs += msSince(t0);
-    if (creased) uploadWrinkles(g);
-    if (!changed) continue;
     const auto t1 = std::chrono::steady_clock::now();
+    if (creased) uploadWrinkles(g);
     const std::uint32_t first = g.blender->firstMoved(), end = g.blender->endMoved();
-    if (end > first) {
+    if (changed && end > first) {
       const GLintptr offset = GLintptr(first) * 12;
       const GLsizeiptr size = GLsizeiptr(end - first) * 12;
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
