@@ -52,8 +52,8 @@ void glabellaLines(const FaceFrame& fr, std::vector<Crease>& out) {
   const auto& L = fr.lm;
   const float base = std::min(L[21].y, L[22].y) - 0.75f;
   for (float s : {1.0f, -1.0f}) {
-    out.push_back({{{s * 0.42f, base}, {s * 0.5f, base + 0.7f}, {s * 0.6f, base + 1.4f}}, 0.14f, 0.08f});
-    out.push_back({{{s * 0.95f, base + 0.3f}, {s * 1.1f, base + 0.8f}, {s * 1.25f, base + 1.2f}}, 0.08f, 0.035f});
+    out.push_back({{{s * 0.42f, base}, {s * 0.5f, base + 0.6f}, {s * 0.58f, base + 1.2f}}, 0.14f, 0.08f});
+    out.push_back({{{s * 0.95f, base + 0.3f}, {s * 1.08f, base + 0.7f}, {s * 1.2f, base + 1.05f}}, 0.08f, 0.035f});
   }
   const float root = base - 0.4f;
   out.push_back({curve({-0.85f, root - 0.08f}, {0.0f, root + 0.1f}, {0.85f, root - 0.08f}), 0.09f, 0.05f});
@@ -174,7 +174,7 @@ float regionMask(const FaceFrame& fr, std::size_t region, glm::vec3 p, glm::vec3
   const float brow = std::min(L[21].y, L[22].y);
   const float front = smooth(0.0f, 0.3f, n.z);  // not inside the nostrils, not round the sides
   auto band = [&](float v, float a, float b, float soft) { return smooth(a - soft, a, v) * (1.0f - smooth(b, b + soft, v)); };
-  const float forehead = band(p.y, top + 0.6f, top + 3.6f, 0.5f) * (1.0f - smooth(4.6f, 5.6f, std::abs(x)));
+  const float forehead = band(p.y, top + 0.6f, top + 3.6f, 0.3f) * (1.0f - smooth(4.6f, 5.6f, std::abs(x)));
   const glm::vec2 eye = xy(left ? L[45] : L[36]) * glm::vec2(left ? 1.0f : -1.0f, 1.0f);
   const glm::vec2 wing = xy(left ? L[35] : L[31]) * glm::vec2(left ? 1.0f : -1.0f, 1.0f);
   const glm::vec2 mouth = xy(left ? L[54] : L[48]) * glm::vec2(left ? 1.0f : -1.0f, 1.0f);
