@@ -3,8 +3,8 @@
 
 A benchmark input for comparing renderers on a third-party file, not an asset:
 every part of the neutral mesh (face, head, mouth, eyes, lashes, ...) in one
-primitive with one flat material, and every expression OBJ (53 shapes and the
-two pupil dilations; the identity modes are left out) as a dense morph target
+primitive with one flat material, and every expression OBJ (55 shapes and the
+two pupil dilations: 57 targets; the identity modes are left out) as a dense morph target
 with POSITION and NORMAL deltas, named in mesh.extras.targetNames as glTF
 exporters do. No facsrig extras (profile, wrinkles, frame node).
 
