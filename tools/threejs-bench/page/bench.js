@@ -137,13 +137,19 @@ async function loadModel(url) {
                                                  map: m.map, normalMap: m.normalMap, side: m.side });
   });
   if (!mesh) throw new Error(`${url}: no mesh with morph targets`);
-  const box = new THREE.Box3().setFromObject(gltf.scene);
+  // The rest pose's box, as facsrig frames it (three's own geometry box
+  // also spans every morph target's extent, which would frame wider).
+  gltf.scene.updateMatrixWorld(true);
+  const box = new THREE.Box3();
+  gltf.scene.traverse((o) => {
+    if (o.isMesh) box.union(new THREE.Box3().setFromBufferAttribute(o.geometry.attributes.position).applyMatrix4(o.matrixWorld));
+  });
   return { scene: gltf.scene, mesh, box, vertices, triangles, targets: mesh.morphTargetInfluences.length };
 }
 
-// Renders one still (the morph pose of frame 30) as PNG data, to look at.
+// Renders one neutral still as PNG data, to hold against `facsrig render`.
 function still(view, mesh) {
-  setWeights(mesh, 30, true);
+  setWeights(mesh, 0, false);
   view.draw();
   return view.canvas.toDataURL('image/png');
 }
