@@ -29,6 +29,7 @@ std::variant<std::unique_ptr<OffscreenRenderer>, std::string> OffscreenRenderer:
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
+  if (context_) context_->makeCurrent();  // GL objects are deleted in their own context
   renderer_.reset();  // GL objects go while the context is alive
   if (context_) freeOutput();
 }
@@ -71,10 +72,12 @@ bool OffscreenRenderer::resize(int width, int height, std::string* error) {
   options_.width = width;
   options_.height = height;
   setCamera(options_.camera);
+  context_->makeCurrent();
   return makeOutput(error);
 }
 
 void OffscreenRenderer::changeAppearance(const AppearanceRuntime& appearance, const AppearanceChange& change) {
+  context_->makeCurrent();
   if (appearance.apply(*model_, change)) renderer_->restChanged();
 }
 
@@ -90,6 +93,10 @@ bool OffscreenRenderer::render(const core::FaceState& state, image::Image& out, 
 }
 
 bool OffscreenRenderer::renderPose(const ModelPose& pose, image::Image& out, std::string* error) {
+  if (!context_->makeCurrent()) {
+    if (error) *error = "OSMesa: cannot make the context current";
+    return false;
+  }
   renderer_->setPose(pose);
   if (!renderer_->draw(camera_, options_.width, options_.height, fbo_, options_.antialiasing, error)) return false;
   out.width = options_.width;

@@ -1,7 +1,8 @@
 // Headless rendering of a character: model + rig profile + size + camera ->
 // render(FaceState) -> RGBA image. Used by `facsrig render`, `facsrig bench`
-// and anything that renders a timeline offline. Owns an OSMesa context, so
-// use one instance per thread.
+// and anything that renders a timeline offline. Owns an OSMesa context and
+// makes it current for each frame, so several may live on one thread; use
+// each from one thread only.
 #pragma once
 
 #include <memory>

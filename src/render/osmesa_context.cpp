@@ -45,6 +45,8 @@ const OsMesaLibrary& library() {
 
 void* osmesaProc(const char* name, void*) { return reinterpret_cast<void*>(library().getProcAddress(name)); }
 
+thread_local const void* currentContext = nullptr;  // the context this thread last made current
+
 }  // namespace
 
 std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
@@ -65,7 +67,7 @@ std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
   }
   std::unique_ptr<OsMesaContext> c(new OsMesaContext());
   c->context_ = ctx;
-  if (!lib.makeCurrent(ctx, c->buffer_, GL_UNSIGNED_BYTE, 4, 4)) {
+  if (!c->makeCurrent()) {
     if (error) *error = "OSMesa: cannot make the context current";
     return nullptr;
   }
@@ -73,7 +75,15 @@ std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
   return c;
 }
 
+bool OsMesaContext::makeCurrent() {
+  if (currentContext == context_) return true;
+  if (!library().makeCurrent(static_cast<OSMesaContext>(context_), buffer_, GL_UNSIGNED_BYTE, 4, 4)) return false;
+  currentContext = context_;
+  return true;
+}
+
 OsMesaContext::~OsMesaContext() {
+  if (currentContext == context_) currentContext = nullptr;
   if (context_) library().destroyContext(static_cast<OSMesaContext>(context_));
 }
 

@@ -17,6 +17,9 @@ class OsMesaContext : public GlContext {
   ~OsMesaContext() override;
   const GlApi& gl() const override { return gl_; }
   std::string version() const;
+  // Makes this context current on the calling thread (a no-op when it is):
+  // with two contexts alive, each draws only while it is current.
+  bool makeCurrent();
 
  private:
   OsMesaContext() = default;

@@ -144,6 +144,31 @@ TEST(Render, SameInputGivesSameBytesAndCamerasDiffer) {
   }
 }
 
+// Two renderers alive on one thread (a tool comparing two models, a test
+// with and without a part): each makes its own context current to draw.
+TEST(Render, TwoRenderersAliveEachDrawTheirOwnFrames) {
+  PanelScene s;
+  const auto profile = R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})";
+  const OffscreenOptions o{64, 64, render::CameraView::Front, render::Antialiasing::Fxaa, false};
+  Image alone, a1, b, a2;
+  {
+    auto only = make(loadBytes(panelGlb(s)), profileFrom(profile), o);
+    ASSERT_TRUE(only->render(face({{"AU26", 5}}), alone));
+  }
+  auto a = make(loadBytes(panelGlb(s)), profileFrom(profile), o);
+  auto other = make(loadBytes(panelGlb(s)), profileFrom(profile), {48, 32, render::CameraView::Profile, render::Antialiasing::None, false});
+  std::string error;
+  ASSERT_TRUE(a->render(face({{"AU26", 5}}), a1, &error)) << error;
+  ASSERT_TRUE(other->render(face({}), b, &error)) << error;
+  ASSERT_TRUE(a->render(face({{"AU26", 5}}), a2, &error)) << error;
+  EXPECT_EQ(a1.rgba, alone.rgba);
+  EXPECT_EQ(a2.rgba, alone.rgba);
+  EXPECT_EQ(b.rgba.size(), std::size_t(48 * 32 * 4));
+  other.reset();  // its GL objects go in its own context; `a` still draws
+  ASSERT_TRUE(a->render(face({{"AU26", 5}}), a2, &error)) << error;
+  EXPECT_EQ(a2.rgba, alone.rgba);
+}
+
 TEST(Render, ProfileNamingAbsentTargetsIsAnError) {
   PanelScene s;
   auto r = OffscreenRenderer::create(
