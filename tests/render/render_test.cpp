@@ -337,7 +337,9 @@ TEST_F(DefaultHead, BrowsDarkerThanForehead) {
   }
 }
 
-TEST_F(DefaultHead, TeethShowWhenTheJawDrops) {
+// The open mouth (AU26 at 5): teeth show, and the cavity behind them is
+// dark, as in a photograph, not a lit pink wall of tongue and throat.
+TEST_F(DefaultHead, OpenMouthShowsTeethInADarkCavity) {
   constexpr int size = 512;
   auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
   Image neutral, open;
@@ -346,36 +348,21 @@ TEST_F(DefaultHead, TeethShowWhenTheJawDrops) {
   // The mouth box: between the lip corners (landmarks 48, 54), from the upper lip down 3 cm.
   const glm::vec2 c0 = project(landmark(5708), size), c1 = project(landmark(6213), size);
   const glm::vec2 top = project(landmark(0), size);
-  // Teeth: pixels the jaw drop changed to light and nearly grey (the interior, lips and
-  // tongue are dark or red).
-  int teeth = 0;
+  const float x0 = std::min(c0.x, c1.x), x1 = std::max(c0.x, c1.x), w = x1 - x0;
+  int teeth = 0;               // changed to light and nearly grey (lips and tongue are red)
+  std::vector<float> opened;   // changed, in the inner half of the mouth's width
   for (int y = int(top.y); y < int(top.y + 0.06f * size); ++y)
-    for (int x = int(std::min(c0.x, c1.x)); x < int(std::max(c0.x, c1.x)); ++x) {
+    for (int x = int(x0); x < int(x1); ++x) {
+      if (!differs(neutral, open, x, y, 20)) continue;
       const glm::vec3 c = rgb(open, glm::vec2(x, y));
-      teeth += differs(neutral, open, x, y, 20) && luma(c) > 120.0f && c.r - c.b < 40.0f;
+      teeth += luma(c) > 120.0f && c.r - c.b < 40.0f;
+      if (x >= int(x0 + 0.25f * w) && x < int(x1 - 0.25f * w)) opened.push_back(luma(c));
     }
   EXPECT_GT(teeth, 15);
-}
-
-// Inside the open mouth little light arrives: the cavity behind the teeth is
-// dark (as in a photograph), not a lit pink wall of tongue and throat.
-TEST_F(DefaultHead, OpenMouthFallsDarkBehindTheTeeth) {
-  constexpr int size = 512;
-  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
-  Image neutral, open;
-  ASSERT_TRUE(r->render(face({}), neutral));
-  ASSERT_TRUE(r->render(face({{"AU26", 5}}), open));
-  const glm::vec2 c0 = project(landmark(5708), size), c1 = project(landmark(6213), size);
-  const glm::vec2 top = project(landmark(0), size);
-  std::vector<float> opened;  // pixels the jaw drop changed, inner half of the mouth's width
-  const float x0 = std::min(c0.x, c1.x), x1 = std::max(c0.x, c1.x), w = x1 - x0;
-  for (int y = int(top.y); y < int(top.y + 0.06f * size); ++y)
-    for (int x = int(x0 + 0.25f * w); x < int(x1 - 0.25f * w); ++x)
-      if (differs(neutral, open, x, y, 20)) opened.push_back(luma(rgb(open, glm::vec2(x, y))));
   ASSERT_GT(opened.size(), 100u);
   std::sort(opened.begin(), opened.end());
   const float dark = opened[opened.size() / 4];  // the darkest quarter: the cavity
-  const float lip = luma(rgb(open, project(landmark(0), size) + glm::vec2(0.0f, -0.004f * size)));
+  const float lip = luma(rgb(open, top + glm::vec2(0.0f, -0.004f * size)));
   EXPECT_LT(dark, 45.0f);
   EXPECT_LT(dark * 2.5f, lip) << "upper lip " << lip;
 }
