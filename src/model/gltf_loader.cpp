@@ -664,6 +664,10 @@ class Converter {
                      std::to_string(nv) + " and " + std::to_string(st.positions.size()));
     const tg::Value& regions = v.Get("regions");
     if (!regions.IsArray()) fail(ww + "/regions", "must be an array of {name, targets, mask}");
+    // Each region reads a whole-mesh mask: a hostile file could ask for millions.
+    constexpr std::size_t kMaxRegions = 256;
+    if (regions.ArrayLen() > kMaxRegions)
+      fail(ww + "/regions", std::to_string(regions.ArrayLen()) + " regions, at most " + std::to_string(kMaxRegions));
     out.wrinkleMap.texture = tex.Get<int>();
     for (std::size_t k = 0; k < regions.ArrayLen(); ++k)
       out.wrinkleMap.regions.push_back(wrinkleRegion(regions.Get(int(k)), idx(ww + "/regions", k), out, nv));

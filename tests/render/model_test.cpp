@@ -241,6 +241,8 @@ TEST(GltfLoader, BadWrinkleMapsNameTheJsonPath) {
       {[&](auto& j) { map(j)["regions"][0]["mask"] = 999; }, "accessor 999 does not exist"},
       {[&](auto& j) { map(j)["regions"][0]["mask"] = 0; }, "expected 1 for /meshes/0/extras/wrinkleMap/regions/0/mask"},
       {[&](auto& j) { j["accessors"].back()["count"] = 3; }, "/meshes/0/extras/wrinkleMap/regions/0/mask: 3 elements, but the mesh has 4 vertices"},
+      {[&](auto& j) { map(j)["regions"] = std::vector<int>(257, 0); },  // counted before any is read
+       "/meshes/0/extras/wrinkleMap/regions: 257 regions, at most 256"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string e = error(editJson(glb, cases[i].edit));
