@@ -172,6 +172,15 @@ void Renderer::createMeshes() {
     }
     for (const auto& p : mesh.primitives) primitives_.push_back(createPrimitive(mi, p));
   }
+  // Each mouth part darkens over the whole mouth's depth: from the front of
+  // its front-most part (the teeth) to the back of its deepest (the throat).
+  for (GpuPrimitive& p : primitives_) {
+    if (!p.mouth) continue;
+    glm::vec2 mouth = p.depth;
+    for (const GpuPrimitive& q : primitives_)
+      if (q.mouth && q.mesh == p.mesh) mouth = glm::vec2(std::max(mouth.x, q.depth.x), std::min(mouth.y, q.depth.y));
+    p.mouthDepth = mouth;
+  }
 }
 
 // Dynamic positions and normals (morphs rewrite them), static UVs and tangents.
@@ -567,14 +576,11 @@ void Renderer::drawInstances(const int* L, const GpuPrimitive& p) {
   }
 }
 
-// The mouth's depth: from the front of its front-most part (the teeth) to
-// the back of its deepest (the throat), along the model's forward axis (+z,
-// as glTF faces), over every mouth part of the mesh; as a plane in world
-// space giving 0 at the front and 1 at the back.
+// The mouth's depth (p.mouthDepth, set at start) along the model's forward
+// axis (+z, as glTF faces), as a plane in world space giving 0 at the front
+// and 1 at the back.
 glm::vec4 Renderer::mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const {
-  float front = -1e30f, back = 1e30f;
-  for (const GpuPrimitive& q : primitives_)
-    if (q.mouth && q.mesh == p.mesh) front = std::max(front, q.depth.x), back = std::min(back, q.depth.y);
+  const float front = p.mouthDepth.x, back = p.mouthDepth.y;
   if (!(front > back)) return glm::vec4(0.0f);
   const glm::vec3 axis = glm::vec3(world * glm::vec4(0, 0, 1, 0));
   const float scale = glm::length(axis), range = (front - back) * scale;

@@ -82,7 +82,8 @@ class Renderer {
     Shading shading = Shading::Generic;
     float occlusion = 1.0f;
     bool mouth = false;
-    glm::vec2 depth{0};     // model space: the front-most and back-most z
+    glm::vec2 depth{0};       // model space: the front-most and back-most z
+    glm::vec2 mouthDepth{0};  // the same over every mouth part of the mesh (mouth parts only)
     bool wrinkled = false;  // skin with a vertex under a wrinkle mask
     glm::vec3 center{0};  // model space, for sorting blended parts
   };
