@@ -28,16 +28,25 @@ Stage stageOf(bool layer, Shading s) {
 }
 
 // Whether a primitive's triangles touch a vertex under one of the wrinkle masks.
-bool masksAny(const model::WrinkleMap& map, const std::vector<std::uint32_t>& indices) {
-  std::vector<bool> used;
-  for (std::uint32_t i : indices) {
-    if (i >= used.size()) used.resize(std::size_t(i) + 1, false);
-    used[i] = true;
-  }
+// Puts the triangles no wrinkle mask touches first, keeping their order:
+// all three of their vertices have a wrinkle amount of 0, so they draw
+// without the wrinkle map's tap. Returns how many indices they take.
+std::size_t plainTrianglesFirst(const model::WrinkleMap& map, std::vector<std::uint32_t>& indices) {
+  std::vector<bool> masked;
   for (const auto& r : map.regions)
-    for (std::uint32_t v : r.vertex)
-      if (v < used.size() && used[v]) return true;
-  return false;
+    for (std::uint32_t v : r.vertex) {
+      if (v >= masked.size()) masked.resize(std::size_t(v) + 1, false);
+      masked[v] = true;
+    }
+  const auto touched = [&](std::uint32_t v) { return v < masked.size() && masked[v]; };
+  std::vector<std::uint32_t> plain, wrinkled;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    auto& to = touched(indices[t]) || touched(indices[t + 1]) || touched(indices[t + 2]) ? wrinkled : plain;
+    to.insert(to.end(), indices.begin() + std::ptrdiff_t(t), indices.begin() + std::ptrdiff_t(t + 3));
+  }
+  indices = plain;
+  indices.insert(indices.end(), wrinkled.begin(), wrinkled.end());
+  return plain.size();
 }
 
 double msSince(std::chrono::steady_clock::time_point t) {
@@ -241,7 +250,11 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   }
   if (!p.indices.empty()) gp.center = c / float(p.indices.size());
   const GpuStream& g = streams_[gp.stream];
-  gp.wrinkled = gp.shading == Shading::Skin && g.amounts && masksAny(model_.meshes[mesh].wrinkleMap, p.indices);
+  std::vector<std::uint32_t> indices = p.indices;
+  if (gp.shading == Shading::Skin && g.amounts) {
+    gp.wrinkleFirst = int(plainTrianglesFirst(model_.meshes[mesh].wrinkleMap, indices));
+    gp.wrinkled = gp.wrinkleFirst < gp.count;
+  }
   gl_.GenVertexArrays(1, &gp.vao);
   gl_.BindVertexArray(gp.vao);
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
@@ -262,7 +275,7 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   }
   gl_.GenBuffers(1, &gp.indices);
   gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, gp.indices);
-  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(p.indices.size() * 4), p.indices.data(), GL_STATIC_DRAW);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * 4), indices.data(), GL_STATIC_DRAW);
   gl_.BindVertexArray(0);
   return gp;
 }
@@ -492,21 +505,13 @@ void Renderer::drawBackdrop() {
   timer_->mark(Stage::Backdrop);
 }
 
-// One primitive: its wrinkle maps, program variant, material, culling and
-// blending state, then one draw per node that shows its mesh.
+// One primitive: its program variant, material, culling and blending
+// state, then one draw per node that shows its mesh. While the wrinkle map
+// is active, only the triangles a wrinkle mask touches take its tap.
 void Renderer::drawPrimitive(const DrawItem& item, unsigned& current) {
   const GpuPrimitive& p = primitives_[item.primitive];
   const model::Material* m = p.material >= 0 ? &model_.materials[std::size_t(p.material)] : nullptr;
-  const bool wrinkleMap = bindWrinkleMap(p);
-  const SurfaceProgram* prog = surfaces_.find(variantOf(p, m, item.pass == kMaskedPass, wrinkleMap));
-  if (!prog) return;  // not prepared: cannot happen after init
-  if (prog->id != current) {
-    gl_.UseProgram(prog->id);
-    current = prog->id;
-  }
-  const int* L = prog->loc;
   gl_.BindVertexArray(p.vao);
-  setMaterial(L, p, m);
   if (m && m->doubleSided) gl_.Disable(GL_CULL_FACE);
   else gl_.Enable(GL_CULL_FACE);
   if (item.pass == kBlendedPass) {
@@ -517,8 +522,25 @@ void Renderer::drawPrimitive(const DrawItem& item, unsigned& current) {
     gl_.Disable(GL_BLEND);
     gl_.DepthMask(GL_TRUE);
   }
-  drawInstances(L, p);
-  timer_->mark(stageOf(item.pass == kMaskedPass || item.pass == kBlendedPass, p.shading));
+  const bool masked = item.pass == kMaskedPass;
+  const bool wrinkleMap = bindWrinkleMap(p);
+  const int split = wrinkleMap ? p.wrinkleFirst : p.count;
+  if (split > 0) drawRange(p, m, variantOf(p, m, masked, false), 0, split, current);
+  if (split < p.count) drawRange(p, m, variantOf(p, m, masked, true), split, p.count - split, current);
+  timer_->mark(stageOf(masked || item.pass == kBlendedPass, p.shading));
+}
+
+// Indices [first, first + count) of a primitive with one program variant.
+void Renderer::drawRange(const GpuPrimitive& p, const model::Material* m, const SurfaceVariant& v, int first, int count,
+                         unsigned& current) {
+  const SurfaceProgram* prog = surfaces_.find(v);
+  if (!prog) return;  // not prepared: cannot happen after init
+  if (prog->id != current) {
+    gl_.UseProgram(prog->id);
+    current = prog->id;
+  }
+  setMaterial(prog->loc, p, m);
+  drawInstances(prog->loc, p, first, count);
 }
 
 // The material's factors and textures (white where it has none) and the
@@ -563,7 +585,7 @@ void Renderer::uploadWrinkles(GpuStream& g) {
 
 // Every node showing this mesh draws it with its own transform; a mirroring
 // transform flips the winding.
-void Renderer::drawInstances(const int* L, const GpuPrimitive& p) {
+void Renderer::drawInstances(const int* L, const GpuPrimitive& p, int first, int count) {
   for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
     if (model_.nodes[n].mesh != int(p.mesh)) continue;
     const glm::mat4& world = world_[n];
@@ -572,7 +594,7 @@ void Renderer::drawInstances(const int* L, const GpuPrimitive& p) {
     gl_.UniformMatrix4fv(L[kModel], 1, GL_FALSE, glm::value_ptr(world));
     gl_.UniformMatrix3fv(L[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
     if (p.mouth) gl_.Uniform4fv(L[kMouthDepth], 1, glm::value_ptr(mouthDepthPlane(p, world)));
-    gl_.DrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+    gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * 4));
   }
 }
 

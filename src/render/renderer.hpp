@@ -85,6 +85,7 @@ class Renderer {
     glm::vec2 depth{0};       // model space: the front-most and back-most z
     glm::vec2 mouthDepth{0};  // the same over every mouth part of the mesh (mouth parts only)
     bool wrinkled = false;  // skin with a vertex under a wrinkle mask
+    int wrinkleFirst = 0;   // wrinkled: the first index of the triangles a mask touches (they come last)
     glm::vec3 center{0};  // model space, for sorting blended parts
   };
   // Draw passes in order (see drawOrder); the backdrop is a pass of its own.
@@ -125,7 +126,9 @@ class Renderer {
   void setMaterial(const int* loc, const GpuPrimitive& p, const model::Material* m);
   bool bindWrinkleMap(const GpuPrimitive& p);
   void uploadWrinkles(GpuStream& g);
-  void drawInstances(const int* loc, const GpuPrimitive& p);
+  void drawRange(const GpuPrimitive& p, const model::Material* m, const SurfaceVariant& v, int first, int count,
+                 unsigned& current);
+  void drawInstances(const int* loc, const GpuPrimitive& p, int first, int count);
   glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
   void computeWorld();
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that can show the model.
