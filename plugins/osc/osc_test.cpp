@@ -21,9 +21,10 @@ namespace {
 struct OscRig : test::StreamPluginTest {
   OscRig() : StreamPluginTest(makeOscPlugin(), "osc") {}
   double target(const char* ch) { return rig->latest().target[*channelByName(ch)]; }
-  std::string python(const std::string& body) {
-    return test::runPython("import liblo, sys, json\nt = liblo.Address('127.0.0.1', " + std::to_string(port) + ", liblo.UDP)\n" + body);
+  std::string pythonSetup() const {
+    return "import liblo, sys, json\nt = liblo.Address('127.0.0.1', " + std::to_string(port) + ", liblo.UDP)\n";
   }
+  std::string python(const std::string& body) { return test::runPython(pythonSetup() + body); }
 };
 
 TEST_F(OscRig, OscsendSetsAnAuAsANamedSource) {
@@ -84,8 +85,9 @@ TEST_F(OscRig, MalformedPacketsAreCountedAndChangeNothing) {
 
 TEST_F(OscRig, SilentSenderReleasesItsAus) {
   start({"--osc", "127.0.0.1:0"});
-  python("liblo.send(t, liblo.Message('/facsrig/au/AU4', 3.0))\n");
-  ASSERT_TRUE(test::waitUntil([&] { return target("AU4L") == 3.0; }));
+  test::Child sender = test::pythonRepeating(pythonSetup(), "liblo.send(t, liblo.Message('/facsrig/au/AU4', 3.0))\n");
+  ASSERT_TRUE(test::waitUntil([&] { return target("AU4L") == 3.0; })) << sender.output();
+  sender.stop();
   ASSERT_TRUE(test::waitUntil([&] { return target("AU4L") == 0.0; }, 10000));  // a second of silence
 }
 

@@ -136,6 +136,20 @@ class Child {
   std::string output_;
 };
 
+// Runs `body` (python3, after `setup`) over and over, 20 times a second,
+// until the returned child is stopped: for a test that must see a value a
+// sender's silence would release again, however late its thread runs.
+inline Child pythonRepeating(const std::string& setup, const std::string& body) {
+  std::string loop = "import time\n" + setup + "\nwhile True:\n";
+  for (std::size_t at = 0; at < body.size();) {
+    const std::size_t end = body.find('\n', at);
+    loop += "  " + body.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
+    at = end == std::string::npos ? body.size() : end + 1;
+  }
+  loop += "\n  time.sleep(0.05)\n";
+  return Child({"/usr/bin/python3", "-c", loop});
+}
+
 // Runs a python3 script to the end; returns its output (stdout + stderr).
 inline std::string runPython(const std::string& script) {
   char path[] = "/tmp/facsrig-stream-test-XXXXXX";

@@ -25,20 +25,23 @@ using nlohmann::json;
 struct VmcRig : test::StreamPluginTest {
   VmcRig() : StreamPluginTest(makeVmcPlugin(), "vmc-in") {}
   double target(const char* ch) { return rig->latest().target[*channelByName(ch)]; }
-  std::string python(const std::string& body) {
-    return test::runPython("import liblo, math\nt = liblo.Address('127.0.0.1', " + std::to_string(port) +
-                           ", liblo.UDP)\nVal = '/VMC/Ext/Blend/Val'\n" + body);
+  std::string pythonSetup() const {
+    return "import liblo, math\nt = liblo.Address('127.0.0.1', " + std::to_string(port) +
+           ", liblo.UDP)\nVal = '/VMC/Ext/Blend/Val'\n";
   }
+  std::string python(const std::string& body) { return test::runPython(pythonSetup() + body); }
 };
 
 TEST_F(VmcRig, PerfectSyncShapesAndTheHeadBoneBecomeAus) {
   start({"--vmc-in", "127.0.0.1:0"});
-  const std::string out = python(
+  // Sent until the test has read it: a second of silence would release it.
+  test::Child sender = test::pythonRepeating(
+      pythonSetup(),
       "h = math.radians(18) / 2\n"  // 18 degrees to the left: AU51 at 2
       "liblo.send(t, liblo.Bundle(liblo.Message(Val, 'BrowInnerUp', 0.6), liblo.Message(Val, 'mouthSmile_L', 0.8),\n"
       "  liblo.Message(Val, 'EyeBlinkRight', 1.0), liblo.Message('/VMC/Ext/Blend/Apply'),\n"
       "  liblo.Message('/VMC/Ext/Bone/Pos', 'Head', 0.0, 0.0, 0.0, 0.0, math.sin(h), 0.0, math.cos(h))))\n");
-  ASSERT_TRUE(test::waitUntil([&] { return target("AU51") > 0; })) << out;
+  ASSERT_TRUE(test::waitUntil([&] { return target("AU51") > 0; })) << sender.output();
   EXPECT_NEAR(target("AU1L"), 3.0, 0.1);
   EXPECT_NEAR(target("AU1R"), 3.0, 0.1);
   EXPECT_NEAR(target("AU12L"), 4.0, 0.1);

@@ -28,27 +28,6 @@ Stage stageOf(bool layer, Shading s) {
 }
 
 // Whether a primitive's triangles touch a vertex under one of the wrinkle masks.
-// Puts the triangles no wrinkle mask touches first, keeping their order:
-// all three of their vertices have a wrinkle amount of 0, so they draw
-// without the wrinkle map's tap. Returns how many indices they take.
-std::size_t plainTrianglesFirst(const model::WrinkleMap& map, std::vector<std::uint32_t>& indices) {
-  std::vector<bool> masked;
-  for (const auto& r : map.regions)
-    for (std::uint32_t v : r.vertex) {
-      if (v >= masked.size()) masked.resize(std::size_t(v) + 1, false);
-      masked[v] = true;
-    }
-  const auto touched = [&](std::uint32_t v) { return v < masked.size() && masked[v]; };
-  std::vector<std::uint32_t> plain, wrinkled;
-  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-    auto& to = touched(indices[t]) || touched(indices[t + 1]) || touched(indices[t + 2]) ? wrinkled : plain;
-    to.insert(to.end(), indices.begin() + std::ptrdiff_t(t), indices.begin() + std::ptrdiff_t(t + 3));
-  }
-  indices = plain;
-  indices.insert(indices.end(), wrinkled.begin(), wrinkled.end());
-  return plain.size();
-}
-
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }

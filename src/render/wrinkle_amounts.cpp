@@ -37,4 +37,25 @@ bool WrinkleAmounts::update(const std::vector<float>& weights) {
   return true;
 }
 
+// A triangle is plain when none of its vertices is in any region's mask.
+std::size_t plainTrianglesFirst(const model::WrinkleMap& map, std::vector<std::uint32_t>& indices) {
+  std::vector<bool> masked;
+  for (const auto& r : map.regions)
+    for (std::uint32_t v : r.vertex) {
+      if (v >= masked.size()) masked.resize(std::size_t(v) + 1, false);
+      masked[v] = true;
+    }
+  const auto touched = [&](std::uint32_t v) { return v < masked.size() && masked[v]; };
+  std::vector<std::uint32_t> plain, wrinkled;
+  const std::size_t whole = indices.size() - indices.size() % 3;  // a stray index or two stays last
+  for (std::size_t t = 0; t < whole; t += 3) {
+    auto& to = touched(indices[t]) || touched(indices[t + 1]) || touched(indices[t + 2]) ? wrinkled : plain;
+    to.insert(to.end(), indices.begin() + std::ptrdiff_t(t), indices.begin() + std::ptrdiff_t(t + 3));
+  }
+  wrinkled.insert(wrinkled.end(), indices.begin() + std::ptrdiff_t(whole), indices.end());
+  indices = plain;
+  indices.insert(indices.end(), wrinkled.begin(), wrinkled.end());
+  return plain.size();
+}
+
 }  // namespace facsrig::render

@@ -33,4 +33,10 @@ class WrinkleAmounts {
   bool active_ = false;
 };
 
+// Reorders a triangle list so the triangles no region's mask touches come
+// first, each group in its old order; returns how many indices the first
+// group takes. Those triangles have an amount of 0 at every vertex, so the
+// renderer draws them without the wrinkle map's tap.
+std::size_t plainTrianglesFirst(const model::WrinkleMap& map, std::vector<std::uint32_t>& indices);
+
 }  // namespace facsrig::render

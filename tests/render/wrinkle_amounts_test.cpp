@@ -60,5 +60,18 @@ TEST(WrinkleAmounts, DrivesAndAmountsAreClamped) {
   for (float v : a.amounts()) EXPECT_EQ(v, 0.0f);
 }
 
+// Triangles over vertices 0-5 of twoSides() plus 6-8, which no mask covers.
+TEST(WrinkleAmounts, PlainTrianglesComeFirstInTheirOrder) {
+  const model::WrinkleMap map = twoSides();
+  std::vector<std::uint32_t> tris = {6, 7, 8,  5, 0, 6,  8, 7, 5,  1, 2, 3,  6, 5, 8};
+  EXPECT_EQ(render::plainTrianglesFirst(map, tris), 9u);
+  EXPECT_EQ(tris, (std::vector<std::uint32_t>{6, 7, 8, 8, 7, 5, 6, 5, 8, 5, 0, 6, 1, 2, 3}));
+  std::vector<std::uint32_t> none = {5, 6, 7};
+  EXPECT_EQ(render::plainTrianglesFirst(map, none), 3u);  // nothing masked: all plain
+  std::vector<std::uint32_t> ragged = {4, 5, 6, 7, 8, 9, 7};
+  EXPECT_EQ(render::plainTrianglesFirst(map, ragged), 3u);
+  EXPECT_EQ(ragged, (std::vector<std::uint32_t>{7, 8, 9, 4, 5, 6, 7}));  // the stray index stays last
+}
+
 }  // namespace
 }  // namespace facsrig::test
