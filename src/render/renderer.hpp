@@ -72,6 +72,7 @@ class Renderer {
     unsigned wrinkles = 0;  // per-vertex wrinkle amounts; 0 when the mesh has no wrinkle map
     std::unique_ptr<MorphBlender> blender;
     std::unique_ptr<WrinkleAmounts> amounts;  // null without a wrinkle map
+    model::Bounds bounds;                     // of the blended positions, model space
     std::size_t mesh = 0;
   };
   struct GpuPrimitive {
@@ -131,7 +132,7 @@ class Renderer {
   void drawInstances(const int* loc, const GpuPrimitive& p, int first, int count);
   glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
   void computeWorld();
-  // Window-space rectangle (x0, y0, x1, y1; GL's y up) that can show the model.
+  // Window-space rectangle (x0, y0, x1, y1; GL's y up) that shows the model this frame.
   std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;
   int uniform(unsigned program, const char* name) const { return gl_.GetUniformLocation(program, name); }
 
@@ -146,7 +147,6 @@ class Renderer {
   std::vector<GpuPrimitive> primitives_;
   std::vector<glm::mat4> world_;
   ModelPose pose_;
-  model::Bounds bounds_;
   Targets targets_;
   FrameStats stats_;
   int packInvert_ = -1;  // GL_MESA_pack_invert: -1 untried, 0 absent, 1 works

@@ -122,6 +122,63 @@ TEST(Render, KnownMorphTargetChangesExactlyTheExpectedPixels) {
   }
 }
 
+// A panel alone in a 2 x 2 x 2 "frame" box; its target moves it right by 0.6,
+// well past its rest bounds.
+std::vector<std::uint8_t> wanderingPanelGlb() {
+  GlbBuilder b;
+  const std::vector<glm::vec3> p{{kPanelMin.x, kPanelMin.y, kPanelMin.z}, {kPanelMax.x, kPanelMin.y, kPanelMin.z},
+                                 {kPanelMax.x, kPanelMax.y, kPanelMin.z}, {kPanelMin.x, kPanelMax.y, kPanelMin.z}};
+  const glm::vec3 d{0.6f, 0.0f, 0.0f};
+  nlohmann::json prim = {{"attributes", {{"POSITION", b.vec3Accessor(p, true)}, {"NORMAL", b.vec3Accessor(std::vector<glm::vec3>(4, {0, 0, 1}), false)}}},
+                         {"indices", b.indexAccessor({0, 1, 2, 0, 2, 3})},
+                         {"material", 0},
+                         {"targets", {{{"POSITION", b.vec3Accessor({d, d, d, d}, true)}}}}};
+  nlohmann::json& j = b.doc();
+  j["meshes"] = nlohmann::json::array({{{"name", "panel"}, {"primitives", {prim}}, {"extras", {{"targetNames", {"shift"}}}}}});
+  j["materials"] = nlohmann::json::array({{{"name", "panel"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.9, 0.9, 1.0}}, {"metallicFactor", 0.0}}}}});
+  j["nodes"] = nlohmann::json::array({{{"name", "root"}, {"children", {1, 2}}}, {{"name", "head"}, {"mesh", 0}}, {{"name", "frame"}}});
+  j["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
+  j["scene"] = 0;
+  return b.build();
+}
+
+// FXAA filters only the screen rectangle the model covers this frame: it
+// must follow what a morph target moves, wherever it goes.
+TEST(Render, FxaaFollowsAMorphedPartOutOfItsRestBounds) {
+  const model::Model m = loadBytes(wanderingPanelGlb());
+  const auto profile = [] { return profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"); };
+  OffscreenOptions o;
+  o.width = o.height = 128;
+  o.antialiasing = render::Antialiasing::None;
+  auto plain = make(m, profile(), o);
+  o.antialiasing = render::Antialiasing::Fxaa;
+  auto fxaa = make(m, profile(), o);
+  Image hard, soft;
+  ASSERT_TRUE(plain->render(face({{"AU26", 5}}), hard));
+  ASSERT_TRUE(fxaa->render(face({{"AU26", 5}}), soft));
+  // The moved panel's place on screen, from the camera the renderer frames with.
+  const render::Camera cam = render::frameBounds(m.framingBounds(), render::CameraView::Front, 1.0f);
+  Rect moved{1e9f, 1e9f, -1e9f, -1e9f};
+  for (int k = 0; k < 4; ++k) {
+    const glm::vec3 q{((k & 1) ? kPanelMax.x : kPanelMin.x) + 0.6f, (k & 2) ? kPanelMax.y : kPanelMin.y, kPanelMin.z};
+    const glm::vec4 c = cam.projection * cam.view * glm::vec4(q, 1.0f);
+    const float x = (c.x / c.w * 0.5f + 0.5f) * 128.0f, y = (1.0f - (c.y / c.w * 0.5f + 0.5f)) * 128.0f;
+    moved = {std::min(moved.x0, x), std::min(moved.y0, y), std::max(moved.x1, x), std::max(moved.y1, y)};
+  }
+  ASSERT_GT(moved.x0, 64.0f);  // right of the rest place (x -0.3..0.1), which stays empty
+  int softened = 0, outside = 0;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      const float px = float(x) + 0.5f, py = float(y) + 0.5f;
+      const bool edge = moved.contains(px, py, 2.0f) && !moved.contains(px, py, -2.0f);
+      const bool d = differs(hard, soft, x, y, 2);
+      softened += edge && d;
+      outside += !moved.contains(px, py, 2.0f) && d;
+    }
+  EXPECT_GT(softened, int(moved.x1 - moved.x0));  // along the edges, on both sides
+  EXPECT_EQ(outside, 0);                          // the smooth backdrop is left as it is
+}
+
 TEST(Render, SameInputGivesSameBytesAndCamerasDiffer) {
   PanelScene s;
   auto r = make(loadBytes(panelGlb(s)),
