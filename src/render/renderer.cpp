@@ -296,6 +296,8 @@ void Renderer::deleteTargets() {
   if (t.msaaFbo) gl_.DeleteFramebuffers(1, &t.msaaFbo);
   if (t.msaaColor) gl_.DeleteRenderbuffers(1, &t.msaaColor);
   if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
+  if (t.backdropFbo) gl_.DeleteFramebuffers(1, &t.backdropFbo);
+  if (t.backdropColor) gl_.DeleteRenderbuffers(1, &t.backdropColor);
   t = Targets{};
 }
 
@@ -405,7 +407,14 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
   return true;
 }
 
-void Renderer::drawScene(const Camera& cam, int w, int h) {
+void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, bool copyBackdrop) {
+  if (copyBackdrop) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.backdropFbo);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+    timer_->mark(Stage::Backdrop);
+  }
   gl_.Viewport(0, 0, w, h);
   gl_.DepthMask(GL_TRUE);
   gl_.ClearDepth(1.0);
@@ -419,6 +428,7 @@ void Renderer::drawScene(const Camera& cam, int w, int h) {
   unsigned current = 0;  // the surface program in use; 0 after another program
   for (const DrawItem& item : order) {
     if (item.pass == kBackdropPass) {
+      if (copyBackdrop) continue;
       drawBackdrop();
       current = 0;
     } else {
@@ -493,6 +503,29 @@ void Renderer::drawBackdrop() {
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   gl_.DepthMask(GL_TRUE);
   timer_->mark(Stage::Backdrop);
+}
+
+// The backdrop depends only on the frame's size: drawn once into a
+// framebuffer of its own, then copied at the start of each frame (a
+// memcpy on llvmpipe) instead of shading every uncovered pixel again.
+bool Renderer::ensureBackdrop(int w, int h, std::string* error) {
+  Targets& t = targets_;
+  if (t.backdropFbo) return true;
+  gl_.GenRenderbuffers(1, &t.backdropColor);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, t.backdropColor);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  gl_.GenFramebuffers(1, &t.backdropFbo);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t.backdropFbo);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.backdropColor);
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " backdrop framebuffer";
+    return false;
+  }
+  gl_.Viewport(0, 0, w, h);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_BLEND);
+  drawBackdrop();
+  return true;
 }
 
 // One primitive: its program variant, material, culling and blending
@@ -637,18 +670,19 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
     return false;
   }
   std::string err;
-  if (!ensureTargets(w, h, aa, &err)) {
+  if (!ensureTargets(w, h, aa, &err) || (aa != Antialiasing::Msaa4 && !ensureBackdrop(w, h, &err))) {
     if (error) *error = err;
     return false;
   }
   switch (aa) {
     case Antialiasing::None:
       gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
-      drawScene(camera, w, h);
+      drawScene(camera, w, h, target, true);
       break;
     case Antialiasing::Msaa4:
+      // Drawn per frame: a single-sampled copy cannot fill a multisampled buffer.
       gl_.BindFramebuffer(GL_FRAMEBUFFER, targets_.msaaFbo);
-      drawScene(camera, w, h);
+      drawScene(camera, w, h, targets_.msaaFbo, false);
       gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.msaaFbo);
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
       gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -659,7 +693,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       // copy only the character's part of the screen (its bounds with room
       // for motion, plus the filter's one-pixel reach) and filter that part.
       gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
-      drawScene(camera, w, h);
+      drawScene(camera, w, h, target, true);
       const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
       const int cx0 = std::max(x0 - 1, 0), cy0 = std::max(y0 - 1, 0), cx1 = std::min(x1 + 1, w), cy1 = std::min(y1 + 1, h);
       gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);

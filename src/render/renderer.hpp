@@ -100,6 +100,7 @@ class Renderer {
     int width = 0, height = 0;
     unsigned sceneFbo = 0, sceneColor = 0, sceneDepth = 0;  // FXAA input
     unsigned msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
+    unsigned backdropFbo = 0, backdropColor = 0;  // the backdrop drawn once at this size, copied per frame
   };
 
   Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model), surfaces_(gl) {}
@@ -119,7 +120,9 @@ class Renderer {
   bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
   void deleteTargets();
   // Per-frame stages: state and lights, draw order, then one primitive per draw.
-  void drawScene(const Camera& camera, int w, int h);
+  // With `copyBackdrop`, the cached backdrop is copied into `target` (bound) instead of drawn.
+  void drawScene(const Camera& camera, int w, int h, unsigned target, bool copyBackdrop);
+  bool ensureBackdrop(int w, int h, std::string* error);
   void setLights(const Camera& camera);
   std::vector<DrawItem> drawOrder(const Camera& camera) const;
   void drawBackdrop();

@@ -179,6 +179,36 @@ TEST(Render, FxaaFollowsAMorphedPartOutOfItsRestBounds) {
   EXPECT_EQ(outside, 0);                          // the smooth backdrop is left as it is
 }
 
+// The backdrop is drawn once per frame size and copied into every frame
+// after it: a resized renderer must show the new size's backdrop, as a new
+// renderer does, lighter at the top than at the bottom.
+TEST(Render, BackdropIsRedrawnForANewSize) {
+  const model::Model m = loadBytes(wanderingPanelGlb());
+  for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa}) {
+    OffscreenOptions o;
+    o.width = 96;
+    o.height = 64;
+    o.antialiasing = aa;
+    auto resized = make(m, profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"), o);
+    Image before, after, fresh;
+    ASSERT_TRUE(resized->render(face({}), before));
+    std::string error;
+    ASSERT_TRUE(resized->resize(64, 96, &error)) << error;
+    ASSERT_TRUE(resized->render(face({}), after));
+    o.width = 64;
+    o.height = 96;
+    auto made = make(m, profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"), o);
+    ASSERT_TRUE(made->render(face({}), fresh));
+    ASSERT_EQ(after.width, 64);
+    EXPECT_TRUE(after.rgba == fresh.rgba) << "resized frame differs from a new renderer's";
+    const auto luma = [&](int x, int y) {
+      const std::size_t i = (std::size_t(y) * 64 + std::size_t(x)) * 4;
+      return int(after.rgba[i]) + int(after.rgba[i + 1]) + int(after.rgba[i + 2]);
+    };
+    EXPECT_GT(luma(2, 2), luma(2, 93) + 60);  // the gradient: top lighter than bottom
+  }
+}
+
 TEST(Render, SameInputGivesSameBytesAndCamerasDiffer) {
   PanelScene s;
   auto r = make(loadBytes(panelGlb(s)),
