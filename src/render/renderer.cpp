@@ -298,6 +298,8 @@ void Renderer::deleteTargets() {
   if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
   if (t.backdropFbo) gl_.DeleteFramebuffers(1, &t.backdropFbo);
   if (t.backdropColor) gl_.DeleteRenderbuffers(1, &t.backdropColor);
+  if (t.msaaBackdropFbo) gl_.DeleteFramebuffers(1, &t.msaaBackdropFbo);
+  if (t.msaaBackdropColor) gl_.DeleteRenderbuffers(1, &t.msaaBackdropColor);
   t = Targets{};
 }
 
@@ -407,14 +409,12 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
   return true;
 }
 
-void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, bool copyBackdrop) {
-  if (copyBackdrop) {
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.backdropFbo);
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
-    timer_->mark(Stage::Backdrop);
-  }
+void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, unsigned backdrop) {
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, backdrop);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+  timer_->mark(Stage::Backdrop);
   gl_.Viewport(0, 0, w, h);
   gl_.DepthMask(GL_TRUE);
   gl_.ClearDepth(1.0);
@@ -427,13 +427,7 @@ void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, bool 
   timer_->mark(Stage::Setup);
   unsigned current = 0;  // the surface program in use; 0 after another program
   for (const DrawItem& item : order) {
-    if (item.pass == kBackdropPass) {
-      if (copyBackdrop) continue;
-      drawBackdrop();
-      current = 0;
-    } else {
-      drawPrimitive(item, current);
-    }
+    drawPrimitive(item, current);
   }
   gl_.DepthMask(GL_TRUE);
   gl_.Disable(GL_BLEND);
@@ -466,8 +460,8 @@ void Renderer::setLights(const Camera& cam) {
 }
 
 // Skin first (it hides the mouth interior and eyeball backs, so early depth
-// tests skip their shading), other opaque parts, masked parts, the backdrop
-// (only where nothing was drawn), then blended parts back to front.
+// tests skip their shading), other opaque parts, masked parts, then blended
+// parts back to front; the backdrop is already in the frame (drawScene).
 std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
   std::vector<DrawItem> order;
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
@@ -485,14 +479,13 @@ std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
     const int pass = blended ? kBlendedPass : maskedPassOf(p, m) ? kMaskedPass : p.shading == Shading::Skin ? kSkinPass : kOpaquePass;
     order.push_back({pass, depth, i});
   }
-  order.push_back({kBackdropPass, 0.0f, primitives_.size()});
   std::stable_sort(order.begin(), order.end(), [](const DrawItem& a, const DrawItem& b) {
     return a.pass != b.pass ? a.pass < b.pass : a.depth < b.depth;
   });
   return order;
 }
 
-// A calm, neutral backdrop at the far plane: only uncovered pixels pay for it.
+// A calm, neutral backdrop over the whole bound framebuffer (ensureBackdrop).
 void Renderer::drawBackdrop() {
   gl_.DepthMask(GL_FALSE);
   gl_.Disable(GL_CULL_FACE);
@@ -502,21 +495,23 @@ void Renderer::drawBackdrop() {
   gl_.BindVertexArray(emptyVao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   gl_.DepthMask(GL_TRUE);
-  timer_->mark(Stage::Backdrop);
 }
 
 // The backdrop depends only on the frame's size: drawn once into a
-// framebuffer of its own, then copied at the start of each frame (a
-// memcpy on llvmpipe) instead of shading every uncovered pixel again.
-bool Renderer::ensureBackdrop(int w, int h, std::string* error) {
-  Targets& t = targets_;
-  if (t.backdropFbo) return true;
-  gl_.GenRenderbuffers(1, &t.backdropColor);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, t.backdropColor);
-  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  gl_.GenFramebuffers(1, &t.backdropFbo);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, t.backdropFbo);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.backdropColor);
+// framebuffer of its own (multisampled like the MSAA target, for MSAA), then
+// copied at the start of each frame (a memcpy on llvmpipe) instead of
+// shading every uncovered pixel again.
+bool Renderer::ensureBackdrop(int w, int h, bool multisampled, std::string* error) {
+  unsigned& fbo = multisampled ? targets_.msaaBackdropFbo : targets_.backdropFbo;
+  unsigned& color = multisampled ? targets_.msaaBackdropColor : targets_.backdropColor;
+  if (fbo) return true;
+  gl_.GenRenderbuffers(1, &color);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, color);
+  if (multisampled) gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
+  else gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  gl_.GenFramebuffers(1, &fbo);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
   if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " backdrop framebuffer";
     return false;
@@ -670,19 +665,16 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
     return false;
   }
   std::string err;
-  if (!ensureTargets(w, h, aa, &err) || (aa != Antialiasing::Msaa4 && !ensureBackdrop(w, h, &err))) {
+  if (!ensureTargets(w, h, aa, &err) || !ensureBackdrop(w, h, aa == Antialiasing::Msaa4, &err)) {
     if (error) *error = err;
     return false;
   }
   switch (aa) {
     case Antialiasing::None:
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
-      drawScene(camera, w, h, target, true);
+      drawScene(camera, w, h, target, targets_.backdropFbo);
       break;
     case Antialiasing::Msaa4:
-      // Drawn per frame: a single-sampled copy cannot fill a multisampled buffer.
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, targets_.msaaFbo);
-      drawScene(camera, w, h, targets_.msaaFbo, false);
+      drawScene(camera, w, h, targets_.msaaFbo, targets_.msaaBackdropFbo);
       gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.msaaFbo);
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
       gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -692,8 +684,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       // The backdrop is smooth: draw the frame straight into the target,
       // copy only the character's part of the screen (its bounds with room
       // for motion, plus the filter's one-pixel reach) and filter that part.
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
-      drawScene(camera, w, h, target, true);
+      drawScene(camera, w, h, target, targets_.backdropFbo);
       const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
       const int cx0 = std::max(x0 - 1, 0), cy0 = std::max(y0 - 1, 0), cx1 = std::min(x1 + 1, w), cy1 = std::min(y1 + 1, h);
       gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);

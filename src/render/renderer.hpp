@@ -89,18 +89,19 @@ class Renderer {
     int wrinkleFirst = 0;   // wrinkled: the first index of the triangles a mask touches (they come last)
     glm::vec3 center{0};  // model space, for sorting blended parts
   };
-  // Draw passes in order (see drawOrder); the backdrop is a pass of its own.
-  enum Pass { kSkinPass, kOpaquePass, kMaskedPass, kBackdropPass, kBlendedPass };
+  // Draw passes in order (see drawOrder).
+  enum Pass { kSkinPass, kOpaquePass, kMaskedPass, kBlendedPass };
   struct DrawItem {
     int pass;
     float depth;            // blended parts: farther first
-    std::size_t primitive;  // primitives_.size() for the backdrop
+    std::size_t primitive;
   };
   struct Targets {
     int width = 0, height = 0;
     unsigned sceneFbo = 0, sceneColor = 0, sceneDepth = 0;  // FXAA input
     unsigned msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
-    unsigned backdropFbo = 0, backdropColor = 0;  // the backdrop drawn once at this size, copied per frame
+    // The backdrop drawn once at this size, copied per frame (single- and multisampled).
+    unsigned backdropFbo = 0, backdropColor = 0, msaaBackdropFbo = 0, msaaBackdropColor = 0;
   };
 
   Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model), surfaces_(gl) {}
@@ -120,9 +121,9 @@ class Renderer {
   bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
   void deleteTargets();
   // Per-frame stages: state and lights, draw order, then one primitive per draw.
-  // With `copyBackdrop`, the cached backdrop is copied into `target` (bound) instead of drawn.
-  void drawScene(const Camera& camera, int w, int h, unsigned target, bool copyBackdrop);
-  bool ensureBackdrop(int w, int h, std::string* error);
+  // `backdrop`, the framebuffer holding the backdrop at this size, is copied into `target` (bound).
+  void drawScene(const Camera& camera, int w, int h, unsigned target, unsigned backdrop);
+  bool ensureBackdrop(int w, int h, bool multisampled, std::string* error);
   void setLights(const Camera& camera);
   std::vector<DrawItem> drawOrder(const Camera& camera) const;
   void drawBackdrop();

@@ -184,7 +184,7 @@ TEST(Render, FxaaFollowsAMorphedPartOutOfItsRestBounds) {
 // renderer does, lighter at the top than at the bottom.
 TEST(Render, BackdropIsRedrawnForANewSize) {
   const model::Model m = loadBytes(wanderingPanelGlb());
-  for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa}) {
+  for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa, render::Antialiasing::Msaa4}) {
     OffscreenOptions o;
     o.width = 96;
     o.height = 64;
