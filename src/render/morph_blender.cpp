@@ -39,9 +39,15 @@ bool MorphBlender::blend(const std::vector<float>& weights) {
     dirty_ = true;
     const model::MorphDelta& d = stream_.targets[t];
     const std::size_t n = d.vertex.size();
-    for (std::size_t k = 0; k < n; ++k) positions_[d.vertex[k]] += w * d.position[k];
-    if (!d.normal.empty())
-      for (std::size_t k = 0; k < n; ++k) normals_[d.vertex[k]] += w * d.normal[k];
+    // Positions and normals in one pass: each vertex index is read once.
+    if (d.normal.empty())
+      for (std::size_t k = 0; k < n; ++k) positions_[d.vertex[k]] += w * d.position[k];
+    else
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t v = d.vertex[k];
+        positions_[v] += w * d.position[k];
+        normals_[v] += w * d.normal[k];
+      }
   }
   return true;
 }
