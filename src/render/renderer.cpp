@@ -27,7 +27,7 @@ Stage stageOf(bool layer, Shading s) {
                                        : Stage::Other;
 }
 
-// Whether a primitive's triangles touch a vertex under one of the wrinkle masks.
+// The box around a stream's positions (empty without any).
 model::Bounds boundsOf(const std::vector<glm::vec3>& positions) {
   model::Bounds b;
   if (positions.empty()) return b;
@@ -653,7 +653,8 @@ std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) cons
     }
   }
   if (x0 > x1) return {0, 0, 0, 0};  // nothing to draw
-  const auto toPixels = [](float ndc, int size) { return (ndc * 0.5f + 0.5f) * float(size); };
+  // Clamped to the screen first: a huge morph delta must not overflow the int.
+  const auto toPixels = [](float ndc, int size) { return (std::clamp(ndc, -1.0f, 1.0f) * 0.5f + 0.5f) * float(size); };
   const int ix0 = std::clamp(int(std::floor(toPixels(x0, w))) - 2, 0, w), iy0 = std::clamp(int(std::floor(toPixels(y0, h))) - 2, 0, h);
   const int ix1 = std::clamp(int(std::ceil(toPixels(x1, w))) + 2, ix0, w), iy1 = std::clamp(int(std::ceil(toPixels(y1, h))) + 2, iy0, h);
   return {ix0, iy0, ix1, iy1};
