@@ -86,7 +86,7 @@ TEST_F(OscRig, MalformedPacketsAreCountedAndChangeNothing) {
 TEST_F(OscRig, SilentSenderReleasesItsAus) {
   start({"--osc", "127.0.0.1:0"});
   test::Child sender = test::pythonRepeating(pythonSetup(), "liblo.send(t, liblo.Message('/facsrig/au/AU4', 3.0))\n");
-  ASSERT_TRUE(test::waitUntil([&] { return target("AU4L") == 3.0; })) << sender.output();
+  ASSERT_TRUE(test::waitUntil([&] { return target("AU4L") == 3.0; })) << (sender.stop(), sender.output());
   sender.stop();
   ASSERT_TRUE(test::waitUntil([&] { return target("AU4L") == 0.0; }, 10000));  // a second of silence
 }

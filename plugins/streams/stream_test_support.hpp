@@ -73,6 +73,8 @@ class Child {
     fcntl(fd_, F_SETFL, O_NONBLOCK);
   }
   ~Child() { stop(); }
+  Child(const Child&) = delete;  // one owner kills and reaps the process
+  Child& operator=(const Child&) = delete;
   // Reads until `text` has been seen (true) or the timeout / end of output.
   bool waitFor(const std::string& text, int timeoutMs = 10000) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);

@@ -41,7 +41,7 @@ TEST_F(VmcRig, PerfectSyncShapesAndTheHeadBoneBecomeAus) {
       "liblo.send(t, liblo.Bundle(liblo.Message(Val, 'BrowInnerUp', 0.6), liblo.Message(Val, 'mouthSmile_L', 0.8),\n"
       "  liblo.Message(Val, 'EyeBlinkRight', 1.0), liblo.Message('/VMC/Ext/Blend/Apply'),\n"
       "  liblo.Message('/VMC/Ext/Bone/Pos', 'Head', 0.0, 0.0, 0.0, 0.0, math.sin(h), 0.0, math.cos(h))))\n");
-  ASSERT_TRUE(test::waitUntil([&] { return target("AU51") > 0; })) << sender.output();
+  ASSERT_TRUE(test::waitUntil([&] { return target("AU51") > 0; })) << (sender.stop(), sender.output());
   EXPECT_NEAR(target("AU1L"), 3.0, 0.1);
   EXPECT_NEAR(target("AU1R"), 3.0, 0.1);
   EXPECT_NEAR(target("AU12L"), 4.0, 0.1);

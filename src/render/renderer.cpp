@@ -240,9 +240,10 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   if (!p.indices.empty()) gp.center = c / float(p.indices.size());
   const GpuStream& g = streams_[gp.stream];
   std::vector<std::uint32_t> indices = p.indices;
+  gp.wrinkleFirst = gp.count;
   if (gp.shading == Shading::Skin && g.amounts) {
     gp.wrinkleFirst = int(plainTrianglesFirst(model_.meshes[mesh].wrinkleMap, indices));
-    gp.wrinkled = gp.wrinkleFirst < gp.count;
+    gp.wrinkled = gp.wrinkleFirst < gp.count - gp.count % 3;  // a stray index or two is no triangle
   }
   gl_.GenVertexArrays(1, &gp.vao);
   gl_.BindVertexArray(gp.vao);
@@ -287,7 +288,7 @@ Renderer::~Renderer() {
   deleteTargets();
 }
 
-// The FXAA and MSAA framebuffers, at a size change and at the end.
+// The FXAA, MSAA and backdrop framebuffers, at a size change and at the end.
 void Renderer::deleteTargets() {
   Targets& t = targets_;
   if (t.sceneFbo) gl_.DeleteFramebuffers(1, &t.sceneFbo);
@@ -425,10 +426,8 @@ void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, unsig
   setLights(cam);
   const std::vector<DrawItem> order = drawOrder(cam);
   timer_->mark(Stage::Setup);
-  unsigned current = 0;  // the surface program in use; 0 after another program
-  for (const DrawItem& item : order) {
-    drawPrimitive(item, current);
-  }
+  unsigned current = 0;  // the surface program in use, so a run of one variant binds it once
+  for (const DrawItem& item : order) drawPrimitive(item, current);
   gl_.DepthMask(GL_TRUE);
   gl_.Disable(GL_BLEND);
   gl_.FrontFace(GL_CCW);
@@ -485,16 +484,15 @@ std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
   return order;
 }
 
-// A calm, neutral backdrop over the whole bound framebuffer (ensureBackdrop).
+// A calm, neutral backdrop over the whole bound framebuffer (ensureBackdrop:
+// colour only, no depth).
 void Renderer::drawBackdrop() {
-  gl_.DepthMask(GL_FALSE);
   gl_.Disable(GL_CULL_FACE);
   gl_.UseProgram(background_);
   gl_.Uniform3f(uniform(background_, "uTop"), 0.66f, 0.675f, 0.69f);
   gl_.Uniform3f(uniform(background_, "uBottom"), 0.45f, 0.46f, 0.475f);
   gl_.BindVertexArray(emptyVao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-  gl_.DepthMask(GL_TRUE);
 }
 
 // The backdrop depends only on the frame's size: drawn once into a
@@ -514,6 +512,9 @@ bool Renderer::ensureBackdrop(int w, int h, bool multisampled, std::string* erro
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
   if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " backdrop framebuffer";
+    gl_.DeleteFramebuffers(1, &fbo);  // so the next frame tries again instead of copying from it
+    gl_.DeleteRenderbuffers(1, &color);
+    fbo = color = 0;
     return false;
   }
   gl_.Viewport(0, 0, w, h);
@@ -683,8 +684,8 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
       break;
     case Antialiasing::Fxaa: {
       // The backdrop is smooth: draw the frame straight into the target,
-      // copy only the character's part of the screen (its bounds with room
-      // for motion, plus the filter's one-pixel reach) and filter that part.
+      // copy only the part of the screen the character covers this frame
+      // (plus the filter's one-pixel reach) and filter that part.
       drawScene(camera, w, h, target, targets_.backdropFbo);
       const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
       const int cx0 = std::max(x0 - 1, 0), cy0 = std::max(y0 - 1, 0), cx1 = std::min(x1 + 1, w), cy1 = std::min(y1 + 1, h);

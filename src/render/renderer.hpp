@@ -86,7 +86,7 @@ class Renderer {
     glm::vec2 depth{0};       // model space: the front-most and back-most z
     glm::vec2 mouthDepth{0};  // the same over every mouth part of the mesh (mouth parts only)
     bool wrinkled = false;  // skin with a vertex under a wrinkle mask
-    int wrinkleFirst = 0;   // wrinkled: the first index of the triangles a mask touches (they come last)
+    int wrinkleFirst = 0;   // the first index of the triangles a mask touches (they come last); count if none
     glm::vec3 center{0};  // model space, for sorting blended parts
   };
   // Draw passes in order (see drawOrder).

@@ -61,7 +61,9 @@ TEST_P(StageTimerTest, ProfilingLeavesPixelsAlone) {
   EXPECT_EQ(timer.frames(), 3);
   for (Stage s : {Stage::Skin, Stage::Eyes, Stage::Mouth, Stage::Layers, Stage::Backdrop, Stage::Readback})
     EXPECT_GT(timer.meanMs(s), 0.0) << render::stageName(s);
-  if (GetParam() != render::Antialiasing::None) EXPECT_GT(timer.meanMs(Stage::Antialias), 0.0);
+  if (GetParam() != render::Antialiasing::None) {
+    EXPECT_GT(timer.meanMs(Stage::Antialias), 0.0);
+  }
   EXPECT_EQ(timer.meanMs(Stage::Encode), 0.0);  // only the bench encodes
 }
 
