@@ -79,7 +79,7 @@ class StrictDomParser : public nlohmann::detail::json_sax_dom_parser<json> {
     Frame& f = frames_.back();
     f.key = k;
     if (!f.keys.insert(k).second) {
-      duplicate_ = path() + ": duplicate key " + quotedText(k);
+      duplicate_ = printable(path()) + ": duplicate key " + quotedText(k);  // keys on the path may hold control characters
       return false;
     }
     return Base::key(k);

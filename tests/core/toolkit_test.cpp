@@ -87,6 +87,9 @@ TEST(StrictJson, RefusesDuplicateKeysWithTheirPath) {
   EXPECT_FALSE(parseJson(R"({"a":{"b":[1,{"c":1,"c":2}]}})", j, &error));
   EXPECT_EQ(error, "/a/b/1/c: duplicate key \"c\"");
   EXPECT_TRUE(parseJson(R"({"a":{"c":1},"b":{"c":2}})", j, &error)) << error;
+  // A key on the path with a control character stays one line (found by the profile fuzzer).
+  EXPECT_FALSE(parseJson(R"({"ch\nnels":{"AU11R":1,"AU11R":2}})", j, &error));
+  EXPECT_EQ(error, "/ch\\nnels/AU11R: duplicate key \"AU11R\"");
 }
 
 TEST(StrictJson, RefusesDeepNestingWithItsPlaceBeforeParsing) {
