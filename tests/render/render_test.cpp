@@ -76,9 +76,12 @@ struct Rect {
   }
 };
 
+// The profile of the panel scenes: AU26 drives the target "shift".
+const char* const kShiftProfile = R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})";
+
 // Where the panel (offset by `shift`) lands on screen with the renderer's own framing.
 Rect projectPanel(const model::Model& m, glm::vec3 shift, int w, int h) {
-  const render::Camera cam = render::frameBounds(m.restBounds(), render::CameraView::Front, float(w) / float(h));
+  const render::Camera cam = render::frameBounds(m.framingBounds(), render::CameraView::Front, float(w) / float(h));
   Rect r{1e9f, 1e9f, -1e9f, -1e9f};
   for (int k = 0; k < 4; ++k) {
     const glm::vec3 p{(k & 1) ? kPanelMax.x : kPanelMin.x, (k & 2) ? kPanelMax.y : kPanelMin.y, kPanelMin.z};
@@ -97,7 +100,7 @@ TEST(Render, KnownMorphTargetChangesExactlyTheExpectedPixels) {
     OffscreenOptions o;
     o.width = o.height = 128;
     o.antialiasing = render::Antialiasing::None;
-    auto r = make(m, profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"), o);
+    auto r = make(m, profileFrom(kShiftProfile), o);
     Image rest, moved;
     ASSERT_TRUE(r->render(face({}), rest));
     ASSERT_TRUE(r->render(face({{"AU26", 5}}), moved));
@@ -122,49 +125,30 @@ TEST(Render, KnownMorphTargetChangesExactlyTheExpectedPixels) {
   }
 }
 
-// A panel alone in a 2 x 2 x 2 "frame" box; its target moves it right by 0.6,
-// well past its rest bounds.
-std::vector<std::uint8_t> wanderingPanelGlb() {
-  GlbBuilder b;
-  const std::vector<glm::vec3> p{{kPanelMin.x, kPanelMin.y, kPanelMin.z}, {kPanelMax.x, kPanelMin.y, kPanelMin.z},
-                                 {kPanelMax.x, kPanelMax.y, kPanelMin.z}, {kPanelMin.x, kPanelMax.y, kPanelMin.z}};
-  const glm::vec3 d{0.6f, 0.0f, 0.0f};
-  nlohmann::json prim = {{"attributes", {{"POSITION", b.vec3Accessor(p, true)}, {"NORMAL", b.vec3Accessor(std::vector<glm::vec3>(4, {0, 0, 1}), false)}}},
-                         {"indices", b.indexAccessor({0, 1, 2, 0, 2, 3})},
-                         {"material", 0},
-                         {"targets", {{{"POSITION", b.vec3Accessor({d, d, d, d}, true)}}}}};
-  nlohmann::json& j = b.doc();
-  j["meshes"] = nlohmann::json::array({{{"name", "panel"}, {"primitives", {prim}}, {"extras", {{"targetNames", {"shift"}}}}}});
-  j["materials"] = nlohmann::json::array({{{"name", "panel"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.9, 0.9, 1.0}}, {"metallicFactor", 0.0}}}}});
-  j["nodes"] = nlohmann::json::array({{{"name", "root"}, {"children", {1, 2}}}, {{"name", "head"}, {"mesh", 0}}, {{"name", "frame"}}});
-  j["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
-  j["scene"] = 0;
-  return b.build();
+// The panel alone in its "frame" box; its target moves it right by 0.6, well
+// past its rest bounds.
+PanelScene wanderingPanel() {
+  PanelScene s;
+  s.backPlane = false;
+  s.panelMoves = {{0.6f, 0.0f, 0.0f}};
+  return s;
 }
 
 // FXAA filters only the screen rectangle the model covers this frame: it
 // must follow what a morph target moves, wherever it goes.
 TEST(Render, FxaaFollowsAMorphedPartOutOfItsRestBounds) {
-  const model::Model m = loadBytes(wanderingPanelGlb());
-  const auto profile = [] { return profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"); };
+  const PanelScene scene = wanderingPanel();
+  const model::Model m = loadBytes(panelGlb(scene));
   OffscreenOptions o;
   o.width = o.height = 128;
   o.antialiasing = render::Antialiasing::None;
-  auto plain = make(m, profile(), o);
+  auto plain = make(m, profileFrom(kShiftProfile), o);
   o.antialiasing = render::Antialiasing::Fxaa;
-  auto fxaa = make(m, profile(), o);
+  auto fxaa = make(m, profileFrom(kShiftProfile), o);
   Image hard, soft;
   ASSERT_TRUE(plain->render(face({{"AU26", 5}}), hard));
   ASSERT_TRUE(fxaa->render(face({{"AU26", 5}}), soft));
-  // The moved panel's place on screen, from the camera the renderer frames with.
-  const render::Camera cam = render::frameBounds(m.framingBounds(), render::CameraView::Front, 1.0f);
-  Rect moved{1e9f, 1e9f, -1e9f, -1e9f};
-  for (int k = 0; k < 4; ++k) {
-    const glm::vec3 q{((k & 1) ? kPanelMax.x : kPanelMin.x) + 0.6f, (k & 2) ? kPanelMax.y : kPanelMin.y, kPanelMin.z};
-    const glm::vec4 c = cam.projection * cam.view * glm::vec4(q, 1.0f);
-    const float x = (c.x / c.w * 0.5f + 0.5f) * 128.0f, y = (1.0f - (c.y / c.w * 0.5f + 0.5f)) * 128.0f;
-    moved = {std::min(moved.x0, x), std::min(moved.y0, y), std::max(moved.x1, x), std::max(moved.y1, y)};
-  }
+  const Rect moved = projectPanel(m, scene.panelMoves[0], 128, 128);
   ASSERT_GT(moved.x0, 64.0f);  // right of the rest place (x -0.3..0.1), which stays empty
   int softened = 0, outside = 0;
   for (int y = 0; y < 128; ++y)
@@ -183,13 +167,13 @@ TEST(Render, FxaaFollowsAMorphedPartOutOfItsRestBounds) {
 // after it: a resized renderer must show the new size's backdrop, as a new
 // renderer does, lighter at the top than at the bottom.
 TEST(Render, BackdropIsRedrawnForANewSize) {
-  const model::Model m = loadBytes(wanderingPanelGlb());
+  const model::Model m = loadBytes(panelGlb(wanderingPanel()));
   for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa, render::Antialiasing::Msaa4}) {
     OffscreenOptions o;
     o.width = 96;
     o.height = 64;
     o.antialiasing = aa;
-    auto resized = make(m, profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"), o);
+    auto resized = make(m, profileFrom(kShiftProfile), o);
     Image before, after, fresh;
     ASSERT_TRUE(resized->render(face({}), before));
     std::string error;
@@ -197,7 +181,7 @@ TEST(Render, BackdropIsRedrawnForANewSize) {
     ASSERT_TRUE(resized->render(face({}), after));
     o.width = 64;
     o.height = 96;
-    auto made = make(m, profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"), o);
+    auto made = make(m, profileFrom(kShiftProfile), o);
     ASSERT_TRUE(made->render(face({}), fresh));
     ASSERT_EQ(after.width, 64);
     EXPECT_TRUE(after.rgba == fresh.rgba) << "resized frame differs from a new renderer's";
@@ -212,7 +196,7 @@ TEST(Render, BackdropIsRedrawnForANewSize) {
 TEST(Render, SameInputGivesSameBytesAndCamerasDiffer) {
   PanelScene s;
   auto r = make(loadBytes(panelGlb(s)),
-                profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU26": {"targets": {"shift": 1}}}})"),
+                profileFrom(kShiftProfile),
                 {96, 96, render::CameraView::ThreeQuarter, render::Antialiasing::Fxaa, false});
   Image a, b, c;
   ASSERT_TRUE(r->render(face({{"AU26", 2.5}}), a));

@@ -96,7 +96,7 @@ std::vector<std::uint8_t> panelGlb(const PanelScene& scene) {
   const std::vector<std::uint32_t> quad{0, 1, 2, 0, 2, 3};
   json prims = json::array();
   const int zero = b.sparseVec3(4, {0}, {glm::vec3(0.0f)});  // a target that moves nothing
-  for (int part = 0; part < 2; ++part) {
+  for (int part = scene.backPlane ? 0 : 1; part < 2; ++part) {
     const auto& pos = part == 0 ? planeP : panelP;
     json prim = {{"attributes", {{"POSITION", b.vec3Accessor(pos, true)}, {"NORMAL", b.vec3Accessor(normals, false)}}},
                  {"indices", b.indexAccessor(quad)},
@@ -118,6 +118,10 @@ std::vector<std::uint8_t> panelGlb(const PanelScene& scene) {
       {{{"name", "backdrop"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.05, 0.1, 0.3, 1.0}}, {"metallicFactor", 0.0}}}},
        {{"name", "panel"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.9, 0.9, 1.0}}, {"metallicFactor", 0.0}}}}});
   j["nodes"] = json::array({{{"name", "root"}, {"children", {1}}}, {{"name", "head"}, {"mesh", 0}}});
+  if (!scene.backPlane) {
+    j["nodes"][0]["children"].push_back(2);
+    j["nodes"].push_back({{"name", "frame"}});
+  }
   j["scenes"] = json::array({{{"nodes", {0}}}});
   j["scene"] = 0;
   return b.build();

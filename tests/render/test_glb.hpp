@@ -33,6 +33,7 @@ struct PanelScene {
   std::vector<std::string> targets{"shift"};
   std::vector<glm::vec3> panelMoves{{0.4f, 0.0f, 0.0f}};
   bool sparse = false;  // panel deltas as sparse (else dense) accessors
+  bool backPlane = true;  // false: the panel alone, framed by a 2 x 2 x 2 "frame" node
 };
 std::vector<std::uint8_t> panelGlb(const PanelScene& scene);
 
