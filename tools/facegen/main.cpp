@@ -2,7 +2,8 @@
 // from an extracted ICT-FaceKit FaceXModel/ folder.
 // Usage: facegen <FaceXModel dir> <output dir>
 // Stages: read the inputs, measure the face frame, add the generated targets,
-// lay out the render vertices, bake textures, add materials, assign triangles,
+// lay out the render vertices, bake textures, add materials, assign triangles
+// (fewer for the hidden parts),
 // build the mesh, its wrinkle map and the nodes, then write face.glb, identity.bin and profile.json.
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "head_materials.hpp"
 #include "head_mesh.hpp"
 #include "head_triangles.hpp"
+#include "hidden_parts.hpp"
 #include "identity_file.hpp"
 #include "profile.hpp"
 #include "wrinkle_map.hpp"
@@ -37,7 +39,10 @@ std::vector<std::uint8_t> buildGlb(const FaceInput& in, const FaceFrame& fr, con
   GlbBuilder g;
   const HeadTextures tex = bakeHeadTextures(g, in, fr, hv.objNormals);
   const HeadMaterials mat = addHeadMaterials(g, tex);
-  const TrianglesByMaterial tri = assignTriangles(in, fr, lay, hv.position, pivot, mat);
+  TrianglesByMaterial tri = assignTriangles(in, fr, lay, hv.position, pivot, mat);
+  const HiddenPartsReport hidden = simplifyHiddenParts(tri, hv.position, mat);
+  std::printf("facegen: hidden parts %zu -> %zu triangles (%s; surface within %.3f mm)\n", hidden.before,
+              hidden.after, hidden.counts.c_str(), hidden.error * 1e3f);
   const HeadMeshReport r = addHeadMesh(g, in.mesh, lay, hv, shapes, tri);
   const std::size_t wrinkleBytes = addWrinkleMap(g, in, fr, lay, hv.objNormals);
   addHeadNodes(g, in.mesh, fr, pivot);
