@@ -148,7 +148,12 @@ void main() {
   vec3 n = normalize(vNormal);
   vec3 v = normalize(uCameraPosition - vWorld);
 #if SHADING != SHADING_CORNEA
-  if (dot(n, v) < 0.0) n = -n;  // back faces of double-sided parts
+  if (!gl_FrontFacing) n = -n;  // back faces of double-sided parts
+  // Where a fold turns the interpolated normal away from the eye on a face
+  // that looks at it (the jaw line), the normal is laid along the view's
+  // edge; flipped, it caught the key light as a one-pixel sparkle.
+  float away = min(dot(n, v), 0.0);
+  n = normalize(n - v * (away * 1.01));
 #endif
   n = wrinkled(normalMapped(n));
   float nv = max(dot(n, v), 0.0);
