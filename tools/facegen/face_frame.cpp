@@ -7,7 +7,7 @@ namespace facegen {
 namespace {
 
 // Eye `e` (0 left, 1 right): the sclera's centre and mean radius, the gaze
-// toward the iris's most forward point and the iris's radius about it.
+// through the middle of the iris's front and the iris's radius about it.
 void measureEye(const FaceInput& in, int e, FaceFrame& fr) {
   const std::vector<glm::vec3>& v = in.mesh.v;
   const auto sclera = partVertices(in, e == 0 ? kScleraL : kScleraR);
@@ -18,10 +18,17 @@ void measureEye(const FaceInput& in, int e, FaceFrame& fr) {
   float r = 0.0f;
   for (std::size_t i : sclera) r += glm::length(v[i] - c);
   r /= float(sclera.size());
-  glm::vec3 front = c;
+  // The iris's front is a flat disk turned a few degrees outward: its most
+  // forward vertex lies on the rim, so the gaze goes through the middle of
+  // the vertices within 2 mm of it (that one vertex put the painted pupil
+  // 3 mm off the disk's centre, beside the dark hole of ICT's mesh).
+  float frontZ = -1e9f;
+  for (std::size_t i : iris) frontZ = std::max(frontZ, v[i].z);
+  glm::vec3 front(0.0f);
+  int n = 0;
   for (std::size_t i : iris)
-    if (v[i].z > front.z) front = v[i];
-  const glm::vec3 axis = glm::normalize(front - c);
+    if (v[i].z > frontZ - 0.2f) front += v[i], ++n;
+  const glm::vec3 axis = glm::normalize(front / float(std::max(n, 1)) - c);
   float ir = 0.0f;
   for (std::size_t i : iris) {
     const glm::vec3 q = v[i] - c;
