@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 #include <cstdlib>
 #include <filesystem>
@@ -392,6 +393,52 @@ TEST_F(DefaultHead, IrisDarkerThanSclera) {
     for (float dx = 0.02f; dx < 0.04f; dx += 0.002f)
       for (float side : {-1.0f, 1.0f}) sclera = std::max(sclera, luma(rgb(im, eye + glm::vec2(side * dx * size, 0.0f))));
     EXPECT_LT(iris + 40.0f, sclera) << "at " << eye.x << "," << eye.y;
+  }
+}
+
+// One round pupil in each eye: the painted pupil covers the dark hole in the
+// middle of ICT's iris mesh (a gaze axis through the disk's rim once painted
+// it 3 mm off, beside the hole: two dark spots run together).
+TEST_F(DefaultHead, OneRoundPupilInEachEye) {
+  constexpr int size = 1024;
+  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  Image im;
+  ASSERT_TRUE(r->render(face({}), im));
+  const float k = float(size) / float(kSize);
+  auto dark = [&](int x, int y) { return x >= 0 && y >= 0 && x < size && y < size && luma(rgb(im, glm::vec2(x, y))) < 25.0f; };
+  for (glm::vec2 eye : {eyeL_ * k, eyeR_ * k}) {
+    // The darkest pixel near the eye is in the pupil.
+    glm::ivec2 seed(0);
+    float darkest = 1e9f;
+    for (int y = int(eye.y) - 20; y <= int(eye.y) + 10; ++y)
+      for (int x = int(eye.x) - 20; x <= int(eye.x) + 20; ++x)
+        if (const float l = luma(rgb(im, glm::vec2(x, y))); l < darkest) darkest = l, seed = {x, y};
+    ASSERT_LT(darkest, 25.0f) << "no pupil near " << eye.x << "," << eye.y;
+    // The dark spot around it (4-connected, at most 30 pixels away).
+    std::set<std::pair<int, int>> spot;
+    std::vector<glm::ivec2> todo{seed};
+    glm::ivec2 lo = seed, hi = seed;
+    while (!todo.empty()) {
+      const glm::ivec2 p = todo.back();
+      todo.pop_back();
+      if (std::abs(p.x - seed.x) > 30 || std::abs(p.y - seed.y) > 30 || !dark(p.x, p.y) || !spot.insert({p.x, p.y}).second)
+        continue;
+      lo = glm::min(lo, p), hi = glm::max(hi, p);
+      for (const glm::ivec2 d : {glm::ivec2(1, 0), glm::ivec2(-1, 0), glm::ivec2(0, 1), glm::ivec2(0, -1)}) todo.push_back(p + d);
+    }
+    const int w = hi.x - lo.x + 1, h = hi.y - lo.y + 1;
+    const std::string at = "pupil at " + std::to_string(lo.x) + "," + std::to_string(lo.y) + " " + std::to_string(w) + "x" +
+                           std::to_string(h) + ", " + std::to_string(spot.size()) + " pixels";
+    // Round and of a pupil's size (3 mm is about 10 pixels here), not two
+    // spots run together.
+    EXPECT_LE(w, h * 13 / 10 + 1) << at;
+    EXPECT_LE(h, w * 13 / 10 + 1) << at;
+    EXPECT_GE(spot.size(), 40u) << at;
+    // Nothing else dark beside it, within its own width on either side.
+    int beside = 0;
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x - w; x <= hi.x + w; ++x) beside += dark(x, y) && !spot.count({x, y});
+    EXPECT_LE(beside, int(spot.size()) / 4) << at << "; dark pixels beside it: " << beside;
   }
 }
 
