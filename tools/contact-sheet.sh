@@ -61,9 +61,12 @@ done
 # shellcheck disable=SC2086
 "$sheet" "$root/docs/images/identities.png" 8 "facsrig default head: identities (--identity N) across Monk skin tones (--skin 1-10)" $args
 
-# Keep the repository small: 256-colour PNGs when ImageMagick is there (about a fifth of the size).
-if command -v convert >/dev/null 2>&1; then
+# Keep the repository small without banding: the sheets re-encoded at
+# zlib's best (about half the size) when python3-pil is there. 256-colour
+# palettes band the backdrop and the darker skin tones, so they are not used.
+if python3 -c 'import PIL' 2>/dev/null; then
   for f in au-contact-sheet emotions identities; do
-    convert "$root/docs/images/$f.png" -dither None -colors 256 "PNG8:$tmp/$f.png" && mv "$tmp/$f.png" "$root/docs/images/$f.png"
+    python3 -c 'import sys; from PIL import Image; Image.open(sys.argv[1]).convert("RGB").save(sys.argv[2], optimize=True)' \
+      "$root/docs/images/$f.png" "$tmp/$f.png" && mv "$tmp/$f.png" "$root/docs/images/$f.png"
   done
 fi
