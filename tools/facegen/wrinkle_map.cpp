@@ -120,8 +120,11 @@ float creaseHeight(const std::vector<Crease>& creases, glm::vec2 q) {
     }
     if (best > 4.0f * c.width) continue;
     const float u = along / std::max(total, 1e-6f);
-    float depth = c.depth * smooth(0.0f, 0.2f, u) * (1.0f - smooth(0.8f, 1.0f, u));
-    if (c.breaks >= 0.0f) depth *= smooth(0.2f, 0.45f, valueNoise(glm::vec3(along * 1.3f, c.breaks * 7.1f, 2.0f)));
+    // Deepest in the middle, fading out over a third of the length at each
+    // end, and where broken, fading over several millimetres: a crease that
+    // stops within a millimetre or two reads as a cut, not a fold.
+    float depth = c.depth * smooth(0.0f, 0.35f, u) * (1.0f - smooth(0.65f, 1.0f, u));
+    if (c.breaks >= 0.0f) depth *= smooth(0.1f, 0.6f, valueNoise(glm::vec3(along * 0.8f, c.breaks * 7.1f, 2.0f)));
     // A trough with soft shoulders: a narrow dip minus a wide, low bump.
     const float r = best / c.width;
     h -= depth * (1.2f * std::exp(-r * r) - 0.2f * std::exp(-r * r / 6.25f));
