@@ -207,6 +207,38 @@ Image bake(const ObjMesh& m, const std::vector<glm::vec3>& normals, const std::v
   return img;
 }
 
+namespace {
+
+// Brow hairs as strokes: one hair rooted at a random point of each 0.07 cm
+// cell, 2.5-5 mm long along `dir` (turned up to 0.3 rad either way), about
+// 0.1 mm thick at the root and thinning to the tip. Returns the coverage at q
+// (0..1). Strokes, not stretched noise: noise stretched along a direction
+// that turns across the brow shears into swirls like wood grain.
+float browHairs(glm::vec2 q, glm::vec2 dir, int side) {
+  constexpr float cell = 0.07f, reach = 0.5f;
+  const int span = int(std::ceil(reach / cell));
+  const int ci = int(std::floor(q.x / cell)), cj = int(std::floor(q.y / cell));
+  float cover = 0.0f;
+  for (int j = cj - span; j <= cj + span; ++j) {
+    for (int i = ci - span; i <= ci + span; ++i) {
+      const std::uint32_t h = hash3(i, j, 977 + side);
+      auto unit = [&](int k) { return float((h >> (k * 8)) & 0xff) / 255.0f; };
+      const glm::vec2 root((float(i) + unit(0)) * cell, (float(j) + unit(1)) * cell);
+      const float turn = (unit(2) - 0.5f) * 0.6f, len = 0.25f + 0.25f * unit(3);
+      const glm::vec2 d(dir.x * std::cos(turn) - dir.y * std::sin(turn), dir.x * std::sin(turn) + dir.y * std::cos(turn));
+      // Hairs grow from the root along d and curve a little toward the brow's line.
+      const float t = std::clamp(glm::dot(q - root, d) / len, 0.0f, 1.0f);
+      const glm::vec2 bend = glm::vec2(-d.y, d.x) * (0.03f * (unit(2) - 0.5f) * t * t);
+      const float dist = glm::length(q - (root + d * (t * len) + bend));
+      const float width = 0.012f * (1.0f - 0.7f * t);
+      cover = std::max(cover, (1.0f - smooth(width * 0.5f, width + 0.012f, dist)) * (0.6f + 0.4f * unit(1)));
+    }
+  }
+  return cover;
+}
+
+}  // namespace
+
 glm::vec4 skinColour(const FaceFrame& f, const Texel& t) {
   const glm::vec3 p = t.p;
   const auto& L = f.lm;
@@ -271,17 +303,18 @@ glm::vec4 skinColour(const FaceFrame& f, const Texel& t) {
     const float past = glm::dot(q - inner, -dirAlong);
     const float half = 0.5f - 0.28f * along;
     float cover = 1.0f - smooth(0.55f, 1.0f, best / half + 0.25f * (fbm(p * 3.0f, 2) - 0.5f));
-    cover *= 1.0f - smooth(-0.05f, 0.2f, past);
+    // The brow's head thins out over 7 mm along a ragged edge: there the
+    // hairs stand apart (no fill under them), as in a real brow, instead of
+    // a band cut square.
+    const float head = smooth(-0.6f, 0.1f, past + 0.25f * (fbm(p * 4.0f, 2) - 0.5f));
+    cover *= 1.0f - head;
     cover *= 1.0f - smooth(0.93f, 1.0f, along);
     if (cover <= 0.0f) continue;
     const glm::vec2 out = dirAlong * (side == 0 ? 1.0f : 1.0f);
     const glm::vec2 hairDir = glm::normalize(glm::mix(glm::vec2(0.25f * (b[0].x > 0 ? 1.0f : -1.0f), 1.0f), out,
                                                       smooth(0.05f, 0.5f, along)));
-    const glm::vec2 perp(-hairDir.y, hairDir.x);
-    const float a = glm::dot(q, hairDir), bb = glm::dot(q, perp);
-    const float strands = valueNoise(glm::vec3(bb * 42.0f, a * 5.0f, float(side) * 11.0f));
-    const float hair = smooth(0.42f, 0.75f, strands);
-    const float density = cover * (0.6f + 0.4f * hair);
+    const float hair = browHairs(q, hairDir, side);
+    const float density = cover * (0.25f * (1.0f - smooth(-0.9f, -0.2f, past)) + 0.75f * hair);
     c = mixc(c, glm::vec3(0.06f, 0.045f, 0.035f), density * 0.95f);
   }
   return glm::vec4(c, 1.0f);
