@@ -329,6 +329,10 @@ class DefaultHead : public ::testing::Test {
     const glm::vec4 c = cam_.projection * cam_.view * world * glm::vec4(local, 1.0f);
     return glm::vec2((c.x / c.w * 0.5f + 0.5f) * float(size), (1.0f - (c.y / c.w * 0.5f + 0.5f)) * float(size));
   }
+  // The front view without antialiasing, size x size: what the per-part checks read.
+  auto frontRenderer(int size) const {
+    return make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  }
   // ICT landmark vertex (README index) in the rest pose.
   glm::vec3 landmark(std::uint32_t ictVertex) const {
     for (std::size_t i = 0; i < topo_.size(); ++i)
@@ -382,7 +386,7 @@ TEST_F(DefaultHead, BrowRaisersChangeTheForeheadNotTheMouth) {
 // brows darker than the forehead above them, and the teeth show at AU26 5.
 TEST_F(DefaultHead, IrisDarkerThanSclera) {
   constexpr int size = 512;
-  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  auto r = frontRenderer(size);
   Image im;
   ASSERT_TRUE(r->render(face({}), im));
   const float k = float(size) / float(kSize);
@@ -401,7 +405,7 @@ TEST_F(DefaultHead, IrisDarkerThanSclera) {
 // it 3 mm off, beside the hole: two dark spots run together).
 TEST_F(DefaultHead, OneRoundPupilInEachEye) {
   constexpr int size = 1024;
-  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  auto r = frontRenderer(size);
   Image im;
   ASSERT_TRUE(r->render(face({}), im));
   const float k = float(size) / float(kSize);
@@ -444,7 +448,7 @@ TEST_F(DefaultHead, OneRoundPupilInEachEye) {
 
 TEST_F(DefaultHead, BrowsDarkerThanForehead) {
   constexpr int size = 512;
-  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  auto r = frontRenderer(size);
   Image im;
   ASSERT_TRUE(r->render(face({}), im));
   for (std::uint32_t brow : {493u, 4240u}) {  // landmarks 18 and 23 (brow, between inner end and peak)
@@ -459,7 +463,7 @@ TEST_F(DefaultHead, BrowsDarkerThanForehead) {
 // dark, as in a photograph, not a lit pink wall of tongue and throat.
 TEST_F(DefaultHead, OpenMouthShowsTeethInADarkCavity) {
   constexpr int size = 512;
-  auto r = make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  auto r = frontRenderer(size);
   Image neutral, open;
   ASSERT_TRUE(r->render(face({}), neutral));
   ASSERT_TRUE(r->render(face({{"AU26", 5}}), open));
