@@ -386,9 +386,8 @@ TEST_F(DefaultHead, BrowRaisersChangeTheForeheadNotTheMouth) {
 // brows darker than the forehead above them, and the teeth show at AU26 5.
 TEST_F(DefaultHead, IrisDarkerThanSclera) {
   constexpr int size = 512;
-  auto r = frontRenderer(size);
   Image im;
-  ASSERT_TRUE(r->render(face({}), im));
+  ASSERT_TRUE(frontRenderer(size)->render(face({}), im));
   const float k = float(size) / float(kSize);
   for (glm::vec2 eye : {eyeL_ * k, eyeR_ * k}) {
     const float iris = luma(rgb(im, eye + glm::vec2(0.0f, -0.01f * size)));
@@ -405,9 +404,8 @@ TEST_F(DefaultHead, IrisDarkerThanSclera) {
 // it 3 mm off, beside the hole: two dark spots run together).
 TEST_F(DefaultHead, OneRoundPupilInEachEye) {
   constexpr int size = 1024;
-  auto r = frontRenderer(size);
   Image im;
-  ASSERT_TRUE(r->render(face({}), im));
+  ASSERT_TRUE(frontRenderer(size)->render(face({}), im));
   const float k = float(size) / float(kSize);
   auto dark = [&](int x, int y) { return x >= 0 && y >= 0 && x < size && y < size && luma(rgb(im, glm::vec2(x, y))) < 25.0f; };
   for (glm::vec2 eye : {eyeL_ * k, eyeR_ * k}) {
@@ -448,9 +446,8 @@ TEST_F(DefaultHead, OneRoundPupilInEachEye) {
 
 TEST_F(DefaultHead, BrowsDarkerThanForehead) {
   constexpr int size = 512;
-  auto r = frontRenderer(size);
   Image im;
-  ASSERT_TRUE(r->render(face({}), im));
+  ASSERT_TRUE(frontRenderer(size)->render(face({}), im));
   for (std::uint32_t brow : {493u, 4240u}) {  // landmarks 18 and 23 (brow, between inner end and peak)
     const glm::vec3 p = landmark(brow);
     const glm::vec2 b = project(p + glm::vec3(0.0f, -0.002f, 0.0f), size);
