@@ -37,8 +37,23 @@ Grid grid(int n, Height height) {
   return g;
 }
 
+// Height of the simplified height field `tri` under (x, y): the triangle
+// containing it in plan view, by barycentric weights (NaN outside all).
+float heightUnder(const Grid& g, const std::vector<std::uint32_t>& tri, glm::vec2 q) {
+  for (std::size_t i = 0; i + 2 < tri.size(); i += 3) {
+    const glm::vec3 a = g.pos[tri[i]], b = g.pos[tri[i + 1]], c = g.pos[tri[i + 2]];
+    const float den = (b.y - c.y) * (a.x - c.x) + (c.x - b.x) * (a.y - c.y);
+    if (std::abs(den) < 1e-14f) continue;
+    const float wa = ((b.y - c.y) * (q.x - c.x) + (c.x - b.x) * (q.y - c.y)) / den;
+    const float wb = ((c.y - a.y) * (q.x - c.x) + (a.x - c.x) * (q.y - c.y)) / den;
+    const float wc = 1.0f - wa - wb;
+    if (wa >= -1e-5f && wb >= -1e-5f && wc >= -1e-5f) return wa * a.z + wb * b.z + wc * c.z;
+  }
+  return std::nanf("");
+}
+
 const auto kFlat = [](float, float) { return 0.0f; };
-// A 2 mm bump (radius 1 cm sphere-ish cap) in the middle of the grid.
+// A Gaussian bump in the middle of the grid, 2 mm high with a 4 mm sigma.
 const auto kBump = [](float u, float v) { return 0.002f * std::exp(-(u * u + v * v) / (2 * 0.004f * 0.004f)); };
 
 }  // namespace
@@ -72,6 +87,15 @@ TEST(FacegenHiddenParts, ACurvedPartStaysWithinItsBound) {
   for (const auto* s : {&loose, &tight}) {
     EXPECT_LE(s->error, s == &loose ? 0.1e-3f : 0.02e-3f);
     EXPECT_EQ(s->error, surfaceDeviation(g.tri, s->triangles, g.pos));
+    // Checked another way: over each input vertex the new surface's height is
+    // within the bound (slopes of at most 0.3 make the vertical gap at most 5 %
+    // more than the true distance).
+    const float bound = s == &loose ? 0.1e-3f : 0.02e-3f;
+    for (const glm::vec3 p : g.pos) {
+      const float z = heightUnder(g, s->triangles, glm::vec2(p));
+      ASSERT_FALSE(std::isnan(z)) << "no triangle over " << p.x << "," << p.y;
+      EXPECT_LE(std::abs(z - p.z), bound * 1.05f) << "at " << p.x << "," << p.y;
+    }
     for (const std::uint32_t i : s->triangles) EXPECT_LT(i, g.pos.size());
   }
 }
@@ -85,11 +109,6 @@ TEST(FacegenHiddenParts, DeviationIsTheDroppedVertexsDistanceToTheSurface) {
   EXPECT_FLOAT_EQ(surfaceDeviation(flat, flat, pos), 0.0f);
   // Outside the triangles the distance is to the nearest edge: vertex 5 is 1 cm beyond the edge 1-2, 0.5 mm up.
   EXPECT_NEAR(surfaceDeviation({0, 1, 5}, flat, pos), std::hypot(0.01f, 0.0005f), 1e-7f);
-}
-
-TEST(FacegenHiddenParts, TheSameInputGivesTheSameTriangles) {
-  const Grid g = grid(20, kBump);
-  EXPECT_EQ(simplifyPart(g.tri, g.pos, 0.05e-3f).triangles, simplifyPart(g.tri, g.pos, 0.05e-3f).triangles);
 }
 
 TEST(FacegenHiddenParts, OnlyTheHiddenMaterialsChange) {

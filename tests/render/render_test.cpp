@@ -436,6 +436,7 @@ TEST_F(DefaultHead, OneRoundPupilInEachEye) {
     EXPECT_LE(w, h * 13 / 10 + 1) << at;
     EXPECT_LE(h, w * 13 / 10 + 1) << at;
     EXPECT_GE(spot.size(), 40u) << at;
+    EXPECT_LE(std::max(w, h), 20) << at;
     // Nothing else dark beside it, within its own width on either side.
     int beside = 0;
     for (int y = lo.y; y <= hi.y; ++y)

@@ -12,7 +12,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   find_package(PkgConfig REQUIRED)
 endif()
 pkg_check_modules(FACEGEN_STB REQUIRED IMPORTED_TARGET stb)
-find_package(meshoptimizer REQUIRED)  # simplifies the hidden parts (hidden_parts.cpp)
+find_package(meshoptimizer 0.18 REQUIRED)  # simplifies the hidden parts (hidden_parts.cpp)
 
 add_library(facegen_lib STATIC obj.cpp ict.cpp targets.cpp bake.cpp glb.cpp profile.cpp
   face_input.cpp face_frame.cpp generated_shapes.cpp head_materials.cpp head_triangles.cpp head_mesh.cpp

@@ -12,6 +12,8 @@ void measureEye(const FaceInput& in, int e, FaceFrame& fr) {
   const std::vector<glm::vec3>& v = in.mesh.v;
   const auto sclera = partVertices(in, e == 0 ? kScleraL : kScleraR);
   const auto iris = partVertices(in, e == 0 ? kIrisL : kIrisR);
+  if (sclera.empty() || iris.empty())
+    throw InputError(std::string(e == 0 ? "left" : "right") + " eye: no sclera or iris faces");
   glm::vec3 lo(1e9f), hi(-1e9f);
   for (std::size_t i : sclera) lo = glm::min(lo, v[i]), hi = glm::max(hi, v[i]);
   glm::vec3 c = (lo + hi) * 0.5f;

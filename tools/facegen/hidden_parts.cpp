@@ -3,6 +3,7 @@
 #include <meshoptimizer.h>
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 namespace facegen {
@@ -46,6 +47,7 @@ float surfaceDeviation(const std::vector<std::uint32_t>& before, const std::vect
   }
   std::vector<char> seen(pos.size(), 0);
   for (const std::uint32_t i : after) seen[i] = 1;  // kept vertices lie on the new surface
+  if (boxes.empty()) return std::numeric_limits<float>::infinity();
   float worst = 0.0f;
   for (const std::uint32_t v : before) {
     if (seen[v]) continue;
@@ -55,7 +57,8 @@ float surfaceDeviation(const std::vector<std::uint32_t>& before, const std::vect
     for (std::size_t t = 0; t < boxes.size(); ++t) {
       const glm::vec3 gap = glm::max(glm::max(boxes[t].lo - p, p - boxes[t].hi), glm::vec3(0.0f));
       if (glm::dot(gap, gap) >= best * best) continue;
-      best = std::min(best, distanceToTriangle(p, pos[after[3 * t]], pos[after[3 * t + 1]], pos[after[3 * t + 2]]));
+      const float d = distanceToTriangle(p, pos[after[3 * t]], pos[after[3 * t + 1]], pos[after[3 * t + 2]]);
+      if (d >= 0.0f) best = std::min(best, d);  // a triangle with two equal corners gives NaN: skipped
     }
     worst = std::max(worst, best);
   }

@@ -25,17 +25,21 @@ struct SimplifiedPart {
 // meshoptimizer's estimate, which can be exceeded; the tolerance it is given
 // shrinks until the measure holds). The result uses a subset of the same
 // vertices, so morph targets, uvs and masks stay valid; vertices on an open
-// edge (where a part meets another or opens) and on uv seams stay, so nothing
-// cracks. Deterministic: the same input gives the same triangles.
+// edge (where a part meets another or opens) stay, and uv seams collapse only
+// along themselves (meshoptimizer keeps both sides together), so nothing
+// cracks. The same input gives the same triangles with the same meshoptimizer.
 SimplifiedPart simplifyPart(const std::vector<std::uint32_t>& triangles, const std::vector<glm::vec3>& pos,
                             float maxError);
 
-// The largest distance from a vertex of `before` to the triangles of `after`.
+// The largest distance from a vertex of `before` to the triangles of `after`
+// (infinite when `after` has none). A dropped vertex may be measured against
+// another sheet of a thin part (the two faces of a tooth's edge); for a
+// surface moved 0.5 mm or less that is the nearer sheet anyway.
 float surfaceDeviation(const std::vector<std::uint32_t>& before, const std::vector<std::uint32_t>& after,
                        const std::vector<glm::vec3>& pos);
 
 struct HiddenPartsReport {
-  std::string counts;  // "teeth 8696 -> 3954, ..." (triangles)
+  std::string counts;  // "mouth socket 4164 -> 944, ..." (triangles)
   std::size_t before = 0, after = 0;  // triangles in the hidden parts
   float error = 0.0f;                 // metres, the largest of the parts
 };
