@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <cstdlib>
+#include <stdexcept>
+#include <cerrno>
 #include <glm/common.hpp>
 #include <filesystem>
 #include <fstream>
@@ -159,13 +162,24 @@ bool writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes) 
   return bool(out);
 }
 
+// mkdtemp, not the process id: a reused id found a directory left by an
+// earlier run (frames in it made a "first" render refuse to overwrite them).
+// Removed when the test process exits.
 std::string tempDir() {
-  static const std::string dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("facsrig-render-test-" + std::to_string(getpid()));
-    std::filesystem::create_directories(d);
-    return d.string();
-  }();
-  return dir;
+  struct Dir {
+    std::string path;
+    Dir() {
+      std::string tmpl = (std::filesystem::temp_directory_path() / "facsrig-render-test-XXXXXX").string();
+      if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp " + tmpl + ": " + std::strerror(errno));
+      path = tmpl;
+    }
+    ~Dir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
 }
 
 }  // namespace facsrig::test

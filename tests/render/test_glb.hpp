@@ -45,6 +45,6 @@ enum class ArkitSpelling { Apple, Ict, LiveLinkFace };  // eyeBlinkLeft, eyeBlin
 std::string spell(const std::string& appleName, ArkitSpelling s);
 
 bool writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes);
-std::string tempDir();  // a fresh directory under the system temp dir, per test process
+std::string tempDir();  // a fresh directory under the system temp dir, per test process, removed at exit
 
 }  // namespace facsrig::test
