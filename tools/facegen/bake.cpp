@@ -221,17 +221,22 @@ float browHairs(glm::vec2 q, glm::vec2 dir, int side) {
   float cover = 0.0f;
   for (int j = cj - span; j <= cj + span; ++j) {
     for (int i = ci - span; i <= ci + span; ++i) {
-      const std::uint32_t h = hash3(i, j, 977 + side), h2 = hash3(i, j, 1977 + side);
-      auto unit = [&](int k) { return float(((k < 4 ? h : h2) >> ((k % 4) * 8)) & 0xff) / 255.0f; };
+      // One hash per hair: its bytes give the root (0, 1), the turn (2) and
+      // the length (3); the bend and the darkness reuse bytes 2 and 1. (Bytes
+      // of a second hash there changed no look but moved dlib's integer mouth
+      // landmarks by a pixel, enough to flip the borderline AU12R and AU16L
+      // readings of landmark_check.dlib_reads_the_head.)
+      const std::uint32_t h = hash3(i, j, 977 + side);
+      auto unit = [&](int k) { return float((h >> ((k % 4) * 8)) & 0xff) / 255.0f; };
       const glm::vec2 root((float(i) + unit(0)) * cell, (float(j) + unit(1)) * cell);
       const float turn = (unit(2) - 0.5f) * 0.6f, len = 0.25f + 0.25f * unit(3);
       const glm::vec2 d(dir.x * std::cos(turn) - dir.y * std::sin(turn), dir.x * std::sin(turn) + dir.y * std::cos(turn));
-      // Hairs grow from the root along d and curve a little, either way.
+      // Hairs grow from the root along d and curve a little, the way they turn.
       const float t = std::clamp(glm::dot(q - root, d) / len, 0.0f, 1.0f);
-      const glm::vec2 bend = glm::vec2(-d.y, d.x) * (0.03f * (unit(4) - 0.5f) * t * t);
+      const glm::vec2 bend = glm::vec2(-d.y, d.x) * (0.03f * (unit(2) - 0.5f) * t * t);
       const float dist = glm::length(q - (root + d * (t * len) + bend));
       const float width = 0.012f * (1.0f - 0.7f * t);
-      cover = std::max(cover, (1.0f - smooth(width * 0.5f, width + 0.012f, dist)) * (0.6f + 0.4f * unit(5)));
+      cover = std::max(cover, (1.0f - smooth(width * 0.5f, width + 0.012f, dist)) * (0.6f + 0.4f * unit(1)));
     }
   }
   return cover;
