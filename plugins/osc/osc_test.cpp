@@ -57,13 +57,18 @@ TEST_F(OscRig, GetAnswersTheSender) {
       "got = []\n"
       "s.add_method(None, None, lambda path, args: got.append((path, args)))\n"
       "s.send(t, liblo.Message('/facsrig/au/AU26', 4.0, 1.0))\n"
-      "for i in range(200):\n"
+      // Until a deadline, not a count of asks: each ask's replies come back
+      // at once, so 200 asks took 0.1 s under ASan, before the tick that
+      // applies AU26.
+      "import time\n"
+      "end, cur = time.time() + 20, []\n"
+      "while time.time() < end:\n"
       "  s.send(t, liblo.Message('/facsrig/get'))\n"
       "  s.recv(100)\n"
       "  cur = [a for p, a in got if p == '/facsrig/current/AU26']\n"
       "  if cur and abs(cur[-1][0] - 4.0) < 1e-3: break\n"
       "reply = [a[0] for p, a in got if p == '/facsrig/reply']\n"
-      "print('REPLY', json.loads(reply[-1])['ok'], 'AU26', cur[-1][0])\n");
+      "print('REPLY', json.loads(reply[-1])['ok'] if reply else None, 'AU26', cur[-1][0] if cur else None)\n");
   EXPECT_NE(out.find("REPLY True AU26 4.0"), std::string::npos) << out;
 }
 
