@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10));
   app.add_option("--lateral-identities", plan.lateralIdentities, "Identities whose L/R channels are read")
       ->delimiter(',');
+  app.add_option("--lateral-aus", plan.lateralAus, "AU codes whose L/R channels are read (default: all of --aus)")
+      ->delimiter(',');
   app.add_option("--aus", plan.aus, "AU codes (default: the whole catalog)")->delimiter(',')->check(CLI::Range(1, 99));
   app.add_option("--size", plan.size, "Render width and height")->check(CLI::Range(128, 4096));
   app.add_option("--model", plan.model, "glTF model (default: the bundled head)");

@@ -170,6 +170,9 @@ std::variant<Survey, std::string> runSurvey(const SurveyPlan& plan) {
   for (int code : plan.aus)
     if (std::none_of(aus.begin(), aus.end(), [code](const core::AuInfo* a) { return a->code == code; }))
       return "--aus: AU" + std::to_string(code) + " is not in the catalog";
+  for (int code : plan.lateralAus)
+    if (std::none_of(aus.begin(), aus.end(), [code](const core::AuInfo* a) { return a->code == code && a->lateral; }))
+      return "--lateral-aus: AU" + std::to_string(code) + " is not an AU read here with L/R channels";
   for (int id : plan.identities)
     for (int tone : plan.tones) {
       s.setFace(id, tone);
@@ -180,7 +183,9 @@ std::variant<Survey, std::string> runSurvey(const SurveyPlan& plan) {
           std::find(plan.lateralIdentities.begin(), plan.lateralIdentities.end(), id) != plan.lateralIdentities.end();
       for (const core::AuInfo* a : aus) {
         if (auto e = s.au(run, a->code, FaceSide::Both)) return *e;
-        if (lateral && a->lateral)
+        const bool sideRead = plan.lateralAus.empty() ||
+            std::find(plan.lateralAus.begin(), plan.lateralAus.end(), a->code) != plan.lateralAus.end();
+        if (lateral && a->lateral && sideRead)
           for (FaceSide side : {FaceSide::Left, FaceSide::Right})
             if (auto e = s.au(run, a->code, side)) return *e;
       }

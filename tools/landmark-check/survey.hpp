@@ -18,6 +18,7 @@ struct SurveyPlan {
   std::vector<int> tones{1, 5, 10};               // AU readings
   std::vector<int> detectTones{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};  // neutral detection on every identity
   std::vector<int> lateralIdentities{0};          // L/R channels read on these (first tone of `tones`)
+  std::vector<int> lateralAus;                    // whose L/R channels are read; empty = every one of `aus`
   std::vector<int> aus;                           // catalog codes; empty = the whole catalog
   int size = 768;
   std::string model, profile, predictor = kDefaultPredictor;
