@@ -1,11 +1,9 @@
 #include "test_glb.hpp"
 
-#include <unistd.h>
-
-#include <cstring>
-#include <cstdlib>
-#include <stdexcept>
 #include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
 #include <glm/common.hpp>
 #include <filesystem>
 #include <fstream>

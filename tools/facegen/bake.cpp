@@ -227,7 +227,7 @@ float browHairs(glm::vec2 q, glm::vec2 dir, int side) {
       // landmarks by a pixel, enough to flip the borderline AU12R and AU16L
       // readings of landmark_check.dlib_reads_the_head.)
       const std::uint32_t h = hash3(i, j, 977 + side);
-      auto unit = [&](int k) { return float((h >> ((k % 4) * 8)) & 0xff) / 255.0f; };
+      auto unit = [&](int k) { return float((h >> (k * 8)) & 0xff) / 255.0f; };
       const glm::vec2 root((float(i) + unit(0)) * cell, (float(j) + unit(1)) * cell);
       const float turn = (unit(2) - 0.5f) * 0.6f, len = 0.25f + 0.25f * unit(3);
       const glm::vec2 d(dir.x * std::cos(turn) - dir.y * std::sin(turn), dir.x * std::sin(turn) + dir.y * std::cos(turn));

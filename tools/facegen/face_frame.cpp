@@ -27,10 +27,10 @@ void measureEye(const FaceInput& in, int e, FaceFrame& fr) {
   float frontZ = -1e9f;
   for (std::size_t i : iris) frontZ = std::max(frontZ, v[i].z);
   glm::vec3 front(0.0f);
-  int n = 0;
+  int n = 0;  // at least the most forward vertex itself
   for (std::size_t i : iris)
     if (v[i].z > frontZ - 0.2f) front += v[i], ++n;
-  const glm::vec3 axis = glm::normalize(front / float(std::max(n, 1)) - c);
+  const glm::vec3 axis = glm::normalize(front / float(n) - c);
   float ir = 0.0f;
   for (std::size_t i : iris) {
     const glm::vec3 q = v[i] - c;
