@@ -14,12 +14,18 @@ glm::vec3 hex(unsigned rgb) {
 }
 }  // namespace
 
-std::optional<glm::vec3> monkSkinTone(int tone) {
+std::optional<unsigned> monkSwatch(int tone) {
   // Monk Skin Tone Scale (Ellis Monk, 2019; skintone.google), swatches 1-10.
   static const unsigned kSwatches[10] = {0xf6ede4, 0xf3e7db, 0xf7ead0, 0xeadaba, 0xd7bd96,
                                          0xa07e56, 0x825c43, 0x604134, 0x3a312a, 0x292420};
   if (tone < 1 || tone > 10) return std::nullopt;
-  return hex(kSwatches[tone - 1]) * 0.5f;
+  return kSwatches[tone - 1];
+}
+
+std::optional<glm::vec3> monkSkinTone(int tone) {
+  const std::optional<unsigned> s = monkSwatch(tone);
+  if (!s) return std::nullopt;
+  return hex(*s) * 0.5f;
 }
 
 std::optional<glm::vec3> irisColour(std::string_view name) {

@@ -16,6 +16,8 @@
 
 namespace facsrig::render {
 
+// Monk swatch 1..10 as sRGB 0xRRGGBB.
+std::optional<unsigned> monkSwatch(int tone);
 // Linear albedo factor of Monk swatch 1..10 (the swatch's sRGB colour,
 // linearised, x 0.5 so the lit skin lands near the swatch).
 std::optional<glm::vec3> monkSkinTone(int tone);

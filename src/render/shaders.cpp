@@ -122,10 +122,16 @@ void lightSum(vec3 n, vec3 v, out vec3 diffuse, out vec3 specular) {
   }
 }
 
-// Filmic tone curve (Narkowicz ACES fit), then display gamma.
+// Filmic tone curve (Narkowicz ACES fit) with half its toe, then display gamma.
 vec3 toDisplay(vec3 linear) {
   vec3 c = linear * 0.8;
-  c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
+  vec3 aces = (c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14);
+  // The fit's toe darkens what is dark by up to 4x: the three deepest Monk
+  // tones rendered at 0.5 of their swatches where the light ones render at
+  // 0.8, their shadows crushed to black. Below c = 0.2223 the curve is
+  // halfway to its tangent from the origin (slope 1.50284, touching at that
+  // point, so the curve stays smooth and rising).
+  c = clamp(mix(aces, c * 1.50284, 0.5 * step(c, vec3(0.222253))), 0.0, 1.0);
   // Display gamma 1/2.2 as a least-squares fit in c, c^1/2 and c^1/4 (within
   // one 8-bit level): two square roots instead of exp2 and log2 per channel.
   vec3 s1 = sqrt(c), s2 = sqrt(s1);

@@ -12,6 +12,7 @@
 
 #include "model/gltf_loader.hpp"
 #include "model/identity.hpp"
+#include "render/appearance.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "test_glb.hpp"
 
@@ -407,7 +408,6 @@ TEST_F(DefaultHead, OneRoundPupilInEachEye) {
   Image im;
   ASSERT_TRUE(frontRenderer(size)->render(face({}), im));
   const float k = float(size) / float(kSize);
-  auto dark = [&](int x, int y) { return x >= 0 && y >= 0 && x < size && y < size && luma(rgb(im, glm::vec2(x, y))) < 25.0f; };
   for (glm::vec2 eye : {eyeL_ * k, eyeR_ * k}) {
     // The darkest pixel near the eye is in the pupil.
     glm::ivec2 seed(0);
@@ -415,7 +415,12 @@ TEST_F(DefaultHead, OneRoundPupilInEachEye) {
     for (int y = int(eye.y) - 20; y <= int(eye.y) + 10; ++y)
       for (int x = int(eye.x) - 20; x <= int(eye.x) + 20; ++x)
         if (const float l = luma(rgb(im, glm::vec2(x, y))); l < darkest) darkest = l, seed = {x, y};
-    ASSERT_LT(darkest, 25.0f) << "no pupil near " << eye.x << "," << eye.y;
+    ASSERT_LT(darkest, 35.0f) << "no pupil near " << eye.x << "," << eye.y;
+    // Dark: within 10 levels of the pupil's darkest pixel (how black the
+    // pupil renders is the tone curve's business, its shape is the eye's).
+    auto dark = [&](int x, int y) {
+      return x >= 0 && y >= 0 && x < size && y < size && luma(rgb(im, glm::vec2(x, y))) < darkest + 10.0f;
+    };
     // The dark spot around it (4-connected, at most 30 pixels away).
     std::set<std::pair<int, int>> spot;
     std::vector<glm::ivec2> todo{seed};
@@ -455,6 +460,44 @@ TEST_F(DefaultHead, BrowsDarkerThanForehead) {
     const glm::vec2 f = project(p + glm::vec3(0.0f, 0.02f, 0.0f), size);
     EXPECT_LT(luma(rgb(im, b)) + 30.0f, luma(rgb(im, f))) << "brow at " << b.x << "," << b.y;
   }
+}
+
+// Every Monk tone renders at about the same fraction of its swatch, in the
+// light (forehead) and in the shade (the cheeks' sides): the tone curve's toe
+// once crushed the three deepest to half their swatches' lightness where the
+// light ones kept 0.8 (sides 0.43 against 0.68), their shadows black.
+TEST_F(DefaultHead, EveryMonkToneKeepsItsLightnessInLightAndShade) {
+  constexpr int size = 512;
+  const float k = float(size) / float(kSize), d = std::abs(eyeL_.x - eyeR_.x) * k;
+  const glm::vec2 mid = (eyeL_ + eyeR_) * (0.5f * k);
+  auto mean = [&](const Image& im, glm::vec2 c) {  // luma over a square 0.14 interocular wide
+    float sum = 0.0f;
+    int n = 0;
+    for (int y = int(c.y - 0.07f * d); y < int(c.y + 0.07f * d); ++y)
+      for (int x = int(c.x - 0.07f * d); x < int(c.x + 0.07f * d); ++x) sum += luma(rgb(im, glm::vec2(x, y))), ++n;
+    return sum / float(n);
+  };
+  float lo[2] = {1e9f, 1e9f}, hi[2] = {0.0f, 0.0f};
+  std::string seen;
+  for (int tone = 1; tone <= 10; ++tone) {
+    model::Model m = model_;
+    ASSERT_GT(render::applySkinTone(m, *render::monkSkinTone(tone)), 0);
+    Image im;
+    ASSERT_TRUE(make(m, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false})
+                    ->render(face({}), im));
+    const unsigned s = *render::monkSwatch(tone);
+    const float swatch = luma(glm::vec3(float(s >> 16), float((s >> 8) & 255), float(s & 255)));
+    const float forehead = mean(im, mid + glm::vec2(0.0f, -0.6f * d)) / swatch;
+    const float sides = (mean(im, mid + glm::vec2(-0.8f * d, 0.7f * d)) + mean(im, mid + glm::vec2(0.8f * d, 0.7f * d))) /
+                        (2.0f * swatch);
+    int i = 0;
+    for (const float r : {forehead, sides}) lo[i] = std::min(lo[i], r), hi[i] = std::max(hi[i], r), ++i;
+    seen += " " + std::to_string(tone) + ": " + std::to_string(forehead) + " / " + std::to_string(sides);
+  }
+  EXPECT_LT(hi[0], lo[0] * 1.25f) << "forehead / sides against the swatch:" << seen;
+  EXPECT_LT(hi[1], lo[1] * 1.25f) << "forehead / sides against the swatch:" << seen;
+  // In the light the skin keeps most of its swatch's lightness.
+  EXPECT_GT(lo[0], 0.7f) << seen;
 }
 
 // The open mouth (AU26 at 5): teeth show, and the cavity behind them is
