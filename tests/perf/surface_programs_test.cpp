@@ -42,7 +42,9 @@ TEST(SurfacePrograms, EveryVariantCompilesIntoItsOwnProgram) {
     ASSERT_NE(p, nullptr);
     EXPECT_TRUE(ids.insert(p->id).second);
     // Every lit variant takes the lights; the unlit overlay needs none.
-    if (v.shading != Shading::ShadowOverlay) EXPECT_GE(p->loc[render::kLightDir], 0) << v.key();
+    if (v.shading != Shading::ShadowOverlay) {
+      EXPECT_GE(p->loc[render::kLightDir], 0) << v.key();
+    }
     EXPECT_GE(p->loc[render::kViewProjection], 0);
     ASSERT_TRUE(programs.prepare(v, &error));  // prepared twice: the same program
     EXPECT_EQ(programs.find(v)->id, p->id);
