@@ -511,6 +511,8 @@ class Converter {
         key.push_back(a == t.end() ? -1 : a->second);
         key.push_back(b == t.end() ? -1 : b->second);
       }
+      key.push_back(attribute(gp, "JOINTS_0"));
+      key.push_back(attribute(gp, "WEIGHTS_0"));
       auto [it, inserted] = streamByKey.emplace(key, out.streams.size());
       if (inserted) {
         out.streams.push_back(stream(gp, key, pw));
@@ -638,7 +640,43 @@ class Converter {
       }
       s.targets.push_back(std::move(d));
     }
+    skinAttributes(s, key[key.size() - 2], key[key.size() - 1], pw);
     return s;
+  }
+
+  // JOINTS_0 (unsigned byte or short) and WEIGHTS_0 (float or normalized
+  // unsigned), both or neither. Weights are scaled to sum to 1; a vertex
+  // whose weights are all 0 follows its first joint.
+  void skinAttributes(VertexStream& s, int joints, int weights, const std::string& pw) const {
+    if (joints < 0 && weights < 0) return;
+    if (joints < 0 || weights < 0)
+      fail(pw + "/attributes", joints < 0 ? "WEIGHTS_0 without JOINTS_0" : "JOINTS_0 without WEIGHTS_0");
+    const std::size_t n = s.positions.size();
+    const std::string jw = pw + "/attributes/JOINTS_0", ww = pw + "/attributes/WEIGHTS_0";
+    const View jv = accessorView(joints, jw, limits_.maxVertices);
+    if ((jv.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+         jv.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) || jv.normalized)
+      fail(jw, "must be unsigned bytes or shorts, not normalized");
+    const View wv = accessorView(weights, ww, limits_.maxVertices);
+    if (wv.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+        !(wv.normalized && (wv.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                            wv.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)))
+      fail(ww, "must be floats or normalized unsigned bytes or shorts");
+    const std::vector<float> j = readFloats(joints, 4, jw, limits_.maxVertices);
+    const std::vector<float> w = readFloats(weights, 4, ww, limits_.maxVertices);
+    if (j.size() / 4 != n) fail(jw, std::to_string(j.size() / 4) + " elements, but POSITION has " + std::to_string(n));
+    if (w.size() / 4 != n) fail(ww, std::to_string(w.size() / 4) + " elements, but POSITION has " + std::to_string(n));
+    s.joints.resize(n);
+    s.weights.resize(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      glm::vec4 wt(w[4 * v], w[4 * v + 1], w[4 * v + 2], w[4 * v + 3]);
+      for (int c = 0; c < 4; ++c)
+        if (!std::isfinite(wt[c]) || wt[c] < 0.0f)
+          fail(ww, "vertex " + std::to_string(v) + ": weights must be finite and not negative");
+      const float sum = wt.x + wt.y + wt.z + wt.w;
+      s.weights[v] = sum > 0.0f ? wt / sum : glm::vec4(1, 0, 0, 0);
+      for (int c = 0; c < 4; ++c) s.joints[v][c] = std::uint16_t(j[4 * v + std::size_t(c)]);
+    }
   }
 
   // mesh.extras.wrinkleMap (docs/face.md "Wrinkle map"): {normalTexture, regions:
@@ -711,8 +749,52 @@ class Converter {
       children(i, m);
     }
     checkForest(m);
+    skins(m);
     chooseRoots(m);
     addBareMeshNodes(m);
+  }
+
+  // Skins: existing joint nodes, one finite inverse bind matrix per joint;
+  // every joint a skinned mesh names is in the skin of each node showing it.
+  void skins(Model& m) const {
+    for (std::size_t i = 0; i < g_.skins.size(); ++i) {
+      const tg::Skin& gs = g_.skins[i];
+      const std::string w = idx("/skins", i);
+      Skin out;
+      out.name = gs.name;
+      if (gs.joints.empty()) fail(w + "/joints", "a skin needs at least one joint");
+      for (std::size_t k = 0; k < gs.joints.size(); ++k) {
+        const int j = gs.joints[k];
+        if (j < 0 || std::size_t(j) >= m.nodes.size()) fail(idx(w + "/joints", k), "node " + std::to_string(j) + " does not exist");
+        out.joints.push_back(j);
+      }
+      out.inverseBind.assign(out.joints.size(), glm::mat4(1.0f));
+      if (gs.inverseBindMatrices >= 0) {
+        const std::vector<float> f = readFloats(gs.inverseBindMatrices, 16, w + "/inverseBindMatrices", limits_.maxNodes);
+        if (f.size() / 16 < out.joints.size())
+          fail(w + "/inverseBindMatrices", std::to_string(f.size() / 16) + " matrices for " +
+                                               std::to_string(out.joints.size()) + " joints");
+        for (std::size_t k = 0; k < out.joints.size(); ++k)
+          for (int c = 0; c < 16; ++c) {
+            const float x = f[16 * k + std::size_t(c)];
+            if (!std::isfinite(x)) fail(w + "/inverseBindMatrices", "matrix " + std::to_string(k) + " is not finite");
+            out.inverseBind[k][c / 4][c % 4] = x;
+          }
+      }
+      m.skins.push_back(std::move(out));
+    }
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+      const Node& n = m.nodes[i];
+      if (n.skin < 0 || n.mesh < 0) continue;
+      const std::size_t joints = m.skins[std::size_t(n.skin)].joints.size();
+      for (const VertexStream& s : m.meshes[std::size_t(n.mesh)].streams)
+        for (std::size_t v = 0; v < s.joints.size(); ++v)
+          for (int c = 0; c < 4; ++c)
+            if (s.joints[v][c] >= joints && s.weights[v][c] > 0.0f)
+              fail(idx("/nodes", i) + "/skin", "mesh " + std::to_string(n.mesh) + " vertex " + std::to_string(v) +
+                                                   " uses joint " + std::to_string(s.joints[v][c]) + ", skin " +
+                                                   std::to_string(n.skin) + " has " + std::to_string(joints));
+    }
   }
 
   // Name, mesh and transform of node i; every array has its glTF size and finite numbers.
@@ -724,6 +806,10 @@ class Converter {
     if (gn.mesh >= 0) {
       if (std::size_t(gn.mesh) >= m.meshes.size()) fail(w + "/mesh", "mesh " + std::to_string(gn.mesh) + " does not exist");
       n.mesh = gn.mesh;
+    }
+    if (gn.skin >= 0) {
+      if (std::size_t(gn.skin) >= g_.skins.size()) fail(w + "/skin", "skin " + std::to_string(gn.skin) + " does not exist");
+      n.skin = gn.skin;
     }
     auto finite = [&](const std::vector<double>& v, std::size_t size, const std::string& what) {
       if (v.empty()) return false;

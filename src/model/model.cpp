@@ -43,13 +43,33 @@ void Model::worldMatrices(const std::function<glm::mat4(std::size_t node)>& loca
   }
 }
 
+std::vector<glm::mat4> jointMatrices(const Skin& skin, const std::vector<glm::mat4>& world) {
+  std::vector<glm::mat4> out(skin.joints.size(), glm::mat4(1.0f));
+  for (std::size_t j = 0; j < out.size(); ++j)
+    if (std::size_t(skin.joints[j]) < world.size()) out[j] = world[std::size_t(skin.joints[j])] * skin.inverseBind[j];
+  return out;
+}
+
+glm::mat4 blendJoints(const std::vector<glm::mat4>& joints, glm::u16vec4 index, glm::vec4 weight) {
+  glm::mat4 m(0.0f);
+  for (int k = 0; k < 4; ++k)
+    if (weight[k] > 0.0f && index[k] < joints.size()) m += weight[k] * joints[index[k]];
+  return m;
+}
+
 Bounds Model::restBounds() const {
   Bounds b;
   const auto world = restWorldMatrices();
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     if (nodes[n].mesh < 0) continue;
+    const std::vector<glm::mat4> joints =
+        nodes[n].skin >= 0 ? jointMatrices(skins[std::size_t(nodes[n].skin)], world) : std::vector<glm::mat4>{};
     for (const VertexStream& s : meshes[std::size_t(nodes[n].mesh)].streams)
-      for (const glm::vec3& p : s.positions) b.add(glm::vec3(world[n] * glm::vec4(p, 1.0f)));
+      for (std::size_t v = 0; v < s.positions.size(); ++v) {
+        // Skinned vertices are placed by their joints alone, as the renderer draws them.
+        const glm::mat4& m = joints.empty() || s.joints.empty() ? world[n] : blendJoints(joints, s.joints[v], s.weights[v]);
+        b.add(glm::vec3(m * glm::vec4(s.positions[v], 1.0f)));
+      }
   }
   return b;
 }

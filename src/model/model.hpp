@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <glm/gtc/type_precision.hpp>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,11 @@ struct VertexStream {
   std::vector<glm::vec2> uvs;       // zeros when absent
   std::vector<glm::vec4> tangents;  // empty when absent
   std::vector<MorphDelta> targets;  // one per Mesh::targetNames entry
+  // Skinning (JOINTS_0, WEIGHTS_0): four joints per vertex, indices into the
+  // skin of the node that shows the mesh, weights summing to 1. Empty when
+  // the stream has none.
+  std::vector<glm::u16vec4> joints;
+  std::vector<glm::vec4> weights;
 };
 
 struct Primitive {
@@ -92,11 +98,26 @@ struct Mesh {
   WrinkleMap wrinkleMap;  // masks index the vertices of every stream (one count)
 };
 
+// A glTF skin: the joints (node indices) that move a skinned mesh, each with
+// the inverse of its world matrix in the bind pose.
+struct Skin {
+  std::string name;
+  std::vector<int> joints;
+  std::vector<glm::mat4> inverseBind;  // one per joint (identity when the file gives none)
+};
+
+// Joint matrices of `skin` for the nodes' world matrices: world[joint] x
+// inverse bind. A vertex moves by blendJoints of them: the sum of weight x
+// matrix over its joints (joints with no weight are skipped).
+std::vector<glm::mat4> jointMatrices(const Skin& skin, const std::vector<glm::mat4>& world);
+glm::mat4 blendJoints(const std::vector<glm::mat4>& joints, glm::u16vec4 index, glm::vec4 weight);
+
 struct Node {
   std::string name;
   int parent = -1;
   std::vector<int> children;
   int mesh = -1;
+  int skin = -1;  // index into Model::skins; with a skin the node's own transform is not applied
   glm::vec3 translation{0, 0, 0};
   glm::quat rotation{1, 0, 0, 0};
   glm::vec3 scale{1, 1, 1};
@@ -117,6 +138,7 @@ struct Model {
   std::string source;  // file name, for messages
   std::vector<Mesh> meshes;
   std::vector<Node> nodes;
+  std::vector<Skin> skins;
   std::vector<int> roots;  // scene root nodes
   std::vector<Material> materials;
   std::vector<Texture> textures;

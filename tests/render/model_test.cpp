@@ -204,6 +204,67 @@ void addWrinkleMap(nlohmann::json& j, const char* maskBase64 = "AAAAAAAAAD8AAIA/
       {"regions", {{{"name", "brow"}, {"targets", {{"shift", 0.5}}}, {"mask", int(j["accessors"].size()) - 1}}}}};
 }
 
+TEST(GltfLoader, ReadsSkins) {
+  GlbBuilder b;
+  skinnedBar(b);
+  const Model m = load(b.build());
+  ASSERT_EQ(m.skins.size(), 1u);
+  EXPECT_EQ(m.skins[0].name, "bones");
+  EXPECT_EQ(m.skins[0].joints, (std::vector<int>{0, 1}));
+  EXPECT_FLOAT_EQ(m.skins[0].inverseBind[0][3][1], 0.5f);  // column 3, row 1: the move up to undo root's
+  EXPECT_EQ(m.skins[0].inverseBind[1], glm::mat4(1.0f));
+  ASSERT_EQ(m.nodes.size(), 3u);
+  EXPECT_EQ(m.nodes[2].skin, 0);
+  EXPECT_EQ(m.nodes[0].skin, -1);
+  const auto& s = m.meshes[0].streams[0];
+  ASSERT_EQ(s.joints.size(), 10u);
+  ASSERT_EQ(s.weights.size(), 10u);
+  EXPECT_EQ(s.joints[0], glm::u16vec4(0, 1, 0, 0));
+  EXPECT_EQ(s.weights[0], glm::vec4(1, 0, 0, 0));
+  EXPECT_EQ(s.weights[4], glm::vec4(0.5f, 0.5f, 0, 0));
+  EXPECT_EQ(s.weights[9], glm::vec4(0, 1, 0, 0));  // 2 on "tip" alone, normalised
+  // The bounds place skinned vertices by their joints: the bar's node offset (x = 5) is not applied.
+  const model::Bounds r = m.restBounds();
+  EXPECT_NEAR(r.min.x, -0.1f, 1e-5f);
+  EXPECT_NEAR(r.max.x, 0.1f, 1e-5f);
+  EXPECT_NEAR(r.min.y, -0.5f, 1e-5f);
+  EXPECT_NEAR(r.max.y, 0.5f, 1e-5f);
+}
+
+TEST(GltfLoader, BadSkinsNameThePlace) {
+  GlbBuilder b;
+  skinnedBar(b);
+  const auto glb = b.build();
+  struct Case {
+    std::function<void(nlohmann::json&)> edit;
+    std::string expect;
+  };
+  auto attrs = [](nlohmann::json& j) -> nlohmann::json& { return j["meshes"][0]["primitives"][0]["attributes"]; };
+  const std::vector<Case> cases{
+      {[&](auto& j) { attrs(j).erase("WEIGHTS_0"); }, "bad.glb: /meshes/0/primitives/0/attributes: JOINTS_0 without WEIGHTS_0"},
+      {[&](auto& j) { attrs(j).erase("JOINTS_0"); }, "bad.glb: /meshes/0/primitives/0/attributes: WEIGHTS_0 without JOINTS_0"},
+      {[&](nlohmann::json& j) { j["accessors"][std::size_t(attrs(j)["JOINTS_0"].get<int>())]["normalized"] = true; },
+       "/attributes/JOINTS_0: must be unsigned bytes or shorts, not normalized"},
+      {[&](nlohmann::json& j) { j["accessors"][std::size_t(attrs(j)["WEIGHTS_0"].get<int>())]["type"] = "VEC3"; },
+       "expected 4 for /meshes/0/primitives/0/attributes/WEIGHTS_0"},
+      {[](auto& j) { j["nodes"][2]["skin"] = 5; }, "bad.glb: /nodes/2/skin: skin 5 does not exist"},
+      {[](auto& j) { j["skins"][0]["joints"] = {0, 99}; }, "bad.glb: /skins/0/joints/1: node 99 does not exist"},
+      {[](auto& j) { j["skins"][0]["joints"] = nlohmann::json::array(); }, "/skins/0/joints: a skin needs at least one joint"},
+      {[](auto& j) { j["skins"][0]["joints"] = {0}; }, "bad.glb: /nodes/2/skin: mesh 0 vertex 4 uses joint 1, skin 0 has 1"},
+      {[](nlohmann::json& j) { j["accessors"][std::size_t(j["skins"][0]["inverseBindMatrices"].get<int>())]["count"] = 1; },
+       "bad.glb: /skins/0/inverseBindMatrices: 1 matrices for 2 joints"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string e = error(editJson(glb, cases[i].edit));
+    EXPECT_NE(e.find(cases[i].expect), std::string::npos) << "case " << i << ": " << e;
+  }
+  GlbBuilder neg;
+  skinnedBar(neg, {.topWeight = -1.0f});
+  EXPECT_NE(error(neg.build()).find("/attributes/WEIGHTS_0: vertex 8: weights must be finite and not negative"),
+            std::string::npos)
+      << error(neg.build());
+}
+
 TEST(GltfLoader, ReadsTheWrinkleMap) {
   const Model m = load(editJson(panelGlb({}), [](auto& j) { addWrinkleMap(j); }));
   ASSERT_EQ(m.meshes.size(), 1u);
@@ -240,7 +301,7 @@ TEST(GltfLoader, BadWrinkleMapsNameTheJsonPath) {
       {[&](auto& j) { map(j)["regions"][0]["mask"] = -1; }, "/meshes/0/extras/wrinkleMap/regions/0/mask: must be an accessor index"},
       {[&](auto& j) { map(j)["regions"][0]["mask"] = 999; }, "accessor 999 does not exist"},
       {[&](auto& j) { map(j)["regions"][0]["mask"] = 0; }, "expected 1 for /meshes/0/extras/wrinkleMap/regions/0/mask"},
-      {[&](auto& j) { j["accessors"].back()["count"] = 3; }, "/meshes/0/extras/wrinkleMap/regions/0/mask: 3 elements, but the mesh has 4 vertices"},
+      {[&](nlohmann::json& j) { j["accessors"].back()["count"] = 3; }, "/meshes/0/extras/wrinkleMap/regions/0/mask: 3 elements, but the mesh has 4 vertices"},
       {[&](auto& j) { map(j)["regions"] = std::vector<int>(257, 0); },  // counted before any is read
        "/meshes/0/extras/wrinkleMap/regions: 257 regions, at most 256"},
   };

@@ -128,6 +128,58 @@ std::vector<std::uint8_t> panelGlb(const PanelScene& scene) {
   return b.build();
 }
 
+void skinnedBar(GlbBuilder& b, const SkinnedBar& bar) {
+  std::vector<glm::vec3> pos, nrm;
+  std::vector<std::uint16_t> joints;
+  std::vector<float> weights;
+  for (int row = 0; row < 5; ++row) {
+    const float y = -0.5f + 0.25f * float(row);
+    const float tip = row < 2 ? 0.0f : row == 2 ? 0.5f : row == 4 ? bar.topWeight : 1.0f;
+    const float root = row < 2 ? 1.0f : row == 2 ? 0.5f : 0.0f;
+    for (const float x : {-0.1f, 0.1f}) {
+      pos.emplace_back(x, y, 0.05f);
+      nrm.emplace_back(0.0f, 0.0f, 1.0f);
+      joints.insert(joints.end(), {0, 1, 0, 0});
+      weights.insert(weights.end(), {root, tip, 0.0f, 0.0f});
+    }
+  }
+  std::vector<std::uint32_t> tri;
+  for (std::uint32_t r = 0; r < 4; ++r) {
+    const std::uint32_t a = 2 * r, c = a + 2;
+    tri.insert(tri.end(), {a, a + 1, c + 1, a, c + 1, c});
+  }
+  json& j = b.doc();
+  const int jv = b.bufferView(joints.data(), joints.size() * 2);
+  j["accessors"].push_back({{"bufferView", jv}, {"componentType", 5123}, {"count", pos.size()}, {"type", "VEC4"}});
+  const int ja = int(j["accessors"].size() - 1);
+  const int wv = b.bufferView(weights.data(), weights.size() * 4);
+  j["accessors"].push_back({{"bufferView", wv}, {"componentType", 5126}, {"count", pos.size()}, {"type", "VEC4"}});
+  const int wa = int(j["accessors"].size() - 1);
+  // Inverse bind matrices (column-major): root's world at bind is a move to
+  // y = -0.5, tip's the identity.
+  const float ibm[32] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0.5f, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const int iv = b.bufferView(ibm, sizeof ibm);
+  j["accessors"].push_back({{"bufferView", iv}, {"componentType", 5126}, {"count", 2}, {"type", "MAT4"}});
+  const int ia = int(j["accessors"].size() - 1);
+  j["meshes"] = json::array({{{"name", "bar"},
+                              {"primitives", json::array({{{"attributes",
+                                                            {{"POSITION", b.vec3Accessor(pos, true)},
+                                                             {"NORMAL", b.vec3Accessor(nrm, false)},
+                                                             {"JOINTS_0", ja},
+                                                             {"WEIGHTS_0", wa}}},
+                                                           {"indices", b.indexAccessor(tri)},
+                                                           {"material", 0}}})}}});
+  j["materials"] = json::array(
+      {{{"name", "bar"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.9, 0.9, 1.0}}, {"metallicFactor", 0.0}}}}});
+  j["nodes"] = json::array({{{"name", "root"}, {"translation", {0.0, -0.5, 0.0}}, {"children", {1}}},
+                            {{"name", "tip"}, {"translation", {0.0, 0.5, 0.0}}},
+                            {{"name", "bar"}, {"mesh", 0}, {"skin", 0},
+                             {"translation", {bar.barOffset.x, bar.barOffset.y, bar.barOffset.z}}}});
+  j["skins"] = json::array({{{"name", "bones"}, {"joints", {0, 1}}, {"inverseBindMatrices", ia}}});
+  j["scenes"] = json::array({{{"nodes", {0, 2}}}});
+  j["scene"] = 0;
+}
+
 const std::vector<std::string>& arkitNames() {
   static const std::vector<std::string> names{
       "eyeBlinkLeft", "eyeLookDownLeft", "eyeLookInLeft", "eyeLookOutLeft", "eyeLookUpLeft", "eyeSquintLeft",

@@ -39,6 +39,19 @@ std::vector<std::uint8_t> panelGlb(const PanelScene& scene);
 
 inline const glm::vec3 kPanelMin{-0.3f, -0.2f, 0.05f}, kPanelMax{0.1f, 0.2f, 0.05f};
 
+// A white bar (x -0.1..0.1, y -0.5..0.5, z 0.05, facing +z; rows at y = -0.5,
+// -0.25, 0, 0.25, 0.5) skinned to two joints: "root" (node 0, at y = -0.5)
+// holds the lower half, "tip" (node 1, its child, at y = 0) the upper, the
+// middle row half and half. The mesh node "bar" (node 2) sits at `barOffset`,
+// which glTF says a skinned mesh ignores. The top row's weight is `topWeight`
+// on "tip" (weights are normalised on load). Filled into `b`, so a test can
+// spoil the JSON before building.
+struct SkinnedBar {
+  glm::vec3 barOffset{5.0f, 0.0f, 0.0f};
+  float topWeight = 2.0f;
+};
+void skinnedBar(GlbBuilder& b, const SkinnedBar& bar = {});
+
 // The 52 ARKit blend shape names as Apple spells them (eyeBlinkLeft ...).
 const std::vector<std::string>& arkitNames();
 enum class ArkitSpelling { Apple, Ict, LiveLinkFace };  // eyeBlinkLeft, eyeBlink_L, EyeBlinkLeft
