@@ -10,6 +10,7 @@ add_library(facsrig_render STATIC
   camera_orbit.cpp
   pose_binding.cpp
   morph_blender.cpp
+  skinner.cpp
   wrinkle_amounts.cpp
   stage_timer.cpp
   gl_program.cpp

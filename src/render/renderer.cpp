@@ -186,7 +186,14 @@ Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::Vertex
   g.mesh = mesh;
   g.blender = std::make_unique<MorphBlender>(s);
   g.bounds = boundsOf(s.positions);
-  const bool dynamic = !s.targets.empty();
+  // Skinned by the first node that shows the mesh with a skin (a mesh shown
+  // by several skinned nodes would need a buffer per node; not supported).
+  for (std::size_t n = 0; n < model_.nodes.size() && !s.joints.empty() && !g.skinner; ++n)
+    if (model_.nodes[n].mesh == int(mesh) && model_.nodes[n].skin >= 0) {
+      g.skinner = std::make_unique<Skinner>(s, model_.skins[std::size_t(model_.nodes[n].skin)]);
+      g.skinNode = n;
+    }
+  const bool dynamic = !s.targets.empty() || g.skinner;
   gl_.GenBuffers(1, &g.positions);
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.positions.size() * sizeof(glm::vec3)), s.positions.data(),
@@ -310,6 +317,8 @@ void Renderer::restChanged() {
     for (const auto& st : model_.meshes[mi].streams) {
       GpuStream& g = streams_[si++];
       g.blender = std::make_unique<MorphBlender>(st);
+      if (g.skinner)
+        g.skinner = std::make_unique<Skinner>(st, model_.skins[std::size_t(model_.nodes[g.skinNode].skin)]);
       g.bounds = boundsOf(st.positions);
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
       gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(st.positions.size() * sizeof(glm::vec3)), st.positions.data());
@@ -324,16 +333,32 @@ void Renderer::restChanged() {
 void Renderer::setPose(const ModelPose& pose) {
   pose_ = pose;
   stats_ = {};
+  computeWorld();  // skinning needs the joints' world matrices
   for (std::size_t si = 0; si < streams_.size(); ++si) {
     GpuStream& g = streams_[si];
     static const std::vector<float> none;
     const std::vector<float>& weights = g.mesh < pose.weights.size() ? pose.weights[g.mesh] : none;
     const auto t0 = std::chrono::steady_clock::now();
-    const bool changed = g.blender->blend(weights);
+    const bool blended = g.blender->blend(weights);
     const bool creased = g.amounts && g.amounts->update(weights);
+    const bool skinned = g.skinner && g.skinner->skin(g.blender->positions(), g.blender->normals(), world_, blended);
     stats_.blendMs += msSince(t0);
     const auto t1 = std::chrono::steady_clock::now();
     if (creased) uploadWrinkles(g);
+    if (g.skinner) {
+      // Every vertex may move with its joints: the whole stream goes up.
+      if (skinned) {
+        g.bounds = boundsOf(g.skinner->positions());
+        const GLsizeiptr size = GLsizeiptr(g.skinner->positions().size() * sizeof(glm::vec3));
+        gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
+        gl_.BufferSubData(GL_ARRAY_BUFFER, 0, size, g.skinner->positions().data());
+        gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
+        gl_.BufferSubData(GL_ARRAY_BUFFER, 0, size, g.skinner->normals().data());
+      }
+      stats_.uploadMs += msSince(t1);
+      continue;
+    }
+    const bool changed = blended;
     const std::uint32_t first = g.blender->firstMoved(), end = g.blender->endMoved();
     if (changed) g.bounds = boundsOf(g.blender->positions());
     if (changed && end > first) {
@@ -346,10 +371,14 @@ void Renderer::setPose(const ModelPose& pose) {
     }
     stats_.uploadMs += msSince(t1);
   }
-  computeWorld();
   timer_->add(Stage::Blend, stats_.blendMs);
   timer_->add(Stage::Upload, stats_.uploadMs);
   timer_->start();
+}
+
+const glm::mat4& Renderer::instanceMatrix(std::size_t n, std::size_t si) const {
+  static const glm::mat4 identity(1.0f);
+  return streams_[si].skinNode == n ? identity : world_[n];
 }
 
 // The profile's node pose is relative to rest: translation adds, rotation
@@ -472,7 +501,8 @@ std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
       int node = -1;
       for (std::size_t n = 0; n < model_.nodes.size(); ++n)
         if (model_.nodes[n].mesh == int(p.mesh)) node = int(n);
-      const glm::vec3 wc = node >= 0 ? glm::vec3(world_[std::size_t(node)] * glm::vec4(p.center, 1.0f)) : p.center;
+      const glm::vec3 wc =
+          node >= 0 ? glm::vec3(instanceMatrix(std::size_t(node), p.stream) * glm::vec4(p.center, 1.0f)) : p.center;
       depth = -glm::dot(wc - cam.position, cam.forward);  // farther first
     }
     const int pass = blended ? kBlendedPass : maskedPassOf(p, m) ? kMaskedPass : p.shading == Shading::Skin ? kSkinPass : kOpaquePass;
@@ -607,7 +637,7 @@ void Renderer::uploadWrinkles(GpuStream& g) {
 void Renderer::drawInstances(const int* L, const GpuPrimitive& p, int first, int count) {
   for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
     if (model_.nodes[n].mesh != int(p.mesh)) continue;
-    const glm::mat4& world = world_[n];
+    const glm::mat4& world = instanceMatrix(n, p.stream);
     const glm::mat3 normal = glm::inverseTranspose(glm::mat3(world));
     gl_.FrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
     gl_.UniformMatrix4fv(L[kModel], 1, GL_FALSE, glm::value_ptr(world));
@@ -640,8 +670,8 @@ std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) cons
   float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
   for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
     if (model_.nodes[n].mesh < 0) continue;
-    const glm::mat4 m = vp * world_[n];
     for (std::size_t si : meshStreams_[std::size_t(model_.nodes[n].mesh)]) {
+      const glm::mat4 m = vp * instanceMatrix(n, si);
       const model::Bounds& b = streams_[si].bounds;
       if (b.empty) continue;
       for (int k = 0; k < 8; ++k) {

@@ -19,6 +19,7 @@
 #include "render/morph_blender.hpp"
 #include "render/pose_binding.hpp"
 #include "render/shading.hpp"
+#include "render/skinner.hpp"
 #include "render/stage_timer.hpp"
 #include "render/surface_programs.hpp"
 #include "render/wrinkle_amounts.hpp"
@@ -30,7 +31,7 @@ std::optional<Antialiasing> antialiasingByName(std::string_view name);  // none,
 std::string_view antialiasingName(Antialiasing a);
 
 struct FrameStats {
-  double blendMs = 0.0;   // CPU morph blending of the last setPose
+  double blendMs = 0.0;   // CPU morph blending (and skinning) of the last setPose
   double uploadMs = 0.0;  // buffer uploads of the last setPose
 };
 
@@ -72,7 +73,9 @@ class Renderer {
     unsigned wrinkles = 0;  // per-vertex wrinkle amounts; 0 when the mesh has no wrinkle map
     std::unique_ptr<MorphBlender> blender;
     std::unique_ptr<WrinkleAmounts> amounts;  // null without a wrinkle map
-    model::Bounds bounds;                     // of the blended positions, model space
+    std::unique_ptr<Skinner> skinner;         // null unless a node shows the stream with a skin
+    std::size_t skinNode = SIZE_MAX;          // that node (its stream is drawn in world space)
+    model::Bounds bounds;                     // of the blended positions, model space (world when skinned)
     std::size_t mesh = 0;
   };
   struct GpuPrimitive {
@@ -136,6 +139,9 @@ class Renderer {
   void drawInstances(const int* loc, const GpuPrimitive& p, int first, int count);
   glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
   void computeWorld();
+  // The model matrix node n draws stream si with: its world matrix, or the
+  // identity for the node that skins the stream (skinned vertices are world).
+  const glm::mat4& instanceMatrix(std::size_t n, std::size_t si) const;
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that shows the model this frame.
   std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;
   int uniform(unsigned program, const char* name) const { return gl_.GetUniformLocation(program, name); }

@@ -165,6 +165,43 @@ TEST(Render, FxaaFollowsAMorphedPartOutOfItsRestBounds) {
   EXPECT_EQ(outside, 0);                          // the smooth backdrop is left as it is
 }
 
+// glTF skinning: a bar whose upper half follows the joint "tip". Turned 90
+// degrees about z (the profile rotates the joint node like any node), the
+// upper half swings to -x about the middle and the lower half stays; the
+// bar node's own offset (x = 5) is not applied, and the rest matches the bind pose.
+TEST(Render, SkinnedMeshFollowsItsJoints) {
+  test::GlbBuilder b;
+  test::skinnedBar(b);
+  const model::Model m = loadBytes(b.build());
+  constexpr int size = 128;
+  OffscreenOptions o;
+  o.width = o.height = size;
+  o.antialiasing = render::Antialiasing::None;
+  auto r = make(m, profileFrom(R"({"format": "facsrig-profile/1", "channels": {"AU51": {"rotate": [{"node": "tip", "axis": [0, 0, 1], "degrees": 90}]}}})"),
+                o);
+  const render::Camera cam = render::frameBounds(m.framingBounds(), render::CameraView::Front, 1.0f);
+  auto lit = [&](const Image& im, glm::vec2 at) {  // the white bar, not the grey backdrop
+    const glm::vec4 c = cam.projection * cam.view * glm::vec4(at, 0.05f, 1.0f);
+    const int x = int((c.x / c.w * 0.5f + 0.5f) * float(size)), y = int((1.0f - (c.y / c.w * 0.5f + 0.5f)) * float(size));
+    const std::size_t i = (std::size_t(y) * size + std::size_t(x)) * 4;
+    return im.rgba[i] > 200 && im.rgba[i + 1] > 200;
+  };
+  Image rest, turned;
+  ASSERT_TRUE(r->render(face({}), rest));
+  ASSERT_TRUE(r->render(face({{"AU51", 5}}), turned));
+  const glm::vec2 top(0.0f, 0.35f), bottom(0.0f, -0.35f), left(-0.35f, 0.0f);
+  EXPECT_TRUE(lit(rest, top));
+  EXPECT_TRUE(lit(rest, bottom));
+  EXPECT_FALSE(lit(rest, left));
+  EXPECT_FALSE(lit(turned, top));
+  EXPECT_TRUE(lit(turned, bottom));
+  EXPECT_TRUE(lit(turned, left));
+  // Back at rest, the same pixels as the first rest frame.
+  Image again;
+  ASSERT_TRUE(r->render(face({}), again));
+  EXPECT_EQ(again.rgba, rest.rgba);
+}
+
 // The backdrop is drawn once per frame size and copied into every frame
 // after it: a resized renderer must show the new size's backdrop, as a new
 // renderer does, lighter at the top than at the bottom.
