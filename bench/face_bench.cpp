@@ -12,6 +12,9 @@
 #include "model/identity.hpp"
 #include "render/appearance.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "render/skinner.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 using namespace facsrig;
 using namespace facsrig::core;
@@ -91,6 +94,34 @@ void BM_FrameAfterSwitch(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FrameAfterSwitch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+// CPU skinning (render/skinner) of the head's 28,911 vertices, as a
+// third-party character with a neck would be: three joints, each vertex
+// weighted by height between two of them, the top joint turning every frame.
+void BM_SkinHead(benchmark::State& state) {
+  LoadedCharacter c = head();
+  VertexStream& s = c.model.meshes[0].streams[0];
+  s.joints.assign(s.positions.size(), glm::u16vec4(0, 1, 2, 0));
+  s.weights.resize(s.positions.size());
+  for (std::size_t v = 0; v < s.positions.size(); ++v) {
+    const float t = glm::clamp((s.positions[v].y + 0.05f) / 0.1f, 0.0f, 1.0f);  // metres about the neck pivot
+    s.weights[v] = glm::vec4(1.0f - t, t * (1.0f - t) * 2.0f, t * t, 0.0f);
+    s.weights[v] /= s.weights[v].x + s.weights[v].y + s.weights[v].z;
+  }
+  Skin skin;
+  skin.joints = {0, 0, 0};
+  skin.inverseBind.assign(3, glm::mat4(1.0f));
+  render::Skinner skinner(s, skin);
+  std::vector<glm::mat4> world(1, glm::mat4(1.0f));
+  float angle = 0.0f;
+  for (auto _ : state) {
+    angle += 0.01f;
+    world[0] = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0));
+    benchmark::DoNotOptimize(skinner.skin(s.positions, s.normals, world, false));
+  }
+  state.counters["vertices"] = double(s.positions.size());
+}
+BENCHMARK(BM_SkinHead)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

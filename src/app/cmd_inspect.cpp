@@ -1,6 +1,7 @@
 // `facsrig inspect MODEL`: what a glTF character contains (meshes, morph
 // targets, nodes, materials, wrinkle maps) and which AUs a profile can drive
 // on it - the first thing to run on a new character.
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -29,6 +30,16 @@ void printNode(const model::Model& m, int n, int depth, std::ostream& out) {
   const model::Node& node = m.nodes[std::size_t(n)];
   out << "  " << std::string(std::size_t(depth) * 2, ' ') << (node.name.empty() ? "(unnamed)" : node.name);
   if (node.mesh >= 0) out << "  [mesh " << m.meshes[std::size_t(node.mesh)].name << "]";
+  if (node.skin >= 0) {
+    const model::Skin& s = m.skins[std::size_t(node.skin)];
+    out << "  [skin " << (s.name.empty() ? std::to_string(node.skin) : s.name) << ", " << s.joints.size() << " joints]";
+  }
+  // Joints are what a profile's rotate/translate poses on a skinned character.
+  for (const model::Skin& s : m.skins)
+    if (std::find(s.joints.begin(), s.joints.end(), n) != s.joints.end()) {
+      out << "  (joint)";
+      break;
+    }
   out << "\n";
   if (depth > 64) return;
   for (int c : node.children) printNode(m, c, depth + 1, out);

@@ -128,6 +128,33 @@ TEST(InspectCli, ListsTargetsNodesAndDrivableAus) {
   EXPECT_NE(bad.output.find("cannot open file: No such file"), std::string::npos);
 }
 
+// A skinned character from the command line: inspect names its skin and
+// joints (what a profile poses), render turns a joint through the profile.
+TEST(InspectCli, SkinnedCharacterShowsItsJointsAndRenderPosesThem) {
+  GlbBuilder b;
+  skinnedBar(b);
+  const std::string glb = tempDir() + "/bar.glb", profile = tempDir() + "/bar-profile.json";
+  ASSERT_TRUE(writeFile(glb, b.build()));
+  const std::string text =
+      R"({"format": "facsrig-profile/1", "channels": {"AU51": {"rotate": [{"node": "tip", "axis": [0, 0, 1], "degrees": 90}]}}})";
+  ASSERT_TRUE(writeFile(profile, std::vector<std::uint8_t>(text.begin(), text.end())));
+  CliResult r = facsrig("inspect " + glb);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("bar  [mesh bar]  [skin bones, 2 joints]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tip  (joint)"), std::string::npos) << r.output;
+  const std::string rest = tempDir() + "/bar-rest.png", turned = tempDir() + "/bar-turned.png";
+  ASSERT_EQ(facsrig("render --model " + glb + " --profile " + profile + " --size 96x96 --aa none --out " + rest).status, 0);
+  CliResult t = facsrig("render --model " + glb + " --profile " + profile + " --aus AU51=5 --size 96x96 --aa none --out " + turned);
+  ASSERT_EQ(t.status, 0) << t.output;
+  auto bytes = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string a = bytes(rest), c = bytes(turned);
+  ASSERT_FALSE(a.empty());
+  EXPECT_NE(a, c);  // the pixel-level checks are Render.SkinnedMeshFollowsItsJoints
+}
+
 // The live window through SDL's offscreen video driver (EGL, no X server):
 // the real window code path, closed by --duration, its last frame saved.
 TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
