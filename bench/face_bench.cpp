@@ -108,16 +108,16 @@ void BM_SkinHead(benchmark::State& state) {
     s.weights[v] = glm::vec4(1.0f - t, t * (1.0f - t) * 2.0f, t * t, 0.0f);
     s.weights[v] /= s.weights[v].x + s.weights[v].y + s.weights[v].z;
   }
-  Skin skin;
-  skin.joints = {0, 0, 0};
-  skin.inverseBind.assign(3, glm::mat4(1.0f));
-  render::Skinner skinner(s, skin);
-  std::vector<glm::mat4> world(1, glm::mat4(1.0f));
+  render::Skinner skinner(s);
   float angle = 0.0f;
   for (auto _ : state) {
     angle += 0.01f;
-    world[0] = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0));
-    benchmark::DoNotOptimize(skinner.skin(s.positions, s.normals, world, false));
+    // Three joints: the neck's two stay, the head turns (as the renderer would pass them).
+    const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0));
+    const std::vector<glm::mat4> joints{glm::mat4(1.0f), glm::mat4(1.0f), turn};
+    const std::vector<glm::mat3> normals{glm::mat3(1.0f), glm::mat3(1.0f), glm::mat3(turn)};
+    skinner.skin(s.positions, s.normals, joints, normals);
+    benchmark::DoNotOptimize(skinner.positions().data());
   }
   state.counters["vertices"] = double(s.positions.size());
 }

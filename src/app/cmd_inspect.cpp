@@ -26,7 +26,7 @@ const char* alphaName(model::AlphaMode a) {
   return a == model::AlphaMode::Blend ? "blend" : a == model::AlphaMode::Mask ? "mask" : "opaque";
 }
 
-void printNode(const model::Model& m, int n, int depth, std::ostream& out) {
+void printNode(const model::Model& m, int n, const std::vector<bool>& joint, int depth, std::ostream& out) {
   const model::Node& node = m.nodes[std::size_t(n)];
   out << "  " << std::string(std::size_t(depth) * 2, ' ') << (node.name.empty() ? "(unnamed)" : node.name);
   if (node.mesh >= 0) out << "  [mesh " << m.meshes[std::size_t(node.mesh)].name << "]";
@@ -35,14 +35,10 @@ void printNode(const model::Model& m, int n, int depth, std::ostream& out) {
     out << "  [skin " << (s.name.empty() ? std::to_string(node.skin) : s.name) << ", " << s.joints.size() << " joints]";
   }
   // Joints are what a profile's rotate/translate poses on a skinned character.
-  for (const model::Skin& s : m.skins)
-    if (std::find(s.joints.begin(), s.joints.end(), n) != s.joints.end()) {
-      out << "  (joint)";
-      break;
-    }
+  if (joint[std::size_t(n)]) out << "  (joint)";
   out << "\n";
   if (depth > 64) return;
-  for (int c : node.children) printNode(m, c, depth + 1, out);
+  for (int c : node.children) printNode(m, c, joint, depth + 1, out);
 }
 
 // Counts, bounds, meshes with their materials.
@@ -95,7 +91,10 @@ void printTargets(const model::Model& m, std::ostream& out) {
 
 void printNodesAndMaterials(const model::Model& m, std::ostream& out) {
   out << "\nnodes\n";
-  for (int r : m.roots) printNode(m, r, 0, out);
+  std::vector<bool> joint(m.nodes.size(), false);
+  for (const model::Skin& s : m.skins)
+    for (const int j : s.joints) joint[std::size_t(j)] = true;
+  for (int r : m.roots) printNode(m, r, joint, 0, out);
   out << "\nmaterials\n";
   for (const auto& mat : m.materials)
     out << "  " << (mat.name.empty() ? "(unnamed)" : mat.name) << ": " << alphaName(mat.alphaMode)

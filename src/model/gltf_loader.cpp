@@ -673,6 +673,9 @@ class Converter {
       for (int c = 0; c < 4; ++c)
         if (!std::isfinite(wt[c]) || wt[c] < 0.0f)
           fail(ww, "vertex " + std::to_string(v) + ": weights must be finite and not negative");
+      // Scaled by the largest first: four huge finite weights must not sum to infinity.
+      const float top = std::max(std::max(wt.x, wt.y), std::max(wt.z, wt.w));
+      if (top > 0.0f) wt /= top;
       const float sum = wt.x + wt.y + wt.z + wt.w;
       s.weights[v] = sum > 0.0f ? wt / sum : glm::vec4(1, 0, 0, 0);
       for (int c = 0; c < 4; ++c) s.joints[v][c] = std::uint16_t(j[4 * v + std::size_t(c)]);
@@ -754,9 +757,14 @@ class Converter {
     addBareMeshNodes(m);
   }
 
-  // Skins: existing joint nodes, one finite inverse bind matrix per joint;
-  // every joint a skinned mesh names is in the skin of each node showing it.
+  // Skins: existing, distinct joint nodes (so a skin has at most as many
+  // joints as the file has nodes), one finite FLOAT inverse bind matrix per
+  // joint, every matrix read counted against the decode budget.
   void skins(Model& m) const {
+    if (g_.skins.size() > limits_.maxNodes)
+      fail("/skins", std::to_string(g_.skins.size()) + " skins exceed the limit of " + std::to_string(limits_.maxNodes));
+    std::uint64_t bytes = 0;
+    std::vector<std::size_t> seenIn(m.nodes.size(), SIZE_MAX);  // the skin a node was last seen in as a joint
     for (std::size_t i = 0; i < g_.skins.size(); ++i) {
       const tg::Skin& gs = g_.skins[i];
       const std::string w = idx("/skins", i);
@@ -766,34 +774,65 @@ class Converter {
       for (std::size_t k = 0; k < gs.joints.size(); ++k) {
         const int j = gs.joints[k];
         if (j < 0 || std::size_t(j) >= m.nodes.size()) fail(idx(w + "/joints", k), "node " + std::to_string(j) + " does not exist");
+        if (seenIn[std::size_t(j)] == i) fail(idx(w + "/joints", k), "node " + std::to_string(j) + " is already a joint of this skin");
+        seenIn[std::size_t(j)] = i;
         out.joints.push_back(j);
       }
       out.inverseBind.assign(out.joints.size(), glm::mat4(1.0f));
+      bytes += std::uint64_t(out.joints.size()) * (sizeof(glm::mat4) + sizeof(int));
       if (gs.inverseBindMatrices >= 0) {
-        const std::vector<float> f = readFloats(gs.inverseBindMatrices, 16, w + "/inverseBindMatrices", limits_.maxNodes);
+        const std::string iw = w + "/inverseBindMatrices";
+        if (std::size_t(gs.inverseBindMatrices) < g_.accessors.size()) {
+          const tg::Accessor& a = g_.accessors[std::size_t(gs.inverseBindMatrices)];
+          if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail(iw, "must be FLOAT matrices");
+          bytes += std::uint64_t(a.count) * 64;
+          if (bytes > limits_.maxDecodedBytes)
+            fail(iw, "the skins need more than the decode budget of " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB");
+        }
+        const std::vector<float> f = readFloats(gs.inverseBindMatrices, 16, iw, limits_.maxNodes);
         if (f.size() / 16 < out.joints.size())
-          fail(w + "/inverseBindMatrices", std::to_string(f.size() / 16) + " matrices for " +
-                                               std::to_string(out.joints.size()) + " joints");
+          fail(iw, std::to_string(f.size() / 16) + " matrices for " + std::to_string(out.joints.size()) + " joints");
         for (std::size_t k = 0; k < out.joints.size(); ++k)
           for (int c = 0; c < 16; ++c) {
             const float x = f[16 * k + std::size_t(c)];
-            if (!std::isfinite(x)) fail(w + "/inverseBindMatrices", "matrix " + std::to_string(k) + " is not finite");
+            if (!std::isfinite(x)) fail(iw, "matrix " + std::to_string(k) + " is not finite");
             out.inverseBind[k][c / 4][c % 4] = x;
           }
       }
+      if (bytes > limits_.maxDecodedBytes)
+        fail(w, "the skins need more than the decode budget of " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB");
       m.skins.push_back(std::move(out));
     }
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-      const Node& n = m.nodes[i];
-      if (n.skin < 0 || n.mesh < 0) continue;
-      const std::size_t joints = m.skins[std::size_t(n.skin)].joints.size();
-      for (const VertexStream& s : m.meshes[std::size_t(n.mesh)].streams)
+    checkSkinnedMeshes(m);
+  }
+
+  // Each mesh with joints is skinned once (facsrig keeps one skinned copy of
+  // its vertices), so every node showing it has the same skin, and that
+  // skin holds every joint its vertices weight.
+  static void checkSkinnedMeshes(const Model& m) {
+    std::vector<int> highest(m.meshes.size(), -1);  // the highest weighted joint of each mesh, -1: no joints
+    for (std::size_t mi = 0; mi < m.meshes.size(); ++mi)
+      for (const VertexStream& s : m.meshes[mi].streams)
         for (std::size_t v = 0; v < s.joints.size(); ++v)
           for (int c = 0; c < 4; ++c)
-            if (s.joints[v][c] >= joints && s.weights[v][c] > 0.0f)
-              fail(idx("/nodes", i) + "/skin", "mesh " + std::to_string(n.mesh) + " vertex " + std::to_string(v) +
-                                                   " uses joint " + std::to_string(s.joints[v][c]) + ", skin " +
-                                                   std::to_string(n.skin) + " has " + std::to_string(joints));
+            if (s.weights[v][c] > 0.0f) highest[mi] = std::max(highest[mi], int(s.joints[v][c]));
+    std::vector<int> skinOf(m.meshes.size(), -2), firstNode(m.meshes.size(), -1);  // -2: not shown yet
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+      const Node& n = m.nodes[i];
+      if (n.mesh < 0) continue;
+      const auto mi = std::size_t(n.mesh);
+      const std::string w = idx("/nodes", i) + "/skin";
+      if (highest[mi] < 0) continue;  // no joints: drawn with the node's transform, skin or not
+      if (skinOf[mi] == -2) skinOf[mi] = n.skin, firstNode[mi] = int(i);
+      else if (skinOf[mi] != n.skin)
+        fail(w, "mesh " + std::to_string(mi) + " is skinned, and node " + std::to_string(firstNode[mi]) +
+                    " shows it with " + (skinOf[mi] < 0 ? "no skin" : "skin " + std::to_string(skinOf[mi])) +
+                    "; every node showing a skinned mesh needs the same skin");
+      if (n.skin < 0) continue;
+      const std::size_t joints = m.skins[std::size_t(n.skin)].joints.size();
+      if (std::size_t(highest[mi]) >= joints)
+        fail(w, "mesh " + std::to_string(mi) + " uses joint " + std::to_string(highest[mi]) + ", skin " +
+                    std::to_string(n.skin) + " has " + std::to_string(joints));
     }
   }
 

@@ -60,10 +60,12 @@ glm::mat4 blendJoints(const std::vector<glm::mat4>& joints, glm::u16vec4 index, 
 Bounds Model::restBounds() const {
   Bounds b;
   const auto world = restWorldMatrices();
+  std::vector<std::vector<glm::mat4>> perSkin(skins.size());  // once per skin, however many nodes use it
+  for (std::size_t k = 0; k < skins.size(); ++k) perSkin[k] = jointMatrices(skins[k], world);
+  static const std::vector<glm::mat4> none;
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     if (nodes[n].mesh < 0) continue;
-    const std::vector<glm::mat4> joints =
-        nodes[n].skin >= 0 ? jointMatrices(skins[std::size_t(nodes[n].skin)], world) : std::vector<glm::mat4>{};
+    const std::vector<glm::mat4>& joints = nodes[n].skin >= 0 ? perSkin[std::size_t(nodes[n].skin)] : none;
     for (const VertexStream& s : meshes[std::size_t(nodes[n].mesh)].streams)
       for (std::size_t v = 0; v < s.positions.size(); ++v) {
         // Skinned vertices are placed by their joints alone, as the renderer draws them.

@@ -180,18 +180,28 @@ void Renderer::createMeshes() {
   }
 }
 
+// UV and tangent of each vertex, interleaved (zero tangents when there are none).
+std::vector<float> Renderer::packStatics(const std::vector<glm::vec2>& uvs, const std::vector<glm::vec4>& tangents) {
+  std::vector<float> out;
+  out.reserve(uvs.size() * 6);
+  for (std::size_t v = 0; v < uvs.size(); ++v) {
+    const glm::vec4 t = tangents.empty() ? glm::vec4(0.0f) : tangents[v];
+    out.insert(out.end(), {uvs[v].x, uvs[v].y, t.x, t.y, t.z, t.w});
+  }
+  return out;
+}
+
 // Dynamic positions and normals (morphs rewrite them), static UVs and tangents.
 Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::VertexStream& s) {
   GpuStream g;
   g.mesh = mesh;
   g.blender = std::make_unique<MorphBlender>(s);
   g.bounds = boundsOf(s.positions);
-  // Skinned by the first node that shows the mesh with a skin (a mesh shown
-  // by several skinned nodes would need a buffer per node; not supported).
+  // Every node showing a skinned mesh has the same skin (the loader checks).
   for (std::size_t n = 0; n < model_.nodes.size() && !s.joints.empty() && !g.skinner; ++n)
     if (model_.nodes[n].mesh == int(mesh) && model_.nodes[n].skin >= 0) {
-      g.skinner = std::make_unique<Skinner>(s, model_.skins[std::size_t(model_.nodes[n].skin)]);
-      g.skinNode = n;
+      g.skinner = std::make_unique<Skinner>(s);
+      g.skin = model_.nodes[n].skin;
     }
   const bool dynamic = !s.targets.empty() || g.skinner;
   gl_.GenBuffers(1, &g.positions);
@@ -202,17 +212,12 @@ Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::Vertex
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.normals.size() * sizeof(glm::vec3)), s.normals.data(),
                  dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
-  std::vector<float> statics;
-  statics.reserve(s.positions.size() * 6);
-  for (std::size_t v = 0; v < s.positions.size(); ++v) {
-    statics.push_back(s.uvs[v].x);
-    statics.push_back(s.uvs[v].y);
-    const glm::vec4 t = s.tangents.empty() ? glm::vec4(0.0f) : s.tangents[v];
-    statics.insert(statics.end(), {t.x, t.y, t.z, t.w});
-  }
+  const std::vector<float> statics = packStatics(s.uvs, s.tangents);
   gl_.GenBuffers(1, &g.statics);
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
-  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(statics.size() * sizeof(float)), statics.data(), GL_STATIC_DRAW);
+  // Skinning turns tangents: then they are rewritten too.
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(statics.size() * sizeof(float)), statics.data(),
+                 g.skinner && !s.tangents.empty() ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
   const model::WrinkleMap& wm = model_.meshes[mesh].wrinkleMap;
   if (wm.texture >= 0) {
     g.amounts = std::make_unique<WrinkleAmounts>(wm, s.positions.size());
@@ -317,8 +322,7 @@ void Renderer::restChanged() {
     for (const auto& st : model_.meshes[mi].streams) {
       GpuStream& g = streams_[si++];
       g.blender = std::make_unique<MorphBlender>(st);
-      if (g.skinner)
-        g.skinner = std::make_unique<Skinner>(st, model_.skins[std::size_t(model_.nodes[g.skinNode].skin)]);
+      if (g.skinner) g.skinner = std::make_unique<Skinner>(st), g.skinned = false;
       g.bounds = boundsOf(st.positions);
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
       gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(st.positions.size() * sizeof(glm::vec3)), st.positions.data());
@@ -334,6 +338,7 @@ void Renderer::setPose(const ModelPose& pose) {
   pose_ = pose;
   stats_ = {};
   computeWorld();  // skinning needs the joints' world matrices
+  poseSkins();
   for (std::size_t si = 0; si < streams_.size(); ++si) {
     GpuStream& g = streams_[si];
     static const std::vector<float> none;
@@ -341,7 +346,12 @@ void Renderer::setPose(const ModelPose& pose) {
     const auto t0 = std::chrono::steady_clock::now();
     const bool blended = g.blender->blend(weights);
     const bool creased = g.amounts && g.amounts->update(weights);
-    const bool skinned = g.skinner && g.skinner->skin(g.blender->positions(), g.blender->normals(), world_, blended);
+    const bool skinned = g.skinner && (blended || !g.skinned || skinMoved_[std::size_t(g.skin)]);
+    if (skinned) {
+      g.skinner->skin(g.blender->positions(), g.blender->normals(), skinJoints_[std::size_t(g.skin)],
+                      skinNormals_[std::size_t(g.skin)]);
+      g.skinned = true;
+    }
     stats_.blendMs += msSince(t0);
     const auto t1 = std::chrono::steady_clock::now();
     if (creased) uploadWrinkles(g);
@@ -354,6 +364,12 @@ void Renderer::setPose(const ModelPose& pose) {
         gl_.BufferSubData(GL_ARRAY_BUFFER, 0, size, g.skinner->positions().data());
         gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
         gl_.BufferSubData(GL_ARRAY_BUFFER, 0, size, g.skinner->normals().data());
+        if (!g.skinner->tangents().empty()) {
+          const auto& st = model_.meshes[g.mesh].streams[si - meshStreams_[g.mesh].front()];
+          const std::vector<float> statics = packStatics(st.uvs, g.skinner->tangents());
+          gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
+          gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(statics.size() * sizeof(float)), statics.data());
+        }
       }
       stats_.uploadMs += msSince(t1);
       continue;
@@ -378,7 +394,28 @@ void Renderer::setPose(const ModelPose& pose) {
 
 const glm::mat4& Renderer::instanceMatrix(std::size_t n, std::size_t si) const {
   static const glm::mat4 identity(1.0f);
-  return streams_[si].skinNode == n ? identity : world_[n];
+  return streams_[si].skinner ? identity : world_[n];
+}
+
+// The joint matrices of each skin a stream uses, once per pose however many
+// streams share the skin.
+void Renderer::poseSkins() {
+  skinJoints_.resize(model_.skins.size());
+  skinNormals_.resize(model_.skins.size());
+  skinMoved_.assign(model_.skins.size(), 0);
+  std::vector<char> done(model_.skins.size(), 0);
+  for (const GpuStream& g : streams_) {
+    if (!g.skinner || done[std::size_t(g.skin)]) continue;
+    const auto k = std::size_t(g.skin);
+    done[k] = 1;
+    std::vector<glm::mat4> joints = model::jointMatrices(model_.skins[k], world_);
+    if (joints == skinJoints_[k]) continue;
+    skinJoints_[k] = std::move(joints);
+    skinNormals_[k].resize(skinJoints_[k].size());
+    for (std::size_t j = 0; j < skinJoints_[k].size(); ++j)
+      skinNormals_[k][j] = glm::inverseTranspose(glm::mat3(skinJoints_[k][j]));
+    skinMoved_[k] = 1;
+  }
 }
 
 // The profile's node pose is relative to rest: translation adds, rotation

@@ -73,8 +73,9 @@ class Renderer {
     unsigned wrinkles = 0;  // per-vertex wrinkle amounts; 0 when the mesh has no wrinkle map
     std::unique_ptr<MorphBlender> blender;
     std::unique_ptr<WrinkleAmounts> amounts;  // null without a wrinkle map
-    std::unique_ptr<Skinner> skinner;         // null unless a node shows the stream with a skin
-    std::size_t skinNode = SIZE_MAX;          // that node (its stream is drawn in world space)
+    std::unique_ptr<Skinner> skinner;         // null unless the nodes show the stream with a skin
+    int skin = -1;                            // that skin (the loader saw to it that there is one)
+    bool skinned = false;                     // skinned since the skinner was made
     model::Bounds bounds;                     // of the blended positions, model space (world when skinned)
     std::size_t mesh = 0;
   };
@@ -120,6 +121,7 @@ class Renderer {
   void createTextures();
   void createMeshes();
   GpuStream createStream(std::size_t mesh, const model::VertexStream& s);
+  static std::vector<float> packStatics(const std::vector<glm::vec2>& uvs, const std::vector<glm::vec4>& tangents);
   GpuPrimitive createPrimitive(std::size_t mesh, const model::Primitive& p);
   bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
   void deleteTargets();
@@ -139,8 +141,9 @@ class Renderer {
   void drawInstances(const int* loc, const GpuPrimitive& p, int first, int count);
   glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
   void computeWorld();
+  void poseSkins();
   // The model matrix node n draws stream si with: its world matrix, or the
-  // identity for the node that skins the stream (skinned vertices are world).
+  // identity for a skinned stream (skinned vertices are world).
   const glm::mat4& instanceMatrix(std::size_t n, std::size_t si) const;
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that shows the model this frame.
   std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;
@@ -156,6 +159,11 @@ class Renderer {
   std::vector<std::vector<std::size_t>> meshStreams_;  // mesh -> indices into streams_
   std::vector<GpuPrimitive> primitives_;
   std::vector<glm::mat4> world_;
+  // Per skin, this pose's joint matrices and their inverse transposes, and
+  // whether they moved since the last pose (skins no stream uses stay empty).
+  std::vector<std::vector<glm::mat4>> skinJoints_;
+  std::vector<std::vector<glm::mat3>> skinNormals_;
+  std::vector<char> skinMoved_;
   ModelPose pose_;
   Targets targets_;
   FrameStats stats_;

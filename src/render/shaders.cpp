@@ -65,9 +65,9 @@ uniform vec4 uMouthDepth;
 
 vec3 normalMapped(vec3 n) {
 #if HAS_NORMAL_TEXTURE
-  vec3 t = vTangent.xyz;
-  if (dot(t, t) < 1e-8) return n;
-  t = normalize(t - n * dot(n, t));
+  vec3 t = vTangent.xyz - n * dot(n, vTangent.xyz);
+  if (dot(t, t) < 1e-8) return n;  // no tangent, or one along the normal: no frame
+  t = normalize(t);
   vec3 b = cross(n, t) * (vTangent.w < 0.0 ? -1.0 : 1.0);
   vec3 m = texture(uNormalTexture, vUv).xyz * 2.0 - 1.0;
   m.xy *= uNormalScale;

@@ -250,7 +250,15 @@ TEST(GltfLoader, BadSkinsNameThePlace) {
       {[](auto& j) { j["nodes"][2]["skin"] = 5; }, "bad.glb: /nodes/2/skin: skin 5 does not exist"},
       {[](auto& j) { j["skins"][0]["joints"] = {0, 99}; }, "bad.glb: /skins/0/joints/1: node 99 does not exist"},
       {[](auto& j) { j["skins"][0]["joints"] = nlohmann::json::array(); }, "/skins/0/joints: a skin needs at least one joint"},
-      {[](auto& j) { j["skins"][0]["joints"] = {0}; }, "bad.glb: /nodes/2/skin: mesh 0 vertex 4 uses joint 1, skin 0 has 1"},
+      {[](auto& j) { j["skins"][0]["joints"] = {0}; }, "bad.glb: /nodes/2/skin: mesh 0 uses joint 1, skin 0 has 1"},
+      {[](auto& j) { j["skins"][0]["joints"] = {0, 0}; }, "bad.glb: /skins/0/joints/1: node 0 is already a joint of this skin"},
+      {[](nlohmann::json& j) { j["accessors"][std::size_t(j["skins"][0]["inverseBindMatrices"].get<int>())]["componentType"] = 5123; },
+       "bad.glb: /skins/0/inverseBindMatrices: must be FLOAT matrices"},
+      {[](auto& j) {
+         j["nodes"].push_back({{"name", "copy"}, {"mesh", 0}});
+         j["scenes"][0]["nodes"].push_back(3);
+       },
+       "bad.glb: /nodes/3/skin: mesh 0 is skinned, and node 2 shows it with skin 0; every node showing a skinned mesh needs the same skin"},
       {[](nlohmann::json& j) { j["accessors"][std::size_t(j["skins"][0]["inverseBindMatrices"].get<int>())]["count"] = 1; },
        "bad.glb: /skins/0/inverseBindMatrices: 1 matrices for 2 joints"},
   };
