@@ -251,6 +251,13 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   }
   if (!p.indices.empty()) gp.center = c / float(p.indices.size());
   const GpuStream& g = streams_[gp.stream];
+  if (g.skinner) {
+    std::vector<float> weight(model_.skins[std::size_t(g.skin)].joints.size(), 0.0f);
+    for (std::uint32_t i : p.indices)
+      for (int k = 0; k < 4; ++k)
+        if (s.joints[i][k] < weight.size()) weight[s.joints[i][k]] += s.weights[i][k];
+    gp.mainJoint = int(std::max_element(weight.begin(), weight.end()) - weight.begin());
+  }
   std::vector<std::uint32_t> indices = p.indices;
   gp.wrinkleFirst = gp.count;
   if (gp.shading == Shading::Skin && g.amounts) {
@@ -397,6 +404,13 @@ const glm::mat4& Renderer::instanceMatrix(std::size_t n, std::size_t si) const {
   return streams_[si].skinner ? identity : world_[n];
 }
 
+glm::mat4 Renderer::partMatrix(const GpuPrimitive& p, std::size_t n) const {
+  const GpuStream& g = streams_[p.stream];
+  if (!g.skinner || p.mainJoint < 0) return world_[n];
+  const std::vector<glm::mat4>& joints = skinJoints_[std::size_t(g.skin)];
+  return std::size_t(p.mainJoint) < joints.size() ? joints[std::size_t(p.mainJoint)] : world_[n];
+}
+
 // The joint matrices of each skin a stream uses, once per pose however many
 // streams share the skin.
 void Renderer::poseSkins() {
@@ -538,8 +552,7 @@ std::vector<Renderer::DrawItem> Renderer::drawOrder(const Camera& cam) const {
       int node = -1;
       for (std::size_t n = 0; n < model_.nodes.size(); ++n)
         if (model_.nodes[n].mesh == int(p.mesh)) node = int(n);
-      const glm::vec3 wc =
-          node >= 0 ? glm::vec3(instanceMatrix(std::size_t(node), p.stream) * glm::vec4(p.center, 1.0f)) : p.center;
+      const glm::vec3 wc = node >= 0 ? glm::vec3(partMatrix(p, std::size_t(node)) * glm::vec4(p.center, 1.0f)) : p.center;
       depth = -glm::dot(wc - cam.position, cam.forward);  // farther first
     }
     const int pass = blended ? kBlendedPass : maskedPassOf(p, m) ? kMaskedPass : p.shading == Shading::Skin ? kSkinPass : kOpaquePass;
@@ -679,7 +692,7 @@ void Renderer::drawInstances(const int* L, const GpuPrimitive& p, int first, int
     gl_.FrontFace(glm::determinant(glm::mat3(world)) < 0.0f ? GL_CW : GL_CCW);
     gl_.UniformMatrix4fv(L[kModel], 1, GL_FALSE, glm::value_ptr(world));
     gl_.UniformMatrix3fv(L[kNormalMatrix], 1, GL_FALSE, glm::value_ptr(normal));
-    if (p.mouth) gl_.Uniform4fv(L[kMouthDepth], 1, glm::value_ptr(mouthDepthPlane(p, world)));
+    if (p.mouth) gl_.Uniform4fv(L[kMouthDepth], 1, glm::value_ptr(mouthDepthPlane(p, partMatrix(p, n))));
     gl_.DrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * 4));
   }
 }

@@ -92,6 +92,7 @@ class Renderer {
     bool wrinkled = false;  // skin with a vertex under a wrinkle mask
     int wrinkleFirst = 0;   // the first index of the triangles a mask touches (they come last); count if none
     glm::vec3 center{0};  // model space, for sorting blended parts
+    int mainJoint = -1;   // skinned streams: the joint weighing most on this part (places its centre and mouth depth)
   };
   // Draw passes in order (see drawOrder).
   enum Pass { kSkinPass, kOpaquePass, kMaskedPass, kBlendedPass };
@@ -145,6 +146,9 @@ class Renderer {
   // The model matrix node n draws stream si with: its world matrix, or the
   // identity for a skinned stream (skinned vertices are world).
   const glm::mat4& instanceMatrix(std::size_t n, std::size_t si) const;
+  // Where primitive p's rest geometry (its centre, its mouth depth) is this
+  // frame: node n's world matrix, or on a skinned stream its main joint's.
+  glm::mat4 partMatrix(const GpuPrimitive& p, std::size_t n) const;
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that shows the model this frame.
   std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;
   int uniform(unsigned program, const char* name) const { return gl_.GetUniformLocation(program, name); }
