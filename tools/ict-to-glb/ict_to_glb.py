@@ -14,6 +14,15 @@ exporters do. No facsrig extras (profile, wrinkles, frame node).
 Vertices are ICT's own (26,719, one per OBJ `v`; UVs are dropped so no
 vertex is split), quads are split into triangles, units go from cm to m.
 Needs Python 3 and numpy (Debian: python3-numpy).
+
+--neck-skin adds a glTF skin, as a rigged third-party character has: joints
+"neck" (at the neck's cut), "neck_upper" and "head" (at the chin's height),
+a chain on the neck's axis, each vertex weighted by its height between the
+cut and the chin (quadratic Bernstein weights: the cut stays with "neck",
+everything above the chin goes with "head"). A profile turns the head by
+rotating those nodes, e.g. {"AU51": {"rotate": [{"node": "head", "axis":
+[0, 1, 0], "degrees": 20}, {"node": "neck_upper", "axis": [0, 1, 0],
+"degrees": 10}]}}.
 """
 import argparse
 import json
@@ -76,7 +85,10 @@ class Buffer:
         while len(self.data) % 4:
             self.data += b"\0"
         raw = array.tobytes()
-        self.views.append({"buffer": 0, "byteOffset": len(self.data), "byteLength": len(raw), "target": target})
+        view = {"buffer": 0, "byteOffset": len(self.data), "byteLength": len(raw)}
+        if target is not None:
+            view["target"] = target
+        self.views.append(view)
         self.data += raw
         acc = {"bufferView": len(self.views) - 1, "componentType": component, "count": int(array.shape[0]), "type": kind}
         if with_bounds:
@@ -96,7 +108,31 @@ def shape_files(folder):
     return shapes
 
 
-def build(folder, scale, material):
+def neck_skin(buf, neutral):
+    """Joints, weights, inverse bind matrices and the joint nodes (indices 1-3)."""
+    y = neutral[:, 1]
+    cut, top = y.min(), y.max()
+    chin = cut + 0.42 * (top - cut)  # ICT's chin sits about this high between the neck's cut and the crown
+    low = neutral[y < cut + 0.02 * (top - cut)]
+    centre_z = float(low[:, 2].mean()) if len(low) else 0.0
+    t = np.clip((y - cut) / (chin - cut), 0.0, 1.0)
+    t = t * t * (3 - 2 * t)
+    weights = np.stack([(1 - t) ** 2, 2 * t * (1 - t), t * t, np.zeros_like(t)], axis=1).astype(np.float32)
+    joints = np.tile(np.array([0, 1, 2, 0], dtype=np.uint16), (len(y), 1))
+    heights = [float(cut), float((cut + chin) / 2), float(chin)]
+    ibm = np.zeros((3, 16), dtype=np.float32)
+    for k, h in enumerate(heights):  # column-major inverse of a move to (0, h, centre_z)
+        ibm[k] = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -h, -centre_z, 1]
+    attrs = {"JOINTS_0": buf.add(joints, 5123, "VEC4", 34962, False),
+             "WEIGHTS_0": buf.add(weights, 5126, "VEC4", 34962, False)}
+    skin = {"name": "neck", "joints": [1, 2, 3], "inverseBindMatrices": buf.add(ibm, 5126, "MAT4", None, False)}
+    nodes = [{"name": "neck", "translation": [0.0, heights[0], centre_z], "children": [2]},
+             {"name": "neck_upper", "translation": [0.0, heights[1] - heights[0], 0.0], "children": [3]},
+             {"name": "head", "translation": [0.0, heights[2] - heights[1], 0.0]}]
+    return attrs, skin, nodes
+
+
+def build(folder, scale, material, with_skin=False):
     neutral, triangles = read_obj(folder / NEUTRAL, True)
     neutral *= scale
     normals = vertex_normals(neutral, triangles)
@@ -132,6 +168,15 @@ def build(folder, scale, material):
         "bufferViews": buf.views,
         "accessors": buf.accessors,
     }
+    if with_skin:
+        attrs, skin, nodes = neck_skin(buf, neutral)
+        gltf["meshes"][0]["primitives"][0]["attributes"].update(attrs)
+        gltf["skins"] = [skin]
+        gltf["nodes"][0]["skin"] = 0
+        gltf["nodes"] += nodes
+        gltf["scenes"][0]["nodes"].append(1)
+        gltf["buffers"][0]["byteLength"] = len(buf.data)
+        gltf["bufferViews"], gltf["accessors"] = buf.views, buf.accessors
     return gltf, bytes(buf.data), neutral.shape[0], triangles.shape[0], len(names)
 
 
@@ -150,10 +195,11 @@ def main():
     ap.add_argument("out", type=pathlib.Path, help="the .glb to write")
     ap.add_argument("--scale", type=float, default=0.01, help="units per ICT unit (ICT is in cm; glTF in m)")
     ap.add_argument("--material", default="skin", help="the one material's name")
+    ap.add_argument("--neck-skin", action="store_true", help="add a skin with three neck joints (see above)")
     args = ap.parse_args()
     if not (args.folder / NEUTRAL).is_file():
         fail(f"{args.folder}: no {NEUTRAL} (extract FaceXModel.tar.xz and pass its FaceXModel/ folder)")
-    gltf, binary, verts, tris, shapes = build(args.folder, args.scale, args.material)
+    gltf, binary, verts, tris, shapes = build(args.folder, args.scale, args.material, args.neck_skin)
     data = glb(gltf, binary)
     args.out.write_bytes(data)
     print(f"{args.out}: {verts} vertices, {tris} triangles, {shapes} morph targets, {len(data)} bytes")
