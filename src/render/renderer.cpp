@@ -362,35 +362,26 @@ void Renderer::setPose(const ModelPose& pose) {
     stats_.blendMs += msSince(t0);
     const auto t1 = std::chrono::steady_clock::now();
     if (creased) uploadWrinkles(g);
-    if (g.skinner) {
-      // Every vertex may move with its joints: the whole stream goes up.
-      if (skinned) {
-        g.bounds = boundsOf(g.skinner->positions());
-        const GLsizeiptr size = GLsizeiptr(g.skinner->positions().size() * sizeof(glm::vec3));
-        gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
-        gl_.BufferSubData(GL_ARRAY_BUFFER, 0, size, g.skinner->positions().data());
-        gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
-        gl_.BufferSubData(GL_ARRAY_BUFFER, 0, size, g.skinner->normals().data());
-        if (!g.skinner->tangents().empty()) {
-          const auto& st = model_.meshes[g.mesh].streams[si - meshStreams_[g.mesh].front()];
-          const std::vector<float> statics = packStatics(st.uvs, g.skinner->tangents());
-          gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
-          gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(statics.size() * sizeof(float)), statics.data());
-        }
-      }
-      stats_.uploadMs += msSince(t1);
-      continue;
-    }
-    const bool changed = blended;
-    const std::uint32_t first = g.blender->firstMoved(), end = g.blender->endMoved();
-    if (changed) g.bounds = boundsOf(g.blender->positions());
-    if (changed && end > first) {
+    // What is drawn: skinned vertices, all of which may move with their
+    // joints, or blended ones, of which only the range targets touch.
+    const bool moved = g.skinner ? skinned : blended;
+    const std::vector<glm::vec3>& pos = g.skinner ? g.skinner->positions() : g.blender->positions();
+    const std::vector<glm::vec3>& nrm = g.skinner ? g.skinner->normals() : g.blender->normals();
+    const std::uint32_t first = g.skinner ? 0 : g.blender->firstMoved();
+    const std::uint32_t end = g.skinner ? std::uint32_t(pos.size()) : g.blender->endMoved();
+    if (moved) g.bounds = boundsOf(pos);
+    if (moved && end > first) {
       const GLintptr offset = GLintptr(first) * 12;
       const GLsizeiptr size = GLsizeiptr(end - first) * 12;
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
-      gl_.BufferSubData(GL_ARRAY_BUFFER, offset, size, g.blender->positions().data() + first);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, offset, size, pos.data() + first);
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
-      gl_.BufferSubData(GL_ARRAY_BUFFER, offset, size, g.blender->normals().data() + first);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, offset, size, nrm.data() + first);
+    }
+    if (skinned && !g.skinner->tangents().empty()) {
+      const std::vector<float> statics = packStatics(g.skinner->stream().uvs, g.skinner->tangents());
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(statics.size() * sizeof(float)), statics.data());
     }
     stats_.uploadMs += msSince(t1);
   }

@@ -15,6 +15,8 @@ void Skinner::skin(const std::vector<glm::vec3>& positions, const std::vector<gl
     const glm::vec4 w = stream_.weights[v];
     const glm::mat4 m = model::blendJoints(joints, j, w);
     positions_[v] = glm::vec3(m * glm::vec4(positions[v], 1.0f));
+    // The normals' blend, written out: through a shared function (as
+    // blendJoints is for positions) the skinning ran at half the speed.
     glm::mat3 n(0.0f);
     for (int k = 0; k < 4; ++k)
       if (w[k] > 0.0f && j[k] < jointNormals.size()) n += w[k] * jointNormals[j[k]];

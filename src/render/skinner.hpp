@@ -29,6 +29,7 @@ class Skinner {
   const std::vector<glm::vec3>& positions() const { return positions_; }
   const std::vector<glm::vec3>& normals() const { return normals_; }
   const std::vector<glm::vec4>& tangents() const { return tangents_; }  // empty when the stream has none
+  const model::VertexStream& stream() const { return stream_; }
 
  private:
   const model::VertexStream& stream_;
