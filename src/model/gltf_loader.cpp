@@ -593,10 +593,7 @@ class Converter {
     s.positions = vec3s(readFloats(key[0], 3, pw + "/attributes/POSITION", limits_.maxVertices));
     const std::size_t n = s.positions.size();
     if (n == 0) fail(pw + "/attributes/POSITION", "has no vertices");
-    auto sameCount = [&](std::size_t got, const std::string& what) {
-      if (got != n)
-        fail(pw + what, std::to_string(got) + " elements, but POSITION has " + std::to_string(n));
-    };
+    auto sameCount = [&](std::size_t got, const std::string& what) { countMatches(got, n, pw + what); };
     if (key[1] >= 0) {
       s.normals = vec3s(readFloats(key[1], 3, pw + "/attributes/NORMAL", limits_.maxVertices));
       sameCount(s.normals.size(), "/attributes/NORMAL");
@@ -644,6 +641,12 @@ class Converter {
     return s;
   }
 
+  // Every attribute of a vertex stream has one element per POSITION.
+  static void countMatches(std::size_t got, std::size_t positions, const std::string& where) {
+    if (got != positions)
+      fail(where, std::to_string(got) + " elements, but POSITION has " + std::to_string(positions));
+  }
+
   // JOINTS_0 (unsigned byte or short) and WEIGHTS_0 (float or normalized
   // unsigned), both or neither. Weights are scaled to sum to 1; a vertex
   // whose weights are all 0 follows its first joint.
@@ -664,8 +667,8 @@ class Converter {
       fail(ww, "must be floats or normalized unsigned bytes or shorts");
     const std::vector<float> j = readFloats(joints, 4, jw, limits_.maxVertices);
     const std::vector<float> w = readFloats(weights, 4, ww, limits_.maxVertices);
-    if (j.size() / 4 != n) fail(jw, std::to_string(j.size() / 4) + " elements, but POSITION has " + std::to_string(n));
-    if (w.size() / 4 != n) fail(ww, std::to_string(w.size() / 4) + " elements, but POSITION has " + std::to_string(n));
+    countMatches(j.size() / 4, n, jw);
+    countMatches(w.size() / 4, n, ww);
     s.joints.resize(n);
     s.weights.resize(n);
     for (std::size_t v = 0; v < n; ++v) {
@@ -780,15 +783,18 @@ class Converter {
       }
       out.inverseBind.assign(out.joints.size(), glm::mat4(1.0f));
       bytes += std::uint64_t(out.joints.size()) * (sizeof(glm::mat4) + sizeof(int));
-      if (gs.inverseBindMatrices >= 0) {
-        const std::string iw = w + "/inverseBindMatrices";
-        if (std::size_t(gs.inverseBindMatrices) < g_.accessors.size()) {
-          const tg::Accessor& a = g_.accessors[std::size_t(gs.inverseBindMatrices)];
-          if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail(iw, "must be FLOAT matrices");
-          bytes += std::uint64_t(a.count) * 64;
-          if (bytes > limits_.maxDecodedBytes)
-            fail(iw, "the skins need more than the decode budget of " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB");
-        }
+      const std::string iw = w + "/inverseBindMatrices";
+      const bool matrices = gs.inverseBindMatrices >= 0;
+      if (matrices && std::size_t(gs.inverseBindMatrices) < g_.accessors.size()) {  // else readFloats says so
+        const tg::Accessor& a = g_.accessors[std::size_t(gs.inverseBindMatrices)];
+        if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail(iw, "must be FLOAT matrices");
+        bytes += std::uint64_t(a.count) * 64;
+      }
+      // Counted before anything is read.
+      if (bytes > limits_.maxDecodedBytes)
+        fail(matrices ? iw : w, "the skins need more than the decode budget of " +
+                                    std::to_string(limits_.maxDecodedBytes >> 20) + " MiB");
+      if (matrices) {
         const std::vector<float> f = readFloats(gs.inverseBindMatrices, 16, iw, limits_.maxNodes);
         if (f.size() / 16 < out.joints.size())
           fail(iw, std::to_string(f.size() / 16) + " matrices for " + std::to_string(out.joints.size()) + " joints");
@@ -799,8 +805,6 @@ class Converter {
             out.inverseBind[k][c / 4][c % 4] = x;
           }
       }
-      if (bytes > limits_.maxDecodedBytes)
-        fail(w, "the skins need more than the decode budget of " + std::to_string(limits_.maxDecodedBytes >> 20) + " MiB");
       m.skins.push_back(std::move(out));
     }
     checkSkinnedMeshes(m);
