@@ -368,9 +368,10 @@ class DefaultHead : public ::testing::Test {
     return glm::vec2((c.x / c.w * 0.5f + 0.5f) * float(size), (1.0f - (c.y / c.w * 0.5f + 0.5f)) * float(size));
   }
   // The front view without antialiasing, size x size: what the per-part checks read.
-  auto frontRenderer(int size) const {
-    return make(model_, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
+  auto frontRenderer(int size, const model::Model& m) const {
+    return make(m, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false});
   }
+  auto frontRenderer(int size) const { return frontRenderer(size, model_); }
   // ICT landmark vertex (README index) in the rest pose.
   glm::vec3 landmark(std::uint32_t ictVertex) const {
     for (std::size_t i = 0; i < topo_.size(); ++i)
@@ -520,8 +521,7 @@ TEST_F(DefaultHead, EveryMonkToneKeepsItsLightnessInLightAndShade) {
     model::Model m = model_;
     ASSERT_GT(render::applySkinTone(m, *render::monkSkinTone(tone)), 0);
     Image im;
-    ASSERT_TRUE(make(m, *profile_, {size, size, render::CameraView::Front, render::Antialiasing::None, false})
-                    ->render(face({}), im));
+    ASSERT_TRUE(frontRenderer(size, m)->render(face({}), im));
     const unsigned s = *render::monkSwatch(tone);
     const float swatch = luma(glm::vec3(float(s >> 16), float((s >> 8) & 255), float(s & 255)));
     const float forehead = mean(im, mid + glm::vec2(0.0f, -0.6f * d)) / swatch;
