@@ -146,11 +146,7 @@ TEST(InspectCli, SkinnedCharacterShowsItsJointsAndRenderPosesThem) {
   ASSERT_EQ(facsrig("render --model " + glb + " --profile " + profile + " --size 96x96 --aa none --out " + rest).status, 0);
   CliResult t = facsrig("render --model " + glb + " --profile " + profile + " --aus AU51=5 --size 96x96 --aa none --out " + turned);
   ASSERT_EQ(t.status, 0) << t.output;
-  auto bytes = [](const std::string& f) {
-    std::ifstream in(f, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  const std::string a = bytes(rest), c = bytes(turned);
+  const std::string a = slurp(rest), c = slurp(turned);
   ASSERT_FALSE(a.empty());
   EXPECT_NE(a, c);  // the pixel-level checks are Render.SkinnedMeshFollowsItsJoints
 }
