@@ -1,7 +1,7 @@
 // The default head's costs outside the frame loop: loading it, loading its
 // identity modes, switching identity (the bake alone, and bake + re-upload +
-// the next 1280x720 frame against a plain frame). The blend's share of a
-// frame with every target active is in `facsrig bench` (blend ms per frame).
+// the next 1280x720 frame against a plain frame), blending every target and
+// skinning. The blend's share of a frame is in `facsrig bench` (blend ms).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -11,6 +11,7 @@
 #include "app/render_setup.hpp"
 #include "model/identity.hpp"
 #include "render/appearance.hpp"
+#include "render/morph_blender.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "render/skinner.hpp"
 
@@ -95,9 +96,32 @@ void BM_FrameAfterSwitch(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameAfterSwitch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(20);
 
+// Morph blending (render/morph_blender) of the head with every target active,
+// each weight changing every frame, as `facsrig bench` drives it; arg 1:
+// split between this thread and a helper, as the renderer does.
+void BM_BlendEveryTarget(benchmark::State& state) {
+  const LoadedCharacter c = head();
+  const VertexStream& s = c.model.meshes[0].streams[0];
+  render::MorphBlender blender(s);
+  render::HelperThread helper;
+  std::vector<float> weights(s.targets.size());
+  std::size_t deltas = 0;
+  for (const auto& t : s.targets) deltas += t.vertex.size();
+  int frame = 0;
+  for (auto _ : state) {
+    ++frame;
+    for (std::size_t t = 0; t < weights.size(); ++t) weights[t] = 0.3f + 0.2f * float((frame + int(t)) % 5) / 4.0f;
+    blender.blend(weights, state.range(0) ? &helper : nullptr);
+    benchmark::DoNotOptimize(blender.positions().data());
+  }
+  state.counters["deltas"] = double(deltas);
+}
+BENCHMARK(BM_BlendEveryTarget)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // CPU skinning (render/skinner) of the head's 28,911 vertices, as a
 // third-party character with a neck would be: three joints, each vertex
-// weighted by height between two of them, the top joint turning every frame.
+// weighted by height between two of them, the top joint turning every frame;
+// arg 1: split with a helper thread, as the renderer does.
 void BM_SkinHead(benchmark::State& state) {
   LoadedCharacter c = head();
   VertexStream& s = c.model.meshes[0].streams[0];
@@ -109,6 +133,7 @@ void BM_SkinHead(benchmark::State& state) {
     s.weights[v] /= s.weights[v].x + s.weights[v].y + s.weights[v].z;
   }
   render::Skinner skinner(s);
+  render::HelperThread helper;
   float angle = 0.0f;
   for (auto _ : state) {
     angle += 0.01f;
@@ -116,12 +141,12 @@ void BM_SkinHead(benchmark::State& state) {
     const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0));
     const std::vector<glm::mat4> joints{glm::mat4(1.0f), glm::mat4(1.0f), turn};
     const std::vector<glm::mat3> normals{glm::mat3(1.0f), glm::mat3(1.0f), glm::mat3(turn)};
-    skinner.skin(s.positions, s.normals, joints, normals);
+    skinner.skin(s.positions, s.normals, joints, normals, state.range(0) ? &helper : nullptr);
     benchmark::DoNotOptimize(skinner.positions().data());
   }
   state.counters["vertices"] = double(s.positions.size());
 }
-BENCHMARK(BM_SkinHead)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SkinHead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

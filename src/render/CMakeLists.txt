@@ -9,6 +9,7 @@ add_library(facsrig_render STATIC
   camera.cpp
   camera_orbit.cpp
   pose_binding.cpp
+  helper_thread.cpp
   morph_blender.cpp
   skinner.cpp
   wrinkle_amounts.cpp
@@ -19,7 +20,7 @@ add_library(facsrig_render STATIC
   appearance.cpp
 )
 target_include_directories(facsrig_render PUBLIC ${FACSRIG_INCLUDE_ROOTS})
-target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_image glm::glm)
+target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_image glm::glm Threads::Threads)
 
 # OSMesa: headers from pkg-config; the library is dlopen()ed when first needed.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

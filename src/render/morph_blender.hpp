@@ -1,6 +1,7 @@
 // CPU morph blending of one vertex stream: base + sum of weight x sparse
 // delta, positions and normals. Only targets with a non-zero weight cost
-// anything, and nothing is recomputed while the weights stay the same.
+// anything, and nothing is recomputed while the weights stay the same. With
+// a helper thread, two halves of the vertices are blended at once.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "model/model.hpp"
+#include "render/helper_thread.hpp"
 
 namespace facsrig::render {
 
@@ -16,8 +18,11 @@ class MorphBlender {
   explicit MorphBlender(const model::VertexStream& stream);
 
   // Blends for `weights` (one per target; missing entries count as 0).
-  // Returns true when positions/normals changed since the last call.
-  bool blend(const std::vector<float>& weights);
+  // Returns true when positions/normals changed since the last call. With
+  // `helper`, a large stream's vertices are split into two halves of about
+  // equal work, blended at once; the result is the same to the bit (each
+  // vertex still adds its targets in order).
+  bool blend(const std::vector<float>& weights, HelperThread* helper = nullptr);
 
   const std::vector<glm::vec3>& positions() const { return positions_; }
   const std::vector<glm::vec3>& normals() const { return normals_; }
@@ -32,6 +37,15 @@ class MorphBlender {
   std::vector<std::uint32_t> moved_;  // union of every target's vertices
   std::uint32_t first_ = 0, end_ = 0;
   bool dirty_ = false;  // current arrays differ from the base
+  // The split: half 0 is the vertices below mid_ (all of them when the
+  // stream is too small to be worth a second thread); per target, its first
+  // delta of half 1, and the same in moved_.
+  std::uint32_t mid_ = 0;
+  std::vector<std::size_t> split_;
+  std::size_t movedSplit_ = 0;
+  bool restore_ = false;  // this blend first restores the moved vertices
+
+  void blendHalf(int half);
 };
 
 }  // namespace facsrig::render

@@ -351,12 +351,12 @@ void Renderer::setPose(const ModelPose& pose) {
     static const std::vector<float> none;
     const std::vector<float>& weights = g.mesh < pose.weights.size() ? pose.weights[g.mesh] : none;
     const auto t0 = std::chrono::steady_clock::now();
-    const bool blended = g.blender->blend(weights);
+    const bool blended = g.blender->blend(weights, &helper_);
     const bool creased = g.amounts && g.amounts->update(weights);
     const bool skinned = g.skinner && (blended || !g.skinned || skinMoved_[std::size_t(g.skin)]);
     if (skinned) {
       g.skinner->skin(g.blender->positions(), g.blender->normals(), skinJoints_[std::size_t(g.skin)],
-                      skinNormals_[std::size_t(g.skin)]);
+                      skinNormals_[std::size_t(g.skin)], &helper_);
       g.skinned = true;
     }
     stats_.blendMs += msSince(t0);

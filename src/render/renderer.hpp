@@ -15,6 +15,7 @@
 
 #include "render/camera.hpp"
 #include "render/gl_api.hpp"
+#include "render/helper_thread.hpp"
 #include "model/model.hpp"
 #include "render/morph_blender.hpp"
 #include "render/pose_binding.hpp"
@@ -156,6 +157,7 @@ class Renderer {
   const GlApi& gl_;
   const model::Model& model_;
   SurfacePrograms surfaces_;
+  HelperThread helper_;  // the second half of blending and skinning
   unsigned background_ = 0, fxaa_ = 0, overlay_ = 0;
   unsigned emptyVao_ = 0, overlayTexture_ = 0, whiteTexture_ = 0;
   std::vector<unsigned> textures_;

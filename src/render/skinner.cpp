@@ -8,9 +8,21 @@ Skinner::Skinner(const model::VertexStream& stream)
     : stream_(stream), positions_(stream.positions), normals_(stream.normals), tangents_(stream.tangents) {}
 
 void Skinner::skin(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
-                   const std::vector<glm::mat4>& joints, const std::vector<glm::mat3>& jointNormals) {
+                   const std::vector<glm::mat4>& joints, const std::vector<glm::mat3>& jointNormals,
+                   HelperThread* helper) {
+  const std::size_t n = positions_.size(), mid = n / 2;
+  // A few thousand vertices take less than waking the helper.
+  if (!helper || n < 4096) return skinRange(0, n, positions, normals, joints, jointNormals);
+  helper->run([&](int half) {
+    skinRange(half ? mid : 0, half ? n : mid, positions, normals, joints, jointNormals);
+  });
+}
+
+void Skinner::skinRange(std::size_t first, std::size_t end, const std::vector<glm::vec3>& positions,
+                        const std::vector<glm::vec3>& normals, const std::vector<glm::mat4>& joints,
+                        const std::vector<glm::mat3>& jointNormals) {
   const bool tangents = !tangents_.empty();
-  for (std::size_t v = 0; v < positions_.size(); ++v) {
+  for (std::size_t v = first; v < end; ++v) {
     const glm::u16vec4 j = stream_.joints[v];
     const glm::vec4 w = stream_.weights[v];
     const glm::mat4 m = model::blendJoints(joints, j, w);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/model.hpp"
+#include "render/helper_thread.hpp"
 
 namespace facsrig::render {
 
@@ -23,8 +24,10 @@ class Skinner {
   // Skins `positions`/`normals` (one per stream vertex) and the stream's
   // tangents by `joints`; normals by their inverse transposes
   // `jointNormals`, which stay perpendicular to the surface under any scale.
+  // With `helper`, the two halves of the vertices are skinned at once.
   void skin(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
-            const std::vector<glm::mat4>& joints, const std::vector<glm::mat3>& jointNormals);
+            const std::vector<glm::mat4>& joints, const std::vector<glm::mat3>& jointNormals,
+            HelperThread* helper = nullptr);
 
   const std::vector<glm::vec3>& positions() const { return positions_; }
   const std::vector<glm::vec3>& normals() const { return normals_; }
@@ -35,6 +38,10 @@ class Skinner {
   const model::VertexStream& stream_;
   std::vector<glm::vec3> positions_, normals_;
   std::vector<glm::vec4> tangents_;
+
+  void skinRange(std::size_t first, std::size_t end, const std::vector<glm::vec3>& positions,
+                 const std::vector<glm::vec3>& normals, const std::vector<glm::mat4>& joints,
+                 const std::vector<glm::mat3>& jointNormals);
 };
 
 }  // namespace facsrig::render

@@ -9,6 +9,7 @@ facsrig_test(render_tests BINARY
   shading_test.cpp
   wrinkle_amounts_test.cpp
   skinner_test.cpp
+  split_work_test.cpp
   LIBS facsrig_render_offscreen facsrig_model nlohmann_json::nlohmann_json
   ENV ASAN_OPTIONS=detect_leaks=0
 )
