@@ -21,8 +21,8 @@ target_link_libraries(face_bench PRIVATE facsrig_app benchmark::benchmark)
 add_executable(speech_bench speech_bench.cpp)
 target_link_libraries(speech_bench PRIVATE facsrig_speech facsrig_plugin_speech facsrig_runtime benchmark::benchmark)
 
-# PNG encoding (libspng) per zlib level and filter, on one rendered frame,
-# and stb_image_write (the encoder before) for reference.
+# PNG encoding (libdeflate) per level and row filter, on one rendered frame,
+# and stb_image_write (the first encoder) for reference.
 if(NOT TARGET PkgConfig::STB)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 endif()

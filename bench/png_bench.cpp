@@ -1,6 +1,7 @@
 // PNG encoding of one real frame (the bundled head, 512x512, FXAA, every third target at 0.6)
-// per zlib level and row filter: time per frame and bytes per frame, to pick
-// encodePng's defaults (docs/rendering.md).
+// per libdeflate level and row filter, and stb_image_write's for reference:
+// time per frame and bytes per frame, to pick encodePng's defaults
+// (docs/rendering.md).
 #include <benchmark/benchmark.h>
 #include <stb_image_write.h>
 
@@ -46,7 +47,7 @@ void encode(benchmark::State& state) {
   }
   PngSettings s;
   s.level = int(state.range(0));
-  s.filter = int(state.range(1));
+  s.filter = PngFilter(state.range(1));
   std::vector<std::uint8_t> png;
   for (auto _ : state) {
     std::string error;
@@ -61,7 +62,7 @@ void appendBytes(void* context, void* data, int size) {
   out->insert(out->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
 }
 
-// The encoder facsrig used before libspng (stb_image_write, zlib level 8, per-row filter search).
+// The first encoder facsrig used (stb_image_write, zlib level 8, per-row filter search).
 void encodeStb(benchmark::State& state) {
   const Image& img = frame();
   if (img.rgba.empty()) {
@@ -80,6 +81,6 @@ void encodeStb(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(encodeStb)->Unit(benchmark::kMillisecond);
-// Filters: 8 none, 16 sub, 32 up, 128 paeth, 248 adaptive (all).
-BENCHMARK(encode)->ArgsProduct({{1, 2, 3, 6}, {8, 16, 32, 128, 248}})->Unit(benchmark::kMillisecond);
+// Filters: 0 none, 1 sub, 2 up, 3 average, 4 paeth.
+BENCHMARK(encode)->ArgsProduct({{1, 2, 3, 6}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

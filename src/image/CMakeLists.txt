@@ -1,11 +1,11 @@
-# Pure-CPU imaging: RGBA8 images, a built-in bitmap font, PNG files: libspng
-# encodes (fast), stb decodes (libstb-dev provides the stb implementation, so
+# Pure-CPU imaging: RGBA8 images, a built-in bitmap font, PNG files: our
+# encoder over libdeflate (fast), stb decodes (libstb-dev provides the stb implementation, so
 # nothing here defines STB_*_IMPLEMENTATION).
 if(NOT TARGET PkgConfig::STB)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 endif()
-if(NOT TARGET PkgConfig::SPNG)
-  pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+if(NOT TARGET PkgConfig::DEFLATE)
+  pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 endif()
 
 add_library(facsrig_image STATIC
@@ -14,4 +14,4 @@ add_library(facsrig_image STATIC
   png_encoder.cpp
 )
 target_include_directories(facsrig_image PUBLIC ${FACSRIG_INCLUDE_ROOTS})
-target_link_libraries(facsrig_image PRIVATE PkgConfig::STB PkgConfig::SPNG)
+target_link_libraries(facsrig_image PRIVATE PkgConfig::STB PkgConfig::DEFLATE)

@@ -1,11 +1,65 @@
 #include "image/png_encoder.hpp"
 
-#include <spng.h>
+#include <libdeflate.h>
 
 #include <cstdlib>
 #include <memory>
 
 namespace facsrig::image {
+
+namespace {
+
+void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(std::uint8_t(v >> shift));
+}
+
+// Length, type, data and the CRC of type and data.
+void putChunk(std::vector<std::uint8_t>& png, const char (&type)[5], const std::uint8_t* data, std::size_t size) {
+  put32(png, std::uint32_t(size));
+  const std::size_t start = png.size();
+  png.insert(png.end(), type, type + 4);
+  png.insert(png.end(), data, data + size);
+  put32(png, std::uint32_t(libdeflate_crc32(0, png.data() + start, size + 4)));
+}
+
+int paeth(int a, int b, int c) {
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+// One row with its filter byte first; `above` is null on the first row.
+// One loop per filter: a switch per byte costs a fifth of the encoding.
+void filterRow(PngFilter f, const std::uint8_t* row, const std::uint8_t* above, std::size_t n, std::uint8_t* out) {
+  constexpr std::size_t bpp = 4;
+  *out++ = std::uint8_t(f);
+  const std::size_t first = n < bpp ? n : bpp;  // the first pixel has no left neighbour
+  switch (f) {
+    case PngFilter::None:
+      for (std::size_t x = 0; x < n; ++x) out[x] = row[x];
+      break;
+    case PngFilter::Sub:
+      for (std::size_t x = 0; x < first; ++x) out[x] = row[x];
+      for (std::size_t x = bpp; x < n; ++x) out[x] = std::uint8_t(row[x] - row[x - bpp]);
+      break;
+    case PngFilter::Up:
+      for (std::size_t x = 0; x < n; ++x) out[x] = std::uint8_t(row[x] - (above ? above[x] : 0));
+      break;
+    case PngFilter::Average:
+      for (std::size_t x = 0; x < n; ++x) {
+        const int a = x >= bpp ? row[x - bpp] : 0, b = above ? above[x] : 0;
+        out[x] = std::uint8_t(row[x] - (a + b) / 2);
+      }
+      break;
+    case PngFilter::Paeth:
+      for (std::size_t x = 0; x < n; ++x) {
+        const int a = x >= bpp ? row[x - bpp] : 0, b = above ? above[x] : 0, c = x >= bpp && above ? above[x - bpp] : 0;
+        out[x] = std::uint8_t(row[x] - paeth(a, b, c));
+      }
+      break;
+  }
+}
+
+}  // namespace
 
 bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* error, const PngSettings& settings) {
   auto fail = [&](const std::string& why) {
@@ -16,25 +70,42 @@ bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* 
       image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
     return fail("image is " + std::to_string(image.width) + "x" + std::to_string(image.height) + " with " +
                 std::to_string(image.rgba.size()) + " bytes of pixels");
-  std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), &spng_ctx_free);
-  if (!ctx) return fail("PNG encoder: out of memory");
-  spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-  spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, settings.level);
-  spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, settings.filter);
-  spng_ihdr ihdr{};
-  ihdr.width = std::uint32_t(image.width);
-  ihdr.height = std::uint32_t(image.height);
-  ihdr.bit_depth = 8;
-  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
-  if (int e = spng_set_ihdr(ctx.get(), &ihdr)) return fail(std::string("PNG encoding failed: ") + spng_strerror(e));
-  if (int e = spng_encode_image(ctx.get(), image.rgba.data(), image.rgba.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE))
-    return fail(std::string("PNG encoding failed: ") + spng_strerror(e));
-  std::size_t size = 0;
-  int e = 0;
-  std::unique_ptr<void, decltype(&std::free)> out(spng_get_png_buffer(ctx.get(), &size, &e), &std::free);
-  if (!out) return fail(std::string("PNG encoding failed: ") + spng_strerror(e));
-  const auto* bytes = static_cast<const std::uint8_t*>(out.get());
-  png.assign(bytes, bytes + size);
+  if (settings.level < 0 || settings.level > 12)
+    return fail("PNG compression level " + std::to_string(settings.level) + " is not 0-12");
+  const int f = int(settings.filter);
+  if (f < 0 || f > 4) return fail("PNG row filter " + std::to_string(f) + " is not 0-4");
+  const std::size_t stride = std::size_t(image.width) * 4, rows = std::size_t(image.height);
+  // Reused per thread: the encoder thread of a sequence allocates them once.
+  thread_local std::vector<std::uint8_t> filtered, compressed;
+  filtered.resize(rows * (stride + 1));
+  for (std::size_t y = 0; y < rows; ++y)
+    filterRow(settings.filter, &image.rgba[y * stride], y ? &image.rgba[(y - 1) * stride] : nullptr, stride,
+              &filtered[y * (stride + 1)]);
+  std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> c(
+      libdeflate_alloc_compressor(settings.level), &libdeflate_free_compressor);
+  if (!c) return fail("PNG encoder: out of memory");
+  compressed.resize(libdeflate_zlib_compress_bound(c.get(), filtered.size()));
+  const std::size_t size = libdeflate_zlib_compress(c.get(), filtered.data(), filtered.size(), compressed.data(),
+                                                    compressed.size());
+  // One IDAT chunk holds at most 2^31 - 1 bytes (an 8192x8192 frame compresses to far less).
+  if (size == 0 || size > 0x7fffffffu) return fail("PNG encoding failed: the compressed image does not fit");
+  static const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::uint8_t header[13];
+  for (int i = 0; i < 4; ++i) {
+    header[i] = std::uint8_t(std::uint32_t(image.width) >> (24 - 8 * i));
+    header[4 + i] = std::uint8_t(std::uint32_t(image.height) >> (24 - 8 * i));
+  }
+  header[8] = 8;    // bits per channel
+  header[9] = 6;    // RGBA
+  header[10] = 0;   // deflate
+  header[11] = 0;   // adaptive filtering (the per-row filter byte)
+  header[12] = 0;   // not interlaced
+  png.clear();
+  png.reserve(size + 64);
+  png.insert(png.end(), signature, signature + 8);
+  putChunk(png, "IHDR", header, sizeof header);
+  putChunk(png, "IDAT", compressed.data(), size);
+  putChunk(png, "IEND", nullptr, 0);
   return true;
 }
 

@@ -1,7 +1,9 @@
-// Fast PNG encoding with libspng (Debian's libspng-dev). The zlib level and
-// row filter were picked by measurement on facsrig frames (docs/rendering.md):
-// zlib level 1 with the Sub filter encodes a 512x512 frame ~5x faster than
-// stb_image_write did (7 vs 35 ms) into a file 5 % smaller.
+// Fast PNG encoding: every row filtered alike (Sub by default: each byte
+// minus the one a pixel to its left, which turns a smooth render into small
+// numbers), compressed by libdeflate (Debian's libdeflate-dev). Measured on a
+// 512x512 frame of the head (png_bench, docs/rendering.md): libdeflate's level
+// 1 with Sub takes about 3.6 ms and 163 KB, where zlib's level 1 (through
+// libspng, the encoder before) took 5.7-6.2 ms and 189 KB.
 #pragma once
 
 #include <cstdint>
@@ -12,9 +14,12 @@
 
 namespace facsrig::image {
 
+// PNG's row filters (the number is the filter byte each row starts with).
+enum class PngFilter { None = 0, Sub = 1, Up = 2, Average = 3, Paeth = 4 };
+
 struct PngSettings {
-  int level = 1;    // zlib level 0-9
-  int filter = 16;  // SPNG_FILTER_CHOICE_* bits (16: Sub)
+  int level = 1;  // libdeflate level: 0 (stored) to 12
+  PngFilter filter = PngFilter::Sub;
 };
 
 // Encodes `image` (8-bit RGBA) into `png`. False with *error on failure.

@@ -1,6 +1,6 @@
 // The PNG directory sink, pipelined: write() copies the frame into a short
 // queue and returns, so the next frame renders while an encoder thread
-// encodes (libspng) and writes this one. Frames are written in order by
+// encodes (image/png_encoder) and writes this one. Frames are written in order by
 // one thread; the first failed file stops the sequence: its error (naming
 // the file) is returned by the next write() or finish(), and no later frame
 // is written.

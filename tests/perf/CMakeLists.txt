@@ -1,5 +1,5 @@
 # Frame-rate work (docs/rendering.md): stage profiling leaves the pixels
-# alone, libspng PNGs decode to the frame, the pipelined PNG sink writes in
+# alone, our PNGs decode to the frame, the pipelined PNG sink writes in
 # order and stops at the first failed file. Real OSMesa frames, real files.
 facsrig_test(perf_tests
   stage_timer_test.cpp

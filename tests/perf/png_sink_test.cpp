@@ -1,11 +1,13 @@
-// libspng PNGs decode to exactly the frame; the pipelined PNG directory sink
-// writes every frame in order, and the first file it cannot write stops the
-// sequence: its error names the file and no later frame reaches the disk.
+// Our PNGs (image/png_encoder, libdeflate) decode to exactly the frame at
+// every level and filter; the pipelined PNG directory sink writes every frame
+// in order, and the first file it cannot write stops the sequence: its error
+// names the file and no later frame reaches the disk.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "session/frame_sink.hpp"
 #include "session/png_directory_sink.hpp"
@@ -37,25 +39,44 @@ TEST(PngEncoder, DecodesToTheSamePixelsAtEveryLevelAndFilter) {
   const Image img = pattern(67, 33, 1);
   const fs::path dir = freshDir("levels");
   fs::create_directories(dir);
-  for (int level : {0, 1, 6, 9})
-    for (int filter : {8, 16, 32, 128, 248}) {
+  for (int level : {0, 1, 6, 12})
+    for (PngFilter filter : {PngFilter::None, PngFilter::Sub, PngFilter::Up, PngFilter::Average, PngFilter::Paeth}) {
       std::vector<std::uint8_t> png;
       std::string error;
       ASSERT_TRUE(encodePng(img, png, &error, {level, filter})) << error;
-      ASSERT_GT(png.size(), 8u);
       std::vector<std::uint8_t> again;
       ASSERT_TRUE(encodePng(img, again, &error, {level, filter}));
       EXPECT_EQ(png, again) << "deterministic";
+      // Decoded by another library (stb), every pixel comes back.
+      const std::string path = (dir / ("l" + std::to_string(level) + "f" + std::to_string(int(filter)) + ".png")).string();
+      {
+        std::ofstream out(path, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+        ASSERT_TRUE(out.good()) << path;
+      }
+      auto back = readPng(path, &error);
+      ASSERT_TRUE(back) << "level " << level << ", filter " << int(filter) << ": " << error;
+      EXPECT_EQ(back->width, 67);
+      EXPECT_EQ(back->height, 33);
+      EXPECT_TRUE(back->rgba == img.rgba) << "level " << level << ", filter " << int(filter);
     }
   const std::string path = (dir / "a.png").string();
   std::string error;
   ASSERT_TRUE(writePng(img, path, &error)) << error;
   auto back = readPng(path, &error);
   ASSERT_TRUE(back) << error;
-  EXPECT_EQ(back->width, 67);
-  EXPECT_EQ(back->height, 33);
   EXPECT_TRUE(back->rgba == img.rgba);
   fs::remove_all(dir);
+}
+
+TEST(PngEncoder, RefusesSettingsOutOfRange) {
+  const Image img = pattern(4, 4, 0);
+  std::vector<std::uint8_t> png;
+  std::string error;
+  EXPECT_FALSE(encodePng(img, png, &error, {13, PngFilter::Sub}));
+  EXPECT_NE(error.find("level 13"), std::string::npos) << error;
+  EXPECT_FALSE(encodePng(img, png, &error, {1, PngFilter(9)}));
+  EXPECT_NE(error.find("filter 9"), std::string::npos) << error;
 }
 
 TEST(PngEncoder, RefusesInconsistentImages) {
