@@ -2,8 +2,10 @@
 
 #include <libdeflate.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
+#include <new>
 
 namespace facsrig::image {
 
@@ -74,39 +76,52 @@ bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* 
     return fail("PNG compression level " + std::to_string(settings.level) + " is not 0-12");
   const int f = int(settings.filter);
   if (f < 0 || f > 4) return fail("PNG row filter " + std::to_string(f) + " is not 0-4");
-  const std::size_t stride = std::size_t(image.width) * 4, rows = std::size_t(image.height);
-  // Reused per thread: the encoder thread of a sequence allocates them once.
-  thread_local std::vector<std::uint8_t> filtered, compressed;
-  filtered.resize(rows * (stride + 1));
-  for (std::size_t y = 0; y < rows; ++y)
-    filterRow(settings.filter, &image.rgba[y * stride], y ? &image.rgba[(y - 1) * stride] : nullptr, stride,
-              &filtered[y * (stride + 1)]);
-  std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> c(
-      libdeflate_alloc_compressor(settings.level), &libdeflate_free_compressor);
-  if (!c) return fail("PNG encoder: out of memory");
-  compressed.resize(libdeflate_zlib_compress_bound(c.get(), filtered.size()));
-  const std::size_t size = libdeflate_zlib_compress(c.get(), filtered.data(), filtered.size(), compressed.data(),
-                                                    compressed.size());
-  // One IDAT chunk holds at most 2^31 - 1 bytes (an 8192x8192 frame compresses to far less).
-  if (size == 0 || size > 0x7fffffffu) return fail("PNG encoding failed: the compressed image does not fit");
-  static const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  std::uint8_t header[13];
-  for (int i = 0; i < 4; ++i) {
-    header[i] = std::uint8_t(std::uint32_t(image.width) >> (24 - 8 * i));
-    header[4 + i] = std::uint8_t(std::uint32_t(image.height) >> (24 - 8 * i));
+  try {
+    const std::size_t stride = std::size_t(image.width) * 4, rows = std::size_t(image.height);
+    // Kept per thread (a sequence's encoder thread allocates it once), but
+    // not after a frame larger than 64 MiB.
+    thread_local std::vector<std::uint8_t> filtered;
+    filtered.resize(rows * (stride + 1));
+    for (std::size_t y = 0; y < rows; ++y)
+      filterRow(settings.filter, &image.rgba[y * stride], y ? &image.rgba[(y - 1) * stride] : nullptr, stride,
+                &filtered[y * (stride + 1)]);
+    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> c(
+        libdeflate_alloc_compressor(settings.level), &libdeflate_free_compressor);
+    if (!c) return fail("PNG encoder: out of memory");
+    static const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    std::uint8_t header[13];
+    for (int i = 0; i < 4; ++i) {
+      header[i] = std::uint8_t(std::uint32_t(image.width) >> (24 - 8 * i));
+      header[4 + i] = std::uint8_t(std::uint32_t(image.height) >> (24 - 8 * i));
+    }
+    header[8] = 8;   // bits per channel
+    header[9] = 6;   // RGBA
+    header[10] = 0;  // deflate
+    header[11] = 0;  // adaptive filtering (the per-row filter byte)
+    header[12] = 0;  // not interlaced
+    png.clear();
+    png.insert(png.end(), signature, signature + 8);
+    putChunk(png, "IHDR", header, sizeof header);
+    // The IDAT chunk's data is compressed straight into place: its length and
+    // CRC are filled in once its size is known.
+    const std::size_t idat = png.size(), bound = libdeflate_zlib_compress_bound(c.get(), filtered.size());
+    png.resize(idat + 8 + bound);
+    const std::size_t size =
+        libdeflate_zlib_compress(c.get(), filtered.data(), filtered.size(), png.data() + idat + 8, bound);
+    if (filtered.size() > (std::size_t(64) << 20)) std::vector<std::uint8_t>().swap(filtered);
+    // One IDAT chunk holds at most 2^31 - 1 bytes (an 8192x8192 frame compresses to far less).
+    if (size == 0 || size > 0x7fffffffu) return fail("PNG encoding failed: the compressed image does not fit");
+    png.resize(idat + 8 + size);
+    for (int i = 0; i < 4; ++i) png[idat + std::size_t(i)] = std::uint8_t(std::uint32_t(size) >> (24 - 8 * i));
+    const char type[] = "IDAT";
+    std::copy(type, type + 4, png.begin() + std::ptrdiff_t(idat + 4));
+    put32(png, std::uint32_t(libdeflate_crc32(0, png.data() + idat + 4, size + 4)));
+    putChunk(png, "IEND", nullptr, 0);
+    return true;
+  } catch (const std::bad_alloc&) {
+    return fail("PNG encoder: out of memory for a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                " image");
   }
-  header[8] = 8;    // bits per channel
-  header[9] = 6;    // RGBA
-  header[10] = 0;   // deflate
-  header[11] = 0;   // adaptive filtering (the per-row filter byte)
-  header[12] = 0;   // not interlaced
-  png.clear();
-  png.reserve(size + 64);
-  png.insert(png.end(), signature, signature + 8);
-  putChunk(png, "IHDR", header, sizeof header);
-  putChunk(png, "IDAT", compressed.data(), size);
-  putChunk(png, "IEND", nullptr, 0);
-  return true;
 }
 
 }  // namespace facsrig::image

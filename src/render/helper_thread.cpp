@@ -14,28 +14,68 @@ HelperThread::~HelperThread() {
 }
 
 void HelperThread::run(const std::function<void(int)>& f) {
+  if (busy_.exchange(true)) {  // nested or concurrent: both halves here
+    f(0);
+    f(1);
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &f;
-    ++posted_;
+    half_ = Half::Posted;
   }
   wake_.notify_one();
-  f(0);
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return finished_ == posted_; });
-  job_ = nullptr;
+  std::exception_ptr error;
+  try {
+    f(0);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  bool mine = false;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (half_ == Half::Posted) {
+      half_ = Half::OnCaller;  // the helper has not started: no waiting for it
+      mine = true;
+    } else {
+      done_.wait(lock, [this] { return half_ == Half::Done; });
+      if (!error) error = helperError_;
+    }
+  }
+  if (mine) {
+    try {
+      f(1);
+    } catch (...) {
+      if (!error) error = std::current_exception();
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = nullptr;
+    half_ = Half::None;
+    helperError_ = nullptr;
+  }
+  busy_ = false;
+  if (error) std::rethrow_exception(error);
 }
 
 void HelperThread::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    wake_.wait(lock, [this] { return stop_ || finished_ != posted_; });
+    wake_.wait(lock, [this] { return stop_ || half_ == Half::Posted; });
     if (stop_) return;
+    half_ = Half::OnHelper;
     const std::function<void(int)>* job = job_;
     lock.unlock();
-    (*job)(1);
+    std::exception_ptr error;
+    try {
+      (*job)(1);
+    } catch (...) {
+      error = std::current_exception();
+    }
     lock.lock();
-    finished_ = posted_;
+    helperError_ = error;
+    half_ = Half::Done;
     done_.notify_one();
   }
 }

@@ -2,11 +2,19 @@
 // helper half 1, and run() returns when both are done. Morph blending and
 // skinning use it for their vertex ranges: the main thread prepares a frame
 // alone (llvmpipe's rasteriser threads idle until the frame is drawn), so the
-// second core is free then. Halves must touch disjoint data.
+// second core is usually free then. Halves must touch disjoint data.
+//
+// If the helper has not started half 1 by the time half 0 is done (its core
+// is busy, say with a PNG encoder), the caller runs half 1 itself. A call
+// made while another is in progress (from a second thread, or nested inside
+// a half) runs both halves on its own thread, so nothing is lost or waits
+// on itself. An exception from either half reaches the caller after both
+// halves have finished.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
-#include <cstdint>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -24,14 +32,19 @@ class HelperThread {
   void run(const std::function<void(int half)>& f);
 
  private:
+  // Half 1 of the job in hand: waiting for the helper, taken by it or by the
+  // caller, or done by the helper.
+  enum class Half { None, Posted, OnHelper, OnCaller, Done };
   void loop();
 
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(int)>* job_ = nullptr;
-  std::uint64_t posted_ = 0, finished_ = 0;
+  Half half_ = Half::None;
+  std::exception_ptr helperError_;
   bool stop_ = false;
-  std::thread thread_;  // last: starts after the members it uses
+  std::atomic<bool> busy_{false};  // a run() is in progress
+  std::thread thread_;             // last: starts after the members it uses
 };
 
 }  // namespace facsrig::render

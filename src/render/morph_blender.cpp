@@ -48,7 +48,7 @@ bool MorphBlender::blend(const std::vector<float>& weights, HelperThread* helper
   for (std::size_t t = 0; t < last_.size(); ++t) last_[t] = t < weights.size() ? weights[t] : 0.0f;
   restore_ = dirty_;
   dirty_ = std::any_of(last_.begin(), last_.end(), [](float w) { return w != 0.0f; });
-  if (helper && movedSplit_ < moved_.size()) {
+  if (helper && splits()) {
     helper->run([this](int half) { blendHalf(half); });
   } else {
     blendHalf(0);

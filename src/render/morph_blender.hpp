@@ -26,6 +26,9 @@ class MorphBlender {
 
   const std::vector<glm::vec3>& positions() const { return positions_; }
   const std::vector<glm::vec3>& normals() const { return normals_; }
+  // Whether blend() shares the work with a helper it is given (a large
+  // stream whose target indices increase).
+  bool splits() const { return movedSplit_ < moved_.size(); }
   // The vertex range touched by any morph target, for partial uploads.
   std::uint32_t firstMoved() const { return first_; }
   std::uint32_t endMoved() const { return end_; }

@@ -6,7 +6,9 @@
 
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
+#include <random>
 #include <fstream>
 
 #include "session/frame_sink.hpp"
@@ -67,6 +69,98 @@ TEST(PngEncoder, DecodesToTheSamePixelsAtEveryLevelAndFilter) {
   ASSERT_TRUE(back) << error;
   EXPECT_TRUE(back->rgba == img.rgba);
   fs::remove_all(dir);
+}
+
+// An independent reading of our PNGs, for level 0 (deflate's stored blocks,
+// which need no inflater): chunk layout and CRCs (a table-driven CRC-32 of
+// our own), the IHDR fields, IEND's exact bytes, the zlib stream's Adler-32,
+// and the rows unfiltered back into pixels. Returns the pixels or fails.
+std::uint32_t crc32Of(const std::uint8_t* p, std::size_t n) {
+  std::uint32_t table[256];
+  for (std::uint32_t i = 0; i < 256; ++i) {
+    std::uint32_t c = i;
+    for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+    table[i] = c;
+  }
+  std::uint32_t c = 0xffffffffu;
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xff] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
+std::uint32_t be32(const std::uint8_t* p) {
+  return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
+}
+
+std::vector<std::uint8_t> readStoredPng(const std::vector<std::uint8_t>& png, int w, int h) {
+  static const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  EXPECT_EQ(std::memcmp(png.data(), signature, 8), 0);
+  std::vector<std::uint8_t> idat;
+  std::vector<std::string> order;
+  for (std::size_t at = 8; at + 12 <= png.size();) {
+    const std::uint32_t n = be32(&png[at]);
+    const std::string type(reinterpret_cast<const char*>(&png[at + 4]), 4);
+    EXPECT_LE(at + 12 + n, png.size()) << type;
+    EXPECT_EQ(be32(&png[at + 8 + n]), crc32Of(&png[at + 4], n + 4)) << type << " CRC";
+    if (type == "IHDR") {
+      EXPECT_EQ(n, 13u);
+      EXPECT_EQ(be32(&png[at + 8]), std::uint32_t(w));
+      EXPECT_EQ(be32(&png[at + 12]), std::uint32_t(h));
+      EXPECT_EQ(std::vector<std::uint8_t>(&png[at + 16], &png[at + 21]), (std::vector<std::uint8_t>{8, 6, 0, 0, 0}));
+    }
+    if (type == "IDAT") idat.insert(idat.end(), &png[at + 8], &png[at + 8 + n]);
+    order.push_back(type);
+    at += 12 + n;
+  }
+  EXPECT_EQ(order, (std::vector<std::string>{"IHDR", "IDAT", "IEND"}));
+  static const std::uint8_t iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  EXPECT_EQ(std::memcmp(&png[png.size() - 12], iend, 12), 0);
+  // zlib: header, stored blocks (BTYPE 00: LEN, ~LEN, bytes), Adler-32.
+  std::vector<std::uint8_t> raw;
+  EXPECT_EQ((idat[0] * 256 + idat[1]) % 31, 0);
+  std::size_t at = 2;
+  for (bool last = false; !last && at + 5 <= idat.size();) {
+    last = idat[at] & 1;
+    EXPECT_EQ((idat[at] >> 1) & 3, 0) << "a stored block";
+    const std::size_t len = idat[at + 1] | idat[at + 2] << 8, nlen = idat[at + 3] | idat[at + 4] << 8;
+    EXPECT_EQ(len ^ 0xffff, nlen);
+    raw.insert(raw.end(), &idat[at + 5], &idat[at + 5 + len]);
+    at += 5 + len;
+  }
+  std::uint32_t a = 1, b = 0;
+  for (std::uint8_t byte : raw) a = (a + byte) % 65521, b = (b + a) % 65521;
+  EXPECT_EQ(be32(&idat[at]), b << 16 | a) << "Adler-32";
+  // Unfilter (PNG 9.2).
+  const std::size_t stride = std::size_t(w) * 4;
+  EXPECT_EQ(raw.size(), std::size_t(h) * (stride + 1));
+  std::vector<std::uint8_t> px(std::size_t(h) * stride);
+  for (std::size_t y = 0; y < std::size_t(h); ++y) {
+    const std::uint8_t f = raw[y * (stride + 1)];
+    for (std::size_t x = 0; x < stride; ++x) {
+      const int ra = x >= 4 ? px[y * stride + x - 4] : 0, rb = y ? px[(y - 1) * stride + x] : 0,
+                rc = x >= 4 && y ? px[(y - 1) * stride + x - 4] : 0;
+      const int p = ra + rb - rc, pa = std::abs(p - ra), pb = std::abs(p - rb), pc = std::abs(p - rc);
+      const int pred = f == 0 ? 0 : f == 1 ? ra : f == 2 ? rb : f == 3 ? (ra + rb) / 2
+                               : pa <= pb && pa <= pc ? ra : pb <= pc ? rb : rc;
+      px[y * stride + x] = std::uint8_t(raw[y * (stride + 1) + 1 + x] + pred);
+    }
+  }
+  return px;
+}
+
+TEST(PngEncoder, StoredPngsReadBackByAnIndependentReader) {
+  std::mt19937 rng(11);
+  for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 5}, std::pair{5, 1}, std::pair{31, 17}, std::pair{300, 2}}) {
+    Image noise;
+    noise.width = w;
+    noise.height = h;
+    for (int i = 0; i < w * h * 4; ++i) noise.rgba.push_back(std::uint8_t(rng()));
+    for (PngFilter filter : {PngFilter::None, PngFilter::Sub, PngFilter::Up, PngFilter::Average, PngFilter::Paeth}) {
+      std::vector<std::uint8_t> png;
+      std::string error;
+      ASSERT_TRUE(encodePng(noise, png, &error, {0, filter})) << error;
+      EXPECT_TRUE(readStoredPng(png, w, h) == noise.rgba) << w << "x" << h << ", filter " << int(filter);
+    }
+  }
 }
 
 TEST(PngEncoder, RefusesSettingsOutOfRange) {

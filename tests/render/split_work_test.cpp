@@ -1,11 +1,13 @@
 // Work split with a helper thread (render/helper_thread): both halves run on
-// every call, the second on the helper, and morph blending and skinning
-// split that way give the same vertices to the bit as unsplit.
+// every call, whoever runs them; nested and concurrent calls and exceptions
+// lose nothing; and morph blending and skinning split that way give the same
+// vertices to the bit as a plain sum worked out here.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 #include "render/helper_thread.hpp"
@@ -16,8 +18,9 @@ using namespace facsrig;
 
 namespace {
 
-// `vertices` vertices, `targets` targets each moving a strictly increasing
-// random subset of about `share` of them (seeded: the same every run).
+// `vertices` vertices, `targets` targets each moving a random subset of about
+// `share` of them, in increasing order unless `sorted` is false (seeded: the
+// same every run).
 model::VertexStream randomStream(std::size_t vertices, int targets, double share, bool sorted = true) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -41,84 +44,168 @@ model::VertexStream randomStream(std::size_t vertices, int targets, double share
   return s;
 }
 
+// The blend as its definition says: rest plus each target's weighted deltas,
+// targets in order (the order the blender adds them, so the bits agree).
+void referenceBlend(const model::VertexStream& s, const std::vector<float>& w, std::vector<glm::vec3>& pos,
+                    std::vector<glm::vec3>& nrm) {
+  pos = s.positions;
+  nrm = s.normals;
+  for (std::size_t t = 0; t < s.targets.size(); ++t) {
+    const float wt = t < w.size() ? w[t] : 0.0f;
+    if (wt == 0.0f) continue;
+    const model::MorphDelta& d = s.targets[t];
+    for (std::size_t k = 0; k < d.vertex.size(); ++k) {
+      pos[d.vertex[k]] += wt * d.position[k];
+      if (!d.normal.empty()) nrm[d.vertex[k]] += wt * d.normal[k];
+    }
+  }
+}
+
 bool sameBits(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec3)) == 0;
 }
 
 }  // namespace
 
-TEST(HelperThread, RunsBothHalvesOnEveryCallTheSecondOnTheHelper) {
+TEST(HelperThread, RunsBothHalvesOnEveryCall) {
   render::HelperThread helper;
   std::atomic<int> first{0}, second{0};
-  std::atomic<bool> secondHere{false};
-  const std::thread::id caller = std::this_thread::get_id();
-  for (int i = 0; i < 2000; ++i)
-    helper.run([&](int half) {
-      if (half == 0) {
-        ++first;
-      } else {
-        ++second;
-        if (std::this_thread::get_id() == caller) secondHere = true;
-      }
-    });
+  for (int i = 0; i < 2000; ++i) helper.run([&](int half) { ++(half == 0 ? first : second); });
   EXPECT_EQ(first, 2000);
-  EXPECT_EQ(second, 2000);  // run() returned only after the helper's half each time
-  EXPECT_FALSE(secondHere);
+  EXPECT_EQ(second, 2000);  // run() returned only after half 1 each time (often run here: half 0 is short)
 }
 
-TEST(MorphBlender, SplitBlendGivesTheSameVerticesToTheBit) {
-  const model::VertexStream s = randomStream(30000, 6, 0.3);  // ~54,000 deltas: split
-  render::MorphBlender alone(s), split(s);
+TEST(HelperThread, TheHelperRunsHalfOneAlongsideHalfZero) {
+  // Half 0 waits for half 1 to start: only a second thread can get it going.
+  // (The wait gives up after 10 s so that a broken helper fails instead of hanging.)
   render::HelperThread helper;
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int i = 0; i < 20; ++i) {
+    std::atomic<bool> started{false}, elsewhere{false};
+    helper.run([&](int half) {
+      if (half == 1) {
+        elsewhere = std::this_thread::get_id() != caller;
+        started = true;
+        return;
+      }
+      const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (!started && std::chrono::steady_clock::now() < giveUp) std::this_thread::yield();
+    });
+    EXPECT_TRUE(started);
+    EXPECT_TRUE(elsewhere);
+  }
+}
+
+TEST(HelperThread, NestedAndConcurrentCallsLoseNoHalf) {
+  render::HelperThread helper;
+  std::atomic<int> outer{0}, inner{0};
+  for (int i = 0; i < 500; ++i)
+    helper.run([&](int half) {
+      ++outer;
+      helper.run([&](int) { ++inner; });  // from either half: runs where it is called
+      (void)half;
+    });
+  EXPECT_EQ(outer, 1000);
+  EXPECT_EQ(inner, 2000);
+  std::atomic<int> count{0};
+  auto caller = [&] {
+    for (int i = 0; i < 5000; ++i) helper.run([&](int) { ++count; });
+  };
+  std::thread a(caller), b(caller);
+  a.join();
+  b.join();
+  EXPECT_EQ(count, 20000);
+}
+
+TEST(HelperThread, AnExceptionReachesTheCallerAfterBothHalves) {
+  render::HelperThread helper;
+  for (int thrower : {0, 1}) {
+    std::atomic<int> finished{0};
+    EXPECT_THROW(helper.run([&](int half) {
+      if (half == thrower) throw std::runtime_error("half failed");
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      ++finished;
+    }),
+                 std::runtime_error);
+    EXPECT_EQ(finished, 1) << "the other half of " << thrower << " had finished before run() threw";
+  }
+  std::atomic<int> after{0};
+  helper.run([&](int) { ++after; });  // still usable
+  EXPECT_EQ(after, 2);
+}
+
+TEST(MorphBlender, SplitBlendIsThePlainSumToTheBit) {
+  model::VertexStream s = randomStream(30000, 6, 0.3);  // ~54,000 deltas: split
+  // A target without normal deltas, and one with a vertex listed twice.
+  s.targets[4].normal.clear();
+  s.targets[5].vertex.insert(s.targets[5].vertex.begin() + 100, s.targets[5].vertex[100]);
+  s.targets[5].position.insert(s.targets[5].position.begin() + 100, glm::vec3(0.003f, -0.002f, 0.001f));
+  s.targets[5].normal.insert(s.targets[5].normal.begin() + 100, glm::vec3(0.01f, 0.0f, 0.0f));
+  render::MorphBlender split(s);
+  ASSERT_TRUE(split.splits());
+  render::HelperThread helper;
+  std::vector<glm::vec3> pos, nrm;
   for (const std::vector<float>& w : {std::vector<float>{0.5f, 1.0f, 0.25f, 0.0f, 0.7f, -0.3f},
                                       std::vector<float>{0.0f, 0.2f, 0.9f, 1.0f, 0.0f, 0.4f},  // restores first
-                                      std::vector<float>{1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f}}) {
-    ASSERT_TRUE(alone.blend(w));
+                                      std::vector<float>{1.0f, 0.5f},  // the rest count as 0
+                                      std::vector<float>{1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 9.0f}}) {
     ASSERT_TRUE(split.blend(w, &helper));
-    EXPECT_TRUE(sameBits(alone.positions(), split.positions()));
-    EXPECT_TRUE(sameBits(alone.normals(), split.normals()));
-    EXPECT_FALSE(sameBits(split.positions(), s.positions));  // it did move
+    referenceBlend(s, w, pos, nrm);
+    EXPECT_TRUE(sameBits(split.positions(), pos));
+    EXPECT_TRUE(sameBits(split.normals(), nrm));
   }
-  // Back to zero weights: the rest pose exactly, in both halves.
+  // Back to zero weights: the rest pose exactly; again: nothing to do.
   ASSERT_TRUE(split.blend(std::vector<float>(6, 0.0f), &helper));
   EXPECT_TRUE(sameBits(split.positions(), s.positions));
   EXPECT_TRUE(sameBits(split.normals(), s.normals));
+  EXPECT_FALSE(split.blend({}, &helper));
+  ASSERT_TRUE(split.blend({0.0f, 0.0f, 0.6f}, &helper));
+  referenceBlend(s, {0.0f, 0.0f, 0.6f}, pos, nrm);
+  EXPECT_TRUE(sameBits(split.positions(), pos));
 }
 
-TEST(MorphBlender, TargetsWhoseIndicesDoNotIncreaseStillBlendWhole) {
-  // Out of order, the split point would mean nothing: the blender does not
-  // split, and the result is the plain sum either way.
-  const model::VertexStream s = randomStream(30000, 3, 0.4, false);
-  render::MorphBlender alone(s), split(s);
+TEST(MorphBlender, SmallOrUnorderedStreamsBlendUnsplit) {
   render::HelperThread helper;
-  const std::vector<float> w{0.5f, 1.0f, 0.25f};
-  alone.blend(w);
-  split.blend(w, &helper);
-  EXPECT_TRUE(sameBits(alone.positions(), split.positions()));
-  glm::vec3 expected = s.positions[s.targets[0].vertex.back()];
-  for (std::size_t t = 0; t < 3; ++t)
-    for (std::size_t k = 0; k < s.targets[t].vertex.size(); ++k)
-      if (s.targets[t].vertex[k] == s.targets[0].vertex.back()) expected += w[t] * s.targets[t].position[k];
-  const glm::vec3 got = split.positions()[s.targets[0].vertex.back()];
-  EXPECT_NEAR(glm::length(got - expected), 0.0f, 1e-6f);
+  std::vector<glm::vec3> pos, nrm;
+  // Out of order, the split point would mean nothing; small, it would not pay.
+  for (const model::VertexStream& s : {randomStream(30000, 3, 0.4, false), randomStream(2000, 3, 0.5)}) {
+    render::MorphBlender b(s);
+    EXPECT_FALSE(b.splits());
+    const std::vector<float> w{0.5f, 1.0f, 0.25f};
+    ASSERT_TRUE(b.blend(w, &helper));
+    referenceBlend(s, w, pos, nrm);
+    EXPECT_TRUE(sameBits(b.positions(), pos));
+    EXPECT_TRUE(sameBits(b.normals(), nrm));
+  }
+  const model::VertexStream none = randomStream(100, 0, 0.0);  // no targets at all
+  render::MorphBlender b(none);
+  EXPECT_FALSE(b.splits());
+  EXPECT_FALSE(b.blend({1.0f}, &helper));
+  EXPECT_TRUE(sameBits(b.positions(), none.positions));
 }
 
 TEST(Skinner, SplitSkinningGivesTheSameVerticesToTheBit) {
-  model::VertexStream s = randomStream(10000, 0, 0.0);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  for (std::size_t v = 0; v < s.positions.size(); ++v) {
-    s.joints.push_back({0, 1, 0, 0});
-    const float a = u(rng);
-    s.weights.push_back({a, 1.0f - a, 0, 0});
+  // Around the size where the skinner starts splitting, and an odd count.
+  for (std::size_t n : {4095u, 4096u, 10001u}) {
+    model::VertexStream s = randomStream(n, 0, 0.0);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (std::size_t v = 0; v < s.positions.size(); ++v) {
+      s.joints.push_back({0, 1, 0, 0});
+      const float a = u(rng);
+      s.weights.push_back({a, 1.0f - a, 0, 0});
+    }
+    const std::vector<glm::mat4> joints{
+        glm::mat4(1.0f), glm::mat4(glm::mat3(0.0f, 1.0f, 0.0f, -1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f))};
+    const std::vector<glm::mat3> normals{glm::mat3(joints[0]), glm::mat3(joints[1])};
+    render::Skinner alone(s), split(s);
+    render::HelperThread helper;
+    alone.skin(s.positions, s.normals, joints, normals);
+    split.skin(s.positions, s.normals, joints, normals, &helper);
+    EXPECT_TRUE(sameBits(alone.positions(), split.positions())) << n;
+    EXPECT_TRUE(sameBits(alone.normals(), split.normals())) << n;
+    EXPECT_FALSE(sameBits(split.positions(), s.positions)) << n;
+    // The last vertex moved too (the second half reached the end).
+    EXPECT_NE(split.positions().back(), s.positions.back()) << n;
   }
-  const std::vector<glm::mat4> joints{glm::mat4(1.0f), glm::mat4(glm::mat3(0.0f, 1.0f, 0.0f, -1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f))};
-  const std::vector<glm::mat3> normals{glm::mat3(joints[0]), glm::mat3(joints[1])};
-  render::Skinner alone(s), split(s);
-  render::HelperThread helper;
-  alone.skin(s.positions, s.normals, joints, normals);
-  split.skin(s.positions, s.normals, joints, normals, &helper);
-  EXPECT_TRUE(sameBits(alone.positions(), split.positions()));
-  EXPECT_TRUE(sameBits(alone.normals(), split.normals()));
-  EXPECT_FALSE(sameBits(split.positions(), s.positions));
 }
