@@ -13,7 +13,7 @@ HelperThread::~HelperThread() {
   thread_.join();
 }
 
-void HelperThread::run(const std::function<void(int)>& f) {
+void HelperThread::runJob(const Job& f) {
   if (busy_.exchange(true)) {  // nested or concurrent: both halves here
     f(0);
     f(1);
@@ -21,7 +21,7 @@ void HelperThread::run(const std::function<void(int)>& f) {
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    job_ = &f;
+    job_ = f;
     half_ = Half::Posted;
   }
   wake_.notify_one();
@@ -51,7 +51,7 @@ void HelperThread::run(const std::function<void(int)>& f) {
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    job_ = nullptr;
+    job_ = {};
     half_ = Half::None;
     helperError_ = nullptr;
   }
@@ -65,11 +65,11 @@ void HelperThread::loop() {
     wake_.wait(lock, [this] { return stop_ || half_ == Half::Posted; });
     if (stop_) return;
     half_ = Half::OnHelper;
-    const std::function<void(int)>* job = job_;
+    const Job job = job_;
     lock.unlock();
     std::exception_ptr error;
     try {
-      (*job)(1);
+      job(1);
     } catch (...) {
       error = std::current_exception();
     }

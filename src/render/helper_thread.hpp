@@ -15,9 +15,9 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
-#include <functional>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 
 namespace facsrig::render {
 
@@ -29,17 +29,29 @@ class HelperThread {
   HelperThread& operator=(const HelperThread&) = delete;
 
   // f(1) on the helper while f(0) runs here; returns when both returned.
-  void run(const std::function<void(int half)>& f);
+  // `f` is any callable taking the half; it is used in place, not copied.
+  template <class F>
+  void run(F&& f) {
+    using Callable = std::remove_reference_t<F>;
+    runJob(Job{const_cast<void*>(static_cast<const void*>(&f)),
+             [](void* g, int half) { (*static_cast<Callable*>(g))(half); }});
+  }
 
  private:
   // Half 1 of the job in hand: waiting for the helper, taken by it or by the
   // caller, or done by the helper.
   enum class Half { None, Posted, OnHelper, OnCaller, Done };
+  struct Job {
+    void* callable;
+    void (*call)(void* callable, int half);
+    void operator()(int half) const { call(callable, half); }
+  };
+  void runJob(const Job& job);
   void loop();
 
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const std::function<void(int)>* job_ = nullptr;
+  Job job_{};
   Half half_ = Half::None;
   std::exception_ptr helperError_;
   bool stop_ = false;

@@ -13,16 +13,8 @@ void Skinner::skin(const std::vector<glm::vec3>& positions, const std::vector<gl
   const std::size_t n = positions_.size(), mid = n / 2;
   // A few thousand vertices take less than waking the helper.
   if (!helper || n < 4096) return skinRange(0, n, positions, normals, joints, jointNormals);
-  // The inputs behind one pointer: a lambda of two pointers is stored in
-  // std::function without a heap allocation.
-  const struct {
-    const std::vector<glm::vec3>&positions, &normals;
-    const std::vector<glm::mat4>& joints;
-    const std::vector<glm::mat3>& jointNormals;
-    std::size_t n, mid;
-  } in{positions, normals, joints, jointNormals, n, mid};
-  helper->run([this, &in](int half) {
-    skinRange(half ? in.mid : 0, half ? in.n : in.mid, in.positions, in.normals, in.joints, in.jointNormals);
+  helper->run([&](int half) {
+    skinRange(half ? mid : 0, half ? n : mid, positions, normals, joints, jointNormals);
   });
 }
 
