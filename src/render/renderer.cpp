@@ -180,17 +180,6 @@ void Renderer::createMeshes() {
   }
 }
 
-// UV and tangent of each vertex, interleaved (zero tangents when there are none).
-std::vector<float> Renderer::packStatics(const std::vector<glm::vec2>& uvs, const std::vector<glm::vec4>& tangents) {
-  std::vector<float> out;
-  out.reserve(uvs.size() * 6);
-  for (std::size_t v = 0; v < uvs.size(); ++v) {
-    const glm::vec4 t = tangents.empty() ? glm::vec4(0.0f) : tangents[v];
-    out.insert(out.end(), {uvs[v].x, uvs[v].y, t.x, t.y, t.z, t.w});
-  }
-  return out;
-}
-
 // Dynamic positions and normals (morphs rewrite them), static UVs and tangents.
 Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::VertexStream& s) {
   GpuStream g;
@@ -212,12 +201,16 @@ Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::Vertex
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.normals.size() * sizeof(glm::vec3)), s.normals.data(),
                  dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
-  const std::vector<float> statics = packStatics(s.uvs, s.tangents);
-  gl_.GenBuffers(1, &g.statics);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
-  // Skinning turns tangents: then they are rewritten too.
-  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(statics.size() * sizeof(float)), statics.data(),
-                 g.skinner && !s.tangents.empty() ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+  gl_.GenBuffers(1, &g.uvs);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.uvs);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.uvs.size() * sizeof(glm::vec2)), s.uvs.data(), GL_STATIC_DRAW);
+  if (!s.tangents.empty()) {
+    gl_.GenBuffers(1, &g.tangents);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, g.tangents);
+    // Skinning turns tangents: then they are rewritten too.
+    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.tangents.size() * sizeof(glm::vec4)), s.tangents.data(),
+                   g.skinner ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+  }
   const model::WrinkleMap& wm = model_.meshes[mesh].wrinkleMap;
   if (wm.texture >= 0) {
     g.amounts = std::make_unique<WrinkleAmounts>(wm, s.positions.size());
@@ -231,7 +224,8 @@ Renderer::GpuStream Renderer::createStream(std::size_t mesh, const model::Vertex
 
 // Shading from the material name, the centre for sorting blended parts, and
 // the vertex array: attributes 0-4 = position, normal, uv, tangent, wrinkle
-// amount (left disabled, so 0, without a wrinkle map).
+// amount (the last two left disabled without tangents or a wrinkle map: GL's
+// default attribute (0, 0, 0, 1) then reads as no tangent and no wrinkle).
 Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::Primitive& p) {
   GpuPrimitive gp;
   gp.mesh = mesh;
@@ -272,11 +266,14 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
   gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
   gl_.EnableVertexAttribArray(1);
   gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, g.uvs);
   gl_.EnableVertexAttribArray(2);
-  gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 24, nullptr);
-  gl_.EnableVertexAttribArray(3);
-  gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(std::uintptr_t(8)));
+  gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 8, nullptr);
+  if (g.tangents) {
+    gl_.BindBuffer(GL_ARRAY_BUFFER, g.tangents);
+    gl_.EnableVertexAttribArray(3);
+    gl_.VertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 16, nullptr);
+  }
   if (gp.wrinkled) {
     gl_.BindBuffer(GL_ARRAY_BUFFER, g.wrinkles);
     gl_.EnableVertexAttribArray(4);
@@ -295,8 +292,8 @@ Renderer::~Renderer() {
     gl_.DeleteBuffers(1, &p.indices);
   }
   for (auto& s : streams_) {
-    unsigned b[4] = {s.positions, s.normals, s.statics, s.wrinkles};
-    gl_.DeleteBuffers(s.wrinkles ? 4 : 3, b);
+    const unsigned b[5] = {s.positions, s.normals, s.uvs, s.tangents, s.wrinkles};
+    gl_.DeleteBuffers(5, b);  // names 0 (no tangents, no wrinkle map) are ignored
   }
   if (!textures_.empty()) gl_.DeleteTextures(GLsizei(textures_.size()), textures_.data());
   gl_.DeleteTextures(1, &whiteTexture_);
@@ -378,10 +375,10 @@ void Renderer::setPose(const ModelPose& pose) {
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
       gl_.BufferSubData(GL_ARRAY_BUFFER, offset, size, nrm.data() + first);
     }
-    if (skinned && !g.skinner->tangents().empty()) {
-      const std::vector<float> statics = packStatics(g.skinner->stream().uvs, g.skinner->tangents());
-      gl_.BindBuffer(GL_ARRAY_BUFFER, g.statics);
-      gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(statics.size() * sizeof(float)), statics.data());
+    if (skinned && g.tangents) {
+      const std::vector<glm::vec4>& t = g.skinner->tangents();
+      gl_.BindBuffer(GL_ARRAY_BUFFER, g.tangents);
+      gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(t.size() * sizeof(glm::vec4)), t.data());
     }
     stats_.uploadMs += msSince(t1);
   }

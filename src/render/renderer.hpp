@@ -70,7 +70,8 @@ class Renderer {
 
  private:
   struct GpuStream {
-    unsigned positions = 0, normals = 0, statics = 0;
+    unsigned positions = 0, normals = 0, uvs = 0;
+    unsigned tangents = 0;  // 0 when the stream has none
     unsigned wrinkles = 0;  // per-vertex wrinkle amounts; 0 when the mesh has no wrinkle map
     std::unique_ptr<MorphBlender> blender;
     std::unique_ptr<WrinkleAmounts> amounts;  // null without a wrinkle map
@@ -123,7 +124,6 @@ class Renderer {
   void createTextures();
   void createMeshes();
   GpuStream createStream(std::size_t mesh, const model::VertexStream& s);
-  static std::vector<float> packStatics(const std::vector<glm::vec2>& uvs, const std::vector<glm::vec4>& tangents);
   GpuPrimitive createPrimitive(std::size_t mesh, const model::Primitive& p);
   bool ensureTargets(int w, int h, Antialiasing aa, std::string* error);
   void deleteTargets();
