@@ -2,7 +2,6 @@
 
 #include <libdeflate.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <memory>
 #include <new>
@@ -15,13 +14,20 @@ void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(std::uint8_t(v >> shift));
 }
 
-// Length, type, data and the CRC of type and data.
-void putChunk(std::vector<std::uint8_t>& png, const char (&type)[5], const std::uint8_t* data, std::size_t size) {
-  put32(png, std::uint32_t(size));
+// A chunk is its data's length, type, data and the CRC of type and data:
+// beginChunk writes the type after room for the length, endChunk fills the
+// length in and appends the CRC of whatever was appended in between.
+std::size_t beginChunk(std::vector<std::uint8_t>& png, const char (&type)[5]) {
   const std::size_t start = png.size();
+  put32(png, 0);
   png.insert(png.end(), type, type + 4);
-  png.insert(png.end(), data, data + size);
-  put32(png, std::uint32_t(libdeflate_crc32(0, png.data() + start, size + 4)));
+  return start;
+}
+
+void endChunk(std::vector<std::uint8_t>& png, std::size_t start) {
+  const std::size_t size = png.size() - start - 8;
+  for (int i = 0; i < 4; ++i) png[start + std::size_t(i)] = std::uint8_t(std::uint32_t(size) >> (24 - 8 * i));
+  put32(png, std::uint32_t(libdeflate_crc32(0, png.data() + start + 4, size + 4)));
 }
 
 int paeth(int a, int b, int c) {
@@ -89,34 +95,24 @@ bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* 
         libdeflate_alloc_compressor(settings.level), &libdeflate_free_compressor);
     if (!c) return fail("PNG encoder: out of memory");
     static const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    std::uint8_t header[13];
-    for (int i = 0; i < 4; ++i) {
-      header[i] = std::uint8_t(std::uint32_t(image.width) >> (24 - 8 * i));
-      header[4 + i] = std::uint8_t(std::uint32_t(image.height) >> (24 - 8 * i));
-    }
-    header[8] = 8;   // bits per channel
-    header[9] = 6;   // RGBA
-    header[10] = 0;  // deflate
-    header[11] = 0;  // adaptive filtering (the per-row filter byte)
-    header[12] = 0;  // not interlaced
-    png.clear();
-    png.insert(png.end(), signature, signature + 8);
-    putChunk(png, "IHDR", header, sizeof header);
-    // The IDAT chunk's data is compressed straight into place: its length and
-    // CRC are filled in once its size is known.
-    const std::size_t idat = png.size(), bound = libdeflate_zlib_compress_bound(c.get(), filtered.size());
-    png.resize(idat + 8 + bound);
-    const std::size_t size =
-        libdeflate_zlib_compress(c.get(), filtered.data(), filtered.size(), png.data() + idat + 8, bound);
+    png.assign(signature, signature + 8);
+    std::size_t chunk = beginChunk(png, "IHDR");
+    put32(png, std::uint32_t(image.width));
+    put32(png, std::uint32_t(image.height));
+    // 8 bits a channel, RGBA, deflate, a filter byte per row, not interlaced.
+    png.insert(png.end(), {8, 6, 0, 0, 0});
+    endChunk(png, chunk);
+    // The image is compressed straight into the IDAT chunk.
+    chunk = beginChunk(png, "IDAT");
+    const std::size_t data = png.size(), bound = libdeflate_zlib_compress_bound(c.get(), filtered.size());
+    png.resize(data + bound);
+    const std::size_t size = libdeflate_zlib_compress(c.get(), filtered.data(), filtered.size(), png.data() + data, bound);
     if (filtered.size() > (std::size_t(64) << 20)) std::vector<std::uint8_t>().swap(filtered);
     // One IDAT chunk holds at most 2^31 - 1 bytes (an 8192x8192 frame compresses to far less).
     if (size == 0 || size > 0x7fffffffu) return fail("PNG encoding failed: the compressed image does not fit");
-    png.resize(idat + 8 + size);
-    for (int i = 0; i < 4; ++i) png[idat + std::size_t(i)] = std::uint8_t(std::uint32_t(size) >> (24 - 8 * i));
-    const char type[] = "IDAT";
-    std::copy(type, type + 4, png.begin() + std::ptrdiff_t(idat + 4));
-    put32(png, std::uint32_t(libdeflate_crc32(0, png.data() + idat + 4, size + 4)));
-    putChunk(png, "IEND", nullptr, 0);
+    png.resize(data + size);
+    endChunk(png, chunk);
+    endChunk(png, beginChunk(png, "IEND"));
     return true;
   } catch (const std::bad_alloc&) {
     return fail("PNG encoder: out of memory for a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
