@@ -2,6 +2,21 @@
 
 namespace facsrig::render {
 
+namespace {
+
+// Runs one half; what it throws comes back instead of escaping.
+template <class Job>
+std::exception_ptr runHalf(const Job& job, int half) {
+  try {
+    job(half);
+  } catch (...) {
+    return std::current_exception();
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 HelperThread::HelperThread() : thread_([this] { loop(); }) {}
 
 HelperThread::~HelperThread() {
@@ -25,12 +40,7 @@ void HelperThread::runJob(const Job& f) {
     half_ = Half::Posted;
   }
   wake_.notify_one();
-  std::exception_ptr error;
-  try {
-    f(0);
-  } catch (...) {
-    error = std::current_exception();
-  }
+  std::exception_ptr error = runHalf(f, 0);
   bool mine = false;
   {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -43,11 +53,8 @@ void HelperThread::runJob(const Job& f) {
     }
   }
   if (mine) {
-    try {
-      f(1);
-    } catch (...) {
-      if (!error) error = std::current_exception();
-    }
+    const std::exception_ptr second = runHalf(f, 1);
+    if (!error) error = second;
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -67,12 +74,7 @@ void HelperThread::loop() {
     half_ = Half::OnHelper;
     const Job job = job_;
     lock.unlock();
-    std::exception_ptr error;
-    try {
-      job(1);
-    } catch (...) {
-      error = std::current_exception();
-    }
+    const std::exception_ptr error = runHalf(job, 1);
     lock.lock();
     helperError_ = error;
     half_ = Half::Done;
