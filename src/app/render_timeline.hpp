@@ -9,8 +9,10 @@
 
 #include "core/au_controller.hpp"
 
+#include "session/timeline_render.hpp"
+
 namespace facsrig::render {
-class OffscreenRenderer;
+class FramePipeline;
 }
 
 namespace facsrig::app {
@@ -30,6 +32,9 @@ struct TimelineRenderOptions {
 // Renders the timeline's frames at `fps` to numbered PNGs in `outDir` (and/or
 // a video through ffmpeg); returns the exit status, having printed any error.
 int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConfig& config, bool idle, double fps,
-                      const std::string& outDir, render::OffscreenRenderer& renderer);
+                      const std::string& outDir, render::FramePipeline& renderer);
+
+// The frame pipeline as session's renderTimeline takes it.
+session::FramePipe framePipe(render::FramePipeline& renderer);
 
 }  // namespace facsrig::app
