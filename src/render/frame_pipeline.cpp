@@ -1,8 +1,6 @@
 #include "render/frame_pipeline.hpp"
 
 #include <algorithm>
-#include <system_error>
-#include <utility>
 
 namespace facsrig::render {
 
@@ -12,13 +10,9 @@ std::variant<std::unique_ptr<FramePipeline>, std::string> FramePipeline::create(
     return "frames in flight: " + std::to_string(lanes) + " is out of range (1-" + std::to_string(kMaxLanes) + ")";
   std::unique_ptr<FramePipeline> p(new FramePipeline());
   for (int i = 0; i < lanes; ++i) {
-    auto lane = std::make_unique<Lane>();
-    try {
-      lane->thread = std::thread([l = lane.get()] { laneLoop(*l); });
-    } catch (const std::system_error& e) {
-      return std::string("frames in flight: cannot start a render thread (") + e.what() + ")";
-    }
-    p->lanes_.push_back(std::move(lane));
+    p->lanes_.push_back(std::make_unique<Lane>());
+    Lane& lane = *p->lanes_.back();
+    lane.thread = std::thread([&lane] { laneLoop(lane); });
   }
   // Each renderer is made on its lane's thread (its context belongs there),
   // all at once, from a model and profile of its own.
@@ -30,15 +24,11 @@ std::variant<std::unique_ptr<FramePipeline>, std::string> FramePipeline::create(
   for (std::size_t i = 0; i < std::size_t(lanes); ++i) {
     Lane& lane = *p->lanes_[i];
     p->post(lane, [&lane, &errors, &models, &profiles, &options, i] {
-      try {
-        auto created = OffscreenRenderer::create(std::move(models[i]), std::move(profiles[i]), options);
-        if (auto* e = std::get_if<std::string>(&created))
-          errors[i] = *e;
-        else
-          lane.renderer = std::move(std::get<std::unique_ptr<OffscreenRenderer>>(created));
-      } catch (const std::exception& e) {
-        errors[i] = std::string("cannot make a renderer: ") + e.what();
-      }
+      auto created = OffscreenRenderer::create(std::move(models[i]), std::move(profiles[i]), options);
+      if (auto* e = std::get_if<std::string>(&created))
+        errors[i] = *e;
+      else
+        lane.renderer = std::move(std::get<std::unique_ptr<OffscreenRenderer>>(created));
     });
   }
   for (auto& lane : p->lanes_) wait(*lane);
@@ -49,7 +39,6 @@ std::variant<std::unique_ptr<FramePipeline>, std::string> FramePipeline::create(
 
 FramePipeline::~FramePipeline() {
   for (auto& lane : lanes_) {
-    if (!lane->thread.joinable()) continue;
     post(*lane, [&lane] { lane->renderer.reset(); });  // GL objects go on their context's thread
     wait(*lane);
     {
@@ -67,13 +56,7 @@ void FramePipeline::laneLoop(Lane& lane) {
     lane.changed.wait(lock, [&] { return lane.quit || lane.task; });
     if (!lane.task) return;  // quit, and nothing left to run
     lock.unlock();
-    // post() and wait() leave the task alone while it is set. What it throws
-    // goes back to whoever waits for it (runOn), never out of the thread.
-    try {
-      lane.task();
-    } catch (...) {
-      lane.thrown = std::current_exception();
-    }
+    lane.task();  // post() and wait() leave it alone while it is set
     lock.lock();
     lane.task = nullptr;
     lane.changed.notify_all();
@@ -103,25 +86,16 @@ bool FramePipeline::begin(const std::function<bool(OffscreenRenderer&, image::Im
   while (std::find(order_.begin(), order_.end(), next_) != order_.end())
     if (!collect(done, error)) return false;
   Lane& lane = *lanes_[std::size_t(next_)];
-  std::function<void()> task = [&lane, frame] {
-    lane.ok = false;  // until the frame says otherwise
-    lane.error = "the frame failed";
-    try {
-      std::string e;
-      lane.ok = frame(*lane.renderer, lane.image, &e);
-      lane.error = std::move(e);
-    } catch (const std::exception& e) {  // out of memory, say: this frame fails, the run stops
-      lane.ok = false;
-      lane.error = std::string("the frame failed: ") + e.what();
-    }
+  order_.push_back(next_);
+  next_ = (next_ + 1) % lanes();
+  post(lane, [&lane, frame] {
+    lane.error.clear();
+    lane.ok = frame(*lane.renderer, lane.image, &lane.error);
     const auto& s = lane.renderer->renderer().stats();
     ++lane.totals.frames;
     lane.totals.blendMs += s.blendMs;
     lane.totals.uploadMs += s.uploadMs;
-  };
-  post(lane, std::move(task));  // listed as in flight only once it is posted
-  order_.push_back(next_);
-  next_ = (next_ + 1) % lanes();
+  });
   return true;
 }
 
@@ -176,7 +150,6 @@ void FramePipeline::runOn(int lane, const std::function<void(OffscreenRenderer&)
   wait(l);  // a frame in flight on this lane finishes first; its image stays for collect()
   post(l, [&l, &task] { task(*l.renderer); });
   wait(l);
-  if (std::exception_ptr e = std::exchange(l.thrown, nullptr)) std::rethrow_exception(e);
 }
 
 void FramePipeline::setCamera(CameraView view) {
@@ -188,17 +161,11 @@ void FramePipeline::setAntialiasing(Antialiasing aa) {
 }
 
 bool FramePipeline::resize(int width, int height, std::string* error) {
-  const int oldWidth = options().width, oldHeight = options().height;
-  int done = 0;
-  for (; done < lanes(); ++done) {
-    bool ok = true;
-    runOn(done, [&](OffscreenRenderer& r) { ok = r.resize(width, height, error); });
-    if (!ok) break;
-  }
-  if (done == lanes()) return true;
-  // Every lane at one size: those already changed go back.
-  for (int i = 0; i <= done && i < lanes(); ++i) runOn(i, [&](OffscreenRenderer& r) { r.resize(oldWidth, oldHeight, nullptr); });
-  return false;
+  bool ok = true;
+  onEveryLane([&](OffscreenRenderer& r) {
+    if (ok && !r.resize(width, height, error)) ok = false;
+  });
+  return ok;
 }
 
 void FramePipeline::changeAppearance(const AppearanceRuntime& appearance, const AppearanceChange& change) {

@@ -12,7 +12,6 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
-#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -61,8 +60,7 @@ class FramePipeline {
   bool resize(int width, int height, std::string* error);
   void changeAppearance(const AppearanceRuntime& appearance, const AppearanceChange& change);
   // Runs `task` on lane `lane`'s thread (its context current) and waits: for
-  // what needs the GL context, such as `bench --stages`. What it throws is
-  // rethrown here.
+  // what needs the GL context, such as `bench --stages`.
   void runOn(int lane, const std::function<void(OffscreenRenderer&)>& task);
 
   // Read-only views of lane 0 (every lane holds the same).
@@ -94,7 +92,6 @@ class FramePipeline {
     image::Image image;
     bool ok = true;
     std::string error;
-    std::exception_ptr thrown;  // what the last task threw (runOn rethrows it)
     Totals totals;
   };
   FramePipeline() = default;

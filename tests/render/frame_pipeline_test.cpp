@@ -167,13 +167,6 @@ TEST(FramePipeline, SettingsReachEveryLane) {
     EXPECT_EQ(got[k].rgba, expected[k].rgba) << k;
   }
   EXPECT_FALSE(p->resize(0, 30, &error));
-  // What a task throws on a lane comes back to the caller; the lane goes on.
-  EXPECT_THROW(p->runOn(1, [](OffscreenRenderer&) { throw std::runtime_error("lane task"); }), std::runtime_error);
-  got.clear();
-  for (int k = 0; k < 3; ++k) ASSERT_TRUE(p->push(frame(k), keep, &error)) << error;
-  ASSERT_TRUE(p->drain(keep, &error)) << error;
-  ASSERT_EQ(got.size(), 3u);
-  EXPECT_EQ(got[1].rgba, expected[1].rgba);
   int ran = 0;
   for (int lane = 0; lane < p->lanes(); ++lane) p->runOn(lane, [&](OffscreenRenderer& r) { ran += r.options().width == 40; });
   EXPECT_EQ(ran, 3);
