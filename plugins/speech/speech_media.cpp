@@ -5,7 +5,7 @@
 
 #include <csignal>
 
-#include "render/frame_pipeline.hpp"
+#include "render/offscreen_renderer.hpp"
 
 extern char** environ;
 
@@ -46,7 +46,7 @@ bool muxVoice(const std::string& silentVideo, const std::string& wav, const std:
 
 // The PNG directory and/or the silent video (muxed with the voice afterwards).
 bool makeSpeechSinks(const std::string& outDir, const std::string& silentVideo, std::uint64_t frames, double fps,
-                     const render::FramePipeline& renderer, std::vector<std::unique_ptr<session::FrameSink>>& sinks,
+                     const render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<session::FrameSink>>& sinks,
                      std::string* error, bool overwrite) {
   if (!outDir.empty()) {
     auto png = session::makePngDirectorySink(outDir, frames, error, overwrite);

@@ -10,7 +10,7 @@
 #include "session/frame_sink.hpp"
 
 namespace facsrig::render {
-class FramePipeline;
+class OffscreenRenderer;
 }
 
 namespace facsrig::plugins::speech {
@@ -21,7 +21,7 @@ bool writeFrameToAll(std::vector<std::unique_ptr<session::FrameSink>>& sinks, co
 bool muxVoice(const std::string& silentVideo, const std::string& wav, const std::string& out, std::string* error);
 // The PNG directory (when outDir is given) and/or the silent video (when given).
 bool makeSpeechSinks(const std::string& outDir, const std::string& silentVideo, std::uint64_t frames, double fps,
-                     const render::FramePipeline& renderer, std::vector<std::unique_ptr<session::FrameSink>>& sinks,
+                     const render::OffscreenRenderer& renderer, std::vector<std::unique_ptr<session::FrameSink>>& sinks,
                      std::string* error, bool overwrite = false);
 
 }  // namespace facsrig::plugins::speech

@@ -9,7 +9,7 @@
 #include "session/frame_sink.hpp"
 #include "session/frame_stepper.hpp"
 #include "core/log.hpp"
-#include "render/frame_pipeline.hpp"
+#include "render/offscreen_renderer.hpp"
 #include "plugins/speech/speech_player.hpp"
 #include "plugins/speech/speech_media.hpp"
 #include "plugins/speech/wav_file.hpp"
@@ -31,7 +31,7 @@ void SpeechRenderOptions::add(CLI::App& sub) {
 
 int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<core::AuValue>& expression, const core::ControllerConfig& config,
                     bool idle, double fps, const std::string& outDir, const std::string& video,
-                    render::FramePipeline& renderer) {
+                    render::OffscreenRenderer& renderer) {
   auto loaded = VisemeTable::load(s.table.empty() ? runtime::assetPath("speech/visemes.json") : s.table);
   if (auto* e = std::get_if<std::string>(&loaded)) {
     std::cerr << "facsrig render: " << *e << "\n";
@@ -66,22 +66,18 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<core::AuValu
   player.start(clip, face);
   const std::uint64_t first = face.tickCount() + 1;
   core::FaceState state;
-  const render::FramePipeline::FrameDone write = [&sinks](const image::Image& image, std::string* e) {
-    return writeFrameToAll(sinks, image, e);
-  };
-  bool ok = true;
-  for (std::uint64_t k = 0; ok && k < frames; ++k) {
+  image::Image image;
+  for (std::uint64_t k = 0; k < frames; ++k) {
     const std::uint64_t due = first + session::tickOfFrame(k, fps, config.tickHz);
     while (face.tickCount() < due) {
       player.apply(face);
       face.tick();
     }
     face.snapshot(state);
-    ok = renderer.push(state, write, &error);
-  }
-  if (!ok || !renderer.drain(write, &error)) {
-    std::cerr << "facsrig render: " << error << "\n";
-    return 1;
+    if (!renderer.render(state, image, &error) || !writeFrameToAll(sinks, image, &error)) {
+      std::cerr << "facsrig render: " << error << "\n";
+      return 1;
+    }
   }
   for (auto& sink : sinks)
     if (!sink->finish(&error)) {

@@ -12,7 +12,7 @@
 #include "core/au_controller.hpp"
 
 namespace facsrig::render {
-class FramePipeline;
+class OffscreenRenderer;
 }
 
 namespace facsrig::plugins::speech {
@@ -31,6 +31,6 @@ struct SpeechRenderOptions {
 // Returns the exit status, having printed any error.
 int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<core::AuValue>& expression, const core::ControllerConfig& config,
                     bool idle, double fps, const std::string& outDir, const std::string& video,
-                    render::FramePipeline& renderer);
+                    render::OffscreenRenderer& renderer);
 
 }  // namespace facsrig::plugins::speech

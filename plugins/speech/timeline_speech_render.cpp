@@ -8,7 +8,7 @@
 #include "runtime/assets.hpp"
 #include "session/frame_stepper.hpp"
 #include "core/log.hpp"
-#include "render/frame_pipeline.hpp"
+#include "render/offscreen_renderer.hpp"
 #include "plugins/speech/speech_media.hpp"
 #include "plugins/speech/speech_player.hpp"
 #include "session/timeline_player.hpp"
@@ -91,7 +91,7 @@ void SpokenTimeline::stepTo(core::AuController& face, std::uint64_t k, double fp
 }
 
 int renderSpokenTimeline(session::Timeline timeline, core::AuController& face, double fps, const SpokenTimelineOutput& out,
-                         render::FramePipeline& renderer) {
+                         render::OffscreenRenderer& renderer) {
   std::error_code ec;
   if (!out.video.empty() && !out.overwrite && fs::exists(out.video, ec))
     return fail("--video " + out.video + ": the file exists; it is not overwritten (--overwrite replaces it)");
@@ -109,19 +109,13 @@ int renderSpokenTimeline(session::Timeline timeline, core::AuController& face, d
   const std::string silentVideo = out.video.empty() ? "" : out.video + ".silent.mp4";
   if (!makeSpeechSinks(out.outDir, silentVideo, frames, fps, renderer, sinks, &error, out.overwrite)) return fail(error);
   core::FaceState state;
-  std::uint64_t written = 0;  // the next frame out of the pipeline is frame `written`
-  const render::FramePipeline::FrameDone write = [&](const image::Image& image, std::string* e) {
-    if (!writeFrameToAll(sinks, image, e)) return false;
-    ++written;
-    return true;
-  };
-  bool ok = true;
-  for (std::uint64_t k = 0; ok && k < frames; ++k) {
+  image::Image image;
+  for (std::uint64_t k = 0; k < frames; ++k) {
     spoken->stepTo(face, k, fps);
     face.snapshot(state);
-    ok = renderer.push(state, write, &error);
+    if (!renderer.render(state, image, &error) || !writeFrameToAll(sinks, image, &error))
+      return fail("frame " + std::to_string(k) + ": " + error);
   }
-  if (!ok || !renderer.drain(write, &error)) return fail("frame " + std::to_string(written) + ": " + error);
   for (auto& sink : sinks)
     if (!sink->finish(&error)) return fail(error);
   if (!writeWav(wav, voice, spoken->sampleRate(), &error)) return fail(error);

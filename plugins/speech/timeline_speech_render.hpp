@@ -17,7 +17,7 @@
 #include "session/timeline_player.hpp"
 
 namespace facsrig::render {
-class FramePipeline;
+class OffscreenRenderer;
 }
 
 namespace facsrig::plugins::speech {
@@ -63,6 +63,6 @@ struct SpokenTimelineOutput {
 // `face` is fresh and configured (supported channels, idle). Returns the
 // exit status, having printed any error (an unknown voice as file:line).
 int renderSpokenTimeline(session::Timeline timeline, core::AuController& face, double fps, const SpokenTimelineOutput& out,
-                         render::FramePipeline& renderer);
+                         render::OffscreenRenderer& renderer);
 
 }  // namespace facsrig::plugins::speech

@@ -1,11 +1,8 @@
 // `facsrig bench`: headless frame rate of a model, so facsrig can be compared
 // with other renderers on the same file. Every frame reads the pixels back;
 // "morph" changes every morph target's weight every frame, "static" keeps
-// them all at 0. Frames go through the frame pipeline with --in-flight
-// renderers at once (2 by default, as `render` sequences do; 1 is one frame
-// at a time, as the live window draws). One line per configuration; with
-// --stages, a second, profiled pass on one renderer prints where a frame's
-// time goes.
+// them all at 0. One line per configuration; with --stages, a second,
+// profiled pass per configuration prints where a frame's time goes.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,7 +13,7 @@
 
 #include "core/au_list.hpp"
 #include "app/commands.hpp"
-#include "render/frame_pipeline.hpp"
+#include "render/offscreen_renderer.hpp"
 #include "image/png_encoder.hpp"
 #include "app/render_setup.hpp"
 #include "runtime/run_options.hpp"
@@ -32,7 +29,6 @@ struct BenchSettings {
   int frames = 300;
   std::string camera = "front";
   bool stages = false;
-  int inFlight = 2;
 };
 
 struct Result {
@@ -47,59 +43,44 @@ double cpuSeconds() {
   return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
-// The pose of frame f: every morph target's weight moves, or none does.
-void poseFrame(render::ModelPose& pose, bool morph, int f) {
-  if (!morph) return;
-  for (std::size_t m = 0; m < pose.weights.size(); ++m)
-    for (std::size_t t = 0; t < pose.weights[m].size(); ++t)
-      pose.weights[m][t] = 0.5f + 0.45f * float(std::sin(0.07 * f + 0.9 * double(t)));
-}
-
-Result run(render::FramePipeline& p, bool morph, int frames) {
-  render::ModelPose pose = render::restPose(p.model());
-  const render::FramePipeline::FrameDone ignore = [](const image::Image&, std::string*) { return true; };
-  // Warm-up frames on every lane: shader variants, framebuffer creation, caches.
-  for (int f = 0; f < 5 * p.lanes(); ++f) p.pushPose(pose, ignore, nullptr);
-  p.drain(ignore, nullptr);
-  p.resetTotals();
-  const auto t0 = std::chrono::steady_clock::now();
-  const double c0 = cpuSeconds();
-  for (int f = 0; f < frames; ++f) {
-    poseFrame(pose, morph, f);
-    p.pushPose(pose, ignore, nullptr);
-  }
-  p.drain(ignore, nullptr);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const render::FramePipeline::Totals t = p.totals();
-  return {frames / s, t.blendMs / double(frames), t.uploadMs / double(frames), (cpuSeconds() - c0) * 1000.0 / frames};
-}
-
-// One renderer, every stage timed (glFinish between them) and each frame
-// PNG-encoded too, as `render --frames` does; fps here is the profiled rate.
-Result runStages(render::OffscreenRenderer& r, bool morph, int frames, render::StageTimer& timer) {
+// With `timer`, every stage is timed (glFinish between them) and each frame
+// is PNG-encoded too, as `render --frames` does.
+Result run(render::OffscreenRenderer& r, bool morph, int frames, render::StageTimer* timer = nullptr) {
   render::ModelPose pose = render::restPose(r.model());
   image::Image image;
   std::vector<std::uint8_t> png;
+  // Warm-up frames: shader variants, framebuffer creation, caches.
   for (int f = 0; f < 5; ++f) r.renderPose(pose, image);
-  r.renderer().setStageTimer(&timer);
+  r.renderer().setStageTimer(timer);
+  double blend = 0, upload = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpuSeconds();
   for (int f = 0; f < frames; ++f) {
-    poseFrame(pose, morph, f);
+    if (morph) {
+      for (std::size_t m = 0; m < pose.weights.size(); ++m)
+        for (std::size_t t = 0; t < pose.weights[m].size(); ++t)
+          pose.weights[m][t] = 0.5f + 0.45f * float(std::sin(0.07 * f + 0.9 * double(t)));
+    }
     r.renderPose(pose, image);
-    const auto e0 = std::chrono::steady_clock::now();
-    encodePng(image, png, nullptr);
-    timer.add(render::Stage::Encode, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - e0).count());
-    timer.endFrame();
+    blend += r.renderer().stats().blendMs;
+    upload += r.renderer().stats().uploadMs;
+    if (timer) {
+      const auto e0 = std::chrono::steady_clock::now();
+      encodePng(image, png, nullptr);
+      timer->add(render::Stage::Encode, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - e0).count());
+      timer->endFrame();
+    }
   }
   r.renderer().setStageTimer(nullptr);
-  return {frames / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0, 0, 0};
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {frames / s, blend / frames, upload / frames, (cpuSeconds() - c0) * 1000.0 / frames};
 }
 
 // The per-stage table of one configuration, static and morphing side by side.
 void printStages(render::OffscreenRenderer& r, int frames) {
   const render::GlApi& gl = r.glApi();
   render::StageTimer st(&gl), mo(&gl);
-  const Result a = runStages(r, false, frames, st), b = runStages(r, true, frames, mo);
+  const Result a = run(r, false, frames, &st), b = run(r, true, frames, &mo);
   std::printf("    %-16s %9s %9s\n", "stage (ms)", "static", "morph");
   double ta = 0, tb = 0;
   for (int i = 0; i < int(render::Stage::Count); ++i) {
@@ -155,15 +136,14 @@ int runBench(BenchSettings& s) {
   o.height = sizes[0].second;
   o.camera = *view;
   o.allowMissing = true;  // the benchmark drives the model's own targets
-  auto created = render::FramePipeline::create(std::move(ch.model), std::move(ch.profile), o, s.inFlight);
+  auto created = render::OffscreenRenderer::create(std::move(ch.model), std::move(ch.profile), o);
   if (auto* e = std::get_if<std::string>(&created)) {
     std::cerr << "facsrig bench: " << *e << "\n";
     return 1;
   }
-  auto& r = *std::get<std::unique_ptr<render::FramePipeline>>(created);
+  auto& r = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
   std::cout << "facsrig bench: " << name << ": " << verts << " vertices, " << tris << " triangles, " << targets
-            << " morph targets; " << r.glVersion() << "; " << s.frames << " frames each, glReadPixels every frame, "
-            << s.inFlight << (s.inFlight == 1 ? " frame" : " frames") << " in flight\n";
+            << " morph targets; " << r.glVersion() << "; " << s.frames << " frames each, glReadPixels every frame\n";
   for (const auto& [w, h] : sizes) {
     std::string error;
     if (!r.resize(w, h, &error)) {
@@ -179,7 +159,7 @@ int runBench(BenchSettings& s) {
                     w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, mo.fps, mo.cpuMs,
                     mo.blendMs, mo.uploadMs, (st.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
-      if (s.stages) r.runOn(0, [&](render::OffscreenRenderer& one) { printStages(one, s.frames); });
+      if (s.stages) printStages(r, s.frames);
     }
   }
   return 0;
@@ -196,10 +176,6 @@ CommandEntry addBenchCommand(CLI::App& app) {
   sub->add_option("--aa", s->aa, "Antialiasing mode(s): none, fxaa, msaa (default: none and fxaa)");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
-  sub->add_option("--in-flight", s->inFlight,
-                  "Frames rendered at once, each by a renderer on its own thread (1 = one at a time, as the live window draws)")
-      ->check(CLI::Range(1, render::FramePipeline::kMaxLanes))
-      ->capture_default_str();
   sub->add_flag("--stages", s->stages, "Also time each stage (blend, upload, draw groups, AA, readback, PNG encode)");
   return {sub, [s] { return runBench(*s); }};
 }

@@ -12,7 +12,7 @@
 #include "session/frame_stepper.hpp"
 #include "core/log.hpp"
 #include "core/still_face.hpp"
-#include "render/frame_pipeline.hpp"
+#include "render/offscreen_renderer.hpp"
 #include "render/pose_binding.hpp"
 #include "app/profile_coverage.hpp"
 #include "session/progress_bar.hpp"
@@ -39,7 +39,6 @@ struct RenderSettings {
   int frames = 0;
   double fps = 30.0;
   std::optional<double> speed;
-  int inFlight = 2;  // sequences: frames rendered at once (render/frame_pipeline)
   TimelineRenderOptions timeline;            // --timeline / --openface / --video (render_timeline.cpp)
   plugins::speech::SpeechRenderOptions say;  // --say / --voice / --rate (plugins/speech/speech_render.cpp)
 };
@@ -73,7 +72,7 @@ std::optional<int> readOptions(const RenderSettings& s, render::OffscreenOptions
 // asked for. A generic profile drives what the character has, said once; any
 // other profile's missing targets are an error that names the way out.
 struct PreparedRenderer {
-  std::unique_ptr<render::FramePipeline> renderer;
+  std::unique_ptr<render::OffscreenRenderer> renderer;
   core::RigProfile profile;
 };
 std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, render::OffscreenOptions o,
@@ -100,12 +99,9 @@ std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, rend
       return fail(1, bindingProblemsMessage(pre.problems()));
     }
   }
-  // A still is one frame: one renderer. Sequences keep --in-flight frames going.
-  const bool sequence = s.frames > 0 || s.timeline.active() || s.say.active();
-  auto created = render::FramePipeline::create(std::move(character.model), std::move(character.profile), o,
-                                               sequence ? s.inFlight : 1);
+  auto created = render::OffscreenRenderer::create(std::move(character.model), std::move(character.profile), o);
   if (auto* e = std::get_if<std::string>(&created)) return fail(1, *e);
-  auto renderer = std::move(std::get<std::unique_ptr<render::FramePipeline>>(created));
+  auto renderer = std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(created));
   if (!generic)
     for (const auto& p : renderer->binding().problems()) core::logWarn("render: " + p + " (ignored: --allow-missing)");
   return PreparedRenderer{std::move(renderer), std::move(profile)};
@@ -114,7 +110,7 @@ std::variant<PreparedRenderer, int> createRenderer(const RenderSettings& s, rend
 // One PNG of the AUs at target; with --idle, as the face looks one second
 // into a run with this seed.
 int renderStill(const RenderSettings& s, const std::vector<core::AuValue>& aus, const core::RigProfile& profile,
-                render::FramePipeline& renderer) {
+                render::OffscreenRenderer& renderer) {
   core::FaceState state = core::stillFace(aus);
   if (s.idle) {
     core::ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), 1.0};
@@ -136,7 +132,7 @@ int renderStill(const RenderSettings& s, const std::vector<core::AuValue>& aus, 
 // A sequence: the engine runs at its tick rate; frames sample it at --fps
 // (the frame stepper and PNG sink of --timeline).
 int renderSequence(const RenderSettings& s, const std::vector<core::AuValue>& aus, const core::RigProfile& profile,
-                   render::FramePipeline& renderer) {
+                   render::OffscreenRenderer& renderer) {
   const std::uint64_t seed = s.engine.seedOrRandom();
   core::ControllerConfig cc{s.engine.tickHz, seed, s.engine.defaultSpeed};
   core::AuController c(cc);
@@ -154,7 +150,8 @@ int renderSequence(const RenderSettings& s, const std::vector<core::AuValue>& au
   auto sink = session::makePngDirectorySink(s.out, frames.frames(), &error);
   if (!sink) return fail(1, error);
   session::ProgressBar progress(std::cerr, frames.frames(), "frames", session::stderrIsTerminal());
-  if (!renderTimeline(frames, framePipe(renderer), *sink, &progress, nullptr, &error)) return fail(1, error);
+  const session::FrameRenderer draw = [&](const core::FaceState& st, image::Image& img, std::string* e) { return renderer.render(st, img, e); };
+  if (!renderTimeline(frames, draw, *sink, &progress, nullptr, &error)) return fail(1, error);
   core::logInfo("render: wrote " + std::to_string(s.frames) + " frames to " + s.out + " at " + std::to_string(s.fps) +
           " fps, seed " + std::to_string(seed) + (idle ? "" : ", idle off"));
   return 0;
@@ -168,7 +165,7 @@ int runRender(RenderSettings& s) {
   auto created = createRenderer(s, o, aus);
   if (auto* status = std::get_if<int>(&created)) return *status;
   auto& [rendererPtr, profile] = std::get<PreparedRenderer>(created);
-  render::FramePipeline& renderer = *rendererPtr;
+  render::OffscreenRenderer& renderer = *rendererPtr;
 
   const core::ControllerConfig cc{s.engine.tickHz, s.engine.seedOrRandom(), s.engine.defaultSpeed};
   if (s.say.active()) {
@@ -205,11 +202,6 @@ CommandEntry addRenderCommand(CLI::App& app) {
   sub->add_option("--speed", s->speed,
                   "Sequences: start neutral and approach --aus at this speed (fraction per 1/60 s) instead of starting at it")
       ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--in-flight", s->inFlight,
-                  "Sequences: frames rendered at once, each by a renderer on its own thread (1 = one at a time; each "
-                  "more holds another copy of the character)")
-      ->check(CLI::Range(1, render::FramePipeline::kMaxLanes))
-      ->capture_default_str();
   s->timeline.add(*sub);
   s->say.add(*sub);
   return {sub, [s] { return runRender(*s); }};

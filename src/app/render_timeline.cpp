@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "core/log.hpp"
-#include "render/frame_pipeline.hpp"
+#include "render/offscreen_renderer.hpp"
 #include "session/performance.hpp"
 #include "session/timeline_render.hpp"
 #include "plugins/speech/timeline_speech_render.hpp"
@@ -52,7 +52,7 @@ void TimelineRenderOptions::add(CLI::App& sub) {
 }
 
 int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConfig& config, bool idle, double fps,
-                      const std::string& outDir, render::FramePipeline& renderer) {
+                      const std::string& outDir, render::OffscreenRenderer& renderer) {
   if (!t.timeline.empty() && !t.openface.empty()) {
     std::cerr << "facsrig render: give --timeline or --openface, not both\n";
     return 2;
@@ -115,8 +115,9 @@ int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConf
     sink.add(std::move(video));
   }
   session::ProgressBar progress(std::cerr, frames.frames(), "frames", session::stderrIsTerminal());
+  const session::FrameRenderer draw = [&](const core::FaceState& s, image::Image& img, std::string* e) { return renderer.render(s, img, e); };
   session::TimelineRenderStats stats;
-  if (!renderTimeline(frames, framePipe(renderer), sink, &progress, &stats, &error)) {
+  if (!renderTimeline(frames, draw, sink, &progress, &stats, &error)) {
     std::cerr << "facsrig render: " << error << "\n";
     return 1;
   }
@@ -124,13 +125,6 @@ int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConf
           " at " + std::to_string(fps) + " fps to " + sink.describe() +
           (player.refused().empty() ? "" : " (" + std::to_string(player.refused().size()) + " rows refused)"));
   return 0;
-}
-
-session::FramePipe framePipe(render::FramePipeline& renderer) {
-  return {[&renderer](const core::FaceState& state, const session::FrameDone& done, std::string* e) {
-            return renderer.push(state, done, e);
-          },
-          [&renderer](const session::FrameDone& done, std::string* e) { return renderer.drain(done, e); }};
 }
 
 }  // namespace facsrig::app

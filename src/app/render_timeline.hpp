@@ -9,10 +9,8 @@
 
 #include "core/au_controller.hpp"
 
-#include "session/timeline_render.hpp"
-
 namespace facsrig::render {
-class FramePipeline;
+class OffscreenRenderer;
 }
 
 namespace facsrig::app {
@@ -32,9 +30,6 @@ struct TimelineRenderOptions {
 // Renders the timeline's frames at `fps` to numbered PNGs in `outDir` (and/or
 // a video through ffmpeg); returns the exit status, having printed any error.
 int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConfig& config, bool idle, double fps,
-                      const std::string& outDir, render::FramePipeline& renderer);
-
-// The frame pipeline as session's renderTimeline takes it.
-session::FramePipe framePipe(render::FramePipeline& renderer);
+                      const std::string& outDir, render::OffscreenRenderer& renderer);
 
 }  // namespace facsrig::app

@@ -24,7 +24,7 @@ target_link_libraries(facsrig_render PUBLIC facsrig_model facsrig_core facsrig_i
 
 # OSMesa: headers from pkg-config; the library is dlopen()ed when first needed.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(facsrig_render_offscreen STATIC osmesa_context.cpp offscreen_renderer.cpp frame_pipeline.cpp)
+add_library(facsrig_render_offscreen STATIC osmesa_context.cpp offscreen_renderer.cpp)
 target_link_libraries(facsrig_render_offscreen PUBLIC facsrig_render PRIVATE ${CMAKE_DL_LIBS})
 target_include_directories(facsrig_render_offscreen PRIVATE ${OSMESA_INCLUDE_DIRS})
 

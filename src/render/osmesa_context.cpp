@@ -6,7 +6,6 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
-#include <mutex>
 
 namespace facsrig::render {
 
@@ -51,10 +50,6 @@ thread_local const void* currentContext = nullptr;  // the context this thread l
 }  // namespace
 
 std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
-  // Contexts may be made on several threads at once (render/frame_pipeline):
-  // setenv and Mesa's first screen set-up must not race.
-  static std::mutex creating;
-  std::lock_guard<std::mutex> lock(creating);
   // Two rasteriser threads are ~1.6x faster than one on two cores; a user's setting wins.
   setenv("LP_NUM_THREADS", "2", 0);
   const OsMesaLibrary& lib = library();

@@ -15,15 +15,6 @@ namespace facsrig::session {
 
 using FrameRenderer = std::function<bool(const core::FaceState& state, image::Image& out, std::string* error)>;
 
-// A renderer with several frames in flight (render::FramePipeline): push()
-// begins a frame and hands every finished one to `done`, in order; drain()
-// waits for the rest.
-using FrameDone = std::function<bool(const image::Image& frame, std::string* error)>;
-struct FramePipe {
-  std::function<bool(const core::FaceState& state, const FrameDone& done, std::string* error)> push;
-  std::function<bool(const FrameDone& done, std::string* error)> drain;
-};
-
 struct TimelineRenderStats {
   std::uint64_t frames = 0;
   double seconds = 0.0;  // wall time
@@ -31,9 +22,6 @@ struct TimelineRenderStats {
 
 // Renders every frame of the stepper into `sink` (and finishes it). Stops at
 // the first failure with *error naming the frame.
-bool renderTimeline(FrameStepper& frames, const FramePipe& render, FrameSink& sink, ProgressBar* progress,
-                    TimelineRenderStats* stats, std::string* error);
-// The same, one frame at a time.
 bool renderTimeline(FrameStepper& frames, const FrameRenderer& render, FrameSink& sink, ProgressBar* progress,
                     TimelineRenderStats* stats, std::string* error);
 

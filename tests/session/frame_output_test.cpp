@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <deque>
 #include <filesystem>
 #include <sstream>
 
@@ -98,60 +97,5 @@ TEST(TimelineRender, TwoSecondsAtThirtyFpsWriteSixtyNumberedFrames) {
     EXPECT_EQ(img->rgba[1], k >= 31 ? 250 : 0) << k;
   }
   EXPECT_NE(progressOut.str().find("60/60 frames"), std::string::npos);
-  fs::remove_all(dir);
-}
-
-// A renderer with frames in flight hands frames out late; the files still
-// follow the states in order, and a failure names the frame it hit.
-TEST(TimelineRender, FramesInFlightLandInOrderAndAFailureNamesItsFrame) {
-  AuController face(ControllerConfig{60, 1, 0.1});
-  TimelinePlayer nothing(Timeline{}, 60);
-  std::deque<Image> inFlight;
-  int failAt = -1, begun = 0;
-  const FramePipe late{
-      [&](const FaceState& s, const FrameDone& done, std::string* e) {
-        if (begun++ == failAt) {
-          *e = "the renderer failed";
-          return false;
-        }
-        inFlight.push_back(Image{8, 8, std::vector<std::uint8_t>(256, 255)});
-        inFlight.back().rgba[0] = std::uint8_t(s.tick);
-        if (inFlight.size() < 3) return true;  // three frames in flight before the first comes out
-        const Image oldest = inFlight.front();
-        inFlight.pop_front();
-        return done(oldest, e);
-      },
-      [&](const FrameDone& done, std::string* e) {
-        for (; !inFlight.empty(); inFlight.pop_front())
-          if (!done(inFlight.front(), e)) return false;
-        return true;
-      }};
-  const fs::path dir = fs::path(testing::TempDir()) / ("late_frames_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  std::string error;
-  FrameStepper frames(face, nothing, 30.0, 10);
-  auto sink = makePngDirectorySink(dir.string(), frames.frames(), &error);
-  ASSERT_TRUE(sink) << error;
-  TimelineRenderStats stats;
-  ASSERT_TRUE(renderTimeline(frames, late, *sink, nullptr, &stats, &error)) << error;
-  EXPECT_EQ(stats.frames, 10u);
-  for (std::uint64_t k = 0; k < 10; ++k) {
-    auto img = readPng((dir / pngFrameName(k, 10)).string(), &error);
-    ASSERT_TRUE(img) << error;
-    EXPECT_EQ(img->rgba[0], 2 * k) << k;  // frame k shows tick 2k (60 Hz ticks, 30 fps)
-  }
-  fs::remove_all(dir);
-  // The sixth frame fails while two earlier ones are still in flight: they
-  // were never written, so the failure is at frame 3, the first not written.
-  failAt = 5;
-  begun = 0;
-  inFlight.clear();
-  AuController again(ControllerConfig{60, 1, 0.1});
-  FrameStepper more(again, nothing, 30.0, 10);
-  auto sink2 = makePngDirectorySink(dir.string(), more.frames(), &error);
-  ASSERT_TRUE(sink2) << error;
-  EXPECT_FALSE(renderTimeline(more, late, *sink2, nullptr, nullptr, &error));
-  EXPECT_EQ(error, "frame 3: the renderer failed");
-  sink2.reset();  // its encoder thread finishes the frames it holds
   fs::remove_all(dir);
 }
