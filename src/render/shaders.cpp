@@ -104,7 +104,8 @@ void lightSum(vec3 n, vec3 v, out vec3 diffuse, out vec3 specular) {
     float nl = dot(n, l);
 #if SHADING == SHADING_SKIN
     // Wrap lighting per channel: a soft terminator that warms toward red.
-    const vec3 w = vec3(0.55, 0.32, 0.25);
+    // Red at 0.55 drew a pink band along the shaded jaw, where only red was lit.
+    const vec3 w = vec3(0.42, 0.30, 0.25);
     vec3 d = clamp((vec3(nl) + w) / ((1.0 + w) * (1.0 + w)), 0.0, 1.0);
 #elif SHADING == SHADING_HAIR
     vec3 d = vec3(clamp((nl + 0.5) / 2.25, 0.0, 1.0));
