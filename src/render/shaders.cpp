@@ -113,13 +113,12 @@ void lightSum(vec3 n, vec3 v, out vec3 diffuse, out vec3 specular) {
     vec3 d = vec3(max(nl, 0.0));
 #endif
     diffuse += d * uLightColor[i];
-    if (nl > 0.0) {
-      vec3 h = normalize(l + v);
-      // pow(nh, shininess) as exp(shininess * (nh - 1)): one exp2 instead of
-      // exp2 and log2; the lobe is the same within a few per cent.
-      float s = exp2(uShininess * (max(dot(n, h), 0.0) - 1.0)) * uSpecularNorm;
-      specular += uLightColor[i] * s * nl;
-    }
+    // No branch on nl: llvmpipe runs both sides of it anyway, under a mask.
+    vec3 h = normalize(l + v);
+    // pow(nh, shininess) as exp(shininess * (nh - 1)): one exp2 instead of
+    // exp2 and log2; the lobe is the same within a few per cent.
+    float s = exp2(uShininess * (max(dot(n, h), 0.0) - 1.0)) * uSpecularNorm;
+    specular += uLightColor[i] * (s * max(nl, 0.0));
   }
 }
 
@@ -159,8 +158,9 @@ void main() {
   // Where a fold turns the interpolated normal away from the eye on a face
   // that looks at it (the jaw line), the normal is laid along the view's
   // edge; flipped, it caught the key light as a one-pixel sparkle.
+  // |n - 1.01 away v|^2 = 1 - 0.9999 away^2 for unit n and v: no dot product.
   float away = min(dot(n, v), 0.0);
-  n = normalize(n - v * (away * 1.01));
+  n = (n - v * (away * 1.01)) * inversesqrt(1.0 - 0.9999 * away * away);
 #endif
   n = wrinkled(normalMapped(n));
   float nv = max(dot(n, v), 0.0);
