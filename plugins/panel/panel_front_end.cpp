@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/log.hpp"
+
 namespace facsrig::plugins::panel {
 
 PanelFrontEnd::PanelFrontEnd(PanelLink& link, PanelSettings settings, bool startOpen)
@@ -28,11 +30,14 @@ bool PanelFrontEnd::open(SDL_Window* window, void* glContext, std::string* error
     close();
     return false;
   }
+  std::string why;
+  if (!layer_.open(&why)) core::logWarn("panel: drawn every frame (" + why + ")");
   return true;
 }
 
 void PanelFrontEnd::close() {
   if (!context_) return;
+  layer_.close();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
   ImGui::DestroyContext(context_);
@@ -115,6 +120,7 @@ void PanelFrontEnd::rebuildFont(float ratio) {
   ImGui_ImplOpenGL3_DestroyFontsTexture();
   ImGui_ImplOpenGL3_CreateFontsTexture();
   fontRatio_ = ratio;
+  ++fontGeneration_;
 }
 
 void PanelFrontEnd::draw(const runtime::WindowFrame& frame) {
@@ -133,7 +139,7 @@ void PanelFrontEnd::draw(const runtime::WindowFrame& frame) {
   ImGui::NewFrame();
   width_ = view_.draw(frame, std::clamp(width_, 260.0f, std::max(260.0f, frame.windowWidth * 0.7f)));
   ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  layer_.draw(ImGui::GetDrawData(), fontGeneration_);
 }
 
 }  // namespace facsrig::plugins::panel
