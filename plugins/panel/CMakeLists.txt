@@ -5,8 +5,8 @@ find_package(SDL2 REQUIRED)
 facsrig_plugin(panel
   SOURCES panel_plugin.cpp panel_link.cpp panel_front_end.cpp panel_view.cpp au_sliders.cpp
           expression_controls.cpp session_controls.cpp
-          file_listing.cpp file_browser.cpp panel_layer.cpp
-  LIBS facsrig_session facsrig_render PkgConfig::IMGUI SDL2::SDL2 ${CMAKE_DL_LIBS})
+          file_listing.cpp file_browser.cpp
+  LIBS facsrig_session PkgConfig::IMGUI SDL2::SDL2 ${CMAKE_DL_LIBS})
 if(FACSRIG_TESTS)
   facsrig_test(panel_tests panel_test.cpp
     LIBS facsrig_plugin_panel facsrig_render_window

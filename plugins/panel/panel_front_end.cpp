@@ -8,8 +8,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/log.hpp"
-
 namespace facsrig::plugins::panel {
 
 PanelFrontEnd::PanelFrontEnd(PanelLink& link, PanelSettings settings, bool startOpen)
@@ -30,14 +28,11 @@ bool PanelFrontEnd::open(SDL_Window* window, void* glContext, std::string* error
     close();
     return false;
   }
-  std::string why;
-  if (!layer_.open(&why)) core::logWarn("panel: drawn every frame (" + why + ")");
   return true;
 }
 
 void PanelFrontEnd::close() {
   if (!context_) return;
-  layer_.close();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
   ImGui::DestroyContext(context_);
@@ -120,7 +115,6 @@ void PanelFrontEnd::rebuildFont(float ratio) {
   ImGui_ImplOpenGL3_DestroyFontsTexture();
   ImGui_ImplOpenGL3_CreateFontsTexture();
   fontRatio_ = ratio;
-  ++fontGeneration_;
 }
 
 void PanelFrontEnd::draw(const runtime::WindowFrame& frame) {
@@ -139,7 +133,7 @@ void PanelFrontEnd::draw(const runtime::WindowFrame& frame) {
   ImGui::NewFrame();
   width_ = view_.draw(frame, std::clamp(width_, 260.0f, std::max(260.0f, frame.windowWidth * 0.7f)));
   ImGui::Render();
-  layer_.draw(ImGui::GetDrawData(), fontGeneration_);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
 }  // namespace facsrig::plugins::panel

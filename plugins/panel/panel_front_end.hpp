@@ -10,7 +10,6 @@
 #include <memory>
 #include <optional>
 
-#include "plugins/panel/panel_layer.hpp"
 #include "plugins/panel/panel_view.hpp"
 #include "runtime/window_front_end.hpp"
 
@@ -31,16 +30,12 @@ class PanelFrontEnd : public runtime::WindowFrontEnd {
 
   bool shown() const { return shown_; }
   const PanelView& view() const { return view_; }
-  PanelView& view() { return view_; }
-  PanelLayer& layer() { return layer_; }
 
  private:
   bool mouseEvent(const SDL_Event& e);
   void rebuildFont(float pixelRatio);
 
   PanelView view_;
-  PanelLayer layer_;  // the panel's pixels, drawn again only when they change
-  std::uint64_t fontGeneration_ = 0;
   bool shown_;
   ImGuiContext* context_ = nullptr;
   float width_ = 420.0f;       // points

@@ -67,9 +67,8 @@ class PanelTest : public ::testing::Test {
     fs::remove_all(dir_);
   }
 
-  // One window frame as the live window runs it (without the face); with
-  // `pixels`, what it drew, read back before the swap.
-  void frame(std::vector<std::uint8_t>* pixels = nullptr) {
+  // One window frame as the live window runs it (without the face).
+  void frame() {
     window_->pollEvents([&](const SDL_Event& e) { return panel_->event(e); });
     WindowFrame f;
     window_->drawableSize(f.width, f.height);
@@ -78,10 +77,6 @@ class PanelTest : public ::testing::Test {
     window_->gl().ClearColor(0.2f, 0.2f, 0.2f, 1.0f);
     window_->gl().Clear(GL_COLOR_BUFFER_BIT);
     panel_->draw(f);
-    if (pixels) {
-      pixels->resize(std::size_t(f.width) * std::size_t(f.height) * 4);
-      window_->gl().ReadPixels(0, 0, f.width, f.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels->data());
-    }
     window_->swap();
   }
   void frames(int n) {
@@ -214,41 +209,6 @@ TEST_F(PanelTest, RecordAndStopWritesATimelineThatReplaysToTheSameTargets) {
   }
   const FaceState s = replay.snapshot();
   for (const Channel& c : channels()) EXPECT_NEAR(s.target[c.id], final[c.id], 1e-3) << c.name;
-}
-
-// The panel's pixels are kept (panel_layer): drawn again only when the panel
-// changes, and composited as drawing it straight onto the frame would.
-TEST_F(PanelTest, ThePanelIsDrawnAgainOnlyWhenItChanges) {
-  panel_->view().setStatusInterval(std::chrono::hours(1));  // the rates line holds still
-  frames(2);
-  const std::uint64_t before = panel_->layer().renders();
-  std::vector<std::uint8_t> kept, straight;
-  frame(&kept);
-  frames(3);
-  EXPECT_EQ(panel_->layer().renders(), before) << "nothing changed, yet the panel was drawn again";
-  panel_->layer().reuse(false);
-  frame(&straight);
-  panel_->layer().reuse(true);
-  ASSERT_EQ(kept.size(), straight.size());
-  int maxDiff = 0;
-  std::size_t panelPixels = 0;
-  for (std::size_t i = 0; i < kept.size(); i += 4) {
-    for (std::size_t c = 0; c < 3; ++c) maxDiff = std::max(maxDiff, std::abs(int(kept[i + c]) - int(straight[i + c])));
-    panelPixels += std::abs(int(straight[i]) - 51) > 8;  // not the cleared grey
-  }
-  EXPECT_GT(panelPixels, 20000u) << "the panel was not drawn at all";
-  EXPECT_LE(maxDiff, 2) << "kept pixels differ from the panel drawn straight";
-  // A fold changes the panel: it is drawn again, then kept again.
-  const std::uint64_t drawn = panel_->layer().renders();
-  click("section:Action Units");
-  frames(2);
-  EXPECT_GT(panel_->layer().renders(), drawn);
-  const std::uint64_t settled = panel_->layer().renders();
-  std::vector<std::uint8_t> folded;
-  frame(&folded);
-  frames(2);
-  EXPECT_EQ(panel_->layer().renders(), settled);
-  EXPECT_NE(folded, kept);
 }
 
 TEST_F(PanelTest, F1HidesThePanelAndGivesTheFaceTheWindow) {

@@ -50,15 +50,7 @@ float PanelView::draw(const runtime::WindowFrame& frame, float width) {
   ImGui::SetNextWindowSizeConstraints(ImVec2(260, 0), ImVec2(frame.windowWidth * 0.7f, 1e6f));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar;
   ImGui::Begin("facsrig panel", nullptr, flags);
-  // The rates are refreshed four times a second: a line that changed every frame
-  // would make the panel's kept pixels (panel_layer) be drawn every frame.
-  const auto now = std::chrono::steady_clock::now();
-  if (now - statusAt_ >= statusEvery_) {
-    statusAt_ = now;
-    statusFps_ = frame.fps;
-    statusTick_ = face.tick;
-  }
-  ImGui::Text("facsrig panel  %.0f fps  tick %llu", statusFps_, static_cast<unsigned long long>(statusTick_));
+  ImGui::Text("facsrig panel  %.0f fps  tick %llu", frame.fps, static_cast<unsigned long long>(face.tick));
   ImGui::TextDisabled("F1 hides; drag on the face to orbit, wheel to zoom");
   const PanelLink::Status st = link_.status();
   if (!st.lastError.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", st.lastError.c_str());

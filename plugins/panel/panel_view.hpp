@@ -3,7 +3,6 @@
 // the latest published face and changes it only through PanelLink.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -69,8 +68,6 @@ class PanelView {
   PanelCamera& camera() { return camera_; }
   const WidgetMap& widgets() const { return widgets_; }
   const FileBrowser& browser() const { return browser_; }
-  // How often the rates line (fps, tick) is refreshed; tests hold it still.
-  void setStatusInterval(std::chrono::milliseconds every) { statusEvery_ = every; }
   // A screenshot asked for this frame (empty: none); taken once.
   std::string takeScreenshot();
 
@@ -102,10 +99,6 @@ class PanelView {
   std::string search_;
   std::map<int, bool> split_;  // lateral AUs shown as L and R
   std::string screenshot_;
-  std::chrono::milliseconds statusEvery_{250};
-  std::chrono::steady_clock::time_point statusAt_{};  // when the rates line was last refreshed
-  double statusFps_ = 0.0;
-  std::uint64_t statusTick_ = 0;
   std::string recordPath_, openPath_, savePath_;
   double rowTime_ = 0.0;       // the time of the next saved timeline row
   std::optional<session::Performance> performance_;

@@ -14,7 +14,6 @@ namespace facsrig::render {
   X(PFNGLGETERRORPROC, GetError)                                            \
   X(PFNGLGETSTRINGPROC, GetString)                                          \
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                                      \
-  X(PFNGLGETFLOATVPROC, GetFloatv)                                          \
   X(PFNGLCLEARPROC, Clear)                                                  \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                        \
   X(PFNGLCLEARDEPTHPROC, ClearDepth)                                        \
@@ -22,7 +21,6 @@ namespace facsrig::render {
   X(PFNGLSCISSORPROC, Scissor)                                              \
   X(PFNGLENABLEPROC, Enable)                                                \
   X(PFNGLDISABLEPROC, Disable)                                              \
-  X(PFNGLISENABLEDPROC, IsEnabled)                                          \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                          \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                          \
   X(PFNGLCOLORMASKPROC, ColorMask)                                          \
