@@ -3,13 +3,17 @@
 // A label "AU12" is written with its FACS name from the catalog ("AU12 Lip Corner Puller");
 // any other label is written as given. Tiles must all have the size of the first one.
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "core/au_catalog.hpp"
 #include "image/image.hpp"
+#include "image/png_encoder.hpp"
 
 namespace {
 
@@ -86,8 +90,18 @@ int main(int argc, char** argv) {
     if (cap.size() > maxChars) cap.resize(maxChars);  // never spill into the next tile
     facsrig::image::drawText(sheet.rgba.data(), sheet.width, sheet.height, x0 + 1, y0 + th + 3, cap, white);
   }
+  // The sheets live in the repository: compressed hard (libdeflate 12, the
+  // Average filter; about 0.55x the bytes of the renderer's fast setting).
   std::string err;
-  if (!facsrig::image::writePng(sheet, out, &err)) return fail(err);
+  std::vector<std::uint8_t> png;
+  if (!facsrig::image::encodePng(sheet, png, &err, {12, facsrig::image::PngFilter::Average}))
+    return fail(out + ": cannot write: " + err);
+  std::ofstream file(out, std::ios::binary);
+  if (!file.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size())) || !file.flush()) {
+    file.close();
+    std::remove(out.c_str());  // no truncated PNG left behind
+    return fail(out + ": cannot write: " + std::strerror(errno));
+  }
   std::printf("contact-sheet: wrote %s (%dx%d, %zu tiles)\n", out.c_str(), sheet.width, sheet.height, tiles.size());
   return 0;
 }
