@@ -53,6 +53,10 @@ void fillRect(Image& image, int x, int y, int w, int h, Rgba8 color) {
 }
 
 bool writePng(const Image& image, const std::string& path, std::string* error) {
+  return writePng(image, path, error, PngSettings{});
+}
+
+bool writePng(const Image& image, const std::string& path, std::string* error, const PngSettings& settings) {
   const std::string prefix = path + ": cannot write: ";
   if (!sizeIsConsistent(image))
     return fail(error, prefix + "image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
@@ -62,7 +66,7 @@ bool writePng(const Image& image, const std::string& path, std::string* error) {
   // can be reported with errno.
   std::vector<std::uint8_t> png;
   std::string why;
-  if (!encodePng(image, png, &why)) return fail(error, prefix + why);
+  if (!encodePng(image, png, &why, settings)) return fail(error, prefix + why);
   errno = 0;
   File file(std::fopen(path.c_str(), "wb"));
   if (!file) return fail(error, prefix + std::strerror(errno));

@@ -18,9 +18,13 @@ struct Image {
 // Alpha-blends `color` over the w x h rectangle at (x, y), clipped to the image.
 void fillRect(Image& image, int x, int y, int w, int h, Rgba8 color);
 
+struct PngSettings;  // image/png_encoder.hpp
+
 // Writes an 8-bit RGBA PNG. Identical images give byte-identical files. On failure returns
-// false and sets *error (if given) to "<path>: cannot write: <reason>".
+// false and sets *error (if given) to "<path>: cannot write: <reason>". The first form
+// uses the encoder's fast defaults.
 bool writePng(const Image& image, const std::string& path, std::string* error);
+bool writePng(const Image& image, const std::string& path, std::string* error, const PngSettings& settings);
 
 // Reads a PNG as RGBA8 (any PNG colour type is converted). On failure returns nullopt and
 // sets *error (if given) to "<path>: <reason>".

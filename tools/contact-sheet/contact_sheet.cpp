@@ -3,11 +3,8 @@
 // A label "AU12" is written with its FACS name from the catalog ("AU12 Lip Corner Puller");
 // any other label is written as given. Tiles must all have the size of the first one.
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -93,15 +90,7 @@ int main(int argc, char** argv) {
   // The sheets live in the repository: compressed hard (libdeflate 12, the
   // Average filter; about 0.55x the bytes of the renderer's fast setting).
   std::string err;
-  std::vector<std::uint8_t> png;
-  if (!facsrig::image::encodePng(sheet, png, &err, {12, facsrig::image::PngFilter::Average}))
-    return fail(out + ": cannot write: " + err);
-  std::ofstream file(out, std::ios::binary);
-  if (!file.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size())) || !file.flush()) {
-    file.close();
-    std::remove(out.c_str());  // no truncated PNG left behind
-    return fail(out + ": cannot write: " + std::strerror(errno));
-  }
+  if (!facsrig::image::writePng(sheet, out, &err, {12, facsrig::image::PngFilter::Average})) return fail(err);
   std::printf("contact-sheet: wrote %s (%dx%d, %zu tiles)\n", out.c_str(), sheet.width, sheet.height, tiles.size());
   return 0;
 }
