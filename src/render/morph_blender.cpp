@@ -25,17 +25,17 @@ MorphBlender::MorphBlender(const model::VertexStream& stream)
     deltas += t.vertex.size();
     sorted = sorted && std::is_sorted(t.vertex.begin(), t.vertex.end());
   }
-  mid_ = std::uint32_t(stream.positions.size());
+  std::uint32_t mid = std::uint32_t(stream.positions.size());
   if (sorted && deltas >= 20000) {
     std::vector<std::uint32_t> perVertex(stream.positions.size(), 0);
     for (const auto& t : stream.targets)
       for (std::uint32_t v : t.vertex) ++perVertex[v];
     std::size_t below = 0;
-    for (mid_ = 0; mid_ < perVertex.size() && 2 * below < deltas; ++mid_) below += perVertex[mid_];
+    for (mid = 0; mid < perVertex.size() && 2 * below < deltas; ++mid) below += perVertex[mid];
   }
   for (const auto& t : stream.targets)
-    split_.push_back(std::size_t(std::lower_bound(t.vertex.begin(), t.vertex.end(), mid_) - t.vertex.begin()));
-  movedSplit_ = std::size_t(std::lower_bound(moved_.begin(), moved_.end(), mid_) - moved_.begin());
+    split_.push_back(std::size_t(std::lower_bound(t.vertex.begin(), t.vertex.end(), mid) - t.vertex.begin()));
+  movedSplit_ = std::size_t(std::lower_bound(moved_.begin(), moved_.end(), mid) - moved_.begin());
 }
 
 bool MorphBlender::blend(const std::vector<float>& weights, HelperThread* helper) {

@@ -40,10 +40,9 @@ class MorphBlender {
   std::vector<std::uint32_t> moved_;  // union of every target's vertices
   std::uint32_t first_ = 0, end_ = 0;
   bool dirty_ = false;  // current arrays differ from the base
-  // The split: half 0 is the vertices below mid_ (all of them when the
-  // stream is too small to be worth a second thread); per target, its first
-  // delta of half 1, and the same in moved_.
-  std::uint32_t mid_ = 0;
+  // The split: half 0 is the vertices below the one that halves the deltas
+  // (all of them when the stream is too small to be worth a second thread);
+  // per target, its first delta of half 1, and the same in moved_.
   std::vector<std::size_t> split_;
   std::size_t movedSplit_ = 0;
   bool restore_ = false;  // this blend first restores the moved vertices
