@@ -1,7 +1,7 @@
 # Tests of the default head: generator pieces (synthetic inputs, no ICT data) and the committed asset.
 find_package(TinyGLTF REQUIRED)
 
-facsrig_test(face_tests SOURCES test_generator.cpp test_hidden_parts.cpp test_asset.cpp
+facsrig_test(face_tests SOURCES test_generator.cpp test_hidden_parts.cpp test_vertex_order.cpp test_asset.cpp
   LIBS facegen_lib facsrig_render facsrig_model facsrig_core TinyGLTF::TinyGLTF)
 target_compile_definitions(face_tests PRIVATE FACE_ASSET_DIR="${FACSRIG_SOURCE_ASSETS}/face")
 

@@ -13,6 +13,7 @@
 #include <tiny_gltf.h>
 
 #include "core/au_catalog.hpp"
+#include "vertex_order.hpp"
 #include "model/gltf_loader.hpp"
 #include "model/identity.hpp"
 #include "render/morph_blender.hpp"
@@ -218,6 +219,20 @@ TEST(FaceAsset, SizesStayWithinTheRepositoryBudget) {
     total += e.file_size();
   }
   EXPECT_LT(total, 30u * 1000 * 1000);
+}
+
+// The generator orders triangles and vertices for llvmpipe's vertex splitter
+// (tools/facegen/vertex_order.hpp): 26,846 vertex shader runs for the 23,896
+// vertices the parts draw (1.12 each); in ICT's numbering they were 36,207
+// (1.52, the face skin's vertices twice each).
+TEST(FaceAsset, VerticesAreOrderedForTheSplitter) {
+  const auto& mesh = asset().model.meshes[0];
+  std::size_t runs = 0, used = 0;
+  for (const auto& p : mesh.primitives) {
+    runs += facegen::splitterFetches(p.indices);
+    used += std::set<std::uint32_t>(p.indices.begin(), p.indices.end()).size();
+  }
+  EXPECT_LT(double(runs), 1.2 * double(used)) << runs << " shader runs for " << used << " vertices";
 }
 
 TEST(FaceAsset, PlainGltfWithNamedTargets) {

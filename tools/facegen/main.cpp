@@ -19,6 +19,7 @@
 #include "hidden_parts.hpp"
 #include "identity_file.hpp"
 #include "profile.hpp"
+#include "vertex_order.hpp"
 #include "wrinkle_map.hpp"
 
 using namespace facegen;
@@ -33,9 +34,17 @@ void writeFile(const std::string& path, const void* data, std::size_t n) {
 }
 
 // face.glb: textures, materials, the mesh with its targets, nodes and scene.
+// Counts the vertex shader runs of llvmpipe's splitter over every material's triangles.
+std::size_t shaderRuns(const TrianglesByMaterial& tri) {
+  std::size_t n = 0;
+  for (const auto& [mat, t] : tri) n += splitterFetches(t);
+  return n;
+}
+
+// `lay` comes back renumbered in the glb's vertex order (identity.bin follows it).
 std::vector<std::uint8_t> buildGlb(const FaceInput& in, const FaceFrame& fr, const std::vector<Shape>& shapes,
-                                   const Layout& lay, glm::vec3 pivot) {
-  const HeadVertices hv = headVertices(in.mesh, lay, pivot);
+                                   Layout& lay, glm::vec3 pivot) {
+  HeadVertices hv = headVertices(in.mesh, lay, pivot);
   GlbBuilder g;
   const HeadTextures tex = bakeHeadTextures(g, in, fr, hv.objNormals);
   const HeadMaterials mat = addHeadMaterials(g, tex);
@@ -43,6 +52,10 @@ std::vector<std::uint8_t> buildGlb(const FaceInput& in, const FaceFrame& fr, con
   const HiddenPartsReport hidden = simplifyHiddenParts(tri, hv.position, mat);
   std::printf("facegen: hidden parts %zu -> %zu triangles (%s; surface within %.3f mm)\n", hidden.before,
               hidden.after, hidden.counts.c_str(), hidden.error * 1e3f);
+  const std::size_t fetchesBefore = shaderRuns(tri);
+  renumberVertices(cacheFriendlyOrder(tri, lay.topo.size()), lay, hv, tri);
+  std::printf("facegen: vertex order for llvmpipe's splitter: %zu -> %zu vertex shader runs a frame\n", fetchesBefore,
+              shaderRuns(tri));
   const HeadMeshReport r = addHeadMesh(g, in.mesh, lay, hv, shapes, tri);
   const std::size_t wrinkleBytes = addWrinkleMap(g, in, fr, lay, hv.objNormals);
   addHeadNodes(g, in.mesh, fr, pivot);
@@ -63,7 +76,7 @@ void generate(const std::string& dir, const std::string& outDir) {
   addGeneratedShapes(in, fr, pivot, shapes);
   reportBlinkSide(shapes, in.mesh.v);
 
-  const Layout lay = buildLayout(in.mesh, in.parts);
+  Layout lay = buildLayout(in.mesh, in.parts);
   const std::vector<std::uint8_t> glb = buildGlb(in, fr, shapes, lay, pivot);
   writeFile(outDir + "/face.glb", glb.data(), glb.size());
 
