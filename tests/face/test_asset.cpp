@@ -222,9 +222,9 @@ TEST(FaceAsset, SizesStayWithinTheRepositoryBudget) {
 }
 
 // The generator orders triangles and vertices for llvmpipe's vertex splitter
-// (tools/facegen/vertex_order.hpp): 26,846 vertex shader runs for the 23,896
-// vertices the parts draw (1.12 each); in ICT's numbering they were 36,207
-// (1.52, the face skin's vertices twice each).
+// (tools/facegen/vertex_order.hpp): 26,846 vertex shader runs for 23,896
+// vertex uses (a seam vertex counted once per primitive), 1.12 each; in the
+// layout's numbering before (buildLayout) they were 36,207, 1.52.
 TEST(FaceAsset, VerticesAreOrderedForTheSplitter) {
   const auto& mesh = asset().model.meshes[0];
   std::size_t runs = 0, used = 0;

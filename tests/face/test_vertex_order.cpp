@@ -39,7 +39,7 @@ Grid scatteredGrid(int n, unsigned seed) {
       g.lay.topo[v] = std::uint32_t(y * side + x);  // the "OBJ vertex"
       g.lay.uv[v] = glm::vec2(float(x), float(y)) / float(n);
       g.hv.position[v] = glm::vec3(float(x), float(y), 0.0f);
-      g.hv.normal[v] = glm::vec3(0.0f, 0.0f, 1.0f);
+      g.hv.normal[v] = glm::normalize(glm::vec3(float(x), float(y), float(n)));  // distinct per vertex
     }
   auto& t = g.tri[0];
   for (int y = 0; y < n; ++y)
@@ -57,7 +57,9 @@ std::multiset<std::array<float, 9>> surfaceOf(const std::vector<std::uint32_t>& 
   std::multiset<std::array<float, 9>> s;
   for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
     std::array<glm::vec3, 3> c = {pos[t[i]], pos[t[i + 1]], pos[t[i + 2]]};
-    const auto less = [](glm::vec3 a, glm::vec3 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; };
+    const auto less = [](glm::vec3 a, glm::vec3 b) {
+      return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+    };
     while (less(c[1], c[0]) || less(c[2], c[0])) std::rotate(c.begin(), c.begin() + 1, c.end());
     s.insert({c[0].x, c[0].y, c[0].z, c[1].x, c[1].y, c[1].z, c[2].x, c[2].y, c[2].z});
   }
@@ -68,9 +70,11 @@ std::multiset<std::array<float, 9>> surfaceOf(const std::vector<std::uint32_t>& 
 
 TEST(FacegenVertexOrder, SplitterCountsRunsOfItsCache) {
   EXPECT_EQ(splitterFetches({0, 1, 2, 2, 1, 3}), 4u);      // shared corners come from the cache
-  EXPECT_EQ(splitterFetches({0, 256, 1, 0, 256, 1}), 5u);  // 0 and 256 share a slot: 0 runs again
-  std::vector<std::uint32_t> twoRuns(2 * 1023, 7u);
-  EXPECT_EQ(splitterFetches(twoRuns), 2u);  // the cache starts empty in each run of 1,023 indices
+  EXPECT_EQ(splitterFetches({0, 256, 1, 0, 256, 1}), 5u);  // 0 and 256 share a slot: both run again
+  // The cache starts empty in each run of 1,023 indices (341 triangles).
+  EXPECT_EQ(splitterFetches(std::vector<std::uint32_t>(1023, 7u)), 1u);
+  EXPECT_EQ(splitterFetches(std::vector<std::uint32_t>(1024, 7u)), 2u);
+  EXPECT_EQ(splitterFetches(std::vector<std::uint32_t>(2 * 1023, 7u)), 2u);
 }
 
 TEST(FacegenVertexOrder, SameTrianglesFewerShaderRuns) {
@@ -82,7 +86,7 @@ TEST(FacegenVertexOrder, SameTrianglesFewerShaderRuns) {
   EXPECT_EQ(surfaceOf(g.tri[0], g.hv.position), before);
   const std::size_t runsAfter = splitterFetches(g.tri[0]);
   // Scattered, a vertex runs 1.6 times (its neighbours collide in the cache);
-  // ordered, little more than once.
+  // ordered, about 1.25 times (a run's border vertices run in both runs).
   EXPECT_GT(runsBefore, g.hv.position.size() * 3 / 2);
   EXPECT_LT(runsAfter, g.hv.position.size() * 13 / 10) << runsBefore << " -> " << runsAfter;
 }
@@ -99,6 +103,7 @@ TEST(FacegenVertexOrder, EveryPerVertexArrayFollowsTheNumbering) {
     EXPECT_EQ(g.lay.topo[remap[v]], old.lay.topo[v]);
     EXPECT_EQ(g.lay.uv[remap[v]], old.lay.uv[v]);
     EXPECT_EQ(g.hv.position[remap[v]], old.hv.position[v]);
+    EXPECT_EQ(g.hv.normal[remap[v]], old.hv.normal[v]);
   }
   // The part's triangle list keeps its order, in new numbers.
   ASSERT_EQ(g.lay.triangles[0].size(), old.lay.triangles[0].size());
@@ -116,5 +121,13 @@ TEST(FacegenVertexOrder, UnusedVerticesKeepTheirDataLast) {
   renumberVertices(remap, g.lay, g.hv, g.tri);
   std::set<std::uint32_t> drawn(g.tri[0].begin(), g.tri[0].end());
   EXPECT_EQ(drawn, (std::set<std::uint32_t>{0, 1, 2, 3}));
-  for (std::size_t v = 0; v < remap.size(); ++v) EXPECT_EQ(g.hv.position[remap[v]], old.hv.position[v]);
+  const std::vector<std::uint32_t>& oldTri = old.tri.at(0);
+  const std::set<std::uint32_t> oldDrawn(oldTri.begin(), oldTri.end());
+  std::uint32_t last = 3;  // the unused follow the drawn, in their old order
+  for (std::uint32_t v = 0; v < remap.size(); ++v) {
+    EXPECT_EQ(g.hv.position[remap[v]], old.hv.position[v]);
+    if (oldDrawn.count(v)) continue;
+    EXPECT_GT(remap[v], last) << "old vertex " << v;
+    last = remap[v];
+  }
 }

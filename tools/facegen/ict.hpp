@@ -39,7 +39,8 @@ extern const char* const kPupilShapes[2];
 constexpr int kIdentityModes = 100;
 
 // Render layout: one glTF vertex per distinct (position, uv) pair, in order
-// of first use; triangles per part (quads split along the 0-2 diagonal).
+// of first use in ICT's faces; triangles per part (quads split along the 0-2
+// diagonal). The glb's final numbering comes later (vertex_order.hpp).
 struct Layout {
   std::vector<std::uint32_t> topo;  // render vertex -> OBJ vertex
   std::vector<glm::vec2> uv;        // glTF convention (v down), tile offset kept in u

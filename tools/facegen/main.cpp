@@ -3,7 +3,7 @@
 // Usage: facegen <FaceXModel dir> <output dir>
 // Stages: read the inputs, measure the face frame, add the generated targets,
 // lay out the render vertices, bake textures, add materials, assign triangles
-// (fewer for the hidden parts),
+// (fewer for the hidden parts), order triangles and vertices for llvmpipe,
 // build the mesh, its wrinkle map and the nodes, then write face.glb, identity.bin and profile.json.
 #include <cstdio>
 #include <fstream>
@@ -33,7 +33,6 @@ void writeFile(const std::string& path, const void* data, std::size_t n) {
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-// face.glb: textures, materials, the mesh with its targets, nodes and scene.
 // Counts the vertex shader runs of llvmpipe's splitter over every material's triangles.
 std::size_t shaderRuns(const TrianglesByMaterial& tri) {
   std::size_t n = 0;
@@ -41,6 +40,7 @@ std::size_t shaderRuns(const TrianglesByMaterial& tri) {
   return n;
 }
 
+// face.glb: textures, materials, the mesh with its targets, nodes and scene.
 // `lay` comes back renumbered in the glb's vertex order (identity.bin follows it).
 std::vector<std::uint8_t> buildGlb(const FaceInput& in, const FaceFrame& fr, const std::vector<Shape>& shapes,
                                    Layout& lay, glm::vec3 pivot) {

@@ -1,10 +1,11 @@
 // The order llvmpipe wants: each material's triangles in vertex-cache order,
 // the vertices numbered by first use. llvmpipe's vertex splitter shades the
-// vertices of each run of 1,024 indices through a 256-entry cache keyed by
-// index modulo 256, so a vertex comes back from the cache only while no
-// other vertex of the run shares its remainder: ICT's numbering made it shade
-// the face skin's vertices twice each. Only the order changes, not what is
-// drawn; identity.bin's map to ICT's vertices follows the new numbering.
+// vertices of each run of 1,023 indices (1,024 rounded down to whole
+// triangles) through a 256-entry cache keyed by index modulo 256, so a vertex
+// comes back from the cache only while no other vertex of the run shares its
+// remainder: the layout's numbering (buildLayout) made it shade the face
+// skin's vertices twice each. Only the order changes, not what is drawn;
+// identity.bin's map to ICT's vertices follows the new numbering.
 #pragma once
 #include <cstddef>
 #include <cstdint>
