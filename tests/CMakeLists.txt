@@ -22,7 +22,7 @@ facsrig_test(net_tests BINARY
   LIBS facsrig_runtime facsrig_plugins
 )
 
-facsrig_test(image_tests image/image_test.cpp)
+facsrig_test(image_tests image/image_test.cpp image/fxaa_test.cpp)
 target_link_libraries(image_tests PRIVATE facsrig_image)
 add_subdirectory(render)
 add_subdirectory(session)

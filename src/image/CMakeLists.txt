@@ -10,8 +10,13 @@ endif()
 
 add_library(facsrig_image STATIC
   bitmap_font.cpp
+  fxaa.cpp
   image.cpp
   png_encoder.cpp
 )
 target_include_directories(facsrig_image PUBLIC ${FACSRIG_INCLUDE_ROOTS})
 target_link_libraries(facsrig_image PRIVATE PkgConfig::STB PkgConfig::DEFLATE)
+
+# The FXAA filter's flat-pixel search and luma loops only vectorise at -O3
+# (at -O2 the filter takes three times as long: docs/rendering.md, tenth round).
+set_source_files_properties(fxaa.cpp PROPERTIES COMPILE_OPTIONS "-O3")

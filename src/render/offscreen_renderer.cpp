@@ -98,11 +98,7 @@ bool OffscreenRenderer::renderPose(const ModelPose& pose, image::Image& out, std
     return false;
   }
   renderer_->setPose(pose);
-  if (!renderer_->draw(camera_, options_.width, options_.height, fbo_, options_.antialiasing, error)) return false;
-  out.width = options_.width;
-  out.height = options_.height;
-  renderer_->readPixels(fbo_, options_.width, options_.height, out.rgba);
-  return true;
+  return renderer_->drawImage(camera_, options_.width, options_.height, fbo_, options_.antialiasing, out, error);
 }
 
 }  // namespace facsrig::render

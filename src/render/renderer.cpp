@@ -815,6 +815,23 @@ void Renderer::drawOverlay(const std::uint8_t* rgba, int w, int h, int x, int y,
   gl_.Viewport(0, 0, tw, th);
 }
 
+bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, image::Image& out,
+                         std::string* error) {
+  const bool filter = aa == Antialiasing::Fxaa;
+  if (!draw(camera, w, h, target, filter ? Antialiasing::None : aa, error)) return false;
+  out.width = w;
+  out.height = h;
+  readPixels(target, w, h, out.rgba);
+  if (filter) {
+    const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
+    imageFxaa_.begin(out, {x0, h - y1, x1, h - y0});  // GL's rows go up, the image's down
+    helper_.run([this](int half) { imageFxaa_.snapshot(half, 2); });
+    helper_.run([this](int half) { imageFxaa_.filter(half, 2); });
+    timer_->mark(Stage::Antialias);
+  }
+  return true;
+}
+
 void Renderer::readPixels(unsigned target, int w, int h, std::vector<std::uint8_t>& rgba) {
   rgba.resize(std::size_t(w) * std::size_t(h) * 4);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);

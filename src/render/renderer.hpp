@@ -15,6 +15,7 @@
 
 #include "render/camera.hpp"
 #include "render/gl_api.hpp"
+#include "image/fxaa.hpp"
 #include "render/helper_thread.hpp"
 #include "model/model.hpp"
 #include "render/morph_blender.hpp"
@@ -65,6 +66,12 @@ class Renderer {
 
   // Reads `target` back as RGBA, top row first.
   void readPixels(unsigned target, int width, int height, std::vector<std::uint8_t>& rgba);
+
+  // draw() and readPixels() into `out`, for frames read back anyway: FXAA
+  // then filters the image in memory, split with the helper thread, instead
+  // of in a second llvmpipe pass (image/fxaa.hpp says why).
+  bool drawImage(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, image::Image& out,
+                 std::string* error);
 
   const model::Model& model() const { return model_; }
 
@@ -157,7 +164,8 @@ class Renderer {
   const GlApi& gl_;
   const model::Model& model_;
   SurfacePrograms surfaces_;
-  HelperThread helper_;  // the second half of blending and skinning
+  HelperThread helper_;  // the second half of blending, skinning and the image's FXAA
+  image::Fxaa imageFxaa_;
   unsigned background_ = 0, fxaa_ = 0, overlay_ = 0;
   unsigned emptyVao_ = 0, overlayTexture_ = 0, whiteTexture_ = 0;
   std::vector<unsigned> textures_;

@@ -243,6 +243,8 @@ void main() {
 // where every texture tap costs): five unfiltered taps find local contrast
 // and the edge direction; edge pixels blend toward their neighbours across
 // the edge, in proportion to the contrast. Flat areas are left untouched.
+// The window uses this pass; offscreen frames, read back anyway, get the
+// same filter in memory (image/fxaa.cpp): change both together.
 const char* const kFxaaFragment = R"(#version 330 core
 out vec4 fragColor;
 uniform sampler2D uImage;

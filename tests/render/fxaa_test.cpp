@@ -1,0 +1,99 @@
+// Offscreen frames are antialiased in memory (image/fxaa.hpp) instead of by
+// the GL pass the window uses: on the default head, in three views, the two
+// must give the same picture.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "model/gltf_loader.hpp"
+#include "render/offscreen_renderer.hpp"
+
+namespace facsrig::test {
+namespace {
+
+std::string assetsDir() {
+  const char* env = std::getenv("FACSRIG_ASSETS");
+  return env && *env ? env : FACSRIG_SOURCE_ASSETS;
+}
+
+// Draws the renderer's current pose with the GL FXAA pass into a
+// framebuffer of its own and reads it back.
+image::Image glFiltered(render::OffscreenRenderer& r, render::CameraView view) {
+  const render::GlApi& gl = r.glApi();
+  const int w = r.options().width, h = r.options().height;
+  unsigned fbo = 0, rb[2] = {0, 0};
+  gl.GenRenderbuffers(2, rb);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  const render::Camera camera = render::frameBounds(r.model().framingBounds(), view, float(w) / float(h));
+  std::string error;
+  image::Image out;
+  EXPECT_TRUE(r.renderer().draw(camera, w, h, fbo, render::Antialiasing::Fxaa, &error)) << error;
+  out.width = w, out.height = h;
+  r.renderer().readPixels(fbo, w, h, out.rgba);
+  gl.DeleteFramebuffers(1, &fbo);
+  gl.DeleteRenderbuffers(2, rb);
+  return out;
+}
+
+struct Difference {
+  int pixels = 0, largest = 0;
+};
+Difference compare(const image::Image& a, const image::Image& b) {
+  Difference d;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+    int most = 0;
+    for (std::size_t k = 0; k < 4; ++k) most = std::max(most, std::abs(int(a.rgba[i + k]) - int(b.rgba[i + k])));
+    d.pixels += most > 0;
+    d.largest = std::max(d.largest, most);
+  }
+  return d;
+}
+
+TEST(Fxaa, TheImageFilterGivesWhatTheGlPassGivesOnTheDefaultHead) {
+  const std::string path = assetsDir() + "/face/face.glb";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "bundled head not present: " << path;
+  auto loaded = model::loadModel(path);
+  ASSERT_TRUE(std::holds_alternative<model::Model>(loaded)) << std::get<std::string>(loaded);
+  const model::Model& m = std::get<model::Model>(loaded);
+  render::ModelPose pose = render::restPose(m);
+  // A smile with the jaw a little open: teeth, lips, creases and the head's outline.
+  const auto& names = m.meshes[0].targetNames;
+  for (std::size_t t = 0; t < names.size(); ++t)
+    if (names[t].rfind("mouthSmile", 0) == 0 || names[t].rfind("cheekSquint", 0) == 0) pose.weights[0][t] = 0.9f;
+    else if (names[t] == "jawOpen") pose.weights[0][t] = 0.3f;
+  for (auto view : {render::CameraView::Front, render::CameraView::ThreeQuarter, render::CameraView::Profile}) {
+    SCOPED_TRACE(int(view));
+    constexpr int kW = 320, kH = 288;
+    std::unique_ptr<render::OffscreenRenderer> r;
+    {
+      auto made = render::OffscreenRenderer::create(m, core::RigProfile::permissive(), {kW, kH, view, render::Antialiasing::Fxaa, true});
+      ASSERT_TRUE(std::holds_alternative<std::unique_ptr<render::OffscreenRenderer>>(made)) << std::get<std::string>(made);
+      r = std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(made));
+    }
+    image::Image inMemory, hard;
+    ASSERT_TRUE(r->renderPose(pose, inMemory));
+    const image::Image onGl = glFiltered(*r, view);
+    r->setAntialiasing(render::Antialiasing::None);
+    ASSERT_TRUE(r->renderPose(pose, hard));
+    // The filter did its work: several hundred edge pixels softened...
+    EXPECT_GT(compare(hard, onGl).pixels, 400);
+    EXPECT_GT(compare(hard, inMemory).pixels, 400);
+    // ...and the two agree but for float rounding in a handful of them (1-2
+    // of 92,160 here; where an edge's two directions tie, rounding can choose
+    // the other and move a pixel a few levels).
+    const Difference d = compare(onGl, inMemory);
+    EXPECT_LE(d.pixels, kW * kH / 2000);
+    EXPECT_LE(d.largest, 8) << d.pixels << " pixels differ";
+  }
+}
+
+}  // namespace
+}  // namespace facsrig::test
