@@ -19,4 +19,4 @@ target_link_libraries(facsrig_image PRIVATE PkgConfig::STB PkgConfig::DEFLATE)
 
 # The FXAA filter's flat-pixel search and luma loops only vectorise at -O3
 # (at -O2 the filter takes three times as long: docs/rendering.md, tenth round).
-set_source_files_properties(fxaa.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(fxaa.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")

@@ -14,9 +14,10 @@ std::pair<int, int> share(int rows, int part, int parts) {
 
 // A byte's worth of luma, (77 r + 150 g + 29 b) / 256, finds the flat
 // pixels: bytes, so the search runs 16 pixels an instruction even on plain
-// SSE2. It is within 1.91 of the shader's luma x 255, so a pixel whose
-// neighbourhood spans at most 6 of it spans at most 9.82 < 0.04 x 255 of the
-// shader's: smoothstep gives 0 there. The others are checked exactly.
+// SSE2. Over all 2^24 colours it lies within -1.45 and +0.45 of the shader's
+// luma x 255, so a neighbourhood spanning at most 6 of it spans at most 7.9
+// levels (0.031) of the shader's, under its 0.04: smoothstep gives 0 there.
+// The others are checked exactly.
 inline std::uint8_t quickLuma(const std::uint8_t* p) { return std::uint8_t((77 * p[0] + 150 * p[1] + 29 * p[2]) >> 8); }
 constexpr int kFlatSpan = 6;
 
@@ -65,8 +66,8 @@ void Fxaa::filter(int part, int parts) {
   const auto [r0, r1] = share(rect_.y1 - rect_.y0, part, parts);
   for (int y = rect_.y0 + r0; y < rect_.y0 + r1; ++y) {
     // Source rows of this row and its neighbours, clamped at the image's edge
-    // as texelFetch clamps them (the shader's north and south are swapped
-    // here, which its sums do not notice).
+    // as texelFetch clamps them. The row above (up) is the shader's north:
+    // GL counts rows upwards.
     const int sy = y - source_.y0, up = std::max(sy - 1, 0), down = std::min(sy + 1, h - 1);
     const std::uint8_t* lc = luma_.data() + std::size_t(sy) * w;
     const std::uint8_t* lu = luma_.data() + std::size_t(up) * w;
@@ -84,6 +85,8 @@ void Fxaa::filter(int part, int parts) {
     const std::uint8_t* pu = rgba_.data() + std::size_t(up) * w * 4;
     const std::uint8_t* pd = rgba_.data() + std::size_t(down) * w * 4;
     std::uint8_t* out = image_->rgba.data() + (std::size_t(y) * image_->width + source_.x0) * 4;
+    // The pass writes alpha 1 over its whole rectangle, filtered or not.
+    for (int sx = x0; sx < x1; ++sx) out[std::size_t(sx) * 4 + 3] = 255;
     for (int sx = x0; sx < x1; ++sx) {
       std::uint64_t eight = 0;  // skip flat runs eight pixels at a time
       while (sx + 8 <= x1 && (std::memcpy(&eight, &edge[std::size_t(sx)], 8), eight == 0)) sx += 8;
@@ -105,7 +108,7 @@ void Fxaa::filter(int part, int parts) {
       const Rgb ring{(n.r + s.r + e.r + wv.r) * 0.25f, (n.g + s.g + e.g + wv.g) * 0.25f, (n.b + s.b + e.b + wv.b) * 0.25f};
       const Rgb f = mix(soft, ring, amount * 0.25f);
       std::uint8_t* o = out + std::size_t(sx) * 4;
-      o[0] = toUnorm8(f.r), o[1] = toUnorm8(f.g), o[2] = toUnorm8(f.b), o[3] = 255;
+      o[0] = toUnorm8(f.r), o[1] = toUnorm8(f.g), o[2] = toUnorm8(f.b);
     }
   }
 }

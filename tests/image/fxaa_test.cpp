@@ -23,13 +23,14 @@ Image blank(int w, int h) {
   return im;
 }
 
-void put(Image& im, int x, int y, int r, int g, int b) {
+void put(Image& im, int x, int y, int r, int g, int b, int a = 255) {
   std::uint8_t* p = &im.rgba[(std::size_t(y) * std::size_t(im.width) + std::size_t(x)) * 4];
-  p[0] = std::uint8_t(r), p[1] = std::uint8_t(g), p[2] = std::uint8_t(b), p[3] = 255;
+  p[0] = std::uint8_t(r), p[1] = std::uint8_t(g), p[2] = std::uint8_t(b), p[3] = std::uint8_t(a);
 }
 
 // kFxaaFragment (render/shaders.cpp) line by line, every pixel of `rect`
-// computed, none skipped.
+// computed, none skipped; mix(x, y, a) as x + a (y - x), as llvmpipe
+// computes it (the spec's x (1 - a) + y a differs in the last bit).
 Image oracle(const Image& in, PixelRect rect) {
   Image out = in;
   const auto at = [&](int x, int y) {
@@ -100,6 +101,33 @@ TEST(ImageFxaa, MatchesTheShadersFormulaOnEveryPixel) {
     const Image expected = oracle(card, whole);
     ASSERT_GT(differing(card, expected), 200) << "the card must have edges the filter softens";
     EXPECT_EQ(differing(filtered(card, whole, 1), expected), 0) << "seed " << seed;
+  }
+}
+
+// Colours of every hue whose neighbourhoods span a few levels either side
+// of the flat threshold (0.04 of luma), with alpha below 1 (masked parts
+// draw it; the pass writes 1 over its rectangle). A flat search that skips
+// one pixel the shader changes fails here.
+Image nearThreshold(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> colour(20, 235), offset(-9, 9), alpha(150, 255);
+  Image im = blank(w, h);
+  for (int by = 0; by < h; by += 4)
+    for (int bx = 0; bx < w; bx += 4) {
+      const int r = colour(rng), g = colour(rng), b = colour(rng);
+      for (int y = by; y < std::min(by + 4, h); ++y)
+        for (int x = bx; x < std::min(bx + 4, w); ++x)
+          put(im, x, y, r + offset(rng), g + offset(rng), b + offset(rng), alpha(rng));
+    }
+  return im;
+}
+
+TEST(ImageFxaa, MatchesTheShaderNearTheFlatThresholdAndWritesOpaqueAlpha) {
+  for (unsigned seed : {11u, 12u, 13u, 14u}) {
+    const Image card = nearThreshold(256, 256, seed);
+    const PixelRect r{3, 2, 250, 253};
+    const Image expected = oracle(card, r);
+    EXPECT_EQ(differing(filtered(card, r, 2), expected), 0) << "seed " << seed;
   }
 }
 
