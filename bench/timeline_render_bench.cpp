@@ -61,7 +61,9 @@ void renderBench(benchmark::State& state, bool png) {
     return;
   }
   auto& renderer = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
-  const FrameRenderer draw = [&](const FaceState& s, Image& img, std::string* e) { return renderer.render(s, img, e); };
+  const FrameRenderer draw = [&](const FaceState& s, const FaceState* next, Image& img, std::string* e) {
+    return renderer.render(s, img, e, next);
+  };
   const Timeline t = stimulus();
   std::uint64_t frames = 0;
   int run = 0;

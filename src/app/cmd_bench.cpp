@@ -1,8 +1,11 @@
 // `facsrig bench`: headless frame rate of a model, so facsrig can be compared
 // with other renderers on the same file. Every frame reads the pixels back;
 // "morph" changes every morph target's weight every frame, "static" keeps
-// them all at 0. One line per configuration; with --stages, a second,
-// profiled pass per configuration prints where a frame's time goes.
+// them all at 0. As in a sequence rendered offline, each frame is told the
+// next one's pose, so its blending runs ahead on the helper thread
+// (--no-blend-ahead: each frame blends its own, as the live window does).
+// One line per configuration; with --stages, a second, profiled pass per
+// configuration prints where a frame's time goes.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,6 +32,7 @@ struct BenchSettings {
   int frames = 300;
   std::string camera = "front";
   bool stages = false;
+  bool noBlendAhead = false;
 };
 
 struct Result {
@@ -45,7 +49,7 @@ double cpuSeconds() {
 
 // With `timer`, every stage is timed (glFinish between them) and each frame
 // is PNG-encoded too, as `render --frames` does.
-Result run(render::OffscreenRenderer& r, bool morph, int frames, render::StageTimer* timer = nullptr) {
+Result run(render::OffscreenRenderer& r, bool morph, bool ahead, int frames, render::StageTimer* timer = nullptr) {
   render::ModelPose pose = render::restPose(r.model());
   image::Image image;
   std::vector<std::uint8_t> png;
@@ -55,14 +59,19 @@ Result run(render::OffscreenRenderer& r, bool morph, int frames, render::StageTi
   double blend = 0, upload = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpuSeconds();
+  const auto curve = [&](render::ModelPose& p, int f) {
+    for (std::size_t m = 0; m < p.weights.size(); ++m)
+      for (std::size_t t = 0; t < p.weights[m].size(); ++t)
+        p.weights[m][t] = 0.5f + 0.45f * float(std::sin(0.07 * f + 0.9 * double(t)));
+  };
+  render::ModelPose next = pose;
   for (int f = 0; f < frames; ++f) {
     if (morph) {
-      for (std::size_t m = 0; m < pose.weights.size(); ++m)
-        for (std::size_t t = 0; t < pose.weights[m].size(); ++t)
-          pose.weights[m][t] = 0.5f + 0.45f * float(std::sin(0.07 * f + 0.9 * double(t)));
+      curve(pose, f);
+      curve(next, f + 1);
     }
-    r.renderPose(pose, image);
-    blend += r.renderer().stats().blendMs;
+    r.renderPose(pose, image, nullptr, ahead ? &next : nullptr);
+    blend += r.renderer().stats().blendMs + r.renderer().stats().aheadMs;
     upload += r.renderer().stats().uploadMs;
     if (timer) {
       const auto e0 = std::chrono::steady_clock::now();
@@ -77,10 +86,10 @@ Result run(render::OffscreenRenderer& r, bool morph, int frames, render::StageTi
 }
 
 // The per-stage table of one configuration, static and morphing side by side.
-void printStages(render::OffscreenRenderer& r, int frames) {
+void printStages(render::OffscreenRenderer& r, bool ahead, int frames) {
   const render::GlApi& gl = r.glApi();
   render::StageTimer st(&gl), mo(&gl);
-  const Result a = run(r, false, frames, &st), b = run(r, true, frames, &mo);
+  const Result a = run(r, false, ahead, frames, &st), b = run(r, true, ahead, frames, &mo);
   std::printf("    %-16s %9s %9s\n", "stage (ms)", "static", "morph");
   double ta = 0, tb = 0;
   for (int i = 0; i < int(render::Stage::Count); ++i) {
@@ -152,14 +161,15 @@ int runBench(BenchSettings& s) {
     }
     for (render::Antialiasing aa : modes) {
       r.setAntialiasing(aa);
-      const Result st = run(r, false, s.frames);
-      const Result mo = run(r, true, s.frames);
+      const bool ahead = !s.noBlendAhead;
+      const Result st = run(r, false, ahead, s.frames);
+      const Result mo = run(r, true, ahead, s.frames);
       char line[256];
-      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms, upload %.2f ms; %+.1f %% frame time)\n",
+      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms%s, upload %.2f ms; %+.1f %% frame time)\n",
                     w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, mo.fps, mo.cpuMs,
-                    mo.blendMs, mo.uploadMs, (st.fps / mo.fps - 1.0) * 100.0);
+                    mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, (st.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
-      if (s.stages) printStages(r, s.frames);
+      if (s.stages) printStages(r, ahead, s.frames);
     }
   }
   return 0;
@@ -174,6 +184,8 @@ CommandEntry addBenchCommand(CLI::App& app) {
   sub->add_option("--profile", s->profile, "Rig profile (only loaded and checked; the bench drives every morph target)");
   sub->add_option("--size", s->sizes, "Frame size(s) WIDTHxHEIGHT (default: 1280x720 and 512x512)");
   sub->add_option("--aa", s->aa, "Antialiasing mode(s): none, fxaa, msaa (default: none and fxaa)");
+  sub->add_flag("--no-blend-ahead", s->noBlendAhead,
+                "Blend each frame's morph targets in its own frame (as the live window does) instead of while the one before is drawn");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
   sub->add_flag("--stages", s->stages, "Also time each stage (blend, upload, draw groups, AA, readback, PNG encode)");

@@ -150,7 +150,9 @@ int renderSequence(const RenderSettings& s, const std::vector<core::AuValue>& au
   auto sink = session::makePngDirectorySink(s.out, frames.frames(), &error);
   if (!sink) return fail(1, error);
   session::ProgressBar progress(std::cerr, frames.frames(), "frames", session::stderrIsTerminal());
-  const session::FrameRenderer draw = [&](const core::FaceState& st, image::Image& img, std::string* e) { return renderer.render(st, img, e); };
+  const session::FrameRenderer draw = [&](const core::FaceState& st, const core::FaceState* next, image::Image& img, std::string* e) {
+    return renderer.render(st, img, e, next);
+  };
   if (!renderTimeline(frames, draw, *sink, &progress, nullptr, &error)) return fail(1, error);
   core::logInfo("render: wrote " + std::to_string(s.frames) + " frames to " + s.out + " at " + std::to_string(s.fps) +
           " fps, seed " + std::to_string(seed) + (idle ? "" : ", idle off"));

@@ -115,7 +115,9 @@ int renderTimelineJob(const TimelineRenderOptions& t, const core::ControllerConf
     sink.add(std::move(video));
   }
   session::ProgressBar progress(std::cerr, frames.frames(), "frames", session::stderrIsTerminal());
-  const session::FrameRenderer draw = [&](const core::FaceState& s, image::Image& img, std::string* e) { return renderer.render(s, img, e); };
+  const session::FrameRenderer draw = [&](const core::FaceState& s, const core::FaceState* next, image::Image& img, std::string* e) {
+    return renderer.render(s, img, e, next);
+  };
   session::TimelineRenderStats stats;
   if (!renderTimeline(frames, draw, sink, &progress, &stats, &error)) {
     std::cerr << "facsrig render: " << error << "\n";

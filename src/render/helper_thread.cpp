@@ -20,6 +20,10 @@ std::exception_ptr runHalf(const Job& job, int half) {
 HelperThread::HelperThread() : thread_([this] { loop(); }) {}
 
 HelperThread::~HelperThread() {
+  try {
+    finish();
+  } catch (...) {  // a background job's error with nobody left to take it
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
@@ -41,6 +45,14 @@ void HelperThread::runJob(const Job& f) {
   }
   wake_.notify_one();
   std::exception_ptr error = runHalf(f, 0);
+  const std::exception_ptr second = collect(f);
+  if (!error) error = second;
+  busy_ = false;
+  if (error) std::rethrow_exception(error);
+}
+
+std::exception_ptr HelperThread::collect(const Job& f) {
+  std::exception_ptr error;
   bool mine = false;
   {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -49,19 +61,42 @@ void HelperThread::runJob(const Job& f) {
       mine = true;
     } else {
       done_.wait(lock, [this] { return half_ == Half::Done; });
-      if (!error) error = helperError_;
+      error = helperError_;
     }
   }
-  if (mine) {
-    const std::exception_ptr second = runHalf(f, 1);
-    if (!error) error = second;
-  }
+  if (mine) error = runHalf(f, 1);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = {};
     half_ = Half::None;
     helperError_ = nullptr;
   }
+  return error;
+}
+
+void HelperThread::startJob(const Job& f) {
+  if (busy_.exchange(true)) {  // called from inside a half: run it here
+    f(1);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = f;
+    half_ = Half::Posted;
+  }
+  started_ = true;
+  wake_.notify_one();
+}
+
+void HelperThread::finish() {
+  if (!started_) return;
+  started_ = false;
+  Job f;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    f = job_;
+  }
+  const std::exception_ptr error = collect(f);
   busy_ = false;
   if (error) std::rethrow_exception(error);
 }

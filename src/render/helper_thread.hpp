@@ -37,6 +37,18 @@ class HelperThread {
              [](void* g, int half) { (*static_cast<Callable*>(g))(half); }});
   }
 
+  // One job in the background: f() on the helper while the caller goes on,
+  // until finish(), which waits for it (or runs it, if the helper has not
+  // started it) and rethrows what it threw. `f` is used in place: it must
+  // live until finish(). While a job is out, run() does both halves on the
+  // caller's thread; start() while one is out finishes that one first.
+  template <class F>
+  void start(F& f) {
+    finish();
+    startJob(Job{static_cast<void*>(&f), [](void* g, int) { (*static_cast<F*>(g))(); }});
+  }
+  void finish();
+
  private:
   // Half 1 of the job in hand: waiting for the helper, taken by it or by the
   // caller, or done by the helper.
@@ -47,6 +59,9 @@ class HelperThread {
     void operator()(int half) const { call(callable, half); }
   };
   void runJob(const Job& job);
+  void startJob(const Job& job);
+  // Waits for half 1 of the posted job (or runs it here); returns its error.
+  std::exception_ptr collect(const Job& job);
   void loop();
 
   std::mutex mutex_;
@@ -55,7 +70,8 @@ class HelperThread {
   Half half_ = Half::None;
   std::exception_ptr helperError_;
   bool stop_ = false;
-  std::atomic<bool> busy_{false};  // a run() is in progress
+  std::atomic<bool> busy_{false};  // a run() or a started job is in progress
+  bool started_ = false;           // a start()ed job is out (the caller's thread only)
   std::thread thread_;             // last: starts after the members it uses
 };
 

@@ -24,7 +24,7 @@ std::variant<std::unique_ptr<OffscreenRenderer>, std::string> OffscreenRenderer:
   r->renderer_ = std::move(std::get<std::unique_ptr<Renderer>>(created));
   if (!r->makeOutput(&error)) return error;
   r->setCamera(options.camera);
-  r->modelPose_ = restPose(*r->model_);
+  r->modelPose_ = r->nextPose_ = restPose(*r->model_);
   return r;
 }
 
@@ -86,18 +86,24 @@ void OffscreenRenderer::setCamera(CameraView view) {
   camera_ = frameBounds(model_->framingBounds(), view, float(options_.width) / float(options_.height));
 }
 
-bool OffscreenRenderer::render(const core::FaceState& state, image::Image& out, std::string* error) {
+bool OffscreenRenderer::render(const core::FaceState& state, image::Image& out, std::string* error,
+                               const core::FaceState* next) {
   profile_.evaluate(state, rigPose_);
   binding_->apply(rigPose_, modelPose_);
-  return renderPose(modelPose_, out, error);
+  if (!next) return renderPose(modelPose_, out, error);
+  profile_.evaluate(*next, rigPose_);
+  binding_->apply(rigPose_, nextPose_);
+  return renderPose(modelPose_, out, error, &nextPose_);
 }
 
-bool OffscreenRenderer::renderPose(const ModelPose& pose, image::Image& out, std::string* error) {
+bool OffscreenRenderer::renderPose(const ModelPose& pose, image::Image& out, std::string* error,
+                                   const ModelPose* next) {
   if (!context_->makeCurrent()) {
     if (error) *error = "OSMesa: cannot make the context current";
     return false;
   }
   renderer_->setPose(pose);
+  if (next) renderer_->blendAhead(*next);
   return renderer_->drawImage(camera_, options_.width, options_.height, fbo_, options_.antialiasing, out, error);
 }
 

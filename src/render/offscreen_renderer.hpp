@@ -37,9 +37,14 @@ class OffscreenRenderer {
   ~OffscreenRenderer();
 
   // The face in `state` (AU outputs and idle values, through the profile).
-  bool render(const core::FaceState& state, image::Image& out, std::string* error = nullptr);
-  // A pose given directly (bypassing the profile).
-  bool renderPose(const ModelPose& pose, image::Image& out, std::string* error = nullptr);
+  // With `next`, the state of the frame after this one: see renderPose.
+  bool render(const core::FaceState& state, image::Image& out, std::string* error = nullptr,
+              const core::FaceState* next = nullptr);
+  // A pose given directly (bypassing the profile). With `next`, the pose of
+  // the frame after this one, its morph blending runs while this frame is
+  // drawn (Renderer::blendAhead); the image is the same either way.
+  bool renderPose(const ModelPose& pose, image::Image& out, std::string* error = nullptr,
+                  const ModelPose* next = nullptr);
 
   void setCamera(CameraView view);
   void setAntialiasing(Antialiasing aa) { options_.antialiasing = aa; }
@@ -70,7 +75,7 @@ class OffscreenRenderer {
   std::unique_ptr<Renderer> renderer_;
   Camera camera_;
   core::RigPose rigPose_;
-  ModelPose modelPose_;
+  ModelPose modelPose_, nextPose_;
   unsigned fbo_ = 0, color_ = 0, depth_ = 0;
 };
 

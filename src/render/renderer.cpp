@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -287,6 +288,7 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
 }
 
 Renderer::~Renderer() {
+  finishAhead();  // its job uses the streams
   for (auto& p : primitives_) {
     gl_.DeleteVertexArrays(1, &p.vao);
     gl_.DeleteBuffers(1, &p.indices);
@@ -321,6 +323,7 @@ void Renderer::deleteTargets() {
 }
 
 void Renderer::restChanged() {
+  finishAhead();
   std::size_t si = 0;
   for (std::size_t mi = 0; mi < model_.meshes.size(); ++mi)
     for (const auto& st : model_.meshes[mi].streams) {
@@ -338,9 +341,30 @@ void Renderer::restChanged() {
   setPose(pose);  // the new blenders start at rest: blend the current pose again
 }
 
+void Renderer::blendAhead(const ModelPose& next) {
+  finishAhead();
+  if (next.weights == pose_.weights) return;  // the same weights: nothing to blend (a still, a hold)
+  aheadWeights_ = next.weights;
+  aheadJob_ = [this] {
+    const auto t0 = std::chrono::steady_clock::now();
+    static const std::vector<float> none;
+    for (GpuStream& g : streams_) {
+      if (g.skinner) continue;
+      const std::vector<float>& w = g.mesh < aheadWeights_.size() ? aheadWeights_[g.mesh] : none;
+      if (g.blender->blend(w)) g.aheadBlended = true;
+    }
+    aheadMs_ = msSince(t0);
+  };
+  helper_.start(aheadJob_);
+}
+
+void Renderer::finishAhead() { helper_.finish(); }
+
 void Renderer::setPose(const ModelPose& pose) {
+  finishAhead();
   pose_ = pose;
   stats_ = {};
+  stats_.aheadMs = std::exchange(aheadMs_, 0.0);
   computeWorld();  // skinning needs the joints' world matrices
   poseSkins();
   for (std::size_t si = 0; si < streams_.size(); ++si) {
@@ -348,7 +372,10 @@ void Renderer::setPose(const ModelPose& pose) {
     static const std::vector<float> none;
     const std::vector<float>& weights = g.mesh < pose.weights.size() ? pose.weights[g.mesh] : none;
     const auto t0 = std::chrono::steady_clock::now();
-    const bool blended = g.blender->blend(weights, &helper_);
+    // Blended ahead for these weights, the blender has nothing to do but
+    // the arrays still differ from the buffers.
+    const bool fresh = g.blender->blend(weights, &helper_);
+    const bool blended = std::exchange(g.aheadBlended, false) || fresh;
     const bool creased = g.amounts && g.amounts->update(weights);
     const bool skinned = g.skinner && (blended || !g.skinned || skinMoved_[std::size_t(g.skin)]);
     if (skinned) {
@@ -822,6 +849,7 @@ bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, An
   out.width = w;
   out.height = h;
   readPixels(target, w, h, out.rgba);
+  finishAhead();  // long done by now; the filter needs the helper
   if (filter) {
     const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
     imageFxaa_.begin(out, {x0, h - y1, x1, h - y0});  // GL's rows go up, the image's down

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,7 @@ std::string_view antialiasingName(Antialiasing a);
 struct FrameStats {
   double blendMs = 0.0;   // CPU morph blending (and skinning) of the last setPose
   double uploadMs = 0.0;  // buffer uploads of the last setPose
+  double aheadMs = 0.0;   // blending done ahead for it on the helper (blendAhead)
 };
 
 class Renderer {
@@ -51,6 +53,13 @@ class Renderer {
 
   // Morph weights and node transforms for the next draws.
   void setPose(const ModelPose& pose);
+  // The pose the setPose after this one will get, when the caller knows it
+  // (a sequence rendered offline): its morph blending starts on the helper
+  // thread now and runs while this frame is drawn, when one core is idle
+  // (llvmpipe's rasterisers wait for the draw calls). setPose then only
+  // uploads it. A different pose there is blended as usual. Streams with a
+  // skin are left to setPose (their joints belong to that pose).
+  void blendAhead(const ModelPose& next);
   const FrameStats& stats() const { return stats_; }
   // Per-stage timing (bench --stages); null turns it off. Not owned.
   void setStageTimer(StageTimer* timer) { timer_ = timer ? timer : &noTimer_; }
@@ -87,6 +96,7 @@ class Renderer {
     bool skinned = false;                     // skinned since the skinner was made
     model::Bounds bounds;                     // of the blended positions, model space (world when skinned)
     std::size_t mesh = 0;
+    bool aheadBlended = false;                // blendAhead changed the blender's arrays since the last upload
   };
   struct GpuPrimitive {
     unsigned vao = 0, indices = 0;
@@ -150,6 +160,7 @@ class Renderer {
   void drawInstances(const int* loc, const GpuPrimitive& p, int first, int count);
   glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
   void computeWorld();
+  void finishAhead();  // waits for blendAhead's job
   void poseSkins();
   // The model matrix node n draws stream si with: its world matrix, or the
   // identity for a skinned stream (skinned vertices are world).
@@ -166,6 +177,10 @@ class Renderer {
   SurfacePrograms surfaces_;
   HelperThread helper_;  // the second half of blending, skinning and the image's FXAA
   image::Fxaa imageFxaa_;
+  // blendAhead's job and the weights it blends (read by the helper while out).
+  std::vector<std::vector<float>> aheadWeights_;
+  std::function<void()> aheadJob_;
+  double aheadMs_ = 0.0;
   unsigned background_ = 0, fxaa_ = 0, overlay_ = 0;
   unsigned emptyVao_ = 0, overlayTexture_ = 0, whiteTexture_ = 0;
   std::vector<unsigned> textures_;

@@ -13,15 +13,20 @@
 
 namespace facsrig::session {
 
-using FrameRenderer = std::function<bool(const core::FaceState& state, image::Image& out, std::string* error)>;
+// Renders `state` into `out`. `next` is the state of the frame after it
+// (null for the last frame): a renderer may start on it early (the
+// OffscreenRenderer blends its morph targets while this frame is drawn).
+using FrameRenderer =
+    std::function<bool(const core::FaceState& state, const core::FaceState* next, image::Image& out, std::string* error)>;
 
 struct TimelineRenderStats {
   std::uint64_t frames = 0;
   double seconds = 0.0;  // wall time
 };
 
-// Renders every frame of the stepper into `sink` (and finishes it). Stops at
-// the first failure with *error naming the frame.
+// Renders every frame of the stepper into `sink` (and finishes it), stepping
+// one frame ahead so the renderer sees the next state. Stops at the first
+// failure with *error naming the frame.
 bool renderTimeline(FrameStepper& frames, const FrameRenderer& render, FrameSink& sink, ProgressBar* progress,
                     TimelineRenderStats* stats, std::string* error);
 

@@ -11,6 +11,7 @@ facsrig_test(render_tests BINARY
   skinner_test.cpp
   split_work_test.cpp
   fxaa_test.cpp
+  blend_ahead_test.cpp
   LIBS facsrig_render_offscreen facsrig_model nlohmann_json::nlohmann_json
   ENV ASAN_OPTIONS=detect_leaks=0
 )

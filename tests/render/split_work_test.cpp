@@ -1,11 +1,13 @@
 // Work split with a helper thread (render/helper_thread): both halves run on
 // every call, whoever runs them; nested and concurrent calls and exceptions
-// lose nothing; and morph blending and skinning split that way give the same
+// lose nothing; a started job runs in the background until finish(); and morph blending and skinning split that way give the same
 // vertices to the bit as a plain sum worked out here.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstring>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -132,6 +134,62 @@ TEST(HelperThread, AnExceptionReachesTheCallerAfterBothHalves) {
   std::atomic<int> after{0};
   helper.run([&](int) { ++after; });  // still usable
   EXPECT_EQ(after, 2);
+}
+
+// start() / finish(): one job in the background (Renderer::blendAhead).
+TEST(HelperThread, AStartedJobRunsOnTheHelperWhileTheCallerGoesOn) {
+  render::HelperThread helper;
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int i = 0; i < 20; ++i) {
+    std::atomic<bool> started{false}, release{false}, elsewhere{false};
+    std::function<void()> job = [&] {
+      elsewhere = std::this_thread::get_id() != caller;
+      started = true;
+      const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (!release && std::chrono::steady_clock::now() < giveUp) std::this_thread::yield();
+    };
+    helper.start(job);
+    // The caller goes on: the job can only start (and be released) elsewhere.
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!started && std::chrono::steady_clock::now() < giveUp) std::this_thread::yield();
+    release = true;
+    helper.finish();
+    EXPECT_TRUE(started);
+    EXPECT_TRUE(elsewhere);
+  }
+}
+
+TEST(HelperThread, FinishWaitsRethrowsAndLeavesTheHelperUsable) {
+  render::HelperThread helper;
+  helper.finish();  // nothing out: nothing to do
+  std::atomic<int> done{0};
+  std::function<void()> slow = [&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ++done;
+  };
+  helper.start(slow);
+  helper.finish();
+  EXPECT_EQ(done, 1);
+  helper.start(slow);
+  helper.start(slow);  // finishes the first before it posts the second
+  EXPECT_GE(done, 2);
+  // While a job is out, run() does both of its halves itself.
+  std::atomic<int> halves{0};
+  helper.run([&](int) { ++halves; });
+  EXPECT_EQ(halves, 2);
+  helper.finish();
+  EXPECT_EQ(done, 3);
+  std::function<void()> failing = [] { throw std::runtime_error("job failed"); };
+  helper.start(failing);
+  EXPECT_THROW(helper.finish(), std::runtime_error);
+  helper.finish();  // taken: nothing left
+  helper.run([&](int) { ++halves; });
+  EXPECT_EQ(halves, 4);
+  {
+    render::HelperThread gone;
+    gone.start(slow);
+  }  // the destructor waits for the job
+  EXPECT_EQ(done, 4);
 }
 
 TEST(MorphBlender, SplitBlendIsThePlainSumToTheBit) {

@@ -71,7 +71,16 @@ TEST(TimelineRender, TwoSecondsAtThirtyFpsWriteSixtyNumberedFrames) {
   TimelinePlayer player(std::get<Timeline>(parsed), 60);
   FrameStepper frames(face, player, 30.0);
   const ChannelId au12 = *channelByName("AU12L");
-  FrameRenderer paint = [&](const FaceState& s, Image& out, std::string*) {
+  // The renderer is told each frame's successor: the state it gets next, and none after the last.
+  std::vector<std::uint64_t> ticks, nextTicks;
+  std::vector<double> nextAu12;
+  FrameRenderer paint = [&](const FaceState& s, const FaceState* next, Image& out, std::string*) {
+    ticks.push_back(s.tick);
+    nextTicks.push_back(next ? next->tick : ~std::uint64_t(0));
+    if (!nextAu12.empty()) {
+      EXPECT_EQ(nextAu12.back(), s.current[au12]) << "at tick " << s.tick;
+    }
+    nextAu12.push_back(next ? next->current[au12] : -1.0);
     out = Image{8, 8, std::vector<std::uint8_t>(256, 255)};
     out.rgba[0] = std::uint8_t(s.tick);                       // which tick
     out.rgba[1] = std::uint8_t(std::lround(s.current[au12] * 50));  // what the face showed
@@ -87,6 +96,9 @@ TEST(TimelineRender, TwoSecondsAtThirtyFpsWriteSixtyNumberedFrames) {
   TimelineRenderStats stats;
   ASSERT_TRUE(renderTimeline(frames, paint, *sink, &progress, &stats, &error)) << error;
   EXPECT_EQ(stats.frames, 60u);
+  ASSERT_EQ(ticks.size(), 60u);
+  for (std::size_t i = 0; i + 1 < ticks.size(); ++i) EXPECT_EQ(nextTicks[i], ticks[i + 1]) << "frame " << i;
+  EXPECT_EQ(nextTicks.back(), ~std::uint64_t(0)) << "the last frame has no successor";
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.path().extension() == ".png";
   EXPECT_EQ(files, 60u);
