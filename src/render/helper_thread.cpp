@@ -33,9 +33,9 @@ HelperThread::~HelperThread() {
 }
 
 void HelperThread::runJob(const Job& f) {
-  if (busy_.exchange(true)) {  // nested or concurrent: both halves here
-    f(0);
-    f(1);
+  if (busy_.exchange(true)) {  // nested, concurrent or a job out: both halves here
+    const std::exception_ptr first = runHalf(f, 0), second = runHalf(f, 1);
+    if (first || second) std::rethrow_exception(first ? first : second);
     return;
   }
   {
@@ -75,7 +75,7 @@ std::exception_ptr HelperThread::collect(const Job& f) {
 }
 
 void HelperThread::startJob(const Job& f) {
-  if (busy_.exchange(true)) {  // called from inside a half: run it here
+  if (busy_.exchange(true)) {  // a run() in progress (here or on another thread): the job runs here
     f(1);
     return;
   }

@@ -40,8 +40,12 @@ class HelperThread {
   // One job in the background: f() on the helper while the caller goes on,
   // until finish(), which waits for it (or runs it, if the helper has not
   // started it) and rethrows what it threw. `f` is used in place: it must
-  // live until finish(). While a job is out, run() does both halves on the
-  // caller's thread; start() while one is out finishes that one first.
+  // live until finish(). start() and finish() belong to one thread (the
+  // owner's; not from inside the job). start() first finishes a job still
+  // out (and so may throw its error before posting the new one); called
+  // while a run() is in progress, it runs f() there and then, and what f
+  // throws comes from start(). While a job is out, run() does both halves
+  // on the caller's thread.
   template <class F>
   void start(F& f) {
     finish();

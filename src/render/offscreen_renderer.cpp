@@ -78,6 +78,7 @@ bool OffscreenRenderer::resize(int width, int height, std::string* error) {
 
 void OffscreenRenderer::changeAppearance(const AppearanceRuntime& appearance, const AppearanceChange& change) {
   context_->makeCurrent();
+  renderer_->finishAhead();  // its job reads the geometry apply() rewrites
   if (appearance.apply(*model_, change)) renderer_->restChanged();
 }
 

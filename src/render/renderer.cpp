@@ -348,12 +348,13 @@ void Renderer::blendAhead(const ModelPose& next) {
   aheadJob_ = [this] {
     const auto t0 = std::chrono::steady_clock::now();
     static const std::vector<float> none;
+    bool any = false;
     for (GpuStream& g : streams_) {
       if (g.skinner) continue;
       const std::vector<float>& w = g.mesh < aheadWeights_.size() ? aheadWeights_[g.mesh] : none;
-      if (g.blender->blend(w)) g.aheadBlended = true;
+      if (g.blender->blend(w)) g.aheadBlended = any = true;
     }
-    aheadMs_ = msSince(t0);
+    aheadMs_ = any ? msSince(t0) : 0.0;
   };
   helper_.start(aheadJob_);
 }
@@ -845,7 +846,10 @@ void Renderer::drawOverlay(const std::uint8_t* rgba, int w, int h, int x, int y,
 bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, image::Image& out,
                          std::string* error) {
   const bool filter = aa == Antialiasing::Fxaa;
-  if (!draw(camera, w, h, target, filter ? Antialiasing::None : aa, error)) return false;
+  if (!draw(camera, w, h, target, filter ? Antialiasing::None : aa, error)) {
+    finishAhead();  // the caller may change the model next
+    return false;
+  }
   out.width = w;
   out.height = h;
   readPixels(target, w, h, out.rgba);

@@ -36,7 +36,8 @@ std::string_view antialiasingName(Antialiasing a);
 struct FrameStats {
   double blendMs = 0.0;   // CPU morph blending (and skinning) of the last setPose
   double uploadMs = 0.0;  // buffer uploads of the last setPose
-  double aheadMs = 0.0;   // blending done ahead for it on the helper (blendAhead)
+  double aheadMs = 0.0;   // blending done ahead on the helper before this setPose (0: none blended;
+                          // wasted when the pose was not the one announced)
 };
 
 class Renderer {
@@ -58,8 +59,10 @@ class Renderer {
   // thread now and runs while this frame is drawn, when one core is idle
   // (llvmpipe's rasterisers wait for the draw calls). setPose then only
   // uploads it. A different pose there is blended as usual. Streams with a
-  // skin are left to setPose (their joints belong to that pose).
+  // skin are left to setPose (their joints belong to that pose). The job
+  // reads the model: change it only after the next setPose or finishAhead().
   void blendAhead(const ModelPose& next);
+  void finishAhead();  // waits for blendAhead's job, if one is out
   const FrameStats& stats() const { return stats_; }
   // Per-stage timing (bench --stages); null turns it off. Not owned.
   void setStageTimer(StageTimer* timer) { timer_ = timer ? timer : &noTimer_; }
@@ -160,7 +163,6 @@ class Renderer {
   void drawInstances(const int* loc, const GpuPrimitive& p, int first, int count);
   glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
   void computeWorld();
-  void finishAhead();  // waits for blendAhead's job
   void poseSkins();
   // The model matrix node n draws stream si with: its world matrix, or the
   // identity for a skinned stream (skinned vertices are world).

@@ -2,6 +2,10 @@
 
 #include <filesystem>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 namespace facsrig::session {
 
 PngDirectorySink::PngDirectorySink(std::string dir, std::uint64_t frameCount, std::size_t queued)
@@ -43,6 +47,11 @@ bool PngDirectorySink::write(const image::Image& frame, std::string* error) {
 }
 
 void PngDirectorySink::encodeLoop() {
+  // Below the renderer's threads: an encoder competing with llvmpipe's
+  // rasterisers slows every frame, one waiting for the drawing thread's
+  // single-core stretch costs nothing (offline 512x512: about +2 %,
+  // docs/rendering.md, tenth round). Best effort: a failure changes nothing.
+  setpriority(PRIO_PROCESS, id_t(syscall(SYS_gettid)), 10);
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return !jobs_.empty() || closing_; });

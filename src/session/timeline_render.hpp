@@ -25,7 +25,8 @@ struct TimelineRenderStats {
 };
 
 // Renders every frame of the stepper into `sink` (and finishes it), stepping
-// one frame ahead so the renderer sees the next state. Stops at the first
+// one frame ahead so the renderer sees the next state (so the timeline's
+// warnings for a frame's rows come one frame early). Stops at the first
 // failure with *error naming the frame.
 bool renderTimeline(FrameStepper& frames, const FrameRenderer& render, FrameSink& sink, ProgressBar* progress,
                     TimelineRenderStats* stats, std::string* error);

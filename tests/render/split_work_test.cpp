@@ -174,9 +174,14 @@ TEST(HelperThread, FinishWaitsRethrowsAndLeavesTheHelperUsable) {
   helper.start(slow);  // finishes the first before it posts the second
   EXPECT_GE(done, 2);
   // While a job is out, run() does both of its halves itself.
-  std::atomic<int> halves{0};
-  helper.run([&](int) { ++halves; });
+  std::atomic<int> halves{0}, elsewhere{0};
+  const std::thread::id caller = std::this_thread::get_id();
+  helper.run([&](int) {
+    ++halves;
+    elsewhere += std::this_thread::get_id() != caller;
+  });
   EXPECT_EQ(halves, 2);
+  EXPECT_EQ(elsewhere, 0);
   helper.finish();
   EXPECT_EQ(done, 3);
   std::function<void()> failing = [] { throw std::runtime_error("job failed"); };
@@ -190,6 +195,17 @@ TEST(HelperThread, FinishWaitsRethrowsAndLeavesTheHelperUsable) {
     gone.start(slow);
   }  // the destructor waits for the job
   EXPECT_EQ(done, 4);
+  // Started from inside a half of run(), the job runs there and then.
+  std::atomic<int> inlineRuns{0};
+  std::function<void()> tiny = [&] { ++inlineRuns; };
+  helper.run([&](int half) {
+    if (half == 0) {
+      helper.start(tiny);
+      EXPECT_EQ(inlineRuns, 1);
+    }
+  });
+  helper.finish();
+  EXPECT_EQ(inlineRuns, 1);
 }
 
 TEST(MorphBlender, SplitBlendIsThePlainSumToTheBit) {
