@@ -341,18 +341,26 @@ void Renderer::restChanged() {
   setPose(pose);  // the new blenders start at rest: blend the current pose again
 }
 
+namespace {
+
+// A mesh's morph weights in a pose; none (all zero) when the pose has fewer meshes.
+const std::vector<float>& meshWeights(const std::vector<std::vector<float>>& weights, std::size_t mesh) {
+  static const std::vector<float> none;
+  return mesh < weights.size() ? weights[mesh] : none;
+}
+
+}  // namespace
+
 void Renderer::blendAhead(const ModelPose& next) {
   finishAhead();
   if (next.weights == pose_.weights) return;  // the same weights: nothing to blend (a still, a hold)
   aheadWeights_ = next.weights;
   aheadJob_ = [this] {
     const auto t0 = std::chrono::steady_clock::now();
-    static const std::vector<float> none;
     bool any = false;
     for (GpuStream& g : streams_) {
       if (g.skinner) continue;
-      const std::vector<float>& w = g.mesh < aheadWeights_.size() ? aheadWeights_[g.mesh] : none;
-      if (g.blender->blend(w)) g.aheadBlended = any = true;
+      if (g.blender->blend(meshWeights(aheadWeights_, g.mesh))) g.aheadBlended = any = true;
     }
     aheadMs_ = any ? msSince(t0) : 0.0;
   };
@@ -370,8 +378,7 @@ void Renderer::setPose(const ModelPose& pose) {
   poseSkins();
   for (std::size_t si = 0; si < streams_.size(); ++si) {
     GpuStream& g = streams_[si];
-    static const std::vector<float> none;
-    const std::vector<float>& weights = g.mesh < pose.weights.size() ? pose.weights[g.mesh] : none;
+    const std::vector<float>& weights = meshWeights(pose.weights, g.mesh);
     const auto t0 = std::chrono::steady_clock::now();
     // Blended ahead for these weights, the blender has nothing to do but
     // the arrays still differ from the buffers.

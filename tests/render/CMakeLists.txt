@@ -2,6 +2,7 @@
 # Mesa keeps some allocations until exit; leak checks are off for these tests.
 facsrig_test(render_tests BINARY
   test_glb.cpp
+  bundled_head.cpp
   model_test.cpp
   gltf_hardening_test.cpp
   render_test.cpp

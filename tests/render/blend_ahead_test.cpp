@@ -3,19 +3,11 @@
 // a frame at a time, also when the next pose given is not the one that comes.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <filesystem>
-
-#include "model/gltf_loader.hpp"
+#include "bundled_head.hpp"
 #include "render/offscreen_renderer.hpp"
 
 namespace facsrig::test {
 namespace {
-
-std::string assetsDir() {
-  const char* env = std::getenv("FACSRIG_ASSETS");
-  return env && *env ? env : FACSRIG_SOURCE_ASSETS;
-}
 
 std::unique_ptr<render::OffscreenRenderer> make(const model::Model& m) {
   auto made = render::OffscreenRenderer::create(m, core::RigProfile::permissive(),
@@ -25,11 +17,9 @@ std::unique_ptr<render::OffscreenRenderer> make(const model::Model& m) {
 }
 
 TEST(BlendAhead, GivesTheFramesOfARenderOneFrameAtATime) {
-  const std::string path = assetsDir() + "/face/face.glb";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "bundled head not present: " << path;
-  auto loaded = model::loadModel(path);
-  ASSERT_TRUE(std::holds_alternative<model::Model>(loaded)) << std::get<std::string>(loaded);
-  const model::Model& m = std::get<model::Model>(loaded);
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
   // Five poses: rest, two expressions, a repeat (nothing to blend), rest again.
   std::vector<render::ModelPose> poses(5, render::restPose(m));
   const std::size_t targets = poses[0].weights[0].size();

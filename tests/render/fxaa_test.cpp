@@ -3,19 +3,11 @@
 // must give the same picture.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <filesystem>
-
-#include "model/gltf_loader.hpp"
+#include "bundled_head.hpp"
 #include "render/offscreen_renderer.hpp"
 
 namespace facsrig::test {
 namespace {
-
-std::string assetsDir() {
-  const char* env = std::getenv("FACSRIG_ASSETS");
-  return env && *env ? env : FACSRIG_SOURCE_ASSETS;
-}
 
 // Draws the renderer's current pose with the GL FXAA pass into a
 // framebuffer of its own and reads it back.
@@ -58,11 +50,9 @@ Difference compare(const image::Image& a, const image::Image& b) {
 }
 
 TEST(Fxaa, TheImageFilterGivesWhatTheGlPassGivesOnTheDefaultHead) {
-  const std::string path = assetsDir() + "/face/face.glb";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "bundled head not present: " << path;
-  auto loaded = model::loadModel(path);
-  ASSERT_TRUE(std::holds_alternative<model::Model>(loaded)) << std::get<std::string>(loaded);
-  const model::Model& m = std::get<model::Model>(loaded);
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
   render::ModelPose pose = render::restPose(m);
   // A smile with the jaw a little open: teeth, lips, creases and the head's outline.
   const auto& names = m.meshes[0].targetNames;

@@ -14,6 +14,7 @@
 #include "model/identity.hpp"
 #include "render/appearance.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "bundled_head.hpp"
 #include "test_glb.hpp"
 
 namespace facsrig::test {
@@ -23,11 +24,6 @@ namespace {
 
 using render::OffscreenOptions;
 using render::OffscreenRenderer;
-
-std::string assetsDir() {
-  const char* env = std::getenv("FACSRIG_ASSETS");
-  return env && *env ? env : FACSRIG_SOURCE_ASSETS;
-}
 
 model::Model loadBytes(const std::vector<std::uint8_t>& bytes) {
   auto m = model::loadModelFromMemory(bytes, "panel.glb", ".");
