@@ -11,6 +11,8 @@
 #include "app/render_setup.hpp"
 #include "model/identity.hpp"
 #include "render/appearance.hpp"
+#include "render/camera.hpp"
+#include "render/facing_cull.hpp"
 #include "render/morph_blender.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "render/skinner.hpp"
@@ -147,6 +149,34 @@ void BM_SkinHead(benchmark::State& state) {
   state.counters["vertices"] = double(s.positions.size());
 }
 BENCHMARK(BM_SkinHead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Dropping the back faces on the CPU (render/facing_cull), single-threaded:
+// projecting the head's vertices, then keeping the triangles of its large
+// one-sided parts that can face a front camera at 512x512 (arg 0: project,
+// 1: keep, 2: both).
+void BM_CullBackFaces(benchmark::State& state) {
+  const LoadedCharacter c = head();
+  const VertexStream& s = c.model.meshes[0].streams[0];
+  std::vector<std::uint32_t> indices;
+  for (const Primitive& p : c.model.meshes[0].primitives)
+    if (p.indices.size() >= 1024 * 3) indices.insert(indices.end(), p.indices.begin(), p.indices.end());
+  const Camera cam = frameBounds(c.model.framingBounds(), CameraView::Front, 1.0f);
+  const glm::mat4 clip = cam.projection * cam.view;
+  std::vector<glm::vec2> window(s.positions.size());
+  std::vector<std::uint32_t> kept(indices.size());
+  projectForCulling(s.positions.data(), s.positions.size(), clip, glm::vec2(256.0f), window.data());
+  std::size_t n = 0;
+  for (auto _ : state) {
+    if (state.range(0) != 1) projectForCulling(s.positions.data(), s.positions.size(), clip, glm::vec2(256.0f), window.data());
+    if (state.range(0) != 0) n = keepFacing(window.data(), indices.data(), indices.size(), false, kept.data());
+    benchmark::DoNotOptimize(kept.data());
+    benchmark::DoNotOptimize(window.data());
+  }
+  state.counters["vertices"] = double(s.positions.size());
+  state.counters["triangles"] = double(indices.size() / 3);
+  state.counters["kept"] = double(n / 3);
+}
+BENCHMARK(BM_CullBackFaces)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

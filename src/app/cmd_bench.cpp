@@ -33,10 +33,11 @@ struct BenchSettings {
   std::string camera = "front";
   bool stages = false;
   bool noBlendAhead = false;
+  bool noCpuCull = false;
 };
 
 struct Result {
-  double fps = 0, blendMs = 0, uploadMs = 0, cpuMs = 0;
+  double fps = 0, blendMs = 0, uploadMs = 0, cpuMs = 0, cullMs = 0, culled = 0;
 };
 
 // Process CPU time (all threads, llvmpipe's included): on a shared machine
@@ -56,7 +57,7 @@ Result run(render::OffscreenRenderer& r, bool morph, bool ahead, int frames, ren
   // Warm-up frames: shader variants, framebuffer creation, caches.
   for (int f = 0; f < 5; ++f) r.renderPose(pose, image);
   r.renderer().setStageTimer(timer);
-  double blend = 0, upload = 0;
+  double blend = 0, upload = 0, cull = 0, culled = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpuSeconds();
   const auto curve = [&](render::ModelPose& p, int f) {
@@ -73,6 +74,8 @@ Result run(render::OffscreenRenderer& r, bool morph, bool ahead, int frames, ren
     r.renderPose(pose, image, nullptr, ahead ? &next : nullptr);
     blend += r.renderer().stats().blendMs + r.renderer().stats().aheadMs;
     upload += r.renderer().stats().uploadMs;
+    cull += r.renderer().stats().cullMs;
+    culled += r.renderer().stats().culledTriangles;
     if (timer) {
       const auto e0 = std::chrono::steady_clock::now();
       encodePng(image, png, nullptr);
@@ -82,7 +85,7 @@ Result run(render::OffscreenRenderer& r, bool morph, bool ahead, int frames, ren
   }
   r.renderer().setStageTimer(nullptr);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {frames / s, blend / frames, upload / frames, (cpuSeconds() - c0) * 1000.0 / frames};
+  return {frames / s, blend / frames, upload / frames, (cpuSeconds() - c0) * 1000.0 / frames, cull / frames, culled / frames};
 }
 
 // The per-stage table of one configuration, static and morphing side by side.
@@ -162,12 +165,13 @@ int runBench(BenchSettings& s) {
     for (render::Antialiasing aa : modes) {
       r.setAntialiasing(aa);
       const bool ahead = !s.noBlendAhead;
+      r.renderer().setCpuCulling(!s.noCpuCull);
       const Result st = run(r, false, ahead, s.frames);
       const Result mo = run(r, true, ahead, s.frames);
-      char line[256];
-      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms%s, upload %.2f ms; %+.1f %% frame time)\n",
+      char line[320];
+      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms%s, upload %.2f ms, cull %.2f ms for %.0f back faces; %+.1f %% frame time)\n",
                     w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, mo.fps, mo.cpuMs,
-                    mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, (st.fps / mo.fps - 1.0) * 100.0);
+                    mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, mo.cullMs, mo.culled, (st.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
       if (s.stages) printStages(r, ahead, s.frames);
     }
@@ -186,6 +190,8 @@ CommandEntry addBenchCommand(CLI::App& app) {
   sub->add_option("--aa", s->aa, "Antialiasing mode(s): none, fxaa, msaa (default: none and fxaa)");
   sub->add_flag("--no-blend-ahead", s->noBlendAhead,
                 "Blend each frame's morph targets in its own frame (as the live window does) instead of while the one before is drawn");
+  sub->add_flag("--no-cpu-cull", s->noCpuCull,
+                "Leave every back face to llvmpipe instead of dropping the large parts' back faces on the CPU first");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
   sub->add_flag("--stages", s->stages, "Also time each stage (blend, upload, draw groups, AA, readback, PNG encode)");

@@ -12,6 +12,7 @@ add_library(facsrig_render STATIC
   helper_thread.cpp
   morph_blender.cpp
   skinner.cpp
+  facing_cull.cpp
   wrinkle_amounts.cpp
   stage_timer.cpp
   gl_program.cpp
@@ -31,3 +32,7 @@ target_include_directories(facsrig_render_offscreen PRIVATE ${OSMESA_INCLUDE_DIR
 find_package(SDL2 REQUIRED)
 add_library(facsrig_render_window STATIC sdl_window.cpp)
 target_link_libraries(facsrig_render_window PUBLIC facsrig_render PRIVATE SDL2::SDL2)
+
+# Culling's loops run every morph frame over every vertex and triangle; they
+# vectorise at -O3 only (as image/fxaa.cpp).
+set_source_files_properties(facing_cull.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")

@@ -104,8 +104,7 @@ bool OffscreenRenderer::renderPose(const ModelPose& pose, image::Image& out, std
     return false;
   }
   renderer_->setPose(pose);
-  if (next) renderer_->blendAhead(*next);
-  return renderer_->drawImage(camera_, options_.width, options_.height, fbo_, options_.antialiasing, out, error);
+  return renderer_->drawImage(camera_, options_.width, options_.height, fbo_, options_.antialiasing, out, error, next);
 }
 
 }  // namespace facsrig::render

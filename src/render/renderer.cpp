@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/facing_cull.hpp"
 #include "render/gl_program.hpp"
 #include "render/shaders.hpp"
 #include "render/shading.hpp"
@@ -18,6 +19,7 @@ namespace facsrig::render {
 namespace {
 
 constexpr GLenum kPackInvertMesa = 0x8758;  // GL_PACK_INVERT_MESA
+constexpr int kMinCulledTriangles = 1024;  // smaller parts keep their whole index list
 
 // The bench's draw group of a primitive; masked and blended parts are layers.
 Stage stageOf(bool layer, Shading s) {
@@ -280,9 +282,18 @@ Renderer::GpuPrimitive Renderer::createPrimitive(std::size_t mesh, const model::
     gl_.EnableVertexAttribArray(4);
     gl_.VertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, 4, nullptr);
   }
+  // Culled on the CPU: large one-sided parts that one node shows (one index
+  // list serves one transform); small ones are not worth an upload a frame.
+  int instances = 0;
+  for (const model::Node& n : model_.nodes) instances += n.mesh == int(mesh);
+  const bool oneSided = p.material < 0 || !model_.materials[std::size_t(p.material)].doubleSided;
+  if (oneSided && instances == 1 && gp.count >= kMinCulledTriangles * 3) gp.allIndices = indices;
+  gp.drawnCount = gp.count;
+  gp.drawnWrinkleFirst = gp.wrinkleFirst;
   gl_.GenBuffers(1, &gp.indices);
   gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, gp.indices);
-  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * 4), indices.data(), GL_STATIC_DRAW);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * 4), indices.data(),
+                 gp.allIndices.empty() ? GL_STATIC_DRAW : GL_DYNAMIC_DRAW);
   gl_.BindVertexArray(0);
   return gp;
 }
@@ -324,6 +335,7 @@ void Renderer::deleteTargets() {
 
 void Renderer::restChanged() {
   finishAhead();
+  for (GpuPrimitive& p : primitives_) p.ahead.valid = false;  // culled for the old rest shape
   std::size_t si = 0;
   for (std::size_t mi = 0; mi < model_.meshes.size(); ++mi)
     for (const auto& st : model_.meshes[mi].streams) {
@@ -331,6 +343,7 @@ void Renderer::restChanged() {
       g.blender = std::make_unique<MorphBlender>(st);
       if (g.skinner) g.skinner = std::make_unique<Skinner>(st), g.skinned = false;
       g.bounds = boundsOf(st.positions);
+      ++g.moves;
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);
       gl_.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(st.positions.size() * sizeof(glm::vec3)), st.positions.data());
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.normals);
@@ -351,17 +364,32 @@ const std::vector<float>& meshWeights(const std::vector<std::vector<float>>& wei
 
 }  // namespace
 
-void Renderer::blendAhead(const ModelPose& next) {
+void Renderer::blendAhead(const ModelPose& next, const Camera& camera, int w, int h) {
   finishAhead();
   if (next.weights == pose_.weights) return;  // the same weights: nothing to blend (a still, a hold)
   aheadWeights_ = next.weights;
+  computeWorld(next, aheadWorld_);
+  aheadViewProjection_ = camera.projection * camera.view;
+  aheadHalfViewport_ = glm::vec2(float(w) * 0.5f, float(h) * 0.5f);
   aheadJob_ = [this] {
     const auto t0 = std::chrono::steady_clock::now();
     bool any = false;
-    for (GpuStream& g : streams_) {
-      if (g.skinner) continue;
-      if (g.blender->blend(meshWeights(aheadWeights_, g.mesh))) g.aheadBlended = any = true;
+    for (std::size_t si = 0; si < streams_.size(); ++si) {
+      GpuStream& g = streams_[si];
+      if (g.skinner || !g.blender->blend(meshWeights(aheadWeights_, g.mesh))) continue;
+      g.aheadBlended = any = true;
+      if (!cpuCulling_) continue;
+      // The next frame's culling too, for the camera it will most likely have.
+      for (GpuPrimitive& p : primitives_) {
+        if (p.stream != si || p.allIndices.empty()) continue;
+        const glm::mat4& world = aheadWorld_[nodeOf(p)];
+        p.aheadFor = aheadViewProjection_ * world;
+        aheadTasks_.push_back({&p, p.aheadFor, glm::determinant(glm::mat3(world)) < 0.0f, &p.ahead});
+        g.aheadCulled = true;
+      }
     }
+    if (!aheadTasks_.empty()) cullPrimitives(aheadTasks_, aheadHalfViewport_);
+    aheadTasks_.clear();
     aheadMs_ = any ? msSince(t0) : 0.0;
   };
   helper_.start(aheadJob_);
@@ -374,7 +402,7 @@ void Renderer::setPose(const ModelPose& pose) {
   pose_ = pose;
   stats_ = {};
   stats_.aheadMs = std::exchange(aheadMs_, 0.0);
-  computeWorld();  // skinning needs the joints' world matrices
+  computeWorld(pose_, world_);  // skinning needs the joints' world matrices
   poseSkins();
   for (std::size_t si = 0; si < streams_.size(); ++si) {
     GpuStream& g = streams_[si];
@@ -384,6 +412,10 @@ void Renderer::setPose(const ModelPose& pose) {
     // the arrays still differ from the buffers.
     const bool fresh = g.blender->blend(weights, &helper_);
     const bool blended = std::exchange(g.aheadBlended, false) || fresh;
+    // The job's culling holds for the positions it blended, not for others.
+    if (std::exchange(g.aheadCulled, false) && fresh)
+      for (GpuPrimitive& p : primitives_)
+        if (p.stream == si) p.ahead.valid = false;
     const bool creased = g.amounts && g.amounts->update(weights);
     const bool skinned = g.skinner && (blended || !g.skinned || skinMoved_[std::size_t(g.skin)]);
     if (skinned) {
@@ -401,7 +433,7 @@ void Renderer::setPose(const ModelPose& pose) {
     const std::vector<glm::vec3>& nrm = g.skinner ? g.skinner->normals() : g.blender->normals();
     const std::uint32_t first = g.skinner ? 0 : g.blender->firstMoved();
     const std::uint32_t end = g.skinner ? std::uint32_t(pos.size()) : g.blender->endMoved();
-    if (moved) g.bounds = boundsOf(pos);
+    if (moved) g.bounds = boundsOf(pos), ++g.moves;
     if (moved && end > first) {
       const GLintptr offset = GLintptr(first) * 12;
       const GLsizeiptr size = GLsizeiptr(end - first) * 12;
@@ -457,17 +489,17 @@ void Renderer::poseSkins() {
 
 // The profile's node pose is relative to rest: translation adds, rotation
 // follows the rest rotation. The walk itself is the model's.
-void Renderer::computeWorld() {
+void Renderer::computeWorld(const ModelPose& pose, std::vector<glm::mat4>& world) const {
   model_.worldMatrices(
       [&](std::size_t n) {
         const model::Node& node = model_.nodes[n];
-        const glm::quat r = n < pose_.rotation.size() ? pose_.rotation[n] : glm::quat(1, 0, 0, 0);
-        const glm::vec3 t = n < pose_.translation.size() ? pose_.translation[n] : glm::vec3(0);
+        const glm::quat r = n < pose.rotation.size() ? pose.rotation[n] : glm::quat(1, 0, 0, 0);
+        const glm::vec3 t = n < pose.translation.size() ? pose.translation[n] : glm::vec3(0);
         if (node.hasMatrix) return glm::translate(glm::mat4(1.0f), t) * node.matrix * glm::mat4_cast(r);
         return glm::translate(glm::mat4(1.0f), node.translation + t) * glm::mat4_cast(node.rotation * r) *
                glm::scale(glm::mat4(1.0f), node.scale);
       },
-      world_);
+      world);
 }
 
 bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) {
@@ -646,9 +678,9 @@ void Renderer::drawPrimitive(const DrawItem& item, unsigned& current) {
   }
   const bool masked = item.pass == kMaskedPass;
   const bool wrinkleMap = bindWrinkleMap(p);
-  const int split = wrinkleMap ? p.wrinkleFirst : p.count;
+  const int split = wrinkleMap ? p.drawnWrinkleFirst : p.drawnCount;
   if (split > 0) drawRange(p, m, variantOf(p, m, masked, false), 0, split, current);
-  if (split < p.count) drawRange(p, m, variantOf(p, m, masked, true), split, p.count - split, current);
+  if (split < p.drawnCount) drawRange(p, m, variantOf(p, m, masked, true), split, p.drawnCount - split, current);
   timer_->mark(stageOf(masked || item.pass == kBlendedPass, p.shading));
 }
 
@@ -764,7 +796,112 @@ std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) cons
   return {ix0, iy0, ix1, iy1};
 }
 
+std::size_t Renderer::nodeOf(const GpuPrimitive& p) const {
+  std::size_t n = 0;
+  while (model_.nodes[n].mesh != int(p.mesh)) ++n;
+  return n;
+}
+
+void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport) {
+  // Each half projects half of every stream's vertices, then keeps from half
+  // of each run of triangles (plain, wrinkled) at the same place in the
+  // output; the kept runs close up afterwards, in order. Two run()s for the
+  // whole frame: a helper's wake-up costs more than a part's work. On the
+  // helper's own job, run() does both halves there.
+  std::vector<std::pair<std::size_t, const glm::mat4*>> project;  // stream, clip (one node shows a stream)
+  for (const CullTask& t : tasks)
+    if (std::none_of(project.begin(), project.end(), [&](const auto& q) { return q.first == t.p->stream; }))
+      project.emplace_back(t.p->stream, &t.clip);
+  for (const auto& [si, clip] : project) {
+    GpuStream& g = streams_[si];
+    g.window.resize((g.skinner ? g.skinner->positions() : g.blender->positions()).size());
+  }
+  helper_.run([&](int half) {
+    for (const auto& [si, clip] : project) {
+      GpuStream& g = streams_[si];
+      const std::vector<glm::vec3>& pos = g.skinner ? g.skinner->positions() : g.blender->positions();
+      const std::size_t a = half ? pos.size() / 2 : 0, b = half ? pos.size() : pos.size() / 2;
+      projectForCulling(pos.data() + a, b - a, *clip, halfViewport, g.window.data() + a);
+    }
+  });
+  for (CullTask& t : tasks) {
+    const std::size_t plain = std::size_t(t.p->wrinkleFirst), all = std::size_t(t.p->count);
+    t.cuts = {0, plain / 6 * 3, plain, plain + (all - plain) / 6 * 3, all};
+    t.out->indices.resize(all);
+  }
+  helper_.run([&](int half) {
+    for (CullTask& t : tasks)
+      for (int k = half; k < 4; k += 2)
+        t.kept[std::size_t(k)] = keepFacing(streams_[t.p->stream].window.data(), t.p->allIndices.data() + t.cuts[std::size_t(k)],
+                                            t.cuts[std::size_t(k) + 1] - t.cuts[std::size_t(k)], t.clockwiseFront,
+                                            t.out->indices.data() + t.cuts[std::size_t(k)]);
+  });
+  for (CullTask& t : tasks) {
+    std::uint32_t* idx = t.out->indices.data();
+    std::size_t n = t.kept[0];
+    for (std::size_t k = 1; k < 4; ++k) {
+      if (k == 2) t.out->wrinkleFirst = int(n);
+      std::memmove(idx + n, idx + t.cuts[k], t.kept[k] * 4);
+      n += t.kept[k];
+    }
+    t.out->indices.resize(n);
+    t.out->valid = true;
+  }
+}
+
+void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
+  finishAhead();  // a job out rewrites the blended positions read here
+  const auto t0 = std::chrono::steady_clock::now();
+  const glm::mat4 vp = camera.projection * camera.view;
+  std::vector<CullTask> tasks;
+  std::vector<const Culled*> use(primitives_.size(), nullptr);  // what an index buffer is to hold; null: it holds it
+  if (kept_.size() < primitives_.size()) kept_.resize(primitives_.size());
+  for (std::size_t i = 0; i < primitives_.size(); ++i) {
+    GpuPrimitive& p = primitives_[i];
+    if (p.allIndices.empty()) continue;
+    const GpuStream& g = streams_[p.stream];
+    const glm::mat4& world = instanceMatrix(nodeOf(p), p.stream);
+    const glm::mat4 clip = vp * world;
+    if (!cpuCulling_) {
+      if (p.drawnCount != p.count) {
+        kept_[i].indices = p.allIndices;
+        kept_[i].wrinkleFirst = p.wrinkleFirst;
+        use[i] = &kept_[i];
+      }
+      p.culledMoves = ~std::uint64_t(0);
+    } else if (clip != p.culledFor || g.moves != p.culledMoves) {
+      if (p.ahead.valid && p.aheadFor == clip) use[i] = &p.ahead;  // blended and culled ahead, for this very view
+      else tasks.push_back({&p, clip, glm::determinant(glm::mat3(world)) < 0.0f, &kept_[i]}), use[i] = &kept_[i];
+      p.culledFor = clip;
+      p.culledMoves = g.moves;
+    }
+  }
+  if (!tasks.empty()) cullPrimitives(tasks, glm::vec2(float(w) * 0.5f, float(h) * 0.5f));
+  int culled = 0;
+  for (std::size_t i = 0; i < primitives_.size(); ++i) {
+    GpuPrimitive& p = primitives_[i];
+    p.ahead.valid = false;
+    if (const Culled* c = use[i]) {
+      gl_.BindVertexArray(p.vao);
+      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indices);
+      gl_.BufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(c->indices.size() * 4), c->indices.data());
+      gl_.BindVertexArray(0);
+      p.drawnCount = int(c->indices.size());
+      p.drawnWrinkleFirst = c->wrinkleFirst;
+    }
+    culled += (p.count - p.drawnCount) / 3;
+  }
+  stats_.cullMs = msSince(t0);
+  stats_.culledTriangles = culled;
+  timer_->add(Stage::Cull, stats_.cullMs);
+}
+
 bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
+  if (w > 0 && h > 0) cullBackFaces(camera, w, h);
+  return drawFrame(camera, w, h, target, aa, error);
+}
+
+bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
   if (w <= 0 || h <= 0) {
     if (error) *error = "framebuffer size must be positive";
     return false;
@@ -851,9 +988,11 @@ void Renderer::drawOverlay(const std::uint8_t* rgba, int w, int h, int x, int y,
 }
 
 bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, image::Image& out,
-                         std::string* error) {
+                         std::string* error, const ModelPose* next) {
   const bool filter = aa == Antialiasing::Fxaa;
-  if (!draw(camera, w, h, target, filter ? Antialiasing::None : aa, error)) {
+  if (w > 0 && h > 0) cullBackFaces(camera, w, h);
+  if (next) blendAhead(*next, camera, w, h);
+  if (!drawFrame(camera, w, h, target, filter ? Antialiasing::None : aa, error)) {
     finishAhead();  // the caller may change the model next
     return false;
   }

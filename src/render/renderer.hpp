@@ -36,6 +36,8 @@ std::string_view antialiasingName(Antialiasing a);
 struct FrameStats {
   double blendMs = 0.0;   // CPU morph blending (and skinning) of the last setPose
   double uploadMs = 0.0;  // buffer uploads of the last setPose
+  double cullMs = 0.0;    // dropping back faces on the CPU before the last draw
+  int culledTriangles = 0;  // how many it dropped
   double aheadMs = 0.0;   // blending done ahead on the helper before this setPose (0: none blended;
                           // wasted when the pose was not the one announced)
 };
@@ -61,8 +63,13 @@ class Renderer {
   // uploads it. A different pose there is blended as usual. Streams with a
   // skin are left to setPose (their joints belong to that pose). The job
   // reads the model: change it only after the next setPose or finishAhead().
-  void blendAhead(const ModelPose& next);
+  // `camera` and the frame size are the next frame's, for its culling.
+  void blendAhead(const ModelPose& next, const Camera& camera, int width, int height);
   void finishAhead();  // waits for blendAhead's job, if one is out
+  // Back faces of the large one-sided parts are dropped on the CPU before
+  // each draw (facing_cull.hpp: the image is the same); off draws them all
+  // for llvmpipe to cull, as before (bench --no-cpu-cull compares).
+  void setCpuCulling(bool on) { cpuCulling_ = on; }
   const FrameStats& stats() const { return stats_; }
   // Per-stage timing (bench --stages); null turns it off. Not owned.
   void setStageTimer(StageTimer* timer) { timer_ = timer ? timer : &noTimer_; }
@@ -82,12 +89,20 @@ class Renderer {
   // draw() and readPixels() into `out`, for frames read back anyway: FXAA
   // then filters the image in memory, split with the helper thread, instead
   // of in a second llvmpipe pass (image/fxaa.hpp says why).
+  // `next`, when given, is blended ahead (blendAhead) while this frame is drawn.
   bool drawImage(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, image::Image& out,
-                 std::string* error);
+                 std::string* error, const ModelPose* next = nullptr);
 
   const model::Model& model() const { return model_; }
 
  private:
+  // A primitive's triangles that can face the camera: its plain ones first
+  // (wrinkleFirst of them), then those a wrinkle mask touches.
+  struct Culled {
+    std::vector<std::uint32_t> indices;
+    int wrinkleFirst = 0;
+    bool valid = false;
+  };
   struct GpuStream {
     unsigned positions = 0, normals = 0, uvs = 0;
     unsigned tangents = 0;  // 0 when the stream has none
@@ -100,6 +115,9 @@ class Renderer {
     model::Bounds bounds;                     // of the blended positions, model space (world when skinned)
     std::size_t mesh = 0;
     bool aheadBlended = false;                // blendAhead changed the blender's arrays since the last upload
+    bool aheadCulled = false;                 // and culled its primitives for them (GpuPrimitive::ahead)
+    std::uint64_t moves = 0;                  // counts the poses that moved its vertices (culling redone)
+    std::vector<glm::vec2> window;            // its vertices in window space, for culling (facing_cull.hpp)
   };
   struct GpuPrimitive {
     unsigned vao = 0, indices = 0;
@@ -115,6 +133,16 @@ class Renderer {
     int wrinkleFirst = 0;   // the first index of the triangles a mask touches (they come last); count if none
     glm::vec3 center{0};  // model space, for sorting blended parts
     int mainJoint = -1;   // skinned streams: the joint weighing most on this part (places its centre and mouth depth)
+    // Back faces dropped on the CPU (cullBackFaces): the whole index list as
+    // uploaded at start (empty when the primitive is never culled), what the
+    // index buffer holds now, and what it was culled for.
+    std::vector<std::uint32_t> allIndices;
+    int drawnCount = 0, drawnWrinkleFirst = 0;
+    glm::mat4 culledFor{0.0f};
+    std::uint64_t culledMoves = ~std::uint64_t(0);
+    // Culled by blendAhead's job for the positions it blended, for clip matrix aheadFor.
+    Culled ahead;
+    glm::mat4 aheadFor{0.0f};
   };
   // Draw passes in order (see drawOrder).
   enum Pass { kSkinPass, kOpaquePass, kMaskedPass, kBlendedPass };
@@ -150,6 +178,24 @@ class Renderer {
   // Per-frame stages: state and lights, draw order, then one primitive per draw.
   // `backdrop`, the framebuffer holding the backdrop at this size, is copied into `target` (bound).
   void drawScene(const Camera& camera, int w, int h, unsigned target, unsigned backdrop);
+  // Before the frame's draws and before a blendAhead job (it reads the
+  // blended positions the job rewrites): each cullable primitive's index
+  // buffer gets the triangles that can face `camera`.
+  void cullBackFaces(const Camera& camera, int w, int h);
+  // Each task's triangles that can face the camera under its clip matrix,
+  // into its output, split with the helper.
+  struct CullTask {
+    GpuPrimitive* p;
+    glm::mat4 clip;
+    bool clockwiseFront;
+    Culled* out;
+    std::array<std::size_t, 5> cuts{};  // runs of its index list: plain in two, wrinkled in two
+    std::array<std::size_t, 4> kept{};
+  };
+  void cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport);
+  // Which node shows a cullable primitive (there is one: createPrimitive).
+  std::size_t nodeOf(const GpuPrimitive& p) const;
+  bool drawFrame(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
   bool ensureBackdrop(int w, int h, bool multisampled, std::string* error);
   void setLights(const Camera& camera);
   std::vector<DrawItem> drawOrder(const Camera& camera) const;
@@ -162,7 +208,7 @@ class Renderer {
                  unsigned& current);
   void drawInstances(const int* loc, const GpuPrimitive& p, int first, int count);
   glm::vec4 mouthDepthPlane(const GpuPrimitive& p, const glm::mat4& world) const;
-  void computeWorld();
+  void computeWorld(const ModelPose& pose, std::vector<glm::mat4>& world) const;
   void poseSkins();
   // The model matrix node n draws stream si with: its world matrix, or the
   // identity for a skinned stream (skinned vertices are world).
@@ -181,6 +227,10 @@ class Renderer {
   image::Fxaa imageFxaa_;
   // blendAhead's job and the weights it blends (read by the helper while out).
   std::vector<std::vector<float>> aheadWeights_;
+  std::vector<glm::mat4> aheadWorld_;  // the next pose's node matrices
+  glm::mat4 aheadViewProjection_{1.0f};
+  glm::vec2 aheadHalfViewport_{0.0f};
+  std::vector<CullTask> aheadTasks_;
   std::function<void()> aheadJob_;
   double aheadMs_ = 0.0;
   unsigned background_ = 0, fxaa_ = 0, overlay_ = 0;
@@ -198,6 +248,8 @@ class Renderer {
   ModelPose pose_;
   Targets targets_;
   FrameStats stats_;
+  bool cpuCulling_ = true;
+  std::vector<Culled> kept_;  // per primitive, cullBackFaces' output before its upload
   int packInvert_ = -1;  // GL_MESA_pack_invert: -1 untried, 0 absent, 1 works
   StageTimer noTimer_;
   StageTimer* timer_ = &noTimer_;

@@ -6,6 +6,7 @@ std::string_view stageName(Stage s) {
   switch (s) {
     case Stage::Blend: return "blend";
     case Stage::Upload: return "upload";
+    case Stage::Cull: return "cull";
     case Stage::Setup: return "setup";
     case Stage::Skin: return "skin";
     case Stage::Eyes: return "eyes";

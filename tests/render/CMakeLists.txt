@@ -13,6 +13,8 @@ facsrig_test(render_tests BINARY
   split_work_test.cpp
   fxaa_test.cpp
   blend_ahead_test.cpp
+  facing_cull_test.cpp
+  cpu_cull_test.cpp
   LIBS facsrig_render_offscreen facsrig_model nlohmann_json::nlohmann_json
   ENV ASAN_OPTIONS=detect_leaks=0
 )

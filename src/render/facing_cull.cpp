@@ -1,0 +1,53 @@
+#include "render/facing_cull.hpp"
+
+#include <bit>
+#include <cmath>
+
+namespace facsrig::render {
+
+void projectForCulling(const glm::vec3* positions, std::size_t count, const glm::mat4& clipFromModel,
+                       glm::vec2 halfViewport, glm::vec2* window) {
+  const glm::mat4& m = clipFromModel;
+  // Plain floats in and out, and the NaN chosen with bit masks, not a
+  // branch or a select: so the loop vectorises (a third of the time).
+  const float* __restrict in = &positions[0].x;
+  float* __restrict out = &window[0].x;
+  for (std::size_t i = 0; i < count; ++i) {
+    const float px = in[3 * i], py = in[3 * i + 1], pz = in[3 * i + 2];
+    const float x = m[0][0] * px + m[1][0] * py + m[2][0] * pz + m[3][0];
+    const float y = m[0][1] * px + m[1][1] * py + m[2][1] * pz + m[3][1];
+    const float z = m[0][2] * px + m[1][2] * py + m[2][2] * pz + m[3][2];
+    const float w = m[0][3] * px + m[1][3] * py + m[2][3] * pz + m[3][3];
+    // Inside the view with a little to spare; near, far and side planes
+    // would clip the triangle, and a clipped triangle is the GPU's to judge.
+    const float reach = w * 1.0625f;
+    const std::uint32_t inside = std::uint32_t(w > 1e-6f) & std::uint32_t(std::abs(x) <= reach) &
+                                 std::uint32_t(std::abs(y) <= reach) & std::uint32_t(std::abs(z) <= w);
+    const float inv = 1.0f / w;
+    const std::uint32_t keep = 0u - inside, nan = 0x7fc00000u;
+    out[2 * i] = std::bit_cast<float>((std::bit_cast<std::uint32_t>(x * inv * halfViewport.x) & keep) | (nan & ~keep));
+    out[2 * i + 1] = std::bit_cast<float>((std::bit_cast<std::uint32_t>(y * inv * halfViewport.y) & keep) | (nan & ~keep));
+  }
+}
+
+std::size_t keepFacing(const glm::vec2* window, const std::uint32_t* indices, std::size_t count, bool clockwiseFront,
+                       std::uint32_t* out) {
+  const float sign = clockwiseFront ? -1.0f : 1.0f;
+  std::size_t n = 0;
+  std::size_t t = 0;
+  for (; t + 3 <= count; t += 3) {
+    const std::uint32_t i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
+    const glm::vec2 a = window[i0], e1 = window[i1] - a, e2 = window[i2] - a;
+    // Twice the area, positive for a front face; a NaN corner keeps it.
+    const float area2 = sign * (e1.x * e2.y - e1.y * e2.x);
+    const glm::vec2 e3 = e2 - e1;
+    const float edges = std::abs(e1.x) + std::abs(e1.y) + std::abs(e2.x) + std::abs(e2.y) + std::abs(e3.x) + std::abs(e3.y);
+    // Written always, kept by advancing: no branch to mispredict.
+    out[n] = i0, out[n + 1] = i1, out[n + 2] = i2;
+    n += area2 < -(edges * (1.0f / 64.0f) + 1.0f / 1024.0f) ? 0 : 3;
+  }
+  for (; t < count; ++t) out[n++] = indices[t];
+  return n;
+}
+
+}  // namespace facsrig::render

@@ -1,0 +1,33 @@
+// The triangles of a draw that can face the camera. llvmpipe shades every
+// vertex a draw names and sets up every triangle before it culls the back
+// faces itself, so for a head seen from one side a third of its vertex work
+// goes to triangles that show nothing. Dropping those first changes no
+// pixel: a triangle goes only when its window-space area is negative by more
+// than snapping its corners to llvmpipe's 1/256-pixel grid could change (the
+// margin allows 1/64 pixel per pixel of edge, about 5x that), and a triangle
+// with a corner behind the camera or outside the view stays, for the GPU to
+// clip and cull as it would.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace facsrig::render {
+
+// Window-space x, y (pixels, from the viewport's centre) of positions[0,
+// count) under `clipFromModel`; NaN for a position behind the camera or
+// beyond the view's edges, so that no triangle using it is dropped.
+void projectForCulling(const glm::vec3* positions, std::size_t count, const glm::mat4& clipFromModel,
+                       glm::vec2 halfViewport, glm::vec2* window);
+
+// Copies to `out` (in order) the triangles of indices[0, count) that are not
+// surely back faces, by the window positions above; returns how many indices
+// it wrote. `clockwiseFront`: the front faces wind clockwise on screen (a
+// mirroring transform). A trailing partial triangle is kept. Indices must be
+// below the number of window positions.
+std::size_t keepFacing(const glm::vec2* window, const std::uint32_t* indices, std::size_t count, bool clockwiseFront,
+                       std::uint32_t* out);
+
+}  // namespace facsrig::render

@@ -1,0 +1,146 @@
+// Renderer's CPU culling (render/facing_cull.hpp) drops back faces before
+// llvmpipe sees them: frames must be the same to the byte as with every
+// triangle drawn, in every view, pose, antialiasing mode and transform kind
+// (plain, mirrored, skinned), culled now or ahead of the frame.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "bundled_head.hpp"
+#include "render/offscreen_renderer.hpp"
+
+namespace facsrig::test {
+namespace {
+
+std::unique_ptr<render::OffscreenRenderer> make(const model::Model& m, render::CameraView view, render::Antialiasing aa,
+                                                bool culling) {
+  auto made = render::OffscreenRenderer::create(m, core::RigProfile::permissive(), {192, 192, view, aa, true});
+  if (auto* e = std::get_if<std::string>(&made)) throw std::runtime_error(*e);
+  auto r = std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(made));
+  r->renderer().setCpuCulling(culling);
+  return r;
+}
+
+// Rest; a broad expression (every target somewhat, the jaw open); the same
+// with the head turned and tilted (node 0 rotated).
+std::vector<render::ModelPose> poses(const model::Model& m) {
+  std::vector<render::ModelPose> p(3, render::restPose(m));
+  for (std::size_t t = 0; t < p[1].weights[0].size(); ++t) p[1].weights[0][t] = float((t * 7) % 10) * 0.1f;
+  p[2] = p[1];
+  p[2].rotation.resize(m.nodes.size(), glm::quat(1, 0, 0, 0));
+  p[2].rotation[0] = glm::angleAxis(0.7f, glm::vec3(0, 1, 0)) * glm::angleAxis(0.3f, glm::vec3(1, 0, 0));
+  return p;
+}
+
+// Every view, mode and pose: culled against drawn whole, and something was culled.
+void expectSameFrames(const model::Model& m, const char* what) {
+  SCOPED_TRACE(what);
+  for (auto view : {render::CameraView::Front, render::CameraView::ThreeQuarter, render::CameraView::Profile})
+    for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa, render::Antialiasing::Msaa4}) {
+      auto culled = make(m, view, aa, true), whole = make(m, view, aa, false);
+      const auto ps = poses(m);
+      for (std::size_t f = 0; f < ps.size(); ++f) {
+        SCOPED_TRACE(testing::Message() << "view " << int(view) << " aa " << int(aa) << " pose " << f);
+        image::Image a, b;
+        ASSERT_TRUE(culled->renderPose(ps[f], a));
+        ASSERT_TRUE(whole->renderPose(ps[f], b));
+        EXPECT_TRUE(a.rgba == b.rgba);
+        EXPECT_GT(culled->renderer().stats().culledTriangles, int(m.triangleCount() / 6));
+        EXPECT_EQ(whole->renderer().stats().culledTriangles, 0);
+      }
+    }
+}
+
+TEST(CpuCulling, DropsNothingThatShowsOnTheDefaultHead) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  expectSameFrames(*head, "as shipped");
+}
+
+TEST(CpuCulling, DropsNothingThatShowsWhenTheNodeMirrors) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  // A mirroring transform turns the fronts' winding: dropping by the
+  // unmirrored rule would drop the visible side.
+  model::Model m = *head;
+  m.nodes[0].scale.x = -1.0f;
+  expectSameFrames(m, "mirrored");
+}
+
+TEST(CpuCulling, DropsNothingThatShowsOnASkinnedHead) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  // The head skinned to one joint (node 1), which the pose turns: skinned
+  // vertices are already in world space when they are culled.
+  model::Model m = *head;
+  ASSERT_GE(m.nodes.size(), 2u);
+  for (auto& s : m.meshes[0].streams) {
+    s.joints.assign(s.positions.size(), glm::u16vec4(0));
+    s.weights.assign(s.positions.size(), glm::vec4(1, 0, 0, 0));
+  }
+  m.skins.push_back({"neck", {1}, {glm::mat4(1.0f)}});
+  m.nodes[0].skin = 0;
+  auto culled = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, true);
+  auto whole = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, false);
+  auto ps = poses(m);
+  for (auto& p : ps) {
+    p.rotation.resize(m.nodes.size(), glm::quat(1, 0, 0, 0));
+    p.rotation[1] = glm::angleAxis(0.9f, glm::vec3(0, 1, 0));
+  }
+  for (std::size_t f = 0; f < ps.size(); ++f) {
+    SCOPED_TRACE(f);
+    image::Image a, b;
+    ASSERT_TRUE(culled->renderPose(ps[f], a));
+    ASSERT_TRUE(whole->renderPose(ps[f], b));
+    EXPECT_TRUE(a.rgba == b.rgba);
+    EXPECT_GT(culled->renderer().stats().culledTriangles, int(m.triangleCount() / 6));
+  }
+}
+
+TEST(CpuCulling, CulledAheadGivesTheSameFramesAlsoWhenTheViewChanges) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
+  const auto ps = poses(m);
+  // A sequence blended and culled one frame ahead, against one drawn whole
+  // a frame at a time. Before frames 1 and 5 (whose weights differ from the
+  // frame before, so they were culled ahead) the camera moves: what was
+  // culled ahead for the old view must not be used.
+  const std::vector<std::size_t> order{0, 1, 2, 1, 2, 0, 1};
+  auto ahead = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, true);
+  auto whole = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, false);
+  for (std::size_t f = 0; f < order.size(); ++f) {
+    SCOPED_TRACE(f);
+    if (f == 1 || f == 5) {
+      const auto view = f == 1 ? render::CameraView::ThreeQuarter : render::CameraView::Profile;
+      ahead->setCamera(view);
+      whole->setCamera(view);
+    }
+    image::Image a, b;
+    const render::ModelPose* next = f + 1 < order.size() ? &ps[order[f + 1]] : nullptr;
+    ASSERT_TRUE(ahead->renderPose(ps[order[f]], a, nullptr, next));
+    ASSERT_TRUE(whole->renderPose(ps[order[f]], b));
+    EXPECT_TRUE(a.rgba == b.rgba);
+  }
+}
+
+TEST(CpuCulling, TurnedOffAndOnAgainDrawsWhatItShould) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
+  const auto ps = poses(m);
+  auto r = make(m, render::CameraView::ThreeQuarter, render::Antialiasing::None, true);
+  auto whole = make(m, render::CameraView::ThreeQuarter, render::Antialiasing::None, false);
+  image::Image reference, a;
+  ASSERT_TRUE(whole->renderPose(ps[1], reference));
+  for (bool on : {true, false, true, false}) {
+    SCOPED_TRACE(on);
+    r->renderer().setCpuCulling(on);
+    ASSERT_TRUE(r->renderPose(ps[1], a));
+    EXPECT_TRUE(a.rgba == reference.rgba);
+    EXPECT_EQ(r->renderer().stats().culledTriangles > 0, on);
+  }
+}
+
+}  // namespace
+}  // namespace facsrig::test

@@ -1,0 +1,76 @@
+// render/facing_cull: which triangles may be dropped before llvmpipe sees
+// them. Only surely back-facing ones; anything near edge-on, clipped or
+// behind the camera stays.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/facing_cull.hpp"
+
+namespace facsrig::test {
+namespace {
+
+using render::keepFacing;
+using render::projectForCulling;
+
+// A camera at z = 2 looking down -z, 90 degree field, square.
+glm::mat4 clip() {
+  return glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 10.0f) *
+         glm::lookAt(glm::vec3(0, 0, 2), glm::vec3(0), glm::vec3(0, 1, 0));
+}
+
+TEST(FacingCull, ProjectsToPixelsFromTheCentreAndMarksWhatCannotBeJudged) {
+  const std::vector<glm::vec3> p{{0, 0, 0},     {1, 0.5f, 0},  {0, 0, 3},     // centre; right and up; behind the camera
+                                 {2.2f, 0, 0},  {0, 0, -9.5f},  {2.1f, 0, 0}};  // past the side; past the far plane; within the spare
+  std::vector<glm::vec2> w(p.size());
+  projectForCulling(p.data(), p.size(), clip(), glm::vec2(100.0f, 50.0f), w.data());
+  EXPECT_FLOAT_EQ(w[0].x, 0.0f);
+  EXPECT_FLOAT_EQ(w[0].y, 0.0f);
+  EXPECT_NEAR(w[1].x, 50.0f, 1e-3f);  // x / distance = 0.5 of the half width
+  EXPECT_NEAR(w[1].y, 12.5f, 1e-3f);
+  EXPECT_TRUE(std::isnan(w[2].x) && std::isnan(w[2].y));
+  EXPECT_TRUE(std::isnan(w[3].x));
+  EXPECT_TRUE(std::isnan(w[4].x));
+  EXPECT_NEAR(w[5].x, 105.0f, 1e-3f);
+}
+
+TEST(FacingCull, KeepsFrontFacesAndDropsSurelyBackFacesInOrder) {
+  // Window positions: a 10-pixel right triangle wound both ways, twice.
+  const std::vector<glm::vec2> w{{0, 0}, {10, 0}, {0, 10}};
+  const std::vector<std::uint32_t> idx{0, 1, 2, 0, 2, 1, 1, 2, 0, 2, 1, 0};  // ccw, cw, ccw, cw
+  std::vector<std::uint32_t> out(idx.size());
+  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), false, out.data()), 6u);
+  EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + 6), (std::vector<std::uint32_t>{0, 1, 2, 1, 2, 0}));
+  // Mirrored: the clockwise ones are the fronts.
+  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), true, out.data()), 6u);
+  EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + 6), (std::vector<std::uint32_t>{0, 2, 1, 2, 1, 0}));
+}
+
+TEST(FacingCull, KeepsWhatSnappingCouldTurnAround) {
+  // A back-facing sliver 20 pixels long and 0.01 wide: snapping corners to
+  // 1/256 pixel could make it front-facing, so it stays. Half a pixel wide
+  // it is surely a back face and goes.
+  std::vector<glm::vec2> w{{0, 0}, {10, 0.01f}, {20, 0}, {0, 0}, {10, 0.5f}, {20, 0}};
+  const std::vector<std::uint32_t> idx{0, 1, 2, 3, 4, 5};
+  std::vector<std::uint32_t> out(idx.size());
+  EXPECT_EQ(keepFacing(w.data(), idx.data(), 3, false, out.data()), 3u);
+  EXPECT_EQ(keepFacing(w.data(), idx.data() + 3, 3, false, out.data()), 0u);
+  // A corner that could not be judged keeps its triangle.
+  w[4] = glm::vec2(NAN);
+  EXPECT_EQ(keepFacing(w.data(), idx.data() + 3, 3, false, out.data()), 3u);
+}
+
+TEST(FacingCull, KeepsATrailingPartialTriangle) {
+  const std::vector<glm::vec2> w{{0, 0}, {0, 10}, {10, 0}};
+  const std::vector<std::uint32_t> idx{0, 1, 2, 2, 1};  // a back face, then two stray indices
+  std::vector<std::uint32_t> out(idx.size());
+  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), false, out.data()), 2u);
+  EXPECT_EQ(out[0], 2u);
+  EXPECT_EQ(out[1], 1u);
+}
+
+}  // namespace
+}  // namespace facsrig::test
