@@ -18,11 +18,12 @@ void projectForCulling(const glm::vec3* positions, std::size_t count, const glm:
     const float y = m[0][1] * px + m[1][1] * py + m[2][1] * pz + m[3][1];
     const float z = m[0][2] * px + m[1][2] * py + m[2][2] * pz + m[3][2];
     const float w = m[0][3] * px + m[1][3] * py + m[2][3] * pz + m[3][3];
-    // Inside the view with a little to spare; near, far and side planes
-    // would clip the triangle, and a clipped triangle is the GPU's to judge.
-    const float reach = w * 1.0625f;
+    // Inside the view by a little: llvmpipe clips at the planes themselves
+    // (no guard band), and the pieces of a clipped triangle are judged one
+    // by one, so a triangle with a corner near or past a plane is the GPU's.
+    const float reach = w * (1.0f - 1.0f / 1024.0f);
     const std::uint32_t inside = std::uint32_t(w > 1e-6f) & std::uint32_t(std::abs(x) <= reach) &
-                                 std::uint32_t(std::abs(y) <= reach) & std::uint32_t(std::abs(z) <= w);
+                                 std::uint32_t(std::abs(y) <= reach) & std::uint32_t(std::abs(z) <= reach);
     const float inv = 1.0f / w;
     const std::uint32_t keep = 0u - inside, nan = 0x7fc00000u;
     out[2 * i] = std::bit_cast<float>((std::bit_cast<std::uint32_t>(x * inv * halfViewport.x) & keep) | (nan & ~keep));

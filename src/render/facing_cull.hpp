@@ -4,9 +4,10 @@
 // goes to triangles that show nothing. Dropping those first changes no
 // pixel: a triangle goes only when its window-space area is negative by more
 // than snapping its corners to llvmpipe's 1/256-pixel grid could change (the
-// margin allows 1/64 pixel per pixel of edge, about 5x that), and a triangle
-// with a corner behind the camera or outside the view stays, for the GPU to
-// clip and cull as it would.
+// margin allows 1/64 pixel per pixel of edge, 4x the most snapping moves it;
+// float error at 8192 pixels leaves 2x), and a triangle with a corner behind
+// the camera, outside the view or within 1/1024 of its planes stays, for the
+// GPU to clip and cull as it would.
 #pragma once
 
 #include <cstddef>
@@ -17,8 +18,9 @@
 namespace facsrig::render {
 
 // Window-space x, y (pixels, from the viewport's centre) of positions[0,
-// count) under `clipFromModel`; NaN for a position behind the camera or
-// beyond the view's edges, so that no triangle using it is dropped.
+// count) under `clipFromModel`; NaN for a position behind the camera, beyond
+// or near the view's planes (where llvmpipe would clip), so that no triangle
+// using it is dropped.
 void projectForCulling(const glm::vec3* positions, std::size_t count, const glm::mat4& clipFromModel,
                        glm::vec2 halfViewport, glm::vec2* window);
 

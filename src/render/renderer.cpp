@@ -384,6 +384,7 @@ void Renderer::blendAhead(const ModelPose& next, const Camera& camera, int w, in
         if (p.stream != si || p.allIndices.empty()) continue;
         const glm::mat4& world = aheadWorld_[nodeOf(p)];
         p.aheadFor = aheadViewProjection_ * world;
+        p.aheadSize = aheadHalfViewport_;
         aheadTasks_.push_back({&p, p.aheadFor, glm::determinant(glm::mat3(world)) < 0.0f, &p.ahead});
         g.aheadCulled = true;
       }
@@ -412,8 +413,9 @@ void Renderer::setPose(const ModelPose& pose) {
     // the arrays still differ from the buffers.
     const bool fresh = g.blender->blend(weights, &helper_);
     const bool blended = std::exchange(g.aheadBlended, false) || fresh;
-    // The job's culling holds for the positions it blended, not for others.
-    if (std::exchange(g.aheadCulled, false) && fresh)
+    // The job's culling holds for the positions it blended, up to the first
+    // pose after it, and only if that pose blended nothing more.
+    if (!std::exchange(g.aheadCulled, false) || fresh)
       for (GpuPrimitive& p : primitives_)
         if (p.stream == si) p.ahead.valid = false;
     const bool creased = g.amounts && g.amounts->update(weights);
@@ -798,7 +800,7 @@ std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) cons
 
 std::size_t Renderer::nodeOf(const GpuPrimitive& p) const {
   std::size_t n = 0;
-  while (model_.nodes[n].mesh != int(p.mesh)) ++n;
+  while (n + 1 < model_.nodes.size() && model_.nodes[n].mesh != int(p.mesh)) ++n;
   return n;
 }
 
@@ -808,16 +810,16 @@ void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewpo
   // output; the kept runs close up afterwards, in order. Two run()s for the
   // whole frame: a helper's wake-up costs more than a part's work. On the
   // helper's own job, run() does both halves there.
-  std::vector<std::pair<std::size_t, const glm::mat4*>> project;  // stream, clip (one node shows a stream)
+  std::vector<std::pair<std::size_t, const glm::mat4*>> streamsToProject;  // stream, clip (one node shows a stream)
   for (const CullTask& t : tasks)
-    if (std::none_of(project.begin(), project.end(), [&](const auto& q) { return q.first == t.p->stream; }))
-      project.emplace_back(t.p->stream, &t.clip);
-  for (const auto& [si, clip] : project) {
+    if (std::none_of(streamsToProject.begin(), streamsToProject.end(), [&](const auto& q) { return q.first == t.p->stream; }))
+      streamsToProject.emplace_back(t.p->stream, &t.clip);
+  for (const auto& [si, clip] : streamsToProject) {
     GpuStream& g = streams_[si];
     g.window.resize((g.skinner ? g.skinner->positions() : g.blender->positions()).size());
   }
   helper_.run([&](int half) {
-    for (const auto& [si, clip] : project) {
+    for (const auto& [si, clip] : streamsToProject) {
       GpuStream& g = streams_[si];
       const std::vector<glm::vec3>& pos = g.skinner ? g.skinner->positions() : g.blender->positions();
       const std::size_t a = half ? pos.size() / 2 : 0, b = half ? pos.size() : pos.size() / 2;
@@ -853,9 +855,16 @@ void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
   finishAhead();  // a job out rewrites the blended positions read here
   const auto t0 = std::chrono::steady_clock::now();
   const glm::mat4 vp = camera.projection * camera.view;
+  const glm::vec2 half(float(w) * 0.5f, float(h) * 0.5f);
   std::vector<CullTask> tasks;
-  std::vector<const Culled*> use(primitives_.size(), nullptr);  // what an index buffer is to hold; null: it holds it
-  if (kept_.size() < primitives_.size()) kept_.resize(primitives_.size());
+  std::vector<const Culled*> upload(primitives_.size(), nullptr);  // what an index buffer is to hold; null: it holds it
+  if (culledNow_.size() < primitives_.size()) culledNow_.resize(primitives_.size());
+  const auto whole = [&](std::size_t i) {
+    if (primitives_[i].drawnCount == primitives_[i].count) return;
+    culledNow_[i].indices = primitives_[i].allIndices;
+    culledNow_[i].wrinkleFirst = primitives_[i].wrinkleFirst;
+    upload[i] = &culledNow_[i];
+  };
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     GpuPrimitive& p = primitives_[i];
     if (p.allIndices.empty()) continue;
@@ -863,25 +872,32 @@ void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
     const glm::mat4& world = instanceMatrix(nodeOf(p), p.stream);
     const glm::mat4 clip = vp * world;
     if (!cpuCulling_) {
-      if (p.drawnCount != p.count) {
-        kept_[i].indices = p.allIndices;
-        kept_[i].wrinkleFirst = p.wrinkleFirst;
-        use[i] = &kept_[i];
-      }
+      whole(i);
       p.culledMoves = ~std::uint64_t(0);
-    } else if (clip != p.culledFor || g.moves != p.culledMoves) {
-      if (p.ahead.valid && p.aheadFor == clip) use[i] = &p.ahead;  // blended and culled ahead, for this very view
-      else tasks.push_back({&p, clip, glm::determinant(glm::mat3(world)) < 0.0f, &kept_[i]}), use[i] = &kept_[i];
+    } else if (clip != p.culledFor || half != p.culledSize || g.moves != p.culledMoves) {
+      if (p.ahead.valid && p.aheadFor == clip && p.aheadSize == half) {
+        upload[i] = &p.ahead;  // blended and culled ahead, for this very view
+      } else if (g.aheadBlended) {
+        // Drawn again after blendAhead without a pose: the blender holds the
+        // next pose's positions, not the buffers', so nothing can be judged.
+        whole(i);
+        p.culledMoves = ~std::uint64_t(0);
+        continue;
+      } else {
+        tasks.push_back({&p, clip, glm::determinant(glm::mat3(world)) < 0.0f, &culledNow_[i]});
+        upload[i] = &culledNow_[i];
+      }
       p.culledFor = clip;
+      p.culledSize = half;
       p.culledMoves = g.moves;
     }
   }
-  if (!tasks.empty()) cullPrimitives(tasks, glm::vec2(float(w) * 0.5f, float(h) * 0.5f));
+  if (!tasks.empty()) cullPrimitives(tasks, half);
   int culled = 0;
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     GpuPrimitive& p = primitives_[i];
     p.ahead.valid = false;
-    if (const Culled* c = use[i]) {
+    if (const Culled* c = upload[i]) {
       gl_.BindVertexArray(p.vao);
       gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indices);
       gl_.BufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(c->indices.size() * 4), c->indices.data());
@@ -893,9 +909,11 @@ void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
   }
   stats_.cullMs = msSince(t0);
   stats_.culledTriangles = culled;
-  timer_->add(Stage::Cull, stats_.cullMs);
+  timer_->mark(Stage::Cull);
 }
 
+// drawImage culls too, then starts the ahead job (which must come after the
+// cull and before the draw calls), so both go through drawFrame.
 bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
   if (w > 0 && h > 0) cullBackFaces(camera, w, h);
   return drawFrame(camera, w, h, target, aa, error);

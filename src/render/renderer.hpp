@@ -38,7 +38,7 @@ struct FrameStats {
   double uploadMs = 0.0;  // buffer uploads of the last setPose
   double cullMs = 0.0;    // dropping back faces on the CPU before the last draw
   int culledTriangles = 0;  // how many it dropped
-  double aheadMs = 0.0;   // blending done ahead on the helper before this setPose (0: none blended;
+  double aheadMs = 0.0;   // blending (and culling) done ahead on the helper before this setPose (0: none blended;
                           // wasted when the pose was not the one announced)
 };
 
@@ -69,7 +69,10 @@ class Renderer {
   // Back faces of the large one-sided parts are dropped on the CPU before
   // each draw (facing_cull.hpp: the image is the same); off draws them all
   // for llvmpipe to cull, as before (bench --no-cpu-cull compares).
-  void setCpuCulling(bool on) { cpuCulling_ = on; }
+  void setCpuCulling(bool on) {
+    finishAhead();  // the job reads the switch
+    cpuCulling_ = on;
+  }
   const FrameStats& stats() const { return stats_; }
   // Per-stage timing (bench --stages); null turns it off. Not owned.
   void setStageTimer(StageTimer* timer) { timer_ = timer ? timer : &noTimer_; }
@@ -139,10 +142,22 @@ class Renderer {
     std::vector<std::uint32_t> allIndices;
     int drawnCount = 0, drawnWrinkleFirst = 0;
     glm::mat4 culledFor{0.0f};
+    glm::vec2 culledSize{0.0f};  // the half viewport: the margin is in pixels
     std::uint64_t culledMoves = ~std::uint64_t(0);
-    // Culled by blendAhead's job for the positions it blended, for clip matrix aheadFor.
+    // Culled by blendAhead's job for the positions it blended, for clip
+    // matrix aheadFor at half viewport aheadSize.
     Culled ahead;
     glm::mat4 aheadFor{0.0f};
+    glm::vec2 aheadSize{0.0f};
+  };
+  // One primitive to cull (cullPrimitives).
+  struct CullTask {
+    GpuPrimitive* p;
+    glm::mat4 clip;
+    bool clockwiseFront;
+    Culled* out;
+    std::array<std::size_t, 5> cuts{};  // runs of its index list: plain in two, wrinkled in two
+    std::array<std::size_t, 4> kept{};
   };
   // Draw passes in order (see drawOrder).
   enum Pass { kSkinPass, kOpaquePass, kMaskedPass, kBlendedPass };
@@ -184,14 +199,6 @@ class Renderer {
   void cullBackFaces(const Camera& camera, int w, int h);
   // Each task's triangles that can face the camera under its clip matrix,
   // into its output, split with the helper.
-  struct CullTask {
-    GpuPrimitive* p;
-    glm::mat4 clip;
-    bool clockwiseFront;
-    Culled* out;
-    std::array<std::size_t, 5> cuts{};  // runs of its index list: plain in two, wrinkled in two
-    std::array<std::size_t, 4> kept{};
-  };
   void cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport);
   // Which node shows a cullable primitive (there is one: createPrimitive).
   std::size_t nodeOf(const GpuPrimitive& p) const;
@@ -249,7 +256,7 @@ class Renderer {
   Targets targets_;
   FrameStats stats_;
   bool cpuCulling_ = true;
-  std::vector<Culled> kept_;  // per primitive, cullBackFaces' output before its upload
+  std::vector<Culled> culledNow_;  // per primitive, cullBackFaces' output before its upload
   int packInvert_ = -1;  // GL_MESA_pack_invert: -1 untried, 0 absent, 1 works
   StageTimer noTimer_;
   StageTimer* timer_ = &noTimer_;

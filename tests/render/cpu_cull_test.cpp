@@ -4,7 +4,10 @@
 // (plain, mirrored, skinned), culled now or ahead of the frame.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+
+#include "render/camera_orbit.hpp"
 
 #include "bundled_head.hpp"
 #include "render/offscreen_renderer.hpp"
@@ -122,6 +125,109 @@ TEST(CpuCulling, CulledAheadGivesTheSameFramesAlsoWhenTheViewChanges) {
     ASSERT_TRUE(whole->renderPose(ps[order[f]], b));
     EXPECT_TRUE(a.rgba == b.rgba);
   }
+}
+
+// Draws `pose` through Renderer::draw (the window's path) with `camera`
+// into a framebuffer of the test's own and reads it back.
+image::Image drawn(render::OffscreenRenderer& r, const render::ModelPose& pose, const render::Camera& camera, int size) {
+  image::Image scratch, out;
+  EXPECT_TRUE(r.renderPose(pose, scratch));  // the context current, the pose set
+  const render::GlApi& gl = r.glApi();
+  unsigned fbo = 0, rb[2] = {0, 0};
+  gl.GenRenderbuffers(2, rb);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size, size);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size, size);
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  std::string error;
+  EXPECT_TRUE(r.renderer().draw(camera, size, size, fbo, render::Antialiasing::None, &error)) << error;
+  out.width = out.height = size;
+  r.renderer().readPixels(fbo, size, size, out.rgba);
+  gl.DeleteFramebuffers(1, &fbo);
+  gl.DeleteRenderbuffers(2, rb);
+  return out;
+}
+
+TEST(CpuCulling, DropsNothingThatShowsWhenTheHeadCrossesTheViewsEdgesAndNearPlane) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
+  // Close up and closer: the head runs past the sides, then through the
+  // near plane, where llvmpipe clips and judges the pieces.
+  auto r = make(m, render::CameraView::Front, render::Antialiasing::None, true);
+  const auto ps = poses(m);
+  const render::Camera framed = render::frameBounds(m.framingBounds(), render::CameraView::Front, 1.0f);
+  const glm::vec3 center = m.framingBounds().center();
+  for (float zoom : {2.5f, 6.0f, 12.0f})
+    for (float yaw : {0.0f, 40.0f}) {
+      SCOPED_TRACE(testing::Message() << "zoom " << zoom << " yaw " << yaw);
+      render::Camera cam = render::orbitCamera(framed, center, yaw, 10.0f, zoom);
+      // The framed projection's near plane lies just before the head: one
+      // 60 % of the way to its centre, so that closing in cuts the face.
+      cam.projection = glm::perspective(glm::radians(22.0f), 1.0f, 0.6f * glm::length(cam.position - center), 100.0f);
+      r->renderer().setCpuCulling(true);
+      const image::Image culled = drawn(*r, ps[1], cam, 160);
+      const int dropped = r->renderer().stats().culledTriangles;
+      r->renderer().setCpuCulling(false);
+      const image::Image whole = drawn(*r, ps[1], cam, 160);
+      EXPECT_TRUE(culled.rgba == whole.rgba);
+      EXPECT_GT(dropped, 0);
+    }
+}
+
+TEST(CpuCulling, ALargerFrameAndAShrinkToTheSameAspectCullAfresh) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
+  // The margin is in pixels: what was culled for a large frame must not
+  // serve a small one of the same shape (the clip matrix is the same).
+  const auto ps = poses(m);
+  auto culled = make(m, render::CameraView::ThreeQuarter, render::Antialiasing::None, true);
+  auto whole = make(m, render::CameraView::ThreeQuarter, render::Antialiasing::None, false);
+  for (int size : {1024, 96}) {
+    SCOPED_TRACE(size);
+    std::string error;
+    ASSERT_TRUE(culled->resize(size, size, &error)) << error;
+    ASSERT_TRUE(whole->resize(size, size, &error)) << error;
+    image::Image a, b;
+    ASSERT_TRUE(culled->renderPose(ps[2], a));
+    ASSERT_TRUE(whole->renderPose(ps[2], b));
+    EXPECT_TRUE(a.rgba == b.rgba);
+  }
+}
+
+TEST(CpuCulling, AWrongNextPoseOrASecondPoseBeforeTheDrawCullsAfresh) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
+  const auto ps = poses(m);
+  render::ModelPose turnedOnly = ps[1];  // ps[1]'s weights, the head turned: culled ahead for the wrong view
+  turnedOnly.rotation.resize(m.nodes.size(), glm::quat(1, 0, 0, 0));
+  turnedOnly.rotation[0] = glm::angleAxis(-1.2f, glm::vec3(0, 1, 0));
+  auto r = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, true);
+  auto whole = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, false);
+  image::Image a, b;
+  // Told the turned pose comes next; the pose that comes has other weights.
+  ASSERT_TRUE(r->renderPose(ps[0], a, nullptr, &turnedOnly));
+  ASSERT_TRUE(r->renderPose(ps[2], a));
+  ASSERT_TRUE(whole->renderPose(ps[2], b));
+  EXPECT_TRUE(a.rgba == b.rgba);
+  // Told the turned pose; ps[1] comes, with the same weights but unturned.
+  ASSERT_TRUE(r->renderPose(ps[0], a, nullptr, &turnedOnly));
+  ASSERT_TRUE(r->renderPose(ps[1], a));
+  ASSERT_TRUE(whole->renderPose(ps[1], b));
+  EXPECT_TRUE(a.rgba == b.rgba);
+  // Culled ahead for ps[1], which comes, but another pose is set before the
+  // frame is drawn.
+  ASSERT_TRUE(r->renderPose(ps[0], a, nullptr, &ps[1]));
+  r->renderer().setPose(ps[1]);
+  ASSERT_TRUE(r->renderPose(ps[0], a));
+  ASSERT_TRUE(whole->renderPose(ps[0], b));
+  EXPECT_TRUE(a.rgba == b.rgba);
 }
 
 TEST(CpuCulling, TurnedOffAndOnAgainDrawsWhatItShould) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -23,8 +24,9 @@ glm::mat4 clip() {
 }
 
 TEST(FacingCull, ProjectsToPixelsFromTheCentreAndMarksWhatCannotBeJudged) {
-  const std::vector<glm::vec3> p{{0, 0, 0},     {1, 0.5f, 0},  {0, 0, 3},     // centre; right and up; behind the camera
-                                 {2.2f, 0, 0},  {0, 0, -9.5f},  {2.1f, 0, 0}};  // past the side; past the far plane; within the spare
+  const std::vector<glm::vec3> p{{0, 0, 0},     {1, 0.5f, 0},  {0, 0, 3},        // centre; right and up; behind the camera
+                                 {2.2f, 0, 0},  {0, 0, -9.5f},  {1.999f, 0, 0},    // past the side; past the far plane; at the side
+                                 {1.99f, 0, 0}};                                   // just inside it
   std::vector<glm::vec2> w(p.size());
   projectForCulling(p.data(), p.size(), clip(), glm::vec2(100.0f, 50.0f), w.data());
   EXPECT_FLOAT_EQ(w[0].x, 0.0f);
@@ -34,7 +36,41 @@ TEST(FacingCull, ProjectsToPixelsFromTheCentreAndMarksWhatCannotBeJudged) {
   EXPECT_TRUE(std::isnan(w[2].x) && std::isnan(w[2].y));
   EXPECT_TRUE(std::isnan(w[3].x));
   EXPECT_TRUE(std::isnan(w[4].x));
-  EXPECT_NEAR(w[5].x, 105.0f, 1e-3f);
+  EXPECT_TRUE(std::isnan(w[5].x)) << "llvmpipe clips at the planes: a corner on one is the GPU's";
+  EXPECT_NEAR(w[6].x, 99.5f, 1e-3f);
+}
+
+// Whatever keepFacing drops stays a back face however llvmpipe snaps its
+// corners (to 1/256 pixel, here each moved up to 1/512 pixel either way):
+// random triangles of every size from slivers to hundreds of pixels.
+TEST(FacingCull, NothingDroppedTurnsToTheFrontWhenCornersAreSnapped) {
+  std::uint32_t state = 12345u;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return float(state >> 8) / float(1 << 24);  // [0, 1)
+  };
+  int dropped = 0, nearEdge = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const float size = std::pow(10.0f, next() * 3.0f - 1.0f);  // 0.1 to 100 pixels
+    const glm::vec2 a(next() * 1000.0f - 500.0f, next() * 1000.0f - 500.0f);
+    std::vector<glm::vec2> w{a, a + size * glm::vec2(next() - 0.5f, next() - 0.5f),
+                             a + size * glm::vec2(next() - 0.5f, next() - 0.5f)};
+    if (trial % 2) w[2] = w[0] + (w[1] - w[0]) * next() + glm::vec2(next() - 0.5f, next() - 0.5f) * 0.01f;  // a sliver
+    const std::uint32_t idx[3] = {0, 1, 2};
+    std::uint32_t out[3];
+    if (keepFacing(w.data(), idx, 3, false, out) == 3) continue;
+    ++dropped;
+    for (int k = 0; k < 8; ++k) {
+      std::int64_t f[3][2];
+      for (int v = 0; v < 3; ++v)
+        for (int c = 0; c < 2; ++c) f[v][c] = std::llround((w[std::size_t(v)][c] + (next() - 0.5f) / 256.0f) * 256.0f);
+      const std::int64_t area2 = (f[1][0] - f[0][0]) * (f[2][1] - f[0][1]) - (f[1][1] - f[0][1]) * (f[2][0] - f[0][0]);
+      ASSERT_LT(area2, 0) << "trial " << trial;
+      nearEdge += area2 > -256 * 4;  // within a few square pixels of turning
+    }
+  }
+  EXPECT_GT(dropped, 30000);
+  EXPECT_GT(nearEdge, 0) << "the test should reach triangles close to the margin";
 }
 
 TEST(FacingCull, KeepsFrontFacesAndDropsSurelyBackFacesInOrder) {
