@@ -4,6 +4,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "runtime/assets.hpp"
 #include "session/frame_sink.hpp"
@@ -65,19 +66,27 @@ int renderSpeechJob(const SpeechRenderOptions& s, const std::vector<core::AuValu
   SpeechPlayer player;
   player.start(clip, face);
   const std::uint64_t first = face.tickCount() + 1;
-  core::FaceState state;
+  core::FaceState state, next;
   image::Image image;
-  for (std::uint64_t k = 0; k < frames; ++k) {
+  const auto stepTo = [&](std::uint64_t k, core::FaceState& out) {
     const std::uint64_t due = first + session::tickOfFrame(k, fps, config.tickHz);
     while (face.tickCount() < due) {
       player.apply(face);
       face.tick();
     }
-    face.snapshot(state);
-    if (!renderer.render(state, image, &error) || !writeFrameToAll(sinks, image, &error)) {
+    face.snapshot(out);
+  };
+  // One frame ahead, as renderTimeline steps: the renderer blends the next
+  // frame while this one is drawn.
+  if (frames > 0) stepTo(0, state);
+  for (std::uint64_t k = 0; k < frames; ++k) {
+    const bool more = k + 1 < frames;
+    if (more) stepTo(k + 1, next);
+    if (!renderer.render(state, image, &error, more ? &next : nullptr) || !writeFrameToAll(sinks, image, &error)) {
       std::cerr << "facsrig render: " << error << "\n";
       return 1;
     }
+    std::swap(state, next);
   }
   for (auto& sink : sinks)
     if (!sink->finish(&error)) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 #include <map>
 
 #include "runtime/assets.hpp"
@@ -108,13 +109,17 @@ int renderSpokenTimeline(session::Timeline timeline, core::AuController& face, d
   const std::string wav = out.outDir.empty() ? out.video + ".speech.wav" : (fs::path(out.outDir) / "speech.wav").string();
   const std::string silentVideo = out.video.empty() ? "" : out.video + ".silent.mp4";
   if (!makeSpeechSinks(out.outDir, silentVideo, frames, fps, renderer, sinks, &error, out.overwrite)) return fail(error);
-  core::FaceState state;
+  core::FaceState state, next;
   image::Image image;
+  // One frame ahead, as renderTimeline steps: the renderer blends the next
+  // frame while this one is drawn.
+  if (frames > 0) spoken->stepTo(face, 0, fps), face.snapshot(state);
   for (std::uint64_t k = 0; k < frames; ++k) {
-    spoken->stepTo(face, k, fps);
-    face.snapshot(state);
-    if (!renderer.render(state, image, &error) || !writeFrameToAll(sinks, image, &error))
+    const bool more = k + 1 < frames;
+    if (more) spoken->stepTo(face, k + 1, fps), face.snapshot(next);
+    if (!renderer.render(state, image, &error, more ? &next : nullptr) || !writeFrameToAll(sinks, image, &error))
       return fail("frame " + std::to_string(k) + ": " + error);
+    std::swap(state, next);
   }
   for (auto& sink : sinks)
     if (!sink->finish(&error)) return fail(error);
