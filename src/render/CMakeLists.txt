@@ -18,6 +18,7 @@ add_library(facsrig_render STATIC
   gl_program.cpp
   surface_programs.cpp
   renderer.cpp
+  renderer_cull.cpp
   appearance.cpp
 )
 target_include_directories(facsrig_render PUBLIC ${FACSRIG_INCLUDE_ROOTS})

@@ -9,7 +9,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "render/facing_cull.hpp"
 #include "render/gl_program.hpp"
 #include "render/shaders.hpp"
 #include "render/shading.hpp"
@@ -39,10 +38,6 @@ model::Bounds boundsOf(const std::vector<glm::vec3>& positions) {
   b.add(lo);
   b.add(hi);
   return b;
-}
-
-double msSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
 }  // namespace
@@ -796,120 +791,6 @@ std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) cons
   const int ix0 = std::clamp(int(std::floor(toPixels(x0, w))) - 2, 0, w), iy0 = std::clamp(int(std::floor(toPixels(y0, h))) - 2, 0, h);
   const int ix1 = std::clamp(int(std::ceil(toPixels(x1, w))) + 2, ix0, w), iy1 = std::clamp(int(std::ceil(toPixels(y1, h))) + 2, iy0, h);
   return {ix0, iy0, ix1, iy1};
-}
-
-std::size_t Renderer::nodeOf(const GpuPrimitive& p) const {
-  std::size_t n = 0;
-  while (n + 1 < model_.nodes.size() && model_.nodes[n].mesh != int(p.mesh)) ++n;
-  return n;
-}
-
-void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport) {
-  // Each half projects half of every stream's vertices, then keeps from half
-  // of each run of triangles (plain, wrinkled) at the same place in the
-  // output; the kept runs close up afterwards, in order. Two run()s for the
-  // whole frame: a helper's wake-up costs more than a part's work. On the
-  // helper's own job, run() does both halves there.
-  std::vector<std::pair<std::size_t, const glm::mat4*>> streamsToProject;  // stream, clip (one node shows a stream)
-  for (const CullTask& t : tasks)
-    if (std::none_of(streamsToProject.begin(), streamsToProject.end(), [&](const auto& q) { return q.first == t.p->stream; }))
-      streamsToProject.emplace_back(t.p->stream, &t.clip);
-  for (const auto& [si, clip] : streamsToProject) {
-    GpuStream& g = streams_[si];
-    g.window.resize((g.skinner ? g.skinner->positions() : g.blender->positions()).size());
-  }
-  helper_.run([&](int half) {
-    for (const auto& [si, clip] : streamsToProject) {
-      GpuStream& g = streams_[si];
-      const std::vector<glm::vec3>& pos = g.skinner ? g.skinner->positions() : g.blender->positions();
-      const std::size_t a = half ? pos.size() / 2 : 0, b = half ? pos.size() : pos.size() / 2;
-      projectForCulling(pos.data() + a, b - a, *clip, halfViewport, g.window.data() + a);
-    }
-  });
-  for (CullTask& t : tasks) {
-    const std::size_t plain = std::size_t(t.p->wrinkleFirst), all = std::size_t(t.p->count);
-    t.cuts = {0, plain / 6 * 3, plain, plain + (all - plain) / 6 * 3, all};
-    t.out->indices.resize(all);
-  }
-  helper_.run([&](int half) {
-    for (CullTask& t : tasks)
-      for (int k = half; k < 4; k += 2)
-        t.kept[std::size_t(k)] = keepFacing(streams_[t.p->stream].window.data(), t.p->allIndices.data() + t.cuts[std::size_t(k)],
-                                            t.cuts[std::size_t(k) + 1] - t.cuts[std::size_t(k)], t.clockwiseFront,
-                                            t.out->indices.data() + t.cuts[std::size_t(k)]);
-  });
-  for (CullTask& t : tasks) {
-    std::uint32_t* idx = t.out->indices.data();
-    std::size_t n = t.kept[0];
-    for (std::size_t k = 1; k < 4; ++k) {
-      if (k == 2) t.out->wrinkleFirst = int(n);
-      std::memmove(idx + n, idx + t.cuts[k], t.kept[k] * 4);
-      n += t.kept[k];
-    }
-    t.out->indices.resize(n);
-    t.out->valid = true;
-  }
-}
-
-void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
-  finishAhead();  // a job out rewrites the blended positions read here
-  const auto t0 = std::chrono::steady_clock::now();
-  const glm::mat4 vp = camera.projection * camera.view;
-  const glm::vec2 half(float(w) * 0.5f, float(h) * 0.5f);
-  std::vector<CullTask> tasks;
-  std::vector<const Culled*> upload(primitives_.size(), nullptr);  // what an index buffer is to hold; null: it holds it
-  if (culledNow_.size() < primitives_.size()) culledNow_.resize(primitives_.size());
-  const auto whole = [&](std::size_t i) {
-    if (primitives_[i].drawnCount == primitives_[i].count) return;
-    culledNow_[i].indices = primitives_[i].allIndices;
-    culledNow_[i].wrinkleFirst = primitives_[i].wrinkleFirst;
-    upload[i] = &culledNow_[i];
-  };
-  for (std::size_t i = 0; i < primitives_.size(); ++i) {
-    GpuPrimitive& p = primitives_[i];
-    if (p.allIndices.empty()) continue;
-    const GpuStream& g = streams_[p.stream];
-    const glm::mat4& world = instanceMatrix(nodeOf(p), p.stream);
-    const glm::mat4 clip = vp * world;
-    if (!cpuCulling_) {
-      whole(i);
-      p.culledMoves = ~std::uint64_t(0);
-    } else if (clip != p.culledFor || half != p.culledSize || g.moves != p.culledMoves) {
-      if (p.ahead.valid && p.aheadFor == clip && p.aheadSize == half) {
-        upload[i] = &p.ahead;  // blended and culled ahead, for this very view
-      } else if (g.aheadBlended) {
-        // Drawn again after blendAhead without a pose: the blender holds the
-        // next pose's positions, not the buffers', so nothing can be judged.
-        whole(i);
-        p.culledMoves = ~std::uint64_t(0);
-        continue;
-      } else {
-        tasks.push_back({&p, clip, glm::determinant(glm::mat3(world)) < 0.0f, &culledNow_[i]});
-        upload[i] = &culledNow_[i];
-      }
-      p.culledFor = clip;
-      p.culledSize = half;
-      p.culledMoves = g.moves;
-    }
-  }
-  if (!tasks.empty()) cullPrimitives(tasks, half);
-  int culled = 0;
-  for (std::size_t i = 0; i < primitives_.size(); ++i) {
-    GpuPrimitive& p = primitives_[i];
-    p.ahead.valid = false;
-    if (const Culled* c = upload[i]) {
-      gl_.BindVertexArray(p.vao);
-      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indices);
-      gl_.BufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(c->indices.size() * 4), c->indices.data());
-      gl_.BindVertexArray(0);
-      p.drawnCount = int(c->indices.size());
-      p.drawnWrinkleFirst = c->wrinkleFirst;
-    }
-    culled += (p.count - p.drawnCount) / 3;
-  }
-  stats_.cullMs = msSince(t0);
-  stats_.culledTriangles = culled;
-  timer_->mark(Stage::Cull);
 }
 
 // drawImage culls too, then starts the ahead job (which must come after the

@@ -31,6 +31,11 @@ enum class Stage {
 };
 std::string_view stageName(Stage s);
 
+// Milliseconds since `t` (the renderer's FrameStats figures).
+inline double msSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
 class StageTimer {
  public:
   explicit StageTimer(const GlApi* gl = nullptr) : gl_(gl) {}
