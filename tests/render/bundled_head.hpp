@@ -1,10 +1,12 @@
 // The repository's assets for render tests: where they are (FACSRIG_ASSETS
-// overrides, as for the installed rig) and the bundled head, loaded once.
+// overrides, as for the installed rig) and the bundled head, loaded once;
+// and a frame drawn through Renderer::draw, the live window's path.
 #pragma once
 
 #include <string>
 
 #include "model/model.hpp"
+#include "render/offscreen_renderer.hpp"
 
 namespace facsrig::test {
 
@@ -13,5 +15,12 @@ std::string assetsDir();
 // the file is absent (the caller skips). Throws when it does not load.
 const model::Model* bundledHead();
 std::string bundledHeadPath();
+
+// The renderer's current pose drawn by Renderer::draw (as the window draws,
+// FXAA by the GL pass) with `camera` into a width x height framebuffer of
+// its own, read back top row first. The renderer's context must be current
+// (it is after a renderPose).
+image::Image drawnByRenderer(render::OffscreenRenderer& r, const render::Camera& camera, int width, int height,
+                             render::Antialiasing aa);
 
 }  // namespace facsrig::test

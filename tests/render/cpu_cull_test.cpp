@@ -35,6 +35,15 @@ std::vector<render::ModelPose> poses(const model::Model& m) {
   return p;
 }
 
+// One frame of `pose` from each renderer (`next` told to the culled one only): the same bytes.
+void expectSameFrame(render::OffscreenRenderer& culled, render::OffscreenRenderer& whole, const render::ModelPose& pose,
+                     const render::ModelPose* next = nullptr) {
+  image::Image a, b;
+  ASSERT_TRUE(culled.renderPose(pose, a, nullptr, next));
+  ASSERT_TRUE(whole.renderPose(pose, b));
+  EXPECT_TRUE(a.rgba == b.rgba);
+}
+
 // Every view, mode and pose: culled against drawn whole, and something was culled.
 void expectSameFrames(const model::Model& m, const char* what) {
   SCOPED_TRACE(what);
@@ -44,10 +53,7 @@ void expectSameFrames(const model::Model& m, const char* what) {
       const auto ps = poses(m);
       for (std::size_t f = 0; f < ps.size(); ++f) {
         SCOPED_TRACE(testing::Message() << "view " << int(view) << " aa " << int(aa) << " pose " << f);
-        image::Image a, b;
-        ASSERT_TRUE(culled->renderPose(ps[f], a));
-        ASSERT_TRUE(whole->renderPose(ps[f], b));
-        EXPECT_TRUE(a.rgba == b.rgba);
+        expectSameFrame(*culled, *whole, ps[f]);
         EXPECT_GT(culled->renderer().stats().culledTriangles, int(m.triangleCount() / 6));
         EXPECT_EQ(whole->renderer().stats().culledTriangles, 0);
       }
@@ -92,10 +98,7 @@ TEST(CpuCulling, DropsNothingThatShowsOnASkinnedHead) {
   }
   for (std::size_t f = 0; f < ps.size(); ++f) {
     SCOPED_TRACE(f);
-    image::Image a, b;
-    ASSERT_TRUE(culled->renderPose(ps[f], a));
-    ASSERT_TRUE(whole->renderPose(ps[f], b));
-    EXPECT_TRUE(a.rgba == b.rgba);
+    expectSameFrame(*culled, *whole, ps[f]);
     EXPECT_GT(culled->renderer().stats().culledTriangles, int(m.triangleCount() / 6));
   }
 }
@@ -119,37 +122,15 @@ TEST(CpuCulling, CulledAheadGivesTheSameFramesAlsoWhenTheViewChanges) {
       ahead->setCamera(view);
       whole->setCamera(view);
     }
-    image::Image a, b;
-    const render::ModelPose* next = f + 1 < order.size() ? &ps[order[f + 1]] : nullptr;
-    ASSERT_TRUE(ahead->renderPose(ps[order[f]], a, nullptr, next));
-    ASSERT_TRUE(whole->renderPose(ps[order[f]], b));
-    EXPECT_TRUE(a.rgba == b.rgba);
+    expectSameFrame(*ahead, *whole, ps[order[f]], f + 1 < order.size() ? &ps[order[f + 1]] : nullptr);
   }
 }
 
-// Draws `pose` through Renderer::draw (the window's path) with `camera`
-// into a framebuffer of the test's own and reads it back.
+// `pose` drawn through Renderer::draw (the window's path) with `camera`.
 image::Image drawn(render::OffscreenRenderer& r, const render::ModelPose& pose, const render::Camera& camera, int size) {
-  image::Image scratch, out;
+  image::Image scratch;
   EXPECT_TRUE(r.renderPose(pose, scratch));  // the context current, the pose set
-  const render::GlApi& gl = r.glApi();
-  unsigned fbo = 0, rb[2] = {0, 0};
-  gl.GenRenderbuffers(2, rb);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size, size);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size, size);
-  gl.GenFramebuffers(1, &fbo);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
-  std::string error;
-  EXPECT_TRUE(r.renderer().draw(camera, size, size, fbo, render::Antialiasing::None, &error)) << error;
-  out.width = out.height = size;
-  r.renderer().readPixels(fbo, size, size, out.rgba);
-  gl.DeleteFramebuffers(1, &fbo);
-  gl.DeleteRenderbuffers(2, rb);
-  return out;
+  return drawnByRenderer(r, camera, size, size, render::Antialiasing::None);
 }
 
 TEST(CpuCulling, DropsNothingThatShowsWhenTheHeadCrossesTheViewsEdgesAndNearPlane) {
@@ -193,10 +174,7 @@ TEST(CpuCulling, ALargerFrameAndAShrinkToTheSameAspectCullAfresh) {
     std::string error;
     ASSERT_TRUE(culled->resize(size, size, &error)) << error;
     ASSERT_TRUE(whole->resize(size, size, &error)) << error;
-    image::Image a, b;
-    ASSERT_TRUE(culled->renderPose(ps[2], a));
-    ASSERT_TRUE(whole->renderPose(ps[2], b));
-    EXPECT_TRUE(a.rgba == b.rgba);
+    expectSameFrame(*culled, *whole, ps[2]);
   }
 }
 
@@ -210,24 +188,18 @@ TEST(CpuCulling, AWrongNextPoseOrASecondPoseBeforeTheDrawCullsAfresh) {
   turnedOnly.rotation[0] = glm::angleAxis(-1.2f, glm::vec3(0, 1, 0));
   auto r = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, true);
   auto whole = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, false);
-  image::Image a, b;
   // Told the turned pose comes next; the pose that comes has other weights.
-  ASSERT_TRUE(r->renderPose(ps[0], a, nullptr, &turnedOnly));
-  ASSERT_TRUE(r->renderPose(ps[2], a));
-  ASSERT_TRUE(whole->renderPose(ps[2], b));
-  EXPECT_TRUE(a.rgba == b.rgba);
+  expectSameFrame(*r, *whole, ps[0], &turnedOnly);
+  expectSameFrame(*r, *whole, ps[2]);
   // Told the turned pose; ps[1] comes, with the same weights but unturned.
-  ASSERT_TRUE(r->renderPose(ps[0], a, nullptr, &turnedOnly));
-  ASSERT_TRUE(r->renderPose(ps[1], a));
-  ASSERT_TRUE(whole->renderPose(ps[1], b));
-  EXPECT_TRUE(a.rgba == b.rgba);
+  expectSameFrame(*r, *whole, ps[0], &turnedOnly);
+  expectSameFrame(*r, *whole, ps[1]);
   // Culled ahead for ps[1], which comes, but another pose is set before the
   // frame is drawn.
-  ASSERT_TRUE(r->renderPose(ps[0], a, nullptr, &ps[1]));
+  image::Image scratch;
+  ASSERT_TRUE(r->renderPose(ps[0], scratch, nullptr, &ps[1]));  // and its context current for the setPose
   r->renderer().setPose(ps[1]);
-  ASSERT_TRUE(r->renderPose(ps[0], a));
-  ASSERT_TRUE(whole->renderPose(ps[0], b));
-  EXPECT_TRUE(a.rgba == b.rgba);
+  expectSameFrame(*r, *whole, ps[0]);
 }
 
 TEST(CpuCulling, TurnedOffAndOnAgainDrawsWhatItShould) {

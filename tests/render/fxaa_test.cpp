@@ -9,32 +9,6 @@
 namespace facsrig::test {
 namespace {
 
-// Draws the renderer's current pose with the GL FXAA pass into a
-// framebuffer of its own and reads it back.
-image::Image glFiltered(render::OffscreenRenderer& r, render::CameraView view) {
-  const render::GlApi& gl = r.glApi();
-  const int w = r.options().width, h = r.options().height;
-  unsigned fbo = 0, rb[2] = {0, 0};
-  gl.GenRenderbuffers(2, rb);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-  gl.GenFramebuffers(1, &fbo);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
-  const render::Camera camera = render::frameBounds(r.model().framingBounds(), view, float(w) / float(h));
-  std::string error;
-  image::Image out;
-  EXPECT_TRUE(r.renderer().draw(camera, w, h, fbo, render::Antialiasing::Fxaa, &error)) << error;
-  out.width = w, out.height = h;
-  r.renderer().readPixels(fbo, w, h, out.rgba);
-  gl.DeleteFramebuffers(1, &fbo);
-  gl.DeleteRenderbuffers(2, rb);
-  return out;
-}
-
 struct Difference {
   int pixels = 0, largest = 0;
 };
@@ -70,7 +44,8 @@ TEST(Fxaa, TheImageFilterGivesWhatTheGlPassGivesOnTheDefaultHead) {
     }
     image::Image inMemory, hard;
     ASSERT_TRUE(r->renderPose(pose, inMemory));
-    const image::Image onGl = glFiltered(*r, view);
+    const image::Image onGl = drawnByRenderer(*r, render::frameBounds(m.framingBounds(), view, float(kW) / float(kH)), kW,
+                                              kH, render::Antialiasing::Fxaa);
     r->setAntialiasing(render::Antialiasing::None);
     ASSERT_TRUE(r->renderPose(pose, hard));
     // The filter did its work: several hundred edge pixels softened...
