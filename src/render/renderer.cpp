@@ -325,6 +325,9 @@ void Renderer::deleteTargets() {
   if (t.backdropColor) gl_.DeleteRenderbuffers(1, &t.backdropColor);
   if (t.msaaBackdropFbo) gl_.DeleteFramebuffers(1, &t.msaaBackdropFbo);
   if (t.msaaBackdropColor) gl_.DeleteRenderbuffers(1, &t.msaaBackdropColor);
+  if (t.frameFbo) gl_.DeleteFramebuffers(1, &t.frameFbo);
+  const unsigned frameBuffers[2] = {t.frameColor, t.frameDepth};
+  gl_.DeleteRenderbuffers(2, frameBuffers);
   t = Targets{};
 }
 
@@ -800,10 +803,52 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
   return drawFrame(camera, w, h, target, aa, error);
 }
 
+// The window's framebuffer has another pixel format than the renderer's
+// (BGRX against RGBA), so on llvmpipe every copy into it - the backdrop,
+// the filtered part - is a drawn quad instead of a memcpy (2.4 ms for the
+// backdrop at 1280x720, against 0.17 ms). Its frames are drawn in one of
+// the renderer's format and copied to it once.
+unsigned Renderer::windowFrame(int w, int h) {
+  Targets& t = targets_;
+  if (t.frameFbo) return t.frameFbo;
+  gl_.GenRenderbuffers(1, &t.frameColor);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, t.frameColor);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  gl_.GenRenderbuffers(1, &t.frameDepth);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, t.frameDepth);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  gl_.GenFramebuffers(1, &t.frameFbo);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t.frameFbo);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.frameColor);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.frameDepth);
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    gl_.DeleteFramebuffers(1, &t.frameFbo);
+    const unsigned buffers[2] = {t.frameColor, t.frameDepth};
+    gl_.DeleteRenderbuffers(2, buffers);
+    t.frameFbo = t.frameColor = t.frameDepth = 0;  // draw into the window itself, as before
+  }
+  return t.frameFbo;
+}
+
 bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
   if (w <= 0 || h <= 0) {
     if (error) *error = "framebuffer size must be positive";
     return false;
+  }
+  if (target == 0 && aa != Antialiasing::Msaa4) {
+    std::string err;
+    if (!ensureTargets(w, h, aa, &err)) {
+      if (error) *error = err;
+      return false;
+    }
+    if (const unsigned frame = windowFrame(w, h)) {
+      if (!drawFrame(camera, w, h, frame, aa, error)) return false;
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, frame);
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      return true;
+    }
   }
   std::string err;
   if (!ensureTargets(w, h, aa, &err) || !ensureBackdrop(w, h, aa == Antialiasing::Msaa4, &err)) {
@@ -823,9 +868,14 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
       break;
     case Antialiasing::Fxaa: {
       // The backdrop is smooth: draw the frame straight into the target,
-      // copy only the part of the screen the character covers this frame
-      // (plus the filter's one-pixel reach) and filter that part.
+      // then filter only the part of the screen the character covers this
+      // frame: in memory (filterInPlace), or by the GL pass, which copies
+      // that part (plus the filter's one-pixel reach) and draws it filtered.
       drawScene(camera, w, h, target, targets_.backdropFbo);
+      if (!gpuFxaa_) {
+        filterInPlace(camera, w, h, target);
+        break;
+      }
       const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
       const int cx0 = std::max(x0 - 1, 0), cy0 = std::max(y0 - 1, 0), cx1 = std::min(x1 + 1, w), cy1 = std::min(y1 + 1, h);
       gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
@@ -884,6 +934,36 @@ void Renderer::drawOverlay(const std::uint8_t* rgba, int w, int h, int x, int y,
   gl_.BindVertexArray(0);
   gl_.Disable(GL_BLEND);
   gl_.Viewport(0, 0, tw, th);
+}
+
+// For a frame that stays in its framebuffer (the window's): the part the
+// character covers and a one-pixel border are read back, filtered as
+// drawImage's frames are, and the part is written back through the FXAA
+// input texture with a same-format copy. On llvmpipe that costs a third of
+// the GL pass, which shades the part again with five taps a pixel. The
+// rows come bottom first; the filter is the same either way up (it adds
+// north and south, east and west).
+void Renderer::filterInPlace(const Camera& camera, int w, int h, unsigned target) {
+  const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
+  if (x1 <= x0 || y1 <= y0) return;
+  const int bx0 = std::max(x0 - 1, 0), by0 = std::max(y0 - 1, 0), bx1 = std::min(x1 + 1, w), by1 = std::min(y1 + 1, h);
+  region_.width = bx1 - bx0;
+  region_.height = by1 - by0;
+  region_.rgba.resize(std::size_t(region_.width) * std::size_t(region_.height) * 4);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.ReadPixels(bx0, by0, region_.width, region_.height, GL_RGBA, GL_UNSIGNED_BYTE, region_.rgba.data());
+  imageFxaa_.begin(region_, {x0 - bx0, y0 - by0, x1 - bx0, y1 - by0});
+  helper_.run([this](int half) { imageFxaa_.snapshot(half, 2); });
+  helper_.run([this](int half) { imageFxaa_.filter(half, 2); });
+  gl_.BindTexture(GL_TEXTURE_2D, targets_.sceneColor);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.TexSubImage2D(GL_TEXTURE_2D, 0, bx0, by0, region_.width, region_.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                    region_.rgba.data());
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.sceneFbo);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  gl_.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
 bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, image::Image& out,

@@ -73,6 +73,9 @@ class Renderer {
     finishAhead();  // the job reads the switch
     cpuCulling_ = on;
   }
+  // draw()'s FXAA: in memory (filterInPlace, the default) or by the GL
+  // pass, which the tests hold the in-memory filter to.
+  void setGpuFxaa(bool on) { gpuFxaa_ = on; }
   const FrameStats& stats() const { return stats_; }
   // Per-stage timing (bench --stages); null turns it off. Not owned.
   void setStageTimer(StageTimer* timer) { timer_ = timer ? timer : &noTimer_; }
@@ -172,6 +175,8 @@ class Renderer {
     unsigned msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
     // The backdrop drawn once at this size, copied per frame (single- and multisampled).
     unsigned backdropFbo = 0, backdropColor = 0, msaaBackdropFbo = 0, msaaBackdropColor = 0;
+    // The window's frames are drawn here and copied to it once (windowFrame).
+    unsigned frameFbo = 0, frameColor = 0, frameDepth = 0;
   };
 
   Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model), surfaces_(gl) {}
@@ -204,6 +209,9 @@ class Renderer {
   std::size_t nodeOf(const GpuPrimitive& p) const;
   bool drawFrame(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
   bool ensureBackdrop(int w, int h, bool multisampled, std::string* error);
+  void filterInPlace(const Camera& camera, int w, int h, unsigned target);
+  // The framebuffer the window's frame is drawn in (0 when it cannot be made).
+  unsigned windowFrame(int w, int h);
   void setLights(const Camera& camera);
   std::vector<DrawItem> drawOrder(const Camera& camera) const;
   void drawBackdrop();
@@ -256,6 +264,8 @@ class Renderer {
   Targets targets_;
   FrameStats stats_;
   bool cpuCulling_ = true;
+  bool gpuFxaa_ = false;
+  image::Image region_;  // filterInPlace's part of the frame
   std::vector<Culled> culledNow_;  // per primitive, cullBackFaces' output before its upload
   int packInvert_ = -1;  // GL_MESA_pack_invert: -1 untried, 0 absent, 1 works
   StageTimer noTimer_;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "image/image.hpp"
 #include "test_glb.hpp"
 
 namespace facsrig::test {
@@ -162,6 +163,21 @@ TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
   const std::string png = slurp(shot);
   ASSERT_GT(png.size(), 100u) << r.output;
   EXPECT_EQ(png.substr(1, 3), "PNG");
+  // The frame reached the window (it is drawn in a framebuffer of the
+  // renderer's own, then copied): a grey backdrop in the corner, opaque,
+  // and something else in the middle.
+  std::string error;
+  const auto image = image::readPng(shot, &error);
+  ASSERT_TRUE(image) << error;
+  const auto pixel = [&](int x, int y) {
+    const std::uint8_t* p = image->rgba.data() + (std::size_t(y) * std::size_t(image->width) + std::size_t(x)) * 4;
+    return std::array<int, 4>{p[0], p[1], p[2], p[3]};
+  };
+  const auto corner = pixel(image->width - 2, image->height - 2), middle = pixel(image->width / 2, image->height / 2);
+  EXPECT_GT(corner[0], 60);
+  EXPECT_LT(std::abs(corner[0] - corner[1]) + std::abs(corner[1] - corner[2]), 20) << "the backdrop is a neutral grey";
+  EXPECT_EQ(corner[3], 255);
+  EXPECT_NE(middle, corner);
   CliResult headless = facsrig("--headless " + args + none, "SDL_VIDEODRIVER=offscreen");
   ASSERT_EQ(headless.status, 0) << headless.output;
   EXPECT_FALSE(std::filesystem::exists(none)) << "--headless opened a window";

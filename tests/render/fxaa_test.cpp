@@ -1,6 +1,7 @@
-// Offscreen frames are antialiased in memory (image/fxaa.hpp) instead of by
-// the GL pass the window uses: on the default head, in three views, the two
-// must give the same picture.
+// Frames are antialiased in memory (image/fxaa.hpp) instead of by the GL
+// pass: offscreen after the read-back, in the window in its framebuffer. On
+// the default head, in three views, both must give the offscreen bytes and
+// the GL pass's picture.
 #include <gtest/gtest.h>
 
 #include "bundled_head.hpp"
@@ -44,8 +45,14 @@ TEST(Fxaa, TheImageFilterGivesWhatTheGlPassGivesOnTheDefaultHead) {
     }
     image::Image inMemory, hard;
     ASSERT_TRUE(r->renderPose(pose, inMemory));
-    const image::Image onGl = drawnByRenderer(*r, render::frameBounds(m.framingBounds(), view, float(kW) / float(kH)), kW,
-                                              kH, render::Antialiasing::Fxaa);
+    const render::Camera camera = render::frameBounds(m.framingBounds(), view, float(kW) / float(kH));
+    // The window's way, filtered in its framebuffer: the same bytes as the
+    // offscreen frame (the filter is the same either way up).
+    const image::Image inPlace = drawnByRenderer(*r, camera, kW, kH, render::Antialiasing::Fxaa);
+    EXPECT_TRUE(inPlace.rgba == inMemory.rgba) << compare(inPlace, inMemory).pixels << " pixels differ";
+    r->renderer().setGpuFxaa(true);
+    const image::Image onGl = drawnByRenderer(*r, camera, kW, kH, render::Antialiasing::Fxaa);
+    r->renderer().setGpuFxaa(false);
     r->setAntialiasing(render::Antialiasing::None);
     ASSERT_TRUE(r->renderPose(pose, hard));
     // The filter did its work: several hundred edge pixels softened...
