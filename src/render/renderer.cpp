@@ -523,6 +523,9 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
     gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.sceneColor, 0);
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer";
+      gl_.DeleteFramebuffers(1, &t.sceneFbo);  // so the next frame tries again instead of using it
+      gl_.DeleteTextures(1, &t.sceneColor);
+      t.sceneFbo = t.sceneColor = 0;
       return false;
     }
   }
@@ -810,7 +813,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
 // the renderer's format and copied to it once.
 unsigned Renderer::windowFrame(int w, int h) {
   Targets& t = targets_;
-  if (t.frameFbo) return t.frameFbo;
+  if (t.frameFbo || t.frameFailed) return t.frameFbo;
   gl_.GenRenderbuffers(1, &t.frameColor);
   gl_.BindRenderbuffer(GL_RENDERBUFFER, t.frameColor);
   gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
@@ -821,11 +824,14 @@ unsigned Renderer::windowFrame(int w, int h) {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t.frameFbo);
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.frameColor);
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.frameDepth);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE || gl_.GetError() != GL_NO_ERROR) {
     gl_.DeleteFramebuffers(1, &t.frameFbo);
     const unsigned buffers[2] = {t.frameColor, t.frameDepth};
     gl_.DeleteRenderbuffers(2, buffers);
-    t.frameFbo = t.frameColor = t.frameDepth = 0;  // draw into the window itself, as before
+    t.frameFbo = t.frameColor = t.frameDepth = 0;  // draw into the window itself, as before,
+    t.frameFailed = true;                          // until the size changes
+    // The failure is handled here: its GL errors must not fail the frame.
+    for (int i = 0; i < 16 && gl_.GetError() != GL_NO_ERROR; ++i) continue;
   }
   return t.frameFbo;
 }
@@ -847,6 +853,10 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
       gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
+        if (error) *error = "OpenGL error " + std::to_string(e) + " while copying the frame to the window";
+        return false;
+      }
       return true;
     }
   }
@@ -956,6 +966,7 @@ void Renderer::filterInPlace(const Camera& camera, int w, int h, unsigned target
   imageFxaa_.begin(region_, {x0 - bx0, y0 - by0, x1 - bx0, y1 - by0});
   helper_.run([this](int half) { imageFxaa_.snapshot(half, 2); });
   helper_.run([this](int half) { imageFxaa_.filter(half, 2); });
+  gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, targets_.sceneColor);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl_.TexSubImage2D(GL_TEXTURE_2D, 0, bx0, by0, region_.width, region_.height, GL_RGBA, GL_UNSIGNED_BYTE,

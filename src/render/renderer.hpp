@@ -177,6 +177,7 @@ class Renderer {
     unsigned backdropFbo = 0, backdropColor = 0, msaaBackdropFbo = 0, msaaBackdropColor = 0;
     // The window's frames are drawn here and copied to it once (windowFrame).
     unsigned frameFbo = 0, frameColor = 0, frameDepth = 0;
+    bool frameFailed = false;  // it could not be made at this size: draw into the window
   };
 
   Renderer(const GlApi& gl, const model::Model& model) : gl_(gl), model_(model), surfaces_(gl) {}
