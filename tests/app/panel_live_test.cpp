@@ -7,6 +7,8 @@
 #include <SDL.h>
 #include <gtest/gtest.h>
 
+#include "image/image.hpp"
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -138,9 +140,8 @@ class PanelLiveTest : public ::testing::Test {
       const render::Camera c = render::frameBounds(character_->model.framingBounds(), render::CameraView::Front,
                                                    float(faceWidth) / float(f.height));
       std::string error;
-      ASSERT_TRUE(renderer_->draw(render::placeInRegion(c, f.faceLeft, faceWidth, f.width), f.width, f.height, 0,
-                                  render::Antialiasing::None, &error))
-          << error;
+      camera_ = render::placeInRegion(c, f.faceLeft, faceWidth, f.width);
+      ASSERT_TRUE(renderer_->draw(camera_, f.width, f.height, 0, aa_, &error)) << error;
     } else {
       window_->gl().ClearColor(0.2f, 0.2f, 0.2f, 1.0f);
       window_->gl().Clear(GL_COLOR_BUFFER_BIT);
@@ -203,10 +204,47 @@ class PanelLiveTest : public ::testing::Test {
   std::unique_ptr<render::SdlWindow> window_;
   test::PanelPointer pointer_{window_, panel_, [this] { frame(); }};
   std::unique_ptr<render::Renderer> renderer_;
+  render::Antialiasing aa_ = render::Antialiasing::None;  // the face's, in frame()
+  render::Camera camera_;                                  // the face's in the last frame()
   std::optional<render::PoseBinding> binding_;
   RigPose rigPose_;
   render::ModelPose pose_;
 };
+
+// What the window shows (drawn in a framebuffer of the renderer's own,
+// FXAA in place, copied to the window's) is the frame drawImage gives
+// offscreen, read back and filtered in memory, to the byte.
+TEST_F(PanelLiveTest, TheWindowShowsTheOffscreenFrame) {
+  start({}, true);
+  const render::GlApi& gl = window_->gl();
+  for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa}) {
+    SCOPED_TRACE(int(aa));
+    aa_ = aa;
+    const FacePixels shown = shot();  // read from the window before the panel draws
+    unsigned fbo = 0, rb[2] = {0, 0};
+    gl.GenRenderbuffers(2, rb);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, shown.width, shown.height);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, shown.width, shown.height);
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+    image::Image offscreen;
+    std::string error;
+    ASSERT_TRUE(renderer_->drawImage(camera_, shown.width, shown.height, fbo, aa, offscreen, &error)) << error;
+    gl.DeleteFramebuffers(1, &fbo);
+    gl.DeleteRenderbuffers(2, rb);
+    ASSERT_EQ(offscreen.rgba.size(), shown.rgba.size());
+    int differ = 0;  // colour only: the window has no alpha
+    for (std::size_t i = 0; i < shown.rgba.size(); i += 4)
+      differ += shown.rgba[i] != offscreen.rgba[i] || shown.rgba[i + 1] != offscreen.rgba[i + 1] ||
+                shown.rgba[i + 2] != offscreen.rgba[i + 2];
+    EXPECT_EQ(differ, 0) << "of " << shown.width << "x" << shown.height;
+    window_->gl().BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+}
 
 TEST_F(PanelLiveTest, TheSkinPickerDarkensTheSkin) {
   start({}, true);
