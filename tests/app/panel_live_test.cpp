@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "image/image.hpp"
+#include "support/test_framebuffer.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -221,21 +222,12 @@ TEST_F(PanelLiveTest, TheWindowShowsTheOffscreenFrame) {
     SCOPED_TRACE(int(aa));
     aa_ = aa;
     const FacePixels shown = shot();  // read from the window before the panel draws
-    unsigned fbo = 0, rb[2] = {0, 0};
-    gl.GenRenderbuffers(2, rb);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, shown.width, shown.height);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, shown.width, shown.height);
-    gl.GenFramebuffers(1, &fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
     image::Image offscreen;
-    std::string error;
-    ASSERT_TRUE(renderer_->drawImage(camera_, shown.width, shown.height, fbo, aa, offscreen, &error)) << error;
-    gl.DeleteFramebuffers(1, &fbo);
-    gl.DeleteRenderbuffers(2, rb);
+    {
+      const test::TestFramebuffer target(gl, shown.width, shown.height);
+      std::string error;
+      ASSERT_TRUE(renderer_->drawImage(camera_, shown.width, shown.height, target.id(), aa, offscreen, &error)) << error;
+    }
     ASSERT_EQ(offscreen.rgba.size(), shown.rgba.size());
     int differ = 0;  // colour only: the window has no alpha
     for (std::size_t i = 0; i < shown.rgba.size(); i += 4)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/gltf_loader.hpp"
+#include "support/test_framebuffer.hpp"
 
 namespace facsrig::test {
 
@@ -28,24 +29,12 @@ const model::Model* bundledHead() {
 
 image::Image drawnByRenderer(render::OffscreenRenderer& r, const render::Camera& camera, int w, int h,
                              render::Antialiasing aa) {
-  const render::GlApi& gl = r.glApi();
-  unsigned fbo = 0, rb[2] = {0, 0};
-  gl.GenRenderbuffers(2, rb);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-  gl.GenFramebuffers(1, &fbo);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  const TestFramebuffer target(r.glApi(), w, h);
   std::string error;
   image::Image out;
-  if (!r.renderer().draw(camera, w, h, fbo, aa, &error)) throw std::runtime_error(error);
+  if (!r.renderer().draw(camera, w, h, target.id(), aa, &error)) throw std::runtime_error(error);
   out.width = w, out.height = h;
-  r.renderer().readPixels(fbo, w, h, out.rgba);
-  gl.DeleteFramebuffers(1, &fbo);
-  gl.DeleteRenderbuffers(2, rb);
+  r.renderer().readPixels(target.id(), w, h, out.rgba);
   return out;
 }
 
