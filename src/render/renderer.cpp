@@ -953,6 +953,12 @@ void Renderer::drawOverlay(const std::uint8_t* rgba, int w, int h, int x, int y,
 // the GL pass, which shades the part again with five taps a pixel. The
 // rows come bottom first; the filter is the same either way up (it adds
 // north and south, east and west).
+void Renderer::filterImage(image::Image& image, image::PixelRect rect) {
+  imageFxaa_.begin(image, rect);
+  helper_.run([this](int half) { imageFxaa_.snapshot(half, 2); });
+  helper_.run([this](int half) { imageFxaa_.filter(half, 2); });
+}
+
 void Renderer::filterInPlace(const Camera& camera, int w, int h, unsigned target) {
   const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
   if (x1 <= x0 || y1 <= y0) return;
@@ -963,9 +969,7 @@ void Renderer::filterInPlace(const Camera& camera, int w, int h, unsigned target
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl_.ReadPixels(bx0, by0, region_.width, region_.height, GL_RGBA, GL_UNSIGNED_BYTE, region_.rgba.data());
-  imageFxaa_.begin(region_, {x0 - bx0, y0 - by0, x1 - bx0, y1 - by0});
-  helper_.run([this](int half) { imageFxaa_.snapshot(half, 2); });
-  helper_.run([this](int half) { imageFxaa_.filter(half, 2); });
+  filterImage(region_, {x0 - bx0, y0 - by0, x1 - bx0, y1 - by0});
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, targets_.sceneColor);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -992,9 +996,7 @@ bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, An
   finishAhead();  // long done by now; the filter needs the helper
   if (filter) {
     const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
-    imageFxaa_.begin(out, {x0, h - y1, x1, h - y0});  // GL's rows go up, the image's down
-    helper_.run([this](int half) { imageFxaa_.snapshot(half, 2); });
-    helper_.run([this](int half) { imageFxaa_.filter(half, 2); });
+    filterImage(out, {x0, h - y1, x1, h - y0});  // GL's rows go up, the image's down
     timer_->mark(Stage::Antialias);
   }
   return true;

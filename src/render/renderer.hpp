@@ -210,6 +210,8 @@ class Renderer {
   std::size_t nodeOf(const GpuPrimitive& p) const;
   bool drawFrame(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
   bool ensureBackdrop(int w, int h, bool multisampled, std::string* error);
+  // FXAA over `rect` of an image in memory, split with the helper (drawImage, filterInPlace).
+  void filterImage(image::Image& image, image::PixelRect rect);
   void filterInPlace(const Camera& camera, int w, int h, unsigned target);
   // The framebuffer the window's frame is drawn in (0 when it cannot be made).
   unsigned windowFrame(int w, int h);
