@@ -17,6 +17,7 @@
 #include "core/au_list.hpp"
 #include "app/commands.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "render/rasteriser_threads.hpp"
 #include "image/png_encoder.hpp"
 #include "app/render_setup.hpp"
 #include "runtime/run_options.hpp"
@@ -34,6 +35,7 @@ struct BenchSettings {
   bool stages = false;
   bool noBlendAhead = false;
   bool noCpuCull = false;
+  bool noSkinFlush = false;
 };
 
 struct Result {
@@ -155,7 +157,8 @@ int runBench(BenchSettings& s) {
   }
   auto& r = *std::get<std::unique_ptr<render::OffscreenRenderer>>(created);
   std::cout << "facsrig bench: " << name << ": " << verts << " vertices, " << tris << " triangles, " << targets
-            << " morph targets; " << r.glVersion() << "; " << s.frames << " frames each, glReadPixels every frame\n";
+            << " morph targets; " << r.glVersion() << "; " << s.frames << " frames each, glReadPixels every frame; LP_NUM_THREADS "
+            << render::rasteriserThreadsSetting() << "\n";
   for (const auto& [w, h] : sizes) {
     std::string error;
     if (!r.resize(w, h, &error)) {
@@ -166,6 +169,7 @@ int runBench(BenchSettings& s) {
       r.setAntialiasing(aa);
       const bool ahead = !s.noBlendAhead;
       r.renderer().setCpuCulling(!s.noCpuCull);
+      r.renderer().setSkinFlush(!s.noSkinFlush);
       const Result st = run(r, false, ahead, s.frames);
       const Result mo = run(r, true, ahead, s.frames);
       char line[320];
@@ -192,6 +196,8 @@ CommandEntry addBenchCommand(CLI::App& app) {
                 "Blend each frame's morph targets in its own frame (as the live window does) instead of while the one before is drawn");
   sub->add_flag("--no-cpu-cull", s->noCpuCull,
                 "Leave every back face to llvmpipe instead of dropping the large parts' back faces on the CPU first");
+  sub->add_flag("--no-skin-flush", s->noSkinFlush,
+                "Keep each frame one llvmpipe scene instead of handing the skin to the rasterisers before the rest is drawn");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
   sub->add_flag("--stages", s->stages, "Also time each stage (blend, upload, draw groups, AA, readback, PNG encode)");

@@ -10,6 +10,7 @@ add_library(facsrig_render STATIC
   camera_orbit.cpp
   pose_binding.cpp
   helper_thread.cpp
+  rasteriser_threads.cpp
   morph_blender.cpp
   skinner.cpp
   facing_cull.cpp

@@ -32,6 +32,7 @@ namespace facsrig::render {
   X(PFNGLREADBUFFERPROC, ReadBuffer)                                        \
   X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                        \
   X(PFNGLFINISHPROC, Finish)                                                \
+  X(PFNGLFLUSHPROC, Flush)                                                  \
   X(PFNGLGENBUFFERSPROC, GenBuffers)                                        \
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                  \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                                        \

@@ -1,5 +1,7 @@
 #include "render/osmesa_context.hpp"
 
+#include "render/rasteriser_threads.hpp"
+
 // osmesa.h pulls in GL/gl.h; only this file sees it, the rest of the
 // renderer uses glcorearb.h typedefs and the loaded table.
 #include <GL/osmesa.h>
@@ -50,8 +52,7 @@ thread_local const void* currentContext = nullptr;  // the context this thread l
 }  // namespace
 
 std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
-  // Two rasteriser threads are ~1.6x faster than one on two cores; a user's setting wins.
-  setenv("LP_NUM_THREADS", "2", 0);
+  chooseRasteriserThreads();  // before Mesa starts its threads
   const OsMesaLibrary& lib = library();
   if (!lib.error.empty()) {
     if (error) *error = lib.error;

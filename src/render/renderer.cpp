@@ -565,7 +565,14 @@ void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, unsig
   const std::vector<DrawItem> order = drawOrder(cam);
   timer_->mark(Stage::Setup);
   unsigned current = 0;  // the surface program in use, so a run of one variant binds it once
-  for (const DrawItem& item : order) drawPrimitive(item, current);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    drawPrimitive(order[i], current);
+    // llvmpipe rasterises a scene only once it is flushed. Flushed after the
+    // skin, which covers most of the character's pixels, its threads shade it
+    // while this thread bins the rest (rasteriser_threads.hpp).
+    const bool lastSkin = order[i].pass == kSkinPass && i + 1 < order.size() && order[i + 1].pass != kSkinPass;
+    if (lastSkin && skinFlush_) gl_.Flush();
+  }
   gl_.DepthMask(GL_TRUE);
   gl_.Disable(GL_BLEND);
   gl_.FrontFace(GL_CCW);

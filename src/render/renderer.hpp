@@ -73,6 +73,10 @@ class Renderer {
     finishAhead();  // the job reads the switch
     cpuCulling_ = on;
   }
+  // The skin's scene goes to llvmpipe's rasterisers before the rest of the
+  // frame is drawn (drawScene); off keeps the frame one scene, as before
+  // (bench --no-skin-flush compares). The image is the same either way.
+  void setSkinFlush(bool on) { skinFlush_ = on; }
   // draw()'s FXAA: in memory (filterInPlace, the default) or by the GL
   // pass, which the tests hold the in-memory filter to.
   void setGpuFxaa(bool on) { gpuFxaa_ = on; }
@@ -267,6 +271,7 @@ class Renderer {
   Targets targets_;
   FrameStats stats_;
   bool cpuCulling_ = true;
+  bool skinFlush_ = true;
   bool gpuFxaa_ = false;
   image::Image region_;  // filterInPlace's part of the frame
   std::vector<Culled> culledNow_;  // per primitive, cullBackFaces' output before its upload

@@ -1,5 +1,7 @@
 #include "render/sdl_window.hpp"
 
+#include "render/rasteriser_threads.hpp"
+
 #include <SDL.h>
 
 #include <cstdlib>
@@ -17,7 +19,7 @@ bool displayAvailable() {
 }
 
 std::unique_ptr<SdlWindow> SdlWindow::create(const Options& o, std::string* error) {
-  setenv("LP_NUM_THREADS", "2", 0);  // llvmpipe when there is no GPU
+  chooseRasteriserThreads();  // for llvmpipe, when there is no GPU
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
     if (error) *error = std::string("SDL video: ") + SDL_GetError();
     return nullptr;

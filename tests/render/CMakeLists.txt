@@ -15,6 +15,7 @@ facsrig_test(render_tests BINARY
   blend_ahead_test.cpp
   facing_cull_test.cpp
   cpu_cull_test.cpp
+  skin_flush_test.cpp
   LIBS facsrig_render_offscreen facsrig_model nlohmann_json::nlohmann_json
   ENV ASAN_OPTIONS=detect_leaks=0
 )
