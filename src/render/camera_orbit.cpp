@@ -6,13 +6,38 @@
 
 namespace facsrig::render {
 
+namespace {
+
+// A perspective projection with other depth planes, its field of view and
+// aspect kept (glm::perspective's layout; any other projection unchanged).
+glm::mat4 withDepthRange(const glm::mat4& p, float nearPlane, float farPlane) {
+  if (p[2][3] != -1.0f || p[3][3] != 0.0f || !(farPlane > nearPlane) || !(nearPlane > 0.0f)) return p;
+  glm::mat4 q = p;
+  q[2][2] = -(farPlane + nearPlane) / (farPlane - nearPlane);
+  q[3][2] = -2.0f * farPlane * nearPlane / (farPlane - nearPlane);
+  return q;
+}
+
+}  // namespace
+
 Camera orbitCamera(const Camera& camera, const glm::vec3& center, float yawDegrees, float pitchDegrees, float zoom) {
   const float pitch = std::clamp(pitchDegrees, -80.0f, 80.0f);
   glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(yawDegrees), glm::vec3(0, 1, 0));
   turn = glm::rotate(turn, glm::radians(pitch), camera.right);  // pitch about the framed right axis, then yaw
   Camera c = camera;
   const glm::vec3 offset = glm::vec3(turn * glm::vec4(camera.position - center, 0.0f));
-  c.position = center + offset / std::clamp(zoom, 0.2f, 10.0f);
+  const float scale = 1.0f / std::clamp(zoom, 0.2f, 10.0f);
+  c.position = center + offset * scale;
+  // frameBounds puts the depth planes just around the character; they keep
+  // their place about the centre as the camera moves in or out, or a zoom
+  // past ~1.2x would cut the face at the near plane and one below 1 lose it
+  // past the far plane.
+  const glm::mat4& p = camera.projection;
+  if (p[2][3] == -1.0f && p[3][3] == 0.0f) {
+    const float n = p[3][2] / (p[2][2] - 1.0f), f = p[3][2] / (p[2][2] + 1.0f);
+    const float d = glm::length(offset), moved = d * scale;
+    c.projection = withDepthRange(p, std::max(moved - (d - n), moved * 0.05f), moved + (f - d));
+  }
   c.up = glm::normalize(glm::vec3(turn * glm::vec4(camera.up, 0.0f)));
   c.view = glm::lookAt(c.position, center, c.up);
   c.forward = glm::normalize(center - c.position);
