@@ -138,8 +138,11 @@ class PanelLiveTest : public ::testing::Test {
       if (appearance_.update(character_->model)) renderer_->restChanged();
       renderer_->setPose(pose_);
       const int faceWidth = f.width - f.faceLeft;
-      const render::Camera c = render::frameBounds(character_->model.framingBounds(), render::CameraView::Front,
-                                                   float(faceWidth) / float(f.height));
+      model::Bounds framed = character_->model.framingBounds();
+      framed.min += framingShift_;
+      framed.max += framingShift_;
+      render::Camera c = render::frameBounds(framed, render::CameraView::Front, float(faceWidth) / float(f.height));
+      if (zoom_ != 1.0f) c = render::orbitCamera(c, 0.5f * (framed.min + framed.max), 35.0f, 10.0f, zoom_);
       std::string error;
       camera_ = render::placeInRegion(c, f.faceLeft, faceWidth, f.width);
       ASSERT_TRUE(renderer_->draw(camera_, f.width, f.height, 0, aa_, &error)) << error;
@@ -207,6 +210,8 @@ class PanelLiveTest : public ::testing::Test {
   std::unique_ptr<render::Renderer> renderer_;
   render::Antialiasing aa_ = render::Antialiasing::None;  // the face's, in frame()
   render::Camera camera_;                                  // the face's in the last frame()
+  glm::vec3 framingShift_{0.0f};                           // frame() aims this far off the character
+  float zoom_ = 1.0f;                                      // and turned and this much closer
   std::optional<render::PoseBinding> binding_;
   RigPose rigPose_;
   render::ModelPose pose_;
@@ -215,27 +220,73 @@ class PanelLiveTest : public ::testing::Test {
 // What the window shows (drawn in a framebuffer of the renderer's own,
 // FXAA in place, copied to the window's) is the frame drawImage gives
 // offscreen, read back and filtered in memory, to the byte.
+// Pixels whose colour differs (the window has no alpha) between what the
+// window showed and `camera_`'s frame drawn offscreen by drawImage.
+int differFromOffscreen(const render::GlApi& gl, render::Renderer& renderer, const render::Camera& camera,
+                        render::Antialiasing aa, const FacePixels& shown) {
+  image::Image offscreen;
+  {
+    const test::TestFramebuffer target(gl, shown.width, shown.height);
+    std::string error;
+    EXPECT_TRUE(renderer.drawImage(camera, shown.width, shown.height, target.id(), aa, offscreen, &error)) << error;
+  }
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (offscreen.rgba.size() != shown.rgba.size()) return -1;
+  int differ = 0;
+  for (std::size_t i = 0; i < shown.rgba.size(); i += 4)
+    differ += shown.rgba[i] != offscreen.rgba[i] || shown.rgba[i + 1] != offscreen.rgba[i + 1] ||
+              shown.rgba[i + 2] != offscreen.rgba[i + 2];
+  return differ;
+}
+
 TEST_F(PanelLiveTest, TheWindowShowsTheOffscreenFrame) {
   start({}, true);
-  const render::GlApi& gl = window_->gl();
   for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa}) {
     SCOPED_TRACE(int(aa));
     aa_ = aa;
     const FacePixels shown = shot();  // read from the window before the panel draws
-    image::Image offscreen;
-    {
-      const test::TestFramebuffer target(gl, shown.width, shown.height);
-      std::string error;
-      ASSERT_TRUE(renderer_->drawImage(camera_, shown.width, shown.height, target.id(), aa, offscreen, &error)) << error;
-    }
-    ASSERT_EQ(offscreen.rgba.size(), shown.rgba.size());
-    int differ = 0;  // colour only: the window has no alpha
-    for (std::size_t i = 0; i < shown.rgba.size(); i += 4)
-      differ += shown.rgba[i] != offscreen.rgba[i] || shown.rgba[i + 1] != offscreen.rgba[i + 1] ||
-                shown.rgba[i + 2] != offscreen.rgba[i + 2];
-    EXPECT_EQ(differ, 0) << "of " << shown.width << "x" << shown.height;
-    window_->gl().BindFramebuffer(GL_FRAMEBUFFER, 0);
+    EXPECT_EQ(differFromOffscreen(window_->gl(), *renderer_, camera_, aa, shown), 0)
+        << "of " << shown.width << "x" << shown.height;
   }
+}
+
+// The same with the character cut by the frame's edges (turned and close),
+// with nothing in view (the camera aimed beside it: the filter's rectangle
+// is empty), and for a frame that repeats the one before (what was culled
+// and filtered for it is reused). The rig is stopped so the face holds still.
+TEST_F(PanelLiveTest, TheWindowShowsTheOffscreenFrameCutEmptyOrRepeated) {
+  start({}, true);
+  rig_->stop();
+  const glm::vec3 size = character_->model.framingBounds().max - character_->model.framingBounds().min;
+  struct View {
+    const char* what;
+    glm::vec3 shift;
+    float zoom;
+  };
+  for (const View& v : {View{"cut by the edges", glm::vec3(0.0f), 2.0f}, View{"nothing in view", glm::vec3(4.0f * size.x, 0, 0), 1.0f}})
+    for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa}) {
+      SCOPED_TRACE(testing::Message() << v.what << ", aa " << int(aa));
+      aa_ = aa;
+      framingShift_ = v.shift;
+      zoom_ = v.zoom;
+      const FacePixels first = shot();
+      // Skin-coloured pixels (red well above blue; the backdrop is grey) on
+      // the face region's border, and in all of it.
+      int onBorder = 0, inRegion = 0;
+      for (int y = 0; y < first.height; ++y)
+        for (int x = first.faceLeft; x < first.width; ++x) {
+          const std::uint8_t* p = &first.rgba[(std::size_t(y) * first.width + x) * 4];
+          const bool skin = p[0] > p[2] + 20;
+          inRegion += skin;
+          onBorder += skin && (y == 0 || y == first.height - 1 || x == first.width - 1);
+        }
+      if (v.zoom > 1.0f) EXPECT_GT(onBorder, 50) << "the character should cross the frame's edges";
+      else EXPECT_EQ(inRegion, 0) << "nothing should be in view";
+      EXPECT_EQ(differFromOffscreen(window_->gl(), *renderer_, camera_, aa, first), 0);
+      const FacePixels again = shot();
+      EXPECT_TRUE(again.rgba == first.rgba);
+      EXPECT_EQ(differFromOffscreen(window_->gl(), *renderer_, camera_, aa, again), 0);
+    }
 }
 
 TEST_F(PanelLiveTest, TheSkinPickerDarkensTheSkin) {
