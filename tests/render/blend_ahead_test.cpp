@@ -10,10 +10,7 @@ namespace facsrig::test {
 namespace {
 
 std::unique_ptr<render::OffscreenRenderer> make(const model::Model& m) {
-  auto made = render::OffscreenRenderer::create(m, core::RigProfile::permissive(),
-                                                {160, 160, render::CameraView::ThreeQuarter, render::Antialiasing::Fxaa, true});
-  if (auto* e = std::get_if<std::string>(&made)) throw std::runtime_error(*e);
-  return std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(made));
+  return offscreenRenderer(m, 160, 160, render::CameraView::ThreeQuarter, render::Antialiasing::Fxaa);
 }
 
 TEST(BlendAhead, GivesTheFramesOfARenderOneFrameAtATime) {

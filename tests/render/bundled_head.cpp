@@ -27,6 +27,13 @@ const model::Model* bundledHead() {
   return head.get();
 }
 
+std::unique_ptr<render::OffscreenRenderer> offscreenRenderer(const model::Model& m, int width, int height,
+                                                             render::CameraView view, render::Antialiasing aa) {
+  auto made = render::OffscreenRenderer::create(m, core::RigProfile::permissive(), {width, height, view, aa, true});
+  if (auto* e = std::get_if<std::string>(&made)) throw std::runtime_error(*e);
+  return std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(made));
+}
+
 image::Image drawnByRenderer(render::OffscreenRenderer& r, const render::Camera& camera, int w, int h,
                              render::Antialiasing aa) {
   const TestFramebuffer target(r.glApi(), w, h);

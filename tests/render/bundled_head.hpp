@@ -3,6 +3,7 @@
 // and a frame drawn through Renderer::draw, the live window's path.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "model/model.hpp"
@@ -15,6 +16,11 @@ std::string assetsDir();
 // the file is absent (the caller skips). Throws when it does not load.
 const model::Model* bundledHead();
 std::string bundledHeadPath();
+
+// An offscreen renderer of `m` with the permissive profile (missing targets
+// allowed); throws when it cannot be made.
+std::unique_ptr<render::OffscreenRenderer> offscreenRenderer(const model::Model& m, int width, int height,
+                                                             render::CameraView view, render::Antialiasing aa);
 
 // The renderer's current pose drawn by Renderer::draw (as the window draws,
 // FXAA by the GL pass) with `camera` into a width x height framebuffer of

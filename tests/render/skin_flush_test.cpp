@@ -20,9 +20,7 @@ namespace {
 
 std::unique_ptr<render::OffscreenRenderer> make(const model::Model& m, render::CameraView view, render::Antialiasing aa,
                                                 bool skinFlush) {
-  auto made = render::OffscreenRenderer::create(m, core::RigProfile::permissive(), {160, 160, view, aa, true});
-  if (auto* e = std::get_if<std::string>(&made)) throw std::runtime_error(*e);
-  auto r = std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(made));
+  auto r = offscreenRenderer(m, 160, 160, view, aa);
   r->renderer().setSkinFlush(skinFlush);
   return r;
 }
