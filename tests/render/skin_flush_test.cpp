@@ -18,13 +18,6 @@
 namespace facsrig::test {
 namespace {
 
-std::unique_ptr<render::OffscreenRenderer> make(const model::Model& m, render::CameraView view, render::Antialiasing aa,
-                                                bool skinFlush) {
-  auto r = offscreenRenderer(m, 160, 160, view, aa);
-  r->renderer().setSkinFlush(skinFlush);
-  return r;
-}
-
 TEST(SkinFlush, TheFrameIsTheSameAsOneScene) {
   const model::Model* head = bundledHead();
   if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
@@ -33,7 +26,8 @@ TEST(SkinFlush, TheFrameIsTheSameAsOneScene) {
   for (auto view : {render::CameraView::Front, render::CameraView::ThreeQuarter, render::CameraView::Profile})
     for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa, render::Antialiasing::Msaa4}) {
       SCOPED_TRACE(testing::Message() << "view " << int(view) << " aa " << int(aa));
-      auto flushed = make(*head, view, aa, true), whole = make(*head, view, aa, false);
+      auto flushed = offscreenRenderer(*head, 160, 160, view, aa), whole = offscreenRenderer(*head, 160, 160, view, aa);
+      whole->renderer().setSkinFlush(false);  // flushed: the default
       for (const render::ModelPose& pose : {render::restPose(*head), posed}) {
         image::Image a, b;
         ASSERT_TRUE(flushed->renderPose(pose, a));
