@@ -5,6 +5,7 @@
 #include <iostream>
 #include <vector>
 
+#include "render/rasteriser_threads.hpp"
 #include "runtime/assets.hpp"
 #include "app/commands.hpp"
 #include "app/help_text.hpp"
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   // glibc heap trimming halves llvmpipe throughput (page faults from brk).
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
+  facsrig::render::chooseRasteriserThreads();  // before any thread could call getenv
 
   CLI::App app{"facsrig " FACSRIG_VERSION ": FACS Action Unit face rig with an OpenFACS-compatible UDP API", "facsrig"};
   // Says where the data comes from, so an install is easy to check.

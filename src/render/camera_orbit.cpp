@@ -1,6 +1,8 @@
 #include "render/camera_orbit.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
@@ -8,14 +10,24 @@ namespace facsrig::render {
 
 namespace {
 
-// A perspective projection with other depth planes, its field of view and
-// aspect kept (glm::perspective's layout; any other projection unchanged).
-glm::mat4 withDepthRange(const glm::mat4& p, float nearPlane, float farPlane) {
-  if (p[2][3] != -1.0f || p[3][3] != 0.0f || !(farPlane > nearPlane) || !(nearPlane > 0.0f)) return p;
-  glm::mat4 q = p;
-  q[2][2] = -(farPlane + nearPlane) / (farPlane - nearPlane);
-  q[3][2] = -2.0f * farPlane * nearPlane / (farPlane - nearPlane);
-  return q;
+struct DepthPlanes {
+  float nearPlane, farPlane;
+};
+
+// The depth planes of a glm::perspective projection; none for any other kind
+// (orthographic, infinite far plane), which orbiting leaves as it is.
+std::optional<DepthPlanes> depthPlanesOf(const glm::mat4& p) {
+  if (p[2][3] != -1.0f || p[3][3] != 0.0f) return std::nullopt;
+  const DepthPlanes d{p[3][2] / (p[2][2] - 1.0f), p[3][2] / (p[2][2] + 1.0f)};
+  if (!(d.nearPlane > 0.0f) || !(d.farPlane > d.nearPlane) || !std::isfinite(d.farPlane)) return std::nullopt;
+  return d;
+}
+
+// The same projection with other depth planes: field of view and aspect kept.
+glm::mat4 withDepthPlanes(glm::mat4 p, DepthPlanes d) {
+  p[2][2] = -(d.farPlane + d.nearPlane) / (d.farPlane - d.nearPlane);
+  p[3][2] = -2.0f * d.farPlane * d.nearPlane / (d.farPlane - d.nearPlane);
+  return p;
 }
 
 }  // namespace
@@ -32,11 +44,10 @@ Camera orbitCamera(const Camera& camera, const glm::vec3& center, float yawDegre
   // their place about the centre as the camera moves in or out, or a zoom
   // past ~1.2x would cut the face at the near plane and one below 1 lose it
   // past the far plane.
-  const glm::mat4& p = camera.projection;
-  if (p[2][3] == -1.0f && p[3][3] == 0.0f) {
-    const float n = p[3][2] / (p[2][2] - 1.0f), f = p[3][2] / (p[2][2] + 1.0f);
+  if (const auto planes = depthPlanesOf(camera.projection); planes && scale != 1.0f) {
     const float d = glm::length(offset), moved = d * scale;
-    c.projection = withDepthRange(p, std::max(moved - (d - n), moved * 0.05f), moved + (f - d));
+    const float before = d - planes->nearPlane, behind = planes->farPlane - d;  // about the centre
+    c.projection = withDepthPlanes(camera.projection, {std::max(moved - before, moved * 0.05f), moved + behind});
   }
   c.up = glm::normalize(glm::vec3(turn * glm::vec4(camera.up, 0.0f)));
   c.view = glm::lookAt(c.position, center, c.up);

@@ -52,7 +52,7 @@ thread_local const void* currentContext = nullptr;  // the context this thread l
 }  // namespace
 
 std::unique_ptr<OsMesaContext> OsMesaContext::create(std::string* error) {
-  chooseRasteriserThreads();  // before Mesa starts its threads
+  chooseRasteriserThreads();  // a no-op after main's; tests and tools skip main
   const OsMesaLibrary& lib = library();
   if (!lib.error.empty()) {
     if (error) *error = lib.error;

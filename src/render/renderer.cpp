@@ -567,11 +567,14 @@ void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, unsig
   unsigned current = 0;  // the surface program in use, so a run of one variant binds it once
   for (std::size_t i = 0; i < order.size(); ++i) {
     drawPrimitive(order[i], current);
-    // llvmpipe rasterises a scene only once it is flushed. Flushed after the
-    // skin, which covers most of the character's pixels, its threads shade it
-    // while this thread bins the rest (rasteriser_threads.hpp).
+    // llvmpipe rasterises a scene only once it is flushed. Flush after the
+    // skin (most of the character's pixels) so its threads shade it while
+    // this thread bins the rest (rasteriser_threads.hpp).
     const bool lastSkin = order[i].pass == kSkinPass && i + 1 < order.size() && order[i + 1].pass != kSkinPass;
-    if (lastSkin && skinFlush_) gl_.Flush();
+    if (lastSkin && skinFlush_) {
+      gl_.Flush();
+      ++stats_.skinFlushes;
+    }
   }
   gl_.DepthMask(GL_TRUE);
   gl_.Disable(GL_BLEND);

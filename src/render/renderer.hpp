@@ -40,6 +40,7 @@ struct FrameStats {
   int culledTriangles = 0;  // how many it dropped
   double aheadMs = 0.0;   // blending (and culling) done ahead on the helper before this setPose (0: none blended;
                           // wasted when the pose was not the one announced)
+  int skinFlushes = 0;    // draws since the last setPose whose skin went to the rasterisers before the rest (setSkinFlush)
 };
 
 class Renderer {

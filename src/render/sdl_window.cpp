@@ -19,7 +19,7 @@ bool displayAvailable() {
 }
 
 std::unique_ptr<SdlWindow> SdlWindow::create(const Options& o, std::string* error) {
-  chooseRasteriserThreads();  // for llvmpipe, when there is no GPU
+  chooseRasteriserThreads();  // for llvmpipe, when there is no GPU (a no-op after main's)
   if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
     if (error) *error = std::string("SDL video: ") + SDL_GetError();
     return nullptr;

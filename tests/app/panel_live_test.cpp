@@ -217,9 +217,6 @@ class PanelLiveTest : public ::testing::Test {
   render::ModelPose pose_;
 };
 
-// What the window shows (drawn in a framebuffer of the renderer's own,
-// FXAA in place, copied to the window's) is the frame drawImage gives
-// offscreen, read back and filtered in memory, to the byte.
 // Pixels whose colour differs (the window has no alpha) between what the
 // window showed and `camera_`'s frame drawn offscreen by drawImage.
 int differFromOffscreen(const render::GlApi& gl, render::Renderer& renderer, const render::Camera& camera,
@@ -239,6 +236,9 @@ int differFromOffscreen(const render::GlApi& gl, render::Renderer& renderer, con
   return differ;
 }
 
+// What the window shows (drawn in a framebuffer of the renderer's own,
+// FXAA in place, copied to the window's) is the frame drawImage gives
+// offscreen, read back and filtered in memory, to the byte.
 TEST_F(PanelLiveTest, TheWindowShowsTheOffscreenFrame) {
   start({}, true);
   for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa}) {
@@ -282,8 +282,7 @@ TEST_F(PanelLiveTest, TheWindowShowsTheOffscreenFrameCutEmptyOrRepeated) {
         }
       if (v.zoom > 1.0f) EXPECT_GT(onBorder, 50) << "the character should cross the frame's edges";
       else EXPECT_EQ(inRegion, 0) << "nothing should be in view";
-      EXPECT_EQ(differFromOffscreen(window_->gl(), *renderer_, camera_, aa, first), 0);
-      const FacePixels again = shot();
+      const FacePixels again = shot();  // window frames back to back
       EXPECT_TRUE(again.rgba == first.rgba);
       EXPECT_EQ(differFromOffscreen(window_->gl(), *renderer_, camera_, aa, again), 0);
     }

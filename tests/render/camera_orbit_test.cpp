@@ -3,6 +3,7 @@
 // and the framing (field of view, aspect) is kept.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "render/camera.hpp"
@@ -29,18 +30,37 @@ bool betweenDepthPlanes(const render::Camera& c, const glm::vec3& p) {
 TEST(CameraOrbit, TheCharacterStaysBetweenTheDepthPlanesAtEveryZoom) {
   const model::Bounds box = headBox();
   const render::Camera framed = render::frameBounds(box, render::CameraView::Front, 16.0f / 9.0f);
-  for (float zoom : {0.5f, 0.8f, 1.0f, 1.3f, 2.0f, 2.5f})
-    for (float yaw : {0.0f, 35.0f, -90.0f}) {
-      SCOPED_TRACE(testing::Message() << "zoom " << zoom << " yaw " << yaw);
-      const render::Camera c = render::orbitCamera(framed, box.center(), yaw, 10.0f, zoom);
-      for (int k = 0; k < 8; ++k) {
-        const glm::vec3 corner{(k & 1) ? box.max.x : box.min.x, (k & 2) ? box.max.y : box.min.y,
-                               (k & 4) ? box.max.z : box.min.z};
-        EXPECT_TRUE(betweenDepthPlanes(c, corner)) << "corner " << k;
+  for (float zoom : {0.5f, 0.8f, 1.0f, 1.3f, 2.0f, 2.5f, 3.0f, 4.0f})  // the panel's range: 0.5-4
+    for (float yaw : {0.0f, 35.0f, -90.0f, 180.0f})
+      for (float pitch : {-80.0f, 10.0f, 80.0f}) {
+        SCOPED_TRACE(testing::Message() << "zoom " << zoom << " yaw " << yaw << " pitch " << pitch);
+        const render::Camera c = render::orbitCamera(framed, box.center(), yaw, pitch, zoom);
+        for (int k = 0; k < 8; ++k) {
+          const glm::vec3 corner{(k & 1) ? box.max.x : box.min.x, (k & 2) ? box.max.y : box.min.y,
+                                 (k & 4) ? box.max.z : box.min.z};
+          EXPECT_TRUE(betweenDepthPlanes(c, corner)) << "corner " << k;
+        }
+        EXPECT_FLOAT_EQ(c.projection[0][0], framed.projection[0][0]);  // the field of view and aspect
+        EXPECT_FLOAT_EQ(c.projection[1][1], framed.projection[1][1]);
       }
-      EXPECT_FLOAT_EQ(c.projection[0][0], framed.projection[0][0]);  // the field of view and aspect
-      EXPECT_FLOAT_EQ(c.projection[1][1], framed.projection[1][1]);
-    }
+}
+
+TEST(CameraOrbit, PlacedBesideThePanelAfterwardsTheDepthPlanesStay) {
+  const model::Bounds box = headBox();
+  const render::Camera framed = render::frameBounds(box, render::CameraView::Front, 860.0f / 720.0f);
+  const render::Camera placed = render::placeInRegion(render::orbitCamera(framed, box.center(), 30.0f, 0.0f, 2.0f), 420, 860, 1280);
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 corner{(k & 1) ? box.max.x : box.min.x, (k & 2) ? box.max.y : box.min.y, (k & 4) ? box.max.z : box.min.z};
+    EXPECT_TRUE(betweenDepthPlanes(placed, corner)) << "corner " << k;
+  }
+}
+
+TEST(CameraOrbit, AnOrthographicProjectionIsLeftAsItIs) {
+  const model::Bounds box = headBox();
+  render::Camera framed = render::frameBounds(box, render::CameraView::Front, 1.0f);
+  framed.projection = glm::ortho(-0.2f, 0.2f, -0.2f, 0.2f, 0.1f, 5.0f);
+  const render::Camera c = render::orbitCamera(framed, box.center(), 0.0f, 0.0f, 2.0f);
+  EXPECT_TRUE(c.projection == framed.projection);
 }
 
 TEST(CameraOrbit, CloserThanTheCharacterTheNearPlaneStaysInFrontOfTheCamera) {
