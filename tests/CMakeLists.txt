@@ -18,6 +18,7 @@ target_link_libraries(core_tests PRIVATE facsrig_core)
 facsrig_test(net_tests BINARY
   net/udp_api_test.cpp
   net/udp_hardening_test.cpp
+  net/rig_runtime_test.cpp
   net/cli_test.cpp
   LIBS facsrig_runtime facsrig_plugins
 )

@@ -15,8 +15,10 @@ RigRuntime::RigRuntime(RuntimeOptions options, core::RigProfile profile)
       controller_(options_.controller),
       api_(controller_) {
   controller_.setSupported(profile_.supportedChannels());
-  if (!options_.idle)
+  if (!options_.idle) {
     controller_.idle().setAllEnabled(false);
+    controller_.idle().settle();  // still from the first tick, as offline renders are, not faded out over 0.5 s
+  }
   controller_.snapshot(published_);
 }
 
