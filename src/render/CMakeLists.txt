@@ -17,6 +17,7 @@ add_library(facsrig_render STATIC
   wrinkle_amounts.cpp
   stage_timer.cpp
   gl_program.cpp
+  colour_depth_target.cpp
   surface_programs.cpp
   renderer.cpp
   renderer_cull.cpp

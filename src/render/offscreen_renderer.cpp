@@ -34,28 +34,12 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (context_) freeOutput();
 }
 
-void OffscreenRenderer::freeOutput() {
-  const GlApi& gl = context_->gl();
-  if (fbo_) gl.DeleteFramebuffers(1, &fbo_);
-  if (color_) gl.DeleteRenderbuffers(1, &color_);
-  if (depth_) gl.DeleteRenderbuffers(1, &depth_);
-  fbo_ = color_ = depth_ = 0;
-}
+void OffscreenRenderer::freeOutput() { freeColourDepthTarget(context_->gl(), output_); }
 
 bool OffscreenRenderer::makeOutput(std::string* error) {
   const GlApi& gl = context_->gl();
   freeOutput();
-  gl.GenRenderbuffers(1, &color_);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, color_);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options_.width, options_.height);
-  gl.GenRenderbuffers(1, &depth_);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, depth_);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, options_.width, options_.height);
-  gl.GenFramebuffers(1, &fbo_);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  if (!makeColourDepthTarget(gl, options_.width, options_.height, 0, output_)) {
     if (error)
       *error = "OSMesa: cannot create a " + std::to_string(options_.width) + "x" + std::to_string(options_.height) +
                " framebuffer";
@@ -104,7 +88,7 @@ bool OffscreenRenderer::renderPose(const ModelPose& pose, image::Image& out, std
     return false;
   }
   renderer_->setPose(pose);
-  return renderer_->drawImage(camera_, options_.width, options_.height, fbo_, options_.antialiasing, out, error, next);
+  return renderer_->drawImage(camera_, options_.width, options_.height, output_.fbo, options_.antialiasing, out, error, next);
 }
 
 }  // namespace facsrig::render

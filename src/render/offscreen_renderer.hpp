@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "core/au_controller.hpp"
+#include "render/colour_depth_target.hpp"
 #include "render/appearance.hpp"
 #include "render/camera.hpp"
 #include "image/image.hpp"
@@ -76,7 +77,7 @@ class OffscreenRenderer {
   Camera camera_;
   core::RigPose rigPose_;
   ModelPose modelPose_, nextPose_;
-  unsigned fbo_ = 0, color_ = 0, depth_ = 0;
+  ColourDepthTarget output_;
 };
 
 }  // namespace facsrig::render

@@ -318,16 +318,12 @@ void Renderer::deleteTargets() {
   if (t.sceneFbo) gl_.DeleteFramebuffers(1, &t.sceneFbo);
   if (t.sceneColor) gl_.DeleteTextures(1, &t.sceneColor);
   if (t.sceneDepth) gl_.DeleteRenderbuffers(1, &t.sceneDepth);
-  if (t.msaaFbo) gl_.DeleteFramebuffers(1, &t.msaaFbo);
-  if (t.msaaColor) gl_.DeleteRenderbuffers(1, &t.msaaColor);
-  if (t.msaaDepth) gl_.DeleteRenderbuffers(1, &t.msaaDepth);
+  freeColourDepthTarget(gl_, t.msaa);
   if (t.backdropFbo) gl_.DeleteFramebuffers(1, &t.backdropFbo);
   if (t.backdropColor) gl_.DeleteRenderbuffers(1, &t.backdropColor);
   if (t.msaaBackdropFbo) gl_.DeleteFramebuffers(1, &t.msaaBackdropFbo);
   if (t.msaaBackdropColor) gl_.DeleteRenderbuffers(1, &t.msaaBackdropColor);
-  if (t.frameFbo) gl_.DeleteFramebuffers(1, &t.frameFbo);
-  const unsigned frameBuffers[2] = {t.frameColor, t.frameDepth};
-  gl_.DeleteRenderbuffers(2, frameBuffers);
+  freeColourDepthTarget(gl_, t.frame);
   t = Targets{};
 }
 
@@ -529,18 +525,8 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
       return false;
     }
   }
-  if (aa == Antialiasing::Msaa4 && !t.msaaFbo) {
-    gl_.GenRenderbuffers(1, &t.msaaColor);
-    gl_.BindRenderbuffer(GL_RENDERBUFFER, t.msaaColor);
-    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
-    gl_.GenRenderbuffers(1, &t.msaaDepth);
-    gl_.BindRenderbuffer(GL_RENDERBUFFER, t.msaaDepth);
-    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, w, h);
-    gl_.GenFramebuffers(1, &t.msaaFbo);
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, t.msaaFbo);
-    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaaColor);
-    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaaDepth);
-    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  if (aa == Antialiasing::Msaa4 && !t.msaa.fbo) {
+    if (!makeColourDepthTarget(gl_, w, h, 4, t.msaa)) {
       *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " multisampled framebuffer";
       return false;
     }
@@ -809,6 +795,11 @@ std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) cons
   return {ix0, iy0, ix1, iy1};
 }
 
+// `rect` and the one pixel around it that FXAA reads, within the frame.
+std::array<int, 4> Renderer::withFilterReach(const std::array<int, 4>& rect, int w, int h) {
+  return {std::max(rect[0] - 1, 0), std::max(rect[1] - 1, 0), std::min(rect[2] + 1, w), std::min(rect[3] + 1, h)};
+}
+
 // drawImage culls too, then starts the ahead job (which must come after the
 // cull and before the draw calls), so both go through drawFrame.
 bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
@@ -823,27 +814,14 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
 // the renderer's format and copied to it once.
 unsigned Renderer::windowFrame(int w, int h) {
   Targets& t = targets_;
-  if (t.frameFbo || t.frameFailed) return t.frameFbo;
-  gl_.GenRenderbuffers(1, &t.frameColor);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, t.frameColor);
-  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  gl_.GenRenderbuffers(1, &t.frameDepth);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, t.frameDepth);
-  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-  gl_.GenFramebuffers(1, &t.frameFbo);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, t.frameFbo);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.frameColor);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.frameDepth);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE || gl_.GetError() != GL_NO_ERROR) {
-    gl_.DeleteFramebuffers(1, &t.frameFbo);
-    const unsigned buffers[2] = {t.frameColor, t.frameDepth};
-    gl_.DeleteRenderbuffers(2, buffers);
-    t.frameFbo = t.frameColor = t.frameDepth = 0;  // draw into the window itself, as before,
-    t.frameFailed = true;                          // until the size changes
+  if (t.frame.fbo || t.frameFailed) return t.frame.fbo;
+  if (!makeColourDepthTarget(gl_, w, h, 0, t.frame) || gl_.GetError() != GL_NO_ERROR) {
+    freeColourDepthTarget(gl_, t.frame);  // draw into the window itself, as before,
+    t.frameFailed = true;                 // until the size changes
     // The failure is handled here: its GL errors must not fail the frame.
     for (int i = 0; i < 16 && gl_.GetError() != GL_NO_ERROR; ++i) continue;
   }
-  return t.frameFbo;
+  return t.frame.fbo;
 }
 
 bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
@@ -880,8 +858,8 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
       drawScene(camera, w, h, target, targets_.backdropFbo);
       break;
     case Antialiasing::Msaa4:
-      drawScene(camera, w, h, targets_.msaaFbo, targets_.msaaBackdropFbo);
-      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.msaaFbo);
+      drawScene(camera, w, h, targets_.msaa.fbo, targets_.msaaBackdropFbo);
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.msaa.fbo);
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
       gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
@@ -896,8 +874,9 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
         filterInPlace(camera, w, h, target);
         break;
       }
-      const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
-      const int cx0 = std::max(x0 - 1, 0), cy0 = std::max(y0 - 1, 0), cx1 = std::min(x1 + 1, w), cy1 = std::min(y1 + 1, h);
+      const std::array<int, 4> rect = screenRect(camera, w, h);
+      const auto [x0, y0, x1, y1] = rect;
+      const auto [cx0, cy0, cx1, cy1] = withFilterReach(rect, w, h);
       gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, target);
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, targets_.sceneFbo);
       gl_.BlitFramebuffer(cx0, cy0, cx1, cy1, cx0, cy0, cx1, cy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -970,9 +949,10 @@ void Renderer::filterImage(image::Image& image, image::PixelRect rect) {
 }
 
 void Renderer::filterInPlace(const Camera& camera, int w, int h, unsigned target) {
-  const auto [x0, y0, x1, y1] = screenRect(camera, w, h);
+  const std::array<int, 4> rect = screenRect(camera, w, h);
+  const auto [x0, y0, x1, y1] = rect;
   if (x1 <= x0 || y1 <= y0) return;
-  const int bx0 = std::max(x0 - 1, 0), by0 = std::max(y0 - 1, 0), bx1 = std::min(x1 + 1, w), by1 = std::min(y1 + 1, h);
+  const auto [bx0, by0, bx1, by1] = withFilterReach(rect, w, h);
   region_.width = bx1 - bx0;
   region_.height = by1 - by0;
   region_.rgba.resize(std::size_t(region_.width) * std::size_t(region_.height) * 4);

@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "render/colour_depth_target.hpp"
 #include "render/camera.hpp"
 #include "render/gl_api.hpp"
 #include "image/fxaa.hpp"
@@ -177,11 +178,11 @@ class Renderer {
   struct Targets {
     int width = 0, height = 0;
     unsigned sceneFbo = 0, sceneColor = 0, sceneDepth = 0;  // FXAA input
-    unsigned msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
+    ColourDepthTarget msaa;
     // The backdrop drawn once at this size, copied per frame (single- and multisampled).
     unsigned backdropFbo = 0, backdropColor = 0, msaaBackdropFbo = 0, msaaBackdropColor = 0;
     // The window's frames are drawn here and copied to it once (windowFrame).
-    unsigned frameFbo = 0, frameColor = 0, frameDepth = 0;
+    ColourDepthTarget frame;
     bool frameFailed = false;  // it could not be made at this size: draw into the window
   };
 
@@ -241,6 +242,7 @@ class Renderer {
   glm::mat4 partMatrix(const GpuPrimitive& p, std::size_t n) const;
   // Window-space rectangle (x0, y0, x1, y1; GL's y up) that shows the model this frame.
   std::array<int, 4> screenRect(const Camera& camera, int w, int h) const;
+  static std::array<int, 4> withFilterReach(const std::array<int, 4>& rect, int w, int h);
   int uniform(unsigned program, const char* name) const { return gl_.GetUniformLocation(program, name); }
 
   const GlApi& gl_;

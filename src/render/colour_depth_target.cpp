@@ -1,0 +1,35 @@
+#include "render/colour_depth_target.hpp"
+
+namespace facsrig::render {
+
+namespace {
+
+void storage(const GlApi& gl, int samples, GLenum format, int width, int height) {
+  if (samples > 0) gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  else gl.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+}
+
+}  // namespace
+
+bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, ColourDepthTarget& t) {
+  gl.GenRenderbuffers(1, &t.colour);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, t.colour);
+  storage(gl, samples, GL_RGBA8, width, height);
+  gl.GenRenderbuffers(1, &t.depth);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth);
+  storage(gl, samples, GL_DEPTH_COMPONENT24, width, height);
+  gl.GenFramebuffers(1, &t.fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.colour);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+  return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+void freeColourDepthTarget(const GlApi& gl, ColourDepthTarget& t) {
+  if (t.fbo) gl.DeleteFramebuffers(1, &t.fbo);
+  if (t.colour) gl.DeleteRenderbuffers(1, &t.colour);
+  if (t.depth) gl.DeleteRenderbuffers(1, &t.depth);
+  t = {};
+}
+
+}  // namespace facsrig::render

@@ -1,0 +1,22 @@
+// A framebuffer with an RGBA8 colour and a 24-bit depth renderbuffer: what
+// frames are drawn in (the offscreen output, the window's frame, the MSAA
+// target) and what tests draw into.
+#pragma once
+
+#include "render/gl_api.hpp"
+
+namespace facsrig::render {
+
+struct ColourDepthTarget {
+  unsigned fbo = 0, colour = 0, depth = 0;
+};
+
+// Makes one of width x height (`samples` > 0: multisampled) and leaves it
+// bound; false when it is not complete. The objects are made either way:
+// freeColourDepthTarget deletes them.
+bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, ColourDepthTarget& target);
+
+// Deletes what `target` names (nothing when empty) and empties it.
+void freeColourDepthTarget(const GlApi& gl, ColourDepthTarget& target);
+
+}  // namespace facsrig::render
