@@ -229,11 +229,8 @@ int differFromOffscreen(const render::GlApi& gl, render::Renderer& renderer, con
   }
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   if (offscreen.rgba.size() != shown.rgba.size()) return -1;
-  int differ = 0;
-  for (std::size_t i = 0; i < shown.rgba.size(); i += 4)
-    differ += shown.rgba[i] != offscreen.rgba[i] || shown.rgba[i + 1] != offscreen.rgba[i + 1] ||
-              shown.rgba[i + 2] != offscreen.rgba[i + 2];
-  return differ;
+  const FacePixels whole{std::move(offscreen.rgba), offscreen.width, offscreen.height, 0};  // the whole frame, not the face's part
+  return whole.differing(shown, 0);
 }
 
 // What the window shows (drawn in a framebuffer of the renderer's own,
