@@ -153,7 +153,8 @@ BENCHMARK(BM_SkinHead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTi
 // Dropping the back faces on the CPU (render/facing_cull), single-threaded:
 // projecting the head's vertices, then keeping the triangles of its large
 // one-sided parts that can face a front camera at 512x512 (arg 0: project,
-// 1: keep, 2: both).
+// 1: keep, 2: both, 3: keep, also dropping what falls between the pixel
+// centres).
 void BM_CullBackFaces(benchmark::State& state) {
   const LoadedCharacter c = head();
   const VertexStream& s = c.model.meshes[0].streams[0];
@@ -166,9 +167,12 @@ void BM_CullBackFaces(benchmark::State& state) {
   std::vector<std::uint32_t> kept(indices.size());
   projectForCulling(s.positions.data(), s.positions.size(), clip, glm::vec2(256.0f), window.data());
   std::size_t n = 0;
+  const PixelCentres centres = pixelCentresOf(glm::vec2(256.0f));
+  const PixelCentres* grid = state.range(0) == 3 ? &centres : nullptr;
   for (auto _ : state) {
-    if (state.range(0) != 1) projectForCulling(s.positions.data(), s.positions.size(), clip, glm::vec2(256.0f), window.data());
-    if (state.range(0) != 0) n = keepFacing(window.data(), indices.data(), indices.size(), false, kept.data());
+    if (state.range(0) == 0 || state.range(0) == 2)
+      projectForCulling(s.positions.data(), s.positions.size(), clip, glm::vec2(256.0f), window.data());
+    if (state.range(0) != 0) n = keepFacing(window.data(), indices.data(), indices.size(), false, grid, kept.data());
     benchmark::DoNotOptimize(kept.data());
     benchmark::DoNotOptimize(window.data());
   }
@@ -176,7 +180,7 @@ void BM_CullBackFaces(benchmark::State& state) {
   state.counters["triangles"] = double(indices.size() / 3);
   state.counters["kept"] = double(n / 3);
 }
-BENCHMARK(BM_CullBackFaces)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CullBackFaces)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -31,9 +31,26 @@ void projectForCulling(const glm::vec3* positions, std::size_t count, const glm:
   }
 }
 
-std::size_t keepFacing(const glm::vec2* window, const std::uint32_t* indices, std::size_t count, bool clockwiseFront,
-                       std::uint32_t* out) {
-  const float sign = clockwiseFront ? -1.0f : 1.0f;
+PixelCentres pixelCentresOf(glm::vec2 halfViewport) {
+  // A window position is pixels from the viewport's centre; centres sit
+  // half a pixel past whole pixels from its corner.
+  return {halfViewport - 0.5f};
+}
+
+namespace {
+
+// A pixel centre this near a triangle's box counts as in it (snapping moves
+// corners by 1/512 pixel; float error at 8192 pixels is below 1/1000).
+constexpr float kCentreMargin = 1.0f / 64.0f;
+
+// Whether [lo, hi], each end widened by the margin, holds no whole number.
+inline bool holdsNoWholeNumber(float lo, float hi) {
+  return std::floor(hi + kCentreMargin) < std::ceil(lo - kCentreMargin);
+}
+
+template <bool kCentres>
+std::size_t keep(const glm::vec2* window, const std::uint32_t* indices, std::size_t count, float sign, glm::vec2 shift,
+                 std::uint32_t* out) {
   std::size_t n = 0;
   std::size_t t = 0;
   for (; t + 3 <= count; t += 3) {
@@ -43,12 +60,33 @@ std::size_t keepFacing(const glm::vec2* window, const std::uint32_t* indices, st
     const float area2 = sign * (e1.x * e2.y - e1.y * e2.x);
     const glm::vec2 e3 = e2 - e1;
     const float edges = std::abs(e1.x) + std::abs(e1.y) + std::abs(e2.x) + std::abs(e2.y) + std::abs(e3.x) + std::abs(e3.y);
+    bool drop = area2 < -(edges * (1.0f / 64.0f) + 1.0f / 1024.0f);
+    if constexpr (kCentres) {
+      // A NaN corner (the area is NaN then) keeps the triangle: min and
+      // max would pass over it.
+      const glm::vec2 b = window[i1], c = window[i2];
+      const glm::vec2 lo = glm::min(glm::min(a, b), c) + shift, hi = glm::max(glm::max(a, b), c) + shift;
+      // A box over a pixel (and the margins) wide and tall holds a centre:
+      // only narrower ones need the floors, which do not vectorise.
+      const glm::vec2 size = hi - lo;
+      if (!drop && std::min(size.x, size.y) < 1.0f + 2.0f * kCentreMargin && area2 == area2)
+        drop = holdsNoWholeNumber(lo.x, hi.x) || holdsNoWholeNumber(lo.y, hi.y);
+    }
     // Written always, kept by advancing: no branch to mispredict.
     out[n] = i0, out[n + 1] = i1, out[n + 2] = i2;
-    n += area2 < -(edges * (1.0f / 64.0f) + 1.0f / 1024.0f) ? 0 : 3;
+    n += drop ? 0 : 3;
   }
   for (; t < count; ++t) out[n++] = indices[t];
   return n;
+}
+
+}  // namespace
+
+std::size_t keepFacing(const glm::vec2* window, const std::uint32_t* indices, std::size_t count, bool clockwiseFront,
+                       const PixelCentres* centres, std::uint32_t* out) {
+  const float sign = clockwiseFront ? -1.0f : 1.0f;
+  return centres ? keep<true>(window, indices, count, sign, centres->shift, out)
+                 : keep<false>(window, indices, count, sign, glm::vec2(0.0f), out);
 }
 
 }  // namespace facsrig::render

@@ -8,6 +8,13 @@
 // float error at 8192 pixels leaves 2x), and a triangle with a corner behind
 // the camera, outside the view or within 1/1024 of its planes stays, for the
 // GPU to clip and cull as it would.
+//
+// With one sample per pixel, at its centre, a front face whose bounding box
+// holds no pixel centre across or down makes no fragment, yet llvmpipe sets
+// it up, bins it and tests a 4x4 block for it (its box test rounds out to
+// whole pixels). On the bundled head at 512x512 that is one front face in
+// 15, mostly slivers; they go too when the caller says where the centres
+// are, with the same 1/64 pixel margin, so again no pixel changes.
 #pragma once
 
 #include <cstddef>
@@ -24,12 +31,21 @@ namespace facsrig::render {
 void projectForCulling(const glm::vec3* positions, std::size_t count, const glm::mat4& clipFromModel,
                        glm::vec2 halfViewport, glm::vec2* window);
 
+// Where the pixel centres of a single-sampled viewport lie among the window
+// positions above: adding `shift` puts them on whole numbers.
+struct PixelCentres {
+  glm::vec2 shift;
+};
+// For a viewport of `halfViewport` times two pixels, sampled once per pixel.
+PixelCentres pixelCentresOf(glm::vec2 halfViewport);
+
 // Copies to `out` (in order) the triangles of indices[0, count) that are not
-// surely back faces, by the window positions above; returns how many indices
-// it wrote. `clockwiseFront`: the front faces wind clockwise on screen (a
-// mirroring transform). A trailing partial triangle is kept. Indices must be
-// below the number of window positions.
+// surely back faces, by the window positions above, and with `centres` also
+// not surely between the pixel centres; returns how many indices it wrote.
+// `clockwiseFront`: the front faces wind clockwise on screen (a mirroring
+// transform). A trailing partial triangle is kept. Indices must be below the
+// number of window positions.
 std::size_t keepFacing(const glm::vec2* window, const std::uint32_t* indices, std::size_t count, bool clockwiseFront,
-                       std::uint32_t* out);
+                       const PixelCentres* centres, std::uint32_t* out);
 
 }  // namespace facsrig::render

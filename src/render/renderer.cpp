@@ -365,6 +365,7 @@ void Renderer::blendAhead(const ModelPose& next, const Camera& camera, int w, in
   computeWorld(next, aheadWorld_);
   aheadViewProjection_ = camera.projection * camera.view;
   aheadHalfViewport_ = glm::vec2(float(w) * 0.5f, float(h) * 0.5f);
+  aheadCentres_ = frameCentres_;  // sampled as this frame is
   aheadJob_ = [this] {
     const auto t0 = std::chrono::steady_clock::now();
     bool any = false;
@@ -379,11 +380,12 @@ void Renderer::blendAhead(const ModelPose& next, const Camera& camera, int w, in
         const glm::mat4& world = aheadWorld_[nodeOf(p)];
         p.aheadFor = aheadViewProjection_ * world;
         p.aheadSize = aheadHalfViewport_;
+        p.aheadCentres = aheadCentres_;
         aheadTasks_.push_back({&p, p.aheadFor, glm::determinant(glm::mat3(world)) < 0.0f, &p.ahead});
         g.aheadCulled = true;
       }
     }
-    if (!aheadTasks_.empty()) cullPrimitives(aheadTasks_, aheadHalfViewport_);
+    if (!aheadTasks_.empty()) cullPrimitives(aheadTasks_, aheadHalfViewport_, aheadCentres_);
     aheadTasks_.clear();
     aheadMs_ = any ? msSince(t0) : 0.0;
   };
@@ -803,7 +805,9 @@ std::array<int, 4> Renderer::withFilterReach(const std::array<int, 4>& rect, int
 // drawImage culls too, then starts the ahead job (which must come after the
 // cull and before the draw calls), so both go through drawFrame.
 bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
-  if (w > 0 && h > 0) cullBackFaces(camera, w, h);
+  // The window's own framebuffer decides, though the frame is drawn in
+  // windowFrame's when it can be: the safe side.
+  if (w > 0 && h > 0) cullBackFaces(camera, w, h, aa != Antialiasing::Msaa4 && singleSampled(target));
   return drawFrame(camera, w, h, target, aa, error);
 }
 
@@ -974,7 +978,7 @@ void Renderer::filterInPlace(const Camera& camera, int w, int h, unsigned target
 bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, image::Image& out,
                          std::string* error, const ModelPose* next) {
   const bool filter = aa == Antialiasing::Fxaa;
-  if (w > 0 && h > 0) cullBackFaces(camera, w, h);
+  if (w > 0 && h > 0) cullBackFaces(camera, w, h, aa != Antialiasing::Msaa4 && singleSampled(target));
   if (next) blendAhead(*next, camera, w, h);
   if (!drawFrame(camera, w, h, target, filter ? Antialiasing::None : aa, error)) {
     finishAhead();  // the caller may change the model next

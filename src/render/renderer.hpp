@@ -152,12 +152,14 @@ class Renderer {
     int drawnCount = 0, drawnWrinkleFirst = 0;
     glm::mat4 culledFor{0.0f};
     glm::vec2 culledSize{0.0f};  // the half viewport: the margin is in pixels
+    bool culledCentres = false;  // also dropped what fell between the pixel centres
     std::uint64_t culledMoves = ~std::uint64_t(0);
     // Culled by blendAhead's job for the positions it blended, for clip
-    // matrix aheadFor at half viewport aheadSize.
+    // matrix aheadFor at half viewport aheadSize (and the centres or not).
     Culled ahead;
     glm::mat4 aheadFor{0.0f};
     glm::vec2 aheadSize{0.0f};
+    bool aheadCentres = false;
   };
   // One primitive to cull (cullPrimitives).
   struct CullTask {
@@ -208,10 +210,15 @@ class Renderer {
   // Before the frame's draws and before a blendAhead job (it reads the
   // blended positions the job rewrites): each cullable primitive's index
   // buffer gets the triangles that can face `camera`.
-  void cullBackFaces(const Camera& camera, int w, int h);
-  // Each task's triangles that can face the camera under its clip matrix,
-  // into its output, split with the helper.
-  void cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport);
+  // `singleSampled`: the frame has one sample per pixel, at its centre, so
+  // triangles between the centres can go too (facing_cull.hpp).
+  void cullBackFaces(const Camera& camera, int w, int h, bool singleSampled);
+  // Each task's triangles that can face the camera under its clip matrix
+  // (and, with `centres`, that can cover a pixel centre), into its output,
+  // split with the helper.
+  void cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport, bool centres);
+  // Whether framebuffer `target` has one sample per pixel (0: the window's).
+  bool singleSampled(unsigned target) const;
   // Which node shows a cullable primitive (there is one: createPrimitive).
   std::size_t nodeOf(const GpuPrimitive& p) const;
   bool drawFrame(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
@@ -255,6 +262,8 @@ class Renderer {
   std::vector<glm::mat4> aheadWorld_;  // the next pose's node matrices
   glm::mat4 aheadViewProjection_{1.0f};
   glm::vec2 aheadHalfViewport_{0.0f};
+  bool aheadCentres_ = false;
+  bool frameCentres_ = false;  // the last cullBackFaces dropped what fell between the pixel centres
   std::vector<CullTask> aheadTasks_;
   std::function<void()> aheadJob_;
   double aheadMs_ = 0.0;

@@ -16,7 +16,7 @@ std::size_t Renderer::nodeOf(const GpuPrimitive& p) const {
   return n;
 }
 
-void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport) {
+void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport, bool centres) {
   // Each half projects half of every stream's vertices, then keeps from half
   // of each run of triangles (plain, wrinkled) at the same place in the
   // output; the kept runs close up afterwards, in order. Two run()s for the
@@ -43,12 +43,13 @@ void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewpo
     t.cuts = {0, plain / 6 * 3, plain, plain + (all - plain) / 6 * 3, all};
     t.out->indices.resize(all);
   }
+  const PixelCentres grid = pixelCentresOf(halfViewport);
   helper_.run([&](int half) {
     for (CullTask& t : tasks)
       for (int k = half; k < 4; k += 2)
         t.kept[std::size_t(k)] = keepFacing(streams_[t.p->stream].window.data(), t.p->allIndices.data() + t.cuts[std::size_t(k)],
                                             t.cuts[std::size_t(k) + 1] - t.cuts[std::size_t(k)], t.clockwiseFront,
-                                            t.out->indices.data() + t.cuts[std::size_t(k)]);
+                                            centres ? &grid : nullptr, t.out->indices.data() + t.cuts[std::size_t(k)]);
   });
   for (CullTask& t : tasks) {
     std::uint32_t* idx = t.out->indices.data();
@@ -63,8 +64,16 @@ void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewpo
   }
 }
 
-void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
+bool Renderer::singleSampled(unsigned target) const {
+  GLint samples = 1;
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  gl_.GetIntegerv(GL_SAMPLES, &samples);
+  return samples == 0;
+}
+
+void Renderer::cullBackFaces(const Camera& camera, int w, int h, bool singleSampled) {
   finishAhead();  // a job out rewrites the blended positions read here
+  frameCentres_ = singleSampled;
   const auto t0 = std::chrono::steady_clock::now();
   const glm::mat4 vp = camera.projection * camera.view;
   const glm::vec2 half(float(w) * 0.5f, float(h) * 0.5f);
@@ -86,8 +95,9 @@ void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
     if (!cpuCulling_) {
       whole(i);
       p.culledMoves = ~std::uint64_t(0);
-    } else if (clip != p.culledFor || half != p.culledSize || g.moves != p.culledMoves) {
-      if (p.ahead.valid && p.aheadFor == clip && p.aheadSize == half) {
+    } else if (clip != p.culledFor || half != p.culledSize || singleSampled != p.culledCentres ||
+               g.moves != p.culledMoves) {
+      if (p.ahead.valid && p.aheadFor == clip && p.aheadSize == half && p.aheadCentres == singleSampled) {
         upload[i] = &p.ahead;  // blended and culled ahead, for this very view
       } else if (g.aheadBlended) {
         // Drawn again after blendAhead without a pose: the blender holds the
@@ -101,10 +111,11 @@ void Renderer::cullBackFaces(const Camera& camera, int w, int h) {
       }
       p.culledFor = clip;
       p.culledSize = half;
+      p.culledCentres = singleSampled;
       p.culledMoves = g.moves;
     }
   }
-  if (!tasks.empty()) cullPrimitives(tasks, half);
+  if (!tasks.empty()) cullPrimitives(tasks, half, singleSampled);
   int culled = 0;
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     GpuPrimitive& p = primitives_[i];

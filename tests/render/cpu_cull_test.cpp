@@ -218,5 +218,40 @@ TEST(CpuCulling, TurnedOffAndOnAgainDrawsWhatItShould) {
   }
 }
 
+// Single-sampled frames also lose the front faces between the pixel centres
+// (facing_cull.hpp); multisampled ones keep them (their samples lie
+// elsewhere). Odd sizes put the centres on whole window positions, even
+// ones half a pixel off; both are checked against frames drawn whole, and
+// a switch from FXAA to MSAA and back on one renderer culls afresh.
+TEST(CpuCulling, SingleSampledFramesAlsoLoseWhatFallsBetweenThePixelCentres) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
+  const auto ps = poses(m);
+  int single = 0, multi = 0;
+  for (auto [w, h] : {std::pair{191, 157}, std::pair{160, 161}, std::pair{192, 192}}) {
+    SCOPED_TRACE(testing::Message() << w << "x" << h);
+    for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa, render::Antialiasing::Msaa4}) {
+      auto culled = make(m, render::CameraView::ThreeQuarter, aa, true);
+      auto whole = make(m, render::CameraView::ThreeQuarter, aa, false);
+      std::string error;
+      ASSERT_TRUE(culled->resize(w, h, &error)) << error;
+      ASSERT_TRUE(whole->resize(w, h, &error)) << error;
+      expectSameFrame(*culled, *whole, ps[1], &ps[2]);
+      expectSameFrame(*culled, *whole, ps[2]);  // culled ahead
+      if (w == 192) (aa == render::Antialiasing::Msaa4 ? multi : single) = culled->renderer().stats().culledTriangles;
+    }
+  }
+  EXPECT_GT(single, multi + multi / 50) << "between the centres: at 192x192 many of the head's small triangles";
+  auto r = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, true);
+  auto fxaa = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, false);
+  auto msaa = make(m, render::CameraView::Front, render::Antialiasing::Msaa4, false);
+  for (auto aa : {render::Antialiasing::Fxaa, render::Antialiasing::Msaa4, render::Antialiasing::Fxaa}) {
+    SCOPED_TRACE(int(aa));
+    r->setAntialiasing(aa);
+    expectSameFrame(*r, aa == render::Antialiasing::Fxaa ? *fxaa : *msaa, ps[1]);
+  }
+}
+
 }  // namespace
 }  // namespace facsrig::test

@@ -58,7 +58,7 @@ TEST(FacingCull, NothingDroppedTurnsToTheFrontWhenCornersAreSnapped) {
     if (trial % 2) w[2] = w[0] + (w[1] - w[0]) * next() + glm::vec2(next() - 0.5f, next() - 0.5f) * 0.01f;  // a sliver
     const std::uint32_t idx[3] = {0, 1, 2};
     std::uint32_t out[3];
-    if (keepFacing(w.data(), idx, 3, false, out) == 3) continue;
+    if (keepFacing(w.data(), idx, 3, false, nullptr, out) == 3) continue;
     ++dropped;
     for (int k = 0; k < 8; ++k) {
       std::int64_t f[3][2];
@@ -78,10 +78,10 @@ TEST(FacingCull, KeepsFrontFacesAndDropsSurelyBackFacesInOrder) {
   const std::vector<glm::vec2> w{{0, 0}, {10, 0}, {0, 10}};
   const std::vector<std::uint32_t> idx{0, 1, 2, 0, 2, 1, 1, 2, 0, 2, 1, 0};  // ccw, cw, ccw, cw
   std::vector<std::uint32_t> out(idx.size());
-  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), false, out.data()), 6u);
+  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), false, nullptr, out.data()), 6u);
   EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + 6), (std::vector<std::uint32_t>{0, 1, 2, 1, 2, 0}));
   // Mirrored: the clockwise ones are the fronts.
-  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), true, out.data()), 6u);
+  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), true, nullptr, out.data()), 6u);
   EXPECT_EQ(std::vector<std::uint32_t>(out.begin(), out.begin() + 6), (std::vector<std::uint32_t>{0, 2, 1, 2, 1, 0}));
 }
 
@@ -92,18 +92,49 @@ TEST(FacingCull, KeepsWhatSnappingCouldTurnAround) {
   std::vector<glm::vec2> w{{0, 0}, {10, 0.01f}, {20, 0}, {0, 0}, {10, 0.5f}, {20, 0}};
   const std::vector<std::uint32_t> idx{0, 1, 2, 3, 4, 5};
   std::vector<std::uint32_t> out(idx.size());
-  EXPECT_EQ(keepFacing(w.data(), idx.data(), 3, false, out.data()), 3u);
-  EXPECT_EQ(keepFacing(w.data(), idx.data() + 3, 3, false, out.data()), 0u);
+  EXPECT_EQ(keepFacing(w.data(), idx.data(), 3, false, nullptr, out.data()), 3u);
+  EXPECT_EQ(keepFacing(w.data(), idx.data() + 3, 3, false, nullptr, out.data()), 0u);
   // A corner that could not be judged keeps its triangle.
   w[4] = glm::vec2(NAN);
-  EXPECT_EQ(keepFacing(w.data(), idx.data() + 3, 3, false, out.data()), 3u);
+  EXPECT_EQ(keepFacing(w.data(), idx.data() + 3, 3, false, nullptr, out.data()), 3u);
+}
+
+// With one sample per pixel a front face that holds no pixel centre across
+// or down makes no fragment: it goes, and nothing that could hold one.
+TEST(FacingCull, DropsFrontFacesBetweenThePixelCentresOnly) {
+  const render::PixelCentres even = render::pixelCentresOf(glm::vec2(4.0f)), odd = render::pixelCentresOf(glm::vec2(4.5f));
+  // 8x8: centres at window -3.5, -2.5, ..., 3.5; 9x9: at -4, -3, ..., 4.
+  const auto kept = [](std::vector<glm::vec2> w, const render::PixelCentres* c) {
+    const std::uint32_t idx[3] = {0, 1, 2};
+    std::uint32_t out[3];
+    return keepFacing(w.data(), idx, 3, false, c, out) == 3;
+  };
+  const auto tri = [](float x0, float y0, float x1, float y1) {  // a front face spanning [x0, x1] x [y0, y1]
+    return std::vector<glm::vec2>{{x0, y0}, {x1, y0}, {x0, y1}};
+  };
+  EXPECT_FALSE(kept(tri(0.6f, 0.6f, 1.4f, 1.4f), &even)) << "between the centres at 0.5 and 1.5";
+  EXPECT_TRUE(kept(tri(0.3f, 0.3f, 0.7f, 0.7f), &even)) << "around the centre at (0.5, 0.5)";
+  EXPECT_FALSE(kept(tri(0.3f, 0.3f, 0.7f, 0.7f), &odd)) << "between the centres at 0 and 1";
+  EXPECT_TRUE(kept(tri(0.6f, 0.6f, 1.4f, 1.4f), &odd));
+  EXPECT_FALSE(kept(tri(-3.0f, 0.6f, 3.0f, 1.4f), &even)) << "across centres, down between two rows";
+  EXPECT_FALSE(kept(tri(0.6f, -3.0f, 1.4f, 3.0f), &even)) << "down centres, across between two columns";
+  EXPECT_TRUE(kept(tri(0.6f, 0.6f, 1.4f, 1.4f), nullptr)) << "without centres only back faces go";
+  // The margin: a box ending 1/128 pixel short of a centre stays (snapping
+  // could reach it), 1/16 short goes.
+  EXPECT_TRUE(kept(tri(0.6f, 0.6f, 1.5f - 1.0f / 128.0f, 1.5f - 1.0f / 128.0f), &even));
+  EXPECT_FALSE(kept(tri(0.6f, 0.6f, 1.5f - 1.0f / 16.0f, 1.5f - 1.0f / 16.0f), &even));
+  EXPECT_TRUE(kept(tri(0.5f + 1.0f / 128.0f, 0.5f + 1.0f / 128.0f, 1.4f, 1.4f), &even));
+  // A corner that could not be judged keeps the triangle.
+  std::vector<glm::vec2> w = tri(0.6f, 0.6f, 1.4f, 1.4f);
+  w[1] = glm::vec2(NAN);
+  EXPECT_TRUE(kept(w, &even));
 }
 
 TEST(FacingCull, KeepsATrailingPartialTriangle) {
   const std::vector<glm::vec2> w{{0, 0}, {0, 10}, {10, 0}};
   const std::vector<std::uint32_t> idx{0, 1, 2, 2, 1};  // a back face, then two stray indices
   std::vector<std::uint32_t> out(idx.size());
-  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), false, out.data()), 2u);
+  ASSERT_EQ(keepFacing(w.data(), idx.data(), idx.size(), false, nullptr, out.data()), 2u);
   EXPECT_EQ(out[0], 2u);
   EXPECT_EQ(out[1], 1u);
 }
