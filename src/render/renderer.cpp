@@ -530,6 +530,7 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
   if (aa == Antialiasing::Msaa4 && !t.msaa.fbo) {
     if (!makeColourDepthTarget(gl_, w, h, 4, t.msaa)) {
       *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " multisampled framebuffer";
+      freeColourDepthTarget(gl_, t.msaa);  // so the next frame tries again instead of using it
       return false;
     }
   }
