@@ -173,7 +173,7 @@ int runBench(BenchSettings& s) {
       const Result st = run(r, false, ahead, s.frames);
       const Result mo = run(r, true, ahead, s.frames);
       char line[320];
-      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms%s, upload %.2f ms, cull %.2f ms for %.0f back faces; %+.1f %% frame time)\n",
+      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms%s, upload %.2f ms, cull %.2f ms for %.0f triangles; %+.1f %% frame time)\n",
                     w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, mo.fps, mo.cpuMs,
                     mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, mo.cullMs, mo.culled, (st.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
@@ -195,7 +195,7 @@ CommandEntry addBenchCommand(CLI::App& app) {
   sub->add_flag("--no-blend-ahead", s->noBlendAhead,
                 "Blend each frame's morph targets in its own frame (as the live window does) instead of while the one before is drawn");
   sub->add_flag("--no-cpu-cull", s->noCpuCull,
-                "Leave every back face to llvmpipe instead of dropping the large parts' back faces on the CPU first");
+                "Leave every triangle to llvmpipe instead of dropping the large parts' back faces (and, single-sampled, what falls between the pixel centres) on the CPU first");
   sub->add_flag("--no-skin-flush", s->noSkinFlush,
                 "Keep each frame one llvmpipe scene instead of handing the skin to the rasterisers before the rest is drawn");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();

@@ -16,7 +16,7 @@ namespace facsrig::render {
 enum class Stage {
   Blend,      // CPU morph blending
   Upload,     // vertex buffer uploads
-  Cull,       // back faces dropped on the CPU, their index uploads
+  Cull,       // triangles dropped on the CPU, their index uploads
   Setup,      // clears, uniforms, sorting
   Skin,       // skin, lips, brows
   Eyes,       // eyeballs
