@@ -1,5 +1,6 @@
 #include "render/facing_cull.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -31,6 +32,22 @@ void projectForCulling(const glm::vec3* positions, std::size_t count, const glm:
   }
 }
 
+float projectionErrorPixels(const glm::mat4& p, glm::vec2 halfViewport, float reach, float nearestDepth) {
+  const float scale = std::max(halfViewport.x * std::abs(p[0][0]), halfViewport.y * std::abs(p[1][1]));
+  float pixelsPerUnit = scale;  // orthographic: the same at every depth
+  if (p[3][3] == 0.0f && p[2][3] == -1.0f) {
+    const float nearPlane = p[3][2] / (p[2][2] - 1.0f);  // glm::perspective's
+    if (!(nearPlane > 0.0f)) return INFINITY;
+    pixelsPerUnit = scale / std::max(nearestDepth, nearPlane);
+  } else if (p[3][3] != 1.0f || p[2][3] != 0.0f) {
+    return INFINITY;
+  }
+  // Eight units in the last place (2^-24 each): three roundings on either
+  // side, with room to spare.
+  const float error = std::ldexp(reach * pixelsPerUnit, -21);
+  return std::isfinite(error) ? error : INFINITY;
+}
+
 PixelCentres pixelCentresOf(glm::vec2 halfViewport) {
   // A window position is pixels from the viewport's centre; centres sit
   // half a pixel past whole pixels from its corner.
@@ -39,8 +56,12 @@ PixelCentres pixelCentresOf(glm::vec2 halfViewport) {
 
 namespace {
 
+// Twice a triangle's area may be off by this per pixel of its edges' |dx| +
+// |dy| before it is taken for a back face (the header says why).
+constexpr float kEdgeMargin = 1.0f / 64.0f;
+
 // A pixel centre this near a triangle's box counts as in it (snapping moves
-// corners by 1/512 pixel; float error at 8192 pixels is below 1/1000).
+// corners by 1/512 pixel, our projection's error is kept below 1/256).
 constexpr float kCentreMargin = 1.0f / 64.0f;
 
 // Whether [lo, hi], each end widened by the margin, holds no whole number.
@@ -60,7 +81,7 @@ std::size_t keep(const glm::vec2* window, const std::uint32_t* indices, std::siz
     const float area2 = sign * (e1.x * e2.y - e1.y * e2.x);
     const glm::vec2 e3 = e2 - e1;
     const float edges = std::abs(e1.x) + std::abs(e1.y) + std::abs(e2.x) + std::abs(e2.y) + std::abs(e3.x) + std::abs(e3.y);
-    bool drop = area2 < -(edges * (1.0f / 64.0f) + 1.0f / 1024.0f);
+    bool drop = area2 < -(edges * kEdgeMargin + 1.0f / 1024.0f);
     if constexpr (kCentres) {
       // A NaN corner (the area is NaN then) keeps the triangle: min and
       // max would pass over it.

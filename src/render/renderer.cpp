@@ -366,6 +366,9 @@ void Renderer::blendAhead(const ModelPose& next, const Camera& camera, int w, in
   aheadViewProjection_ = camera.projection * camera.view;
   aheadHalfViewport_ = glm::vec2(float(w) * 0.5f, float(h) * 0.5f);
   aheadCentres_ = frameCentres_;  // sampled as this frame is
+  // This pose's boxes under the next pose's node matrices: morphing moves
+  // them by millimetres to centimetres, within the error bound's slack.
+  aheadTrusted_ = projectionTrusted(camera, aheadHalfViewport_, aheadWorld_);
   aheadJob_ = [this] {
     const auto t0 = std::chrono::steady_clock::now();
     bool any = false;
@@ -373,7 +376,7 @@ void Renderer::blendAhead(const ModelPose& next, const Camera& camera, int w, in
       GpuStream& g = streams_[si];
       if (g.skinner || !g.blender->blend(meshWeights(aheadWeights_, g.mesh))) continue;
       g.aheadBlended = any = true;
-      if (!cpuCulling_) continue;
+      if (!cpuCulling_ || !aheadTrusted_) continue;
       // The next frame's culling too, for the camera it will most likely have.
       for (GpuPrimitive& p : primitives_) {
         if (p.stream != si || p.allIndices.empty()) continue;

@@ -210,15 +210,21 @@ class Renderer {
   // Before the frame's draws and before a blendAhead job (it reads the
   // blended positions the job rewrites): each cullable primitive's index
   // buffer gets the triangles that can face `camera`.
-  // `singleSampled`: the frame has one sample per pixel, at its centre, so
-  // triangles between the centres can go too (facing_cull.hpp).
-  void cullBackFaces(const Camera& camera, int w, int h, bool singleSampled);
+  // `centres`: the frame has one sample per pixel, at its centre, so
+  // triangles between the centres can go too (facing_cull.hpp). Nothing is
+  // culled where the projection cannot be trusted (projectionTrusted).
+  void cullBackFaces(const Camera& camera, int w, int h, bool centres);
   // Each task's triangles that can face the camera under its clip matrix
   // (and, with `centres`, that can cover a pixel centre), into its output,
   // split with the helper.
   void cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport, bool centres);
   // Whether framebuffer `target` has one sample per pixel (0: the window's).
-  bool singleSampled(unsigned target) const;
+  // Leaves it bound for drawing.
+  bool singleSampled(unsigned target);
+  // Whether the culling's window positions are close enough to llvmpipe's
+  // (facing_cull.hpp, kTrustedProjectionError) for the cullable streams'
+  // boxes placed by `world` (node matrices), seen by `camera` at `half`.
+  bool projectionTrusted(const Camera& camera, glm::vec2 half, const std::vector<glm::mat4>& world) const;
   // Which node shows a cullable primitive (there is one: createPrimitive).
   std::size_t nodeOf(const GpuPrimitive& p) const;
   bool drawFrame(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
@@ -263,6 +269,7 @@ class Renderer {
   glm::mat4 aheadViewProjection_{1.0f};
   glm::vec2 aheadHalfViewport_{0.0f};
   bool aheadCentres_ = false;
+  bool aheadTrusted_ = false;  // the ahead job may cull (projectionTrusted for the next pose)
   bool frameCentres_ = false;  // the last cullBackFaces dropped what fell between the pixel centres
   std::vector<CullTask> aheadTasks_;
   std::function<void()> aheadJob_;

@@ -3,6 +3,7 @@
 // triangles before a frame's draws, now or ahead on the helper.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 #include "render/facing_cull.hpp"
@@ -64,19 +65,39 @@ void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewpo
   }
 }
 
-bool Renderer::singleSampled(unsigned target) const {
+bool Renderer::singleSampled(unsigned target) {
   GLint samples = 1;
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
   gl_.GetIntegerv(GL_SAMPLES, &samples);
   return samples == 0;
 }
 
-void Renderer::cullBackFaces(const Camera& camera, int w, int h, bool singleSampled) {
+bool Renderer::projectionTrusted(const Camera& camera, glm::vec2 half, const std::vector<glm::mat4>& world) const {
+  float reach = 0.0f, nearest = INFINITY;
+  for (const GpuPrimitive& p : primitives_) {
+    if (p.allIndices.empty()) continue;
+    const GpuStream& g = streams_[p.stream];
+    const std::size_t n = nodeOf(p);
+    const glm::mat4 m = g.skinner || n >= world.size() ? glm::mat4(1.0f) : world[n];
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 c{(k & 1) ? g.bounds.max.x : g.bounds.min.x, (k & 2) ? g.bounds.max.y : g.bounds.min.y,
+                        (k & 4) ? g.bounds.max.z : g.bounds.min.z};
+      const glm::vec3 wc = glm::vec3(m * glm::vec4(c, 1.0f));
+      reach = std::max(reach, glm::length(wc));
+      nearest = std::min(nearest, glm::dot(wc - camera.position, camera.forward));
+    }
+  }
+  reach += glm::length(camera.position);
+  return projectionErrorPixels(camera.projection, half, reach, nearest) <= kTrustedProjectionError;
+}
+
+void Renderer::cullBackFaces(const Camera& camera, int w, int h, bool centres) {
   finishAhead();  // a job out rewrites the blended positions read here
-  frameCentres_ = singleSampled;
+  frameCentres_ = centres;
   const auto t0 = std::chrono::steady_clock::now();
   const glm::mat4 vp = camera.projection * camera.view;
   const glm::vec2 half(float(w) * 0.5f, float(h) * 0.5f);
+  const bool culling = cpuCulling_ && projectionTrusted(camera, half, world_);
   std::vector<CullTask> tasks;
   std::vector<const Culled*> upload(primitives_.size(), nullptr);  // what an index buffer is to hold; null: it holds it
   if (culledNow_.size() < primitives_.size()) culledNow_.resize(primitives_.size());
@@ -92,12 +113,11 @@ void Renderer::cullBackFaces(const Camera& camera, int w, int h, bool singleSamp
     const GpuStream& g = streams_[p.stream];
     const glm::mat4& world = instanceMatrix(nodeOf(p), p.stream);
     const glm::mat4 clip = vp * world;
-    if (!cpuCulling_) {
+    if (!culling) {
       whole(i);
       p.culledMoves = ~std::uint64_t(0);
-    } else if (clip != p.culledFor || half != p.culledSize || singleSampled != p.culledCentres ||
-               g.moves != p.culledMoves) {
-      if (p.ahead.valid && p.aheadFor == clip && p.aheadSize == half && p.aheadCentres == singleSampled) {
+    } else if (clip != p.culledFor || half != p.culledSize || centres != p.culledCentres || g.moves != p.culledMoves) {
+      if (p.ahead.valid && p.aheadFor == clip && p.aheadSize == half && p.aheadCentres == centres) {
         upload[i] = &p.ahead;  // blended and culled ahead, for this very view
       } else if (g.aheadBlended) {
         // Drawn again after blendAhead without a pose: the blender holds the
@@ -111,11 +131,11 @@ void Renderer::cullBackFaces(const Camera& camera, int w, int h, bool singleSamp
       }
       p.culledFor = clip;
       p.culledSize = half;
-      p.culledCentres = singleSampled;
+      p.culledCentres = centres;
       p.culledMoves = g.moves;
     }
   }
-  if (!tasks.empty()) cullPrimitives(tasks, half, singleSampled);
+  if (!tasks.empty()) cullPrimitives(tasks, half, centres);
   int culled = 0;
   for (std::size_t i = 0; i < primitives_.size(); ++i) {
     GpuPrimitive& p = primitives_[i];

@@ -4,6 +4,8 @@
 // (plain, mirrored, skinned), culled now or ahead of the frame.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -11,6 +13,7 @@
 
 #include "bundled_head.hpp"
 #include "render/offscreen_renderer.hpp"
+#include "support/test_framebuffer.hpp"
 
 namespace facsrig::test {
 namespace {
@@ -218,6 +221,74 @@ TEST(CpuCulling, TurnedOffAndOnAgainDrawsWhatItShould) {
   }
 }
 
+// The window's path (Renderer::draw) culls at the centres only what is
+// sampled once per pixel: not an MSAA frame, and not a frame drawn into a
+// multisampled framebuffer without antialiasing of its own.
+TEST(CpuCulling, TheWindowsPathCullsAtTheCentresOnlyWhatIsSampledOnce) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  const model::Model& m = *head;
+  const auto ps = poses(m);
+  auto r = make(m, render::CameraView::Front, render::Antialiasing::None, true);
+  const render::Camera cam = render::frameBounds(m.framingBounds(), render::CameraView::ThreeQuarter, 1.0f);
+  image::Image scratch;
+  ASSERT_TRUE(r->renderPose(ps[1], scratch));  // the context current, the pose set
+  for (auto aa : {render::Antialiasing::Msaa4, render::Antialiasing::None}) {
+    SCOPED_TRACE(int(aa));
+    r->renderer().setCpuCulling(true);
+    const image::Image culled = drawnByRenderer(*r, cam, 160, 160, aa);
+    EXPECT_GT(r->renderer().stats().culledTriangles, 0);
+    r->renderer().setCpuCulling(false);
+    EXPECT_TRUE(culled.rgba == drawnByRenderer(*r, cam, 160, 160, aa).rgba);
+  }
+  // Drawn without antialiasing into a 4x multisampled framebuffer, resolved.
+  const render::GlApi& gl = r->glApi();
+  const auto resolved = [&](bool culling) {
+    r->renderer().setCpuCulling(culling);
+    const TestFramebuffer multi(gl, 160, 160, 4), single(gl, 160, 160);
+    std::string error;
+    EXPECT_TRUE(r->renderer().draw(cam, 160, 160, multi.id(), render::Antialiasing::None, &error)) << error;
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, multi.id());
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, single.id());
+    gl.BlitFramebuffer(0, 0, 160, 160, 0, 0, 160, 160, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    image::Image out;
+    r->renderer().readPixels(single.id(), 160, 160, out.rgba);
+    return out;
+  };
+  const image::Image culled = resolved(true);
+  EXPECT_GT(r->renderer().stats().culledTriangles, 0);
+  EXPECT_TRUE(culled.rgba == resolved(false).rgba);
+}
+
+// Far from the origin the culling's window positions may disagree with
+// llvmpipe's by more than its margins allow (facing_cull.hpp): then nothing
+// is culled, and the frame is still the one drawn whole.
+TEST(CpuCulling, LeavesEverythingToLlvmpipeWhereItsProjectionCouldDisagree) {
+  const model::Model* head = bundledHead();
+  if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
+  image::Image atOrigin;
+  for (float offset : {0.0f, 20.0f}) {
+    SCOPED_TRACE(offset);
+    model::Model m = *head;
+    for (auto& n : m.nodes) n.translation.x += offset;  // the head and the framing node
+    auto culled = make(m, render::CameraView::Front, render::Antialiasing::None, true);
+    auto whole = make(m, render::CameraView::Front, render::Antialiasing::None, false);
+    expectSameFrame(*culled, *whole, poses(m)[1]);
+    image::Image frame;
+    ASSERT_TRUE(whole->renderPose(poses(m)[1], frame));
+    if (offset == 0.0f) {
+      EXPECT_GT(culled->renderer().stats().culledTriangles, 0);
+      atOrigin = frame;
+    } else {
+      EXPECT_EQ(culled->renderer().stats().culledTriangles, 0);
+      // The head is in view there too: nearly the frame at the origin.
+      int far = 0;
+      for (std::size_t i = 0; i < frame.rgba.size(); ++i) far += std::abs(int(frame.rgba[i]) - int(atOrigin.rgba[i])) > 8;
+      EXPECT_LT(far, int(frame.rgba.size() / 100));
+    }
+  }
+}
+
 // Single-sampled frames also lose the front faces between the pixel centres
 // (facing_cull.hpp); multisampled ones keep them (their samples lie
 // elsewhere). Odd sizes put the centres on whole window positions, even
@@ -239,10 +310,21 @@ TEST(CpuCulling, SingleSampledFramesAlsoLoseWhatFallsBetweenThePixelCentres) {
       ASSERT_TRUE(whole->resize(w, h, &error)) << error;
       expectSameFrame(*culled, *whole, ps[1], &ps[2]);
       expectSameFrame(*culled, *whole, ps[2]);  // culled ahead
-      if (w == 192) (aa == render::Antialiasing::Msaa4 ? multi : single) = culled->renderer().stats().culledTriangles;
+      if (w == 192 && aa != render::Antialiasing::Fxaa)
+        (aa == render::Antialiasing::Msaa4 ? multi : single) = culled->renderer().stats().culledTriangles;
     }
   }
   EXPECT_GT(single, multi + multi / 50) << "between the centres: at 192x192 many of the head's small triangles";
+  // Culled ahead for an FXAA frame, then the next pose comes as MSAA: the
+  // list culled ahead at the centres must not serve it.
+  {
+    auto r = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, true);
+    auto msaa = make(m, render::CameraView::Front, render::Antialiasing::Msaa4, false);
+    image::Image scratch;
+    ASSERT_TRUE(r->renderPose(ps[0], scratch, nullptr, &ps[1]));
+    r->setAntialiasing(render::Antialiasing::Msaa4);
+    expectSameFrame(*r, *msaa, ps[1]);
+  }
   auto r = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, true);
   auto fxaa = make(m, render::CameraView::Front, render::Antialiasing::Fxaa, false);
   auto msaa = make(m, render::CameraView::Front, render::Antialiasing::Msaa4, false);

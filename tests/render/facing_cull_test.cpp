@@ -130,6 +130,26 @@ TEST(FacingCull, DropsFrontFacesBetweenThePixelCentresOnly) {
   EXPECT_TRUE(kept(w, &even));
 }
 
+// The bound on how far the culling's projection can stray from llvmpipe's
+// grows with the coordinates' size and the pixels per unit; a portrait at
+// the origin stays far below what the margins allow, a head far from it in
+// a zoomed 4K frame does not.
+TEST(FacingCull, ProjectionErrorGrowsWithReachAndPixelsPerUnit) {
+  const glm::mat4 p = glm::perspective(glm::radians(22.0f), 1.0f, 0.7f, 2.0f);
+  const float portrait = render::projectionErrorPixels(p, glm::vec2(256.0f), 1.2f, 0.85f);
+  EXPECT_LT(portrait, render::kTrustedProjectionError / 3.0f);
+  EXPECT_FLOAT_EQ(render::projectionErrorPixels(p, glm::vec2(512.0f), 1.2f, 0.85f), 2.0f * portrait);
+  EXPECT_FLOAT_EQ(render::projectionErrorPixels(p, glm::vec2(256.0f), 12.0f, 0.85f), 10.0f * portrait);
+  EXPECT_FLOAT_EQ(render::projectionErrorPixels(p, glm::vec2(256.0f), 1.2f, 0.1f), portrait * 0.85f / 0.7f)
+      << "never nearer than the near plane";
+  EXPECT_GT(render::projectionErrorPixels(p, glm::vec2(1920.0f, 1080.0f), 10.0f, 0.25f), render::kTrustedProjectionError);
+  const glm::mat4 o = glm::ortho(-1.0f, 1.0f, -1.0f, 1.0f, 0.1f, 10.0f);
+  EXPECT_NEAR(render::projectionErrorPixels(o, glm::vec2(256.0f), 2.0f, 1.0f), std::ldexp(2.0f * 256.0f, -21), 1e-9f);
+  glm::mat4 odd = p;
+  odd[2][3] = -0.5f;
+  EXPECT_TRUE(std::isinf(render::projectionErrorPixels(odd, glm::vec2(256.0f), 1.0f, 1.0f)));
+}
+
 TEST(FacingCull, KeepsATrailingPartialTriangle) {
   const std::vector<glm::vec2> w{{0, 0}, {0, 10}, {10, 0}};
   const std::vector<std::uint32_t> idx{0, 1, 2, 2, 1};  // a back face, then two stray indices

@@ -1,8 +1,9 @@
-// The renderer's own framebuffers (the MSAA target, the FXAA input, the
-// backdrop): at a size they cannot be made at, every frame fails with a
-// message naming the framebuffer, and the next good size draws again.
+// The renderer's own framebuffers (the MSAA target, the FXAA input): at a
+// size they cannot be made at, every frame fails with the message naming
+// the framebuffer, not a later one, and a good size draws again.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "bundled_head.hpp"
@@ -18,10 +19,11 @@ TEST(FrameTargets, AFramebufferThatCannotBeMadeFailsEveryFrameAndTheNextSizeDraw
   image::Image scratch;
   ASSERT_TRUE(r->renderPose(render::restPose(*head), scratch));  // the context current
   const render::GlApi& gl = r->glApi();
-  GLint most = 0;
-  gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &most);
-  ASSERT_GT(most, 0);
-  const int tooLarge = most + 1;
+  GLint renderbuffer = 0, texture = 0;  // the MSAA target is made of the one, the FXAA input of the other
+  gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  ASSERT_GT(renderbuffer, 0);
+  const int tooLarge = std::max(renderbuffer, texture) + 1;
   const render::Camera cam = render::frameBounds(head->framingBounds(), render::CameraView::Front, 1.0f);
   for (auto [aa, what] : {std::pair{render::Antialiasing::Msaa4, "multisampled framebuffer"},
                           std::pair{render::Antialiasing::Fxaa, "framebuffer"}}) {
@@ -33,10 +35,11 @@ TEST(FrameTargets, AFramebufferThatCannotBeMadeFailsEveryFrameAndTheNextSizeDraw
       // A target made but not complete must not be kept: the second frame
       // tries again and fails for the same reason, not later on.
       EXPECT_EQ(error, "cannot create a " + std::to_string(tooLarge) + "x" + std::to_string(tooLarge) + " " + what);
-      while (gl.GetError() != GL_NO_ERROR) continue;
+      for (int i = 0; i < 16 && gl.GetError() != GL_NO_ERROR; ++i) continue;
     }
   }
-  // Back to a size that works: the frame draws as a fresh renderer's does.
+  // Back to a size that works (which makes every target afresh): the frame
+  // draws as a fresh renderer's does.
   auto fresh = offscreenRenderer(*head, 64, 64, render::CameraView::Front, render::Antialiasing::Msaa4);
   image::Image a, b;
   ASSERT_TRUE(r->renderPose(render::restPose(*head), a));

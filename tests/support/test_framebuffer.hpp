@@ -10,8 +10,8 @@ namespace facsrig::test {
 
 class TestFramebuffer {
  public:
-  TestFramebuffer(const render::GlApi& gl, int width, int height) : gl_(gl) {
-    render::makeColourDepthTarget(gl, width, height, 0, target_);
+  TestFramebuffer(const render::GlApi& gl, int width, int height, int samples = 0) : gl_(gl) {
+    render::makeColourDepthTarget(gl, width, height, samples, target_);
   }
   ~TestFramebuffer() { render::freeColourDepthTarget(gl_, target_); }
   TestFramebuffer(const TestFramebuffer&) = delete;
