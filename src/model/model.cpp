@@ -80,11 +80,9 @@ Bounds Model::framingBounds() const {
   const int f = findNode("frame");
   if (f < 0 || nodes[std::size_t(f)].mesh >= 0) return restBounds();
   const glm::mat4 w = restWorldMatrices()[std::size_t(f)];
+  const Bounds unit{glm::vec3(-1.0f), glm::vec3(1.0f), false};
   Bounds b;
-  for (int k = 0; k < 8; ++k) {
-    const glm::vec3 c((k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : -1.0f);
-    b.add(glm::vec3(w * glm::vec4(c, 1.0f)));
-  }
+  for (int k = 0; k < 8; ++k) b.add(glm::vec3(w * glm::vec4(unit.corner(k), 1.0f)));
   return b;
 }
 

@@ -132,6 +132,10 @@ struct Bounds {
   void add(const glm::vec3& p);
   glm::vec3 center() const { return (min + max) * 0.5f; }
   glm::vec3 size() const { return max - min; }
+  // Corner k (0-7) of the box: bit 0 picks max.x over min.x, bit 1 y, bit 2 z.
+  glm::vec3 corner(int k) const {
+    return {(k & 1) ? max.x : min.x, (k & 2) ? max.y : min.y, (k & 4) ? max.z : min.z};
+  }
 };
 
 struct Model {

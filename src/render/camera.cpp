@@ -38,8 +38,7 @@ Camera frameBounds(const model::Bounds& bounds, CameraView view, float aspect, f
   const glm::vec3 center = b.center();
   float halfW = 0, halfH = 0, halfD = 0;
   for (int k = 0; k < 8; ++k) {
-    const glm::vec3 p{(k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y, (k & 4) ? b.max.z : b.min.z};
-    const glm::vec3 d = p - center;
+    const glm::vec3 d = b.corner(k) - center;
     halfW = std::max(halfW, std::abs(glm::dot(d, c.right)));
     halfH = std::max(halfH, std::abs(glm::dot(d, c.up)));
     halfD = std::max(halfD, std::abs(glm::dot(d, c.forward)));

@@ -785,8 +785,7 @@ std::array<int, 4> Renderer::screenRect(const Camera& camera, int w, int h) cons
       const model::Bounds& b = streams_[si].bounds;
       if (b.empty) continue;
       for (int k = 0; k < 8; ++k) {
-        const glm::vec3 p((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y, (k & 4) ? b.max.z : b.min.z);
-        const glm::vec4 q = m * glm::vec4(p, 1.0f);
+        const glm::vec4 q = m * glm::vec4(b.corner(k), 1.0f);
         if (q.w <= 1e-6f) return {0, 0, w, h};  // reaches behind the camera: filter everything
         x0 = std::min(x0, q.x / q.w), y0 = std::min(y0, q.y / q.w);
         x1 = std::max(x1, q.x / q.w), y1 = std::max(y1, q.y / q.w);

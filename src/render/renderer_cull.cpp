@@ -80,9 +80,7 @@ bool Renderer::projectionTrusted(const Camera& camera, glm::vec2 half, const std
     const std::size_t n = nodeOf(p);
     const glm::mat4 m = g.skinner || n >= world.size() ? glm::mat4(1.0f) : world[n];
     for (int k = 0; k < 8; ++k) {
-      const glm::vec3 c{(k & 1) ? g.bounds.max.x : g.bounds.min.x, (k & 2) ? g.bounds.max.y : g.bounds.min.y,
-                        (k & 4) ? g.bounds.max.z : g.bounds.min.z};
-      const glm::vec3 wc = glm::vec3(m * glm::vec4(c, 1.0f));
+      const glm::vec3 wc = glm::vec3(m * glm::vec4(g.bounds.corner(k), 1.0f));
       reach = std::max(reach, glm::length(wc));
       nearest = std::min(nearest, glm::dot(wc - camera.position, camera.forward));
     }
