@@ -6,6 +6,13 @@
 
 namespace facsrig::render {
 
+std::optional<float> perspectiveNearPlane(const glm::mat4& p) {
+  if (p[2][3] != -1.0f || p[3][3] != 0.0f) return std::nullopt;
+  const float nearPlane = p[3][2] / (p[2][2] - 1.0f);
+  if (!(nearPlane > 0.0f)) return std::nullopt;
+  return nearPlane;
+}
+
 std::optional<CameraView> cameraViewByName(std::string_view name) {
   if (name == "front") return CameraView::Front;
   if (name == "three-quarter" || name == "threequarter" || name == "3/4") return CameraView::ThreeQuarter;

@@ -21,6 +21,10 @@ struct Camera {
   glm::vec3 forward{0, 0, -1}, right{1, 0, 0}, up{0, 1, 0};
 };
 
+// The near plane (its distance from the eye) of a glm::perspective
+// projection; none for any other kind of projection, or a plane not in front.
+std::optional<float> perspectiveNearPlane(const glm::mat4& projection);
+
 // A camera looking at the bounds' centre (model faces +Z, +Y up): front from
 // +Z, three-quarter 35 degrees toward the face's left (+X), profile from +X.
 // The whole box fits with a small margin at the given aspect (width/height).

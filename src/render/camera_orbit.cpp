@@ -17,9 +17,10 @@ struct DepthPlanes {
 // The depth planes of a glm::perspective projection; none for any other kind
 // (orthographic, infinite far plane), which orbiting leaves as it is.
 std::optional<DepthPlanes> depthPlanesOf(const glm::mat4& p) {
-  if (p[2][3] != -1.0f || p[3][3] != 0.0f) return std::nullopt;
-  const DepthPlanes d{p[3][2] / (p[2][2] - 1.0f), p[3][2] / (p[2][2] + 1.0f)};
-  if (!(d.nearPlane > 0.0f) || !(d.farPlane > d.nearPlane) || !std::isfinite(d.farPlane)) return std::nullopt;
+  const std::optional<float> nearPlane = perspectiveNearPlane(p);
+  if (!nearPlane) return std::nullopt;
+  const DepthPlanes d{*nearPlane, p[3][2] / (p[2][2] + 1.0f)};
+  if (!(d.farPlane > d.nearPlane) || !std::isfinite(d.farPlane)) return std::nullopt;
   return d;
 }
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <optional>
+
+#include "render/camera.hpp"
 
 namespace facsrig::render {
 
@@ -35,12 +38,10 @@ void projectForCulling(const glm::vec3* positions, std::size_t count, const glm:
 float projectionErrorPixels(const glm::mat4& p, glm::vec2 halfViewport, float reach, float nearestDepth) {
   const float scale = std::max(halfViewport.x * std::abs(p[0][0]), halfViewport.y * std::abs(p[1][1]));
   float pixelsPerUnit = scale;  // orthographic: the same at every depth
-  if (p[3][3] == 0.0f && p[2][3] == -1.0f) {
-    const float nearPlane = p[3][2] / (p[2][2] - 1.0f);  // glm::perspective's
-    if (!(nearPlane > 0.0f)) return INFINITY;
-    pixelsPerUnit = scale / std::max(nearestDepth, nearPlane);
+  if (const std::optional<float> nearPlane = perspectiveNearPlane(p)) {
+    pixelsPerUnit = scale / std::max(nearestDepth, *nearPlane);
   } else if (p[3][3] != 1.0f || p[2][3] != 0.0f) {
-    return INFINITY;
+    return INFINITY;  // neither orthographic nor a perspective with its near plane in front
   }
   // Eight units in the last place (2^-24 each): three roundings on either
   // side, with room to spare.
