@@ -810,7 +810,7 @@ std::array<int, 4> Renderer::withFilterReach(const std::array<int, 4>& rect, int
 bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
   // The window's own framebuffer decides, though the frame is drawn in
   // windowFrame's when it can be: the safe side.
-  if (w > 0 && h > 0) cullBackFaces(camera, w, h, aa != Antialiasing::Msaa4 && singleSampled(target));
+  if (w > 0 && h > 0) cullBackFaces(camera, w, h, singleSampled(aa, target));
   return drawFrame(camera, w, h, target, aa, error);
 }
 
@@ -981,7 +981,7 @@ void Renderer::filterInPlace(const Camera& camera, int w, int h, unsigned target
 bool Renderer::drawImage(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, image::Image& out,
                          std::string* error, const ModelPose* next) {
   const bool filter = aa == Antialiasing::Fxaa;
-  if (w > 0 && h > 0) cullBackFaces(camera, w, h, aa != Antialiasing::Msaa4 && singleSampled(target));
+  if (w > 0 && h > 0) cullBackFaces(camera, w, h, singleSampled(aa, target));
   if (next) blendAhead(*next, camera, w, h);
   if (!drawFrame(camera, w, h, target, filter ? Antialiasing::None : aa, error)) {
     finishAhead();  // the caller may change the model next

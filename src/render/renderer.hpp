@@ -218,9 +218,9 @@ class Renderer {
   // (and, with `centres`, that can cover a pixel centre), into its output,
   // split with the helper.
   void cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewport, bool centres);
-  // Whether framebuffer `target` has one sample per pixel (0: the window's).
-  // Leaves it bound for drawing.
-  bool singleSampled(unsigned target);
+  // Whether frames drawn with `aa` into framebuffer `target` (0: the
+  // window's) have one sample per pixel. Leaves `target` bound for drawing.
+  bool singleSampled(Antialiasing aa, unsigned target);
   // Whether the culling's window positions are close enough to llvmpipe's
   // (facing_cull.hpp, kTrustedProjectionError) for the cullable streams'
   // boxes placed by `world` (node matrices), seen by `camera` at `half`.

@@ -65,7 +65,8 @@ void Renderer::cullPrimitives(std::vector<CullTask>& tasks, glm::vec2 halfViewpo
   }
 }
 
-bool Renderer::singleSampled(unsigned target) {
+bool Renderer::singleSampled(Antialiasing aa, unsigned target) {
+  if (aa == Antialiasing::Msaa4) return false;
   GLint samples = 1;
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
   gl_.GetIntegerv(GL_SAMPLES, &samples);
