@@ -56,8 +56,13 @@ Camera frameBounds(const model::Bounds& bounds, CameraView view, float aspect, f
   const float dist = std::max(halfH * margin / t, halfW * margin / (t * aspect)) + halfD;
   c.position = center - c.forward * dist;
   c.view = glm::lookAt(c.position, center, c.up);
-  const float nearPlane = std::max(dist - halfD * 2.5f, dist * 0.05f);
-  const float farPlane = dist + halfD * 3.0f + 0.01f;
+  // The planes sit just around the framed depth, and hold the box's
+  // bounding sphere as well: turned about its centre (the panel's orbit), a
+  // wide, shallow model reaches far past its framed depth. A head-shaped
+  // box gets nothing from the sphere, so its frames keep their planes.
+  const float radius = glm::length(b.max - b.min) * 0.5f * 1.05f;
+  const float nearPlane = std::max(std::min(dist - halfD * 2.5f, dist - radius), dist * 0.05f);
+  const float farPlane = std::max(dist + halfD * 3.0f + 0.01f, dist + radius);
   c.projection = glm::perspective(glm::radians(fovDeg), aspect, nearPlane, farPlane);
   return c;
 }

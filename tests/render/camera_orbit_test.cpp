@@ -81,5 +81,41 @@ TEST(CameraOrbit, AZoomOfOneOnlyTurns) {
   EXPECT_NEAR(glm::length(c.position - box.center()), glm::length(framed.position - box.center()), 1e-5f);
 }
 
+// A wide, shallow model (a relief, a mask on a plate): framed from the
+// front its depth is small, so planes fitted to that depth alone cut it
+// once the panel turns it side on.
+TEST(CameraOrbit, AWideShallowModelTurnedSideOnStaysBetweenTheDepthPlanes) {
+  model::Bounds plate;
+  plate.min = glm::vec3(-0.5f, 1.0f, -0.01f);
+  plate.max = glm::vec3(0.5f, 1.6f, 0.01f);
+  plate.empty = false;
+  for (render::CameraView view : {render::CameraView::Front, render::CameraView::ThreeQuarter, render::CameraView::Profile}) {
+    const render::Camera framed = render::frameBounds(plate, view, 1.0f);
+    for (float zoom : {0.5f, 1.0f, 2.0f, 4.0f})
+      for (float yaw : {0.0f, 45.0f, 90.0f, -90.0f, 180.0f})
+        for (float pitch : {-80.0f, 0.0f, 80.0f}) {
+          SCOPED_TRACE(testing::Message() << "view " << int(view) << " zoom " << zoom << " yaw " << yaw << " pitch " << pitch);
+          const render::Camera c = render::orbitCamera(framed, plate.center(), yaw, pitch, zoom);
+          for (int k = 0; k < 8; ++k) EXPECT_TRUE(betweenDepthPlanes(c, plate.corner(k))) << "corner " << k;
+        }
+  }
+}
+
+// What the sphere adds is only ever room: a box as deep as it is wide keeps
+// the planes it had (so the bundled head's frames are unchanged).
+TEST(CameraOrbit, AHeadShapedBoxKeepsItsFramedDepthPlanes) {
+  const model::Bounds box = headBox();
+  for (render::CameraView view : {render::CameraView::Front, render::CameraView::ThreeQuarter, render::CameraView::Profile}) {
+    const render::Camera c = render::frameBounds(box, view, 1.0f);
+    const float dist = glm::length(c.position - box.center());
+    float halfD = 0.0f;
+    for (int k = 0; k < 8; ++k) halfD = std::max(halfD, std::abs(glm::dot(box.corner(k) - box.center(), c.forward)));
+    const glm::mat4 expected = glm::perspective(glm::radians(22.0f), 1.0f, std::max(dist - halfD * 2.5f, dist * 0.05f),
+                                                dist + halfD * 3.0f + 0.01f);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) EXPECT_NEAR(c.projection[i][j], expected[i][j], 1e-5f) << int(view) << ": " << i << "," << j;
+  }
+}
+
 }  // namespace
 }  // namespace facsrig::test
