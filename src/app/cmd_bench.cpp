@@ -36,6 +36,7 @@ struct BenchSettings {
   bool noBlendAhead = false;
   bool noCpuCull = false;
   bool noSkinFlush = false;
+  bool msaaWholeFrame = false;
 };
 
 struct Result {
@@ -170,6 +171,7 @@ int runBench(BenchSettings& s) {
       const bool ahead = !s.noBlendAhead;
       r.renderer().setCpuCulling(!s.noCpuCull);
       r.renderer().setSkinFlush(!s.noSkinFlush);
+      r.renderer().setMsaaCharacterRect(!s.msaaWholeFrame);
       const Result st = run(r, false, ahead, s.frames);
       const Result mo = run(r, true, ahead, s.frames);
       char line[320];
@@ -198,6 +200,8 @@ CommandEntry addBenchCommand(CLI::App& app) {
                 "Leave every triangle to llvmpipe instead of dropping the large parts' back faces (and, single-sampled, what falls between the pixel centres) on the CPU first");
   sub->add_flag("--no-skin-flush", s->noSkinFlush,
                 "Keep each frame one llvmpipe scene instead of handing the skin to the rasterisers before the rest is drawn");
+  sub->add_flag("--msaa-whole-frame", s->msaaWholeFrame,
+                "With msaa, draw into and resolve the whole multisampled frame instead of only the rectangle that holds the character");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
   sub->add_flag("--stages", s->stages, "Also time each stage (blend, upload, draw groups, AA, readback, PNG encode)");

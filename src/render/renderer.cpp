@@ -323,6 +323,8 @@ void Renderer::deleteTargets() {
   if (t.backdropColor) gl_.DeleteRenderbuffers(1, &t.backdropColor);
   if (t.msaaBackdropFbo) gl_.DeleteFramebuffers(1, &t.msaaBackdropFbo);
   if (t.msaaBackdropColor) gl_.DeleteRenderbuffers(1, &t.msaaBackdropColor);
+  if (t.resolvedBackdropFbo) gl_.DeleteFramebuffers(1, &t.resolvedBackdropFbo);
+  if (t.resolvedBackdropColor) gl_.DeleteRenderbuffers(1, &t.resolvedBackdropColor);
   freeColourDepthTarget(gl_, t.frame);
   t = Targets{};
 }
@@ -540,16 +542,23 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
   return true;
 }
 
-void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, unsigned backdrop) {
+void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, unsigned backdrop,
+                         const std::array<int, 4>* only) {
+  const auto [x0, y0, x1, y1] = only ? *only : std::array<int, 4>{0, 0, w, h};
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, backdrop);
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-  gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
   timer_->mark(Stage::Backdrop);
   gl_.Viewport(0, 0, w, h);
   gl_.DepthMask(GL_TRUE);
   gl_.ClearDepth(1.0);
+  if (only) {
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(x0, y0, x1 - x0, y1 - y0);
+  }
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  gl_.Disable(GL_SCISSOR_TEST);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
   gl_.Disable(GL_BLEND);
@@ -661,6 +670,28 @@ bool Renderer::ensureBackdrop(int w, int h, bool multisampled, std::string* erro
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Disable(GL_BLEND);
   drawBackdrop();
+  if (!multisampled) return true;
+  unsigned& resolvedFbo = targets_.resolvedBackdropFbo;
+  unsigned& resolved = targets_.resolvedBackdropColor;
+  gl_.GenRenderbuffers(1, &resolved);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, resolved);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  gl_.GenFramebuffers(1, &resolvedFbo);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolvedFbo);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved);
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " backdrop framebuffer";
+    gl_.DeleteFramebuffers(1, &resolvedFbo);  // both go, so the next frame makes both again
+    gl_.DeleteRenderbuffers(1, &resolved);
+    gl_.DeleteFramebuffers(1, &fbo);
+    gl_.DeleteRenderbuffers(1, &color);
+    resolvedFbo = resolved = fbo = color = 0;
+    return false;
+  }
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolvedFbo);
+  gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   return true;
 }
 
@@ -864,13 +895,23 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
     case Antialiasing::None:
       drawScene(camera, w, h, target, targets_.backdropFbo);
       break;
-    case Antialiasing::Msaa4:
-      drawScene(camera, w, h, targets_.msaa.fbo, targets_.msaaBackdropFbo);
-      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.msaa.fbo);
+    case Antialiasing::Msaa4: {
+      // Outside the rectangle that holds the character every sample is the
+      // backdrop's, so the resolved pixel is the resolved backdrop's: it is
+      // copied there, and only the rectangle is drawn into, cleared and
+      // resolved. llvmpipe resolves with a drawn pass over every pixel it
+      // covers (8 ms a frame at 1280x720 on the project's machine).
+      const std::array<int, 4> rect = msaaRect_ ? screenRect(camera, w, h) : std::array<int, 4>{0, 0, w, h};
+      const auto [x0, y0, x1, y1] = rect;
+      drawScene(camera, w, h, targets_.msaa.fbo, targets_.msaaBackdropFbo, msaaRect_ ? &rect : nullptr);
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.resolvedBackdropFbo);
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
       gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.msaa.fbo);
+      gl_.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
       break;
+    }
     case Antialiasing::Fxaa: {
       // The backdrop is smooth: draw the frame straight into the target,
       // then filter only the part of the screen the character covers this

@@ -79,6 +79,11 @@ class Renderer {
   // frame is drawn (drawScene); off keeps the frame one scene, as before
   // (bench --no-skin-flush compares). The image is the same either way.
   void setSkinFlush(bool on) { skinFlush_ = on; }
+  // MSAA frames draw, clear and resolve only the rectangle that holds the
+  // character (screenRect) and copy the resolved backdrop around it; off
+  // resolves the whole frame, as before (bench --msaa-whole-frame compares).
+  // The image is the same either way.
+  void setMsaaCharacterRect(bool on) { msaaRect_ = on; }
   // draw()'s FXAA: in memory (filterInPlace, the default) or by the GL
   // pass, which the tests hold the in-memory filter to.
   void setGpuFxaa(bool on) { gpuFxaa_ = on; }
@@ -183,6 +188,8 @@ class Renderer {
     ColourDepthTarget msaa;
     // The backdrop drawn once at this size, copied per frame (single- and multisampled).
     unsigned backdropFbo = 0, backdropColor = 0, msaaBackdropFbo = 0, msaaBackdropColor = 0;
+    // The multisampled backdrop resolved once: what an MSAA frame shows where nothing is drawn.
+    unsigned resolvedBackdropFbo = 0, resolvedBackdropColor = 0;
     // The window's frames are drawn here and copied to it once (windowFrame).
     ColourDepthTarget frame;
     bool frameFailed = false;  // it could not be made at this size: draw into the window
@@ -206,7 +213,10 @@ class Renderer {
   void deleteTargets();
   // Per-frame stages: state and lights, draw order, then one primitive per draw.
   // `backdrop`, the framebuffer holding the backdrop at this size, is copied into `target` (bound).
-  void drawScene(const Camera& camera, int w, int h, unsigned target, unsigned backdrop);
+  // With `only`, a window rectangle (x0, y0, x1, y1) holding everything the
+  // frame draws, the backdrop is copied and the depth cleared there alone.
+  void drawScene(const Camera& camera, int w, int h, unsigned target, unsigned backdrop,
+                 const std::array<int, 4>* only = nullptr);
   // Before the frame's draws and before a blendAhead job (it reads the
   // blended positions the job rewrites): each cullable primitive's index
   // buffer gets the triangles that can face `camera`.
@@ -291,6 +301,7 @@ class Renderer {
   FrameStats stats_;
   bool cpuCulling_ = true;
   bool skinFlush_ = true;
+  bool msaaRect_ = true;
   bool gpuFxaa_ = false;
   image::Image region_;  // filterInPlace's part of the frame
   std::vector<Culled> culledNow_;  // per primitive, cullBackFaces' output before its upload
