@@ -553,12 +553,10 @@ void Renderer::drawScene(const Camera& cam, int w, int h, unsigned target, unsig
   gl_.Viewport(0, 0, w, h);
   gl_.DepthMask(GL_TRUE);
   gl_.ClearDepth(1.0);
-  if (only) {
-    gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(x0, y0, x1 - x0, y1 - y0);
-  }
+  // Whole, even with `only`: llvmpipe clears a whole frame tile by tile as
+  // it rasterises, a part of one with a drawn pass (single-sampled frames
+  // with the clear cut to the character ran at 0.85-0.98x).
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
-  gl_.Disable(GL_SCISSOR_TEST);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
   gl_.Disable(GL_BLEND);
@@ -898,8 +896,8 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
     case Antialiasing::Msaa4: {
       // Outside the rectangle that holds the character every sample is the
       // backdrop's, so the resolved pixel is the resolved backdrop's: it is
-      // copied there, and only the rectangle is drawn into, cleared and
-      // resolved. llvmpipe resolves with a drawn pass over every pixel it
+      // copied there, and only the rectangle gets the backdrop's samples and
+      // is resolved. llvmpipe resolves with a drawn pass over every pixel it
       // covers (8 ms a frame at 1280x720 on the project's machine).
       const std::array<int, 4> rect = msaaRect_ ? screenRect(camera, w, h) : std::array<int, 4>{0, 0, w, h};
       const auto [x0, y0, x1, y1] = rect;

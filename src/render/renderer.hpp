@@ -79,8 +79,8 @@ class Renderer {
   // frame is drawn (drawScene); off keeps the frame one scene, as before
   // (bench --no-skin-flush compares). The image is the same either way.
   void setSkinFlush(bool on) { skinFlush_ = on; }
-  // MSAA frames draw, clear and resolve only the rectangle that holds the
-  // character (screenRect) and copy the resolved backdrop around it; off
+  // MSAA frames copy the backdrop into and resolve only the rectangle that
+  // holds the character (screenRect), and the resolved backdrop around it; off
   // resolves the whole frame, as before (bench --msaa-whole-frame compares).
   // The image is the same either way.
   void setMsaaCharacterRect(bool on) { msaaRect_ = on; }
@@ -214,7 +214,7 @@ class Renderer {
   // Per-frame stages: state and lights, draw order, then one primitive per draw.
   // `backdrop`, the framebuffer holding the backdrop at this size, is copied into `target` (bound).
   // With `only`, a window rectangle (x0, y0, x1, y1) holding everything the
-  // frame draws, the backdrop is copied and the depth cleared there alone.
+  // frame draws, the backdrop is copied there alone.
   void drawScene(const Camera& camera, int w, int h, unsigned target, unsigned backdrop,
                  const std::array<int, 4>* only = nullptr);
   // Before the frame's draws and before a blendAhead job (it reads the
