@@ -1,6 +1,6 @@
-// MSAA frames draw into, clear and resolve only the rectangle that holds
-// the character, and copy the once-resolved backdrop around it
-// (Renderer::setMsaaCharacterRect). The frame must be the same to the byte
+// MSAA frames get the backdrop's samples and are resolved only in the
+// rectangle that holds the character, with the once-resolved backdrop
+// copied around it (Renderer::setMsaaCharacterRect). The frame must be the same to the byte
 // as one resolved whole: offscreen and through Renderer::draw, in every
 // view, at rest and posed, at odd sizes, with the character cut by the
 // frame's edge, beside the panel, small in the frame and out of view.
