@@ -201,7 +201,7 @@ CommandEntry addBenchCommand(CLI::App& app) {
   sub->add_flag("--no-skin-flush", s->noSkinFlush,
                 "Keep each frame one llvmpipe scene instead of handing the skin to the rasterisers before the rest is drawn");
   sub->add_flag("--msaa-whole-frame", s->msaaWholeFrame,
-                "With msaa, draw into and resolve the whole multisampled frame instead of only the rectangle that holds the character");
+                "With msaa, copy the backdrop into and resolve the whole multisampled frame instead of only the rectangle that holds the character");
   sub->add_option("--frames", s->frames, "Frames per configuration")->check(CLI::Range(1, 1000000))->capture_default_str();
   sub->add_option("--camera", s->camera, "front, three-quarter or profile")->capture_default_str();
   sub->add_flag("--stages", s->stages, "Also time each stage (blend, upload, draw groups, AA, readback, PNG encode)");
