@@ -25,6 +25,20 @@ bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, 
   return gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
+bool makeColourTarget(const GlApi& gl, int width, int height, int samples, unsigned& fbo, unsigned& colour) {
+  gl.GenRenderbuffers(1, &colour);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, colour);
+  storage(gl, samples, GL_RGBA8, width, height);
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) return true;
+  gl.DeleteFramebuffers(1, &fbo);
+  gl.DeleteRenderbuffers(1, &colour);
+  fbo = colour = 0;
+  return false;
+}
+
 void freeColourDepthTarget(const GlApi& gl, ColourDepthTarget& t) {
   if (t.fbo) gl.DeleteFramebuffers(1, &t.fbo);
   if (t.colour) gl.DeleteRenderbuffers(1, &t.colour);

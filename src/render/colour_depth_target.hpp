@@ -19,4 +19,9 @@ bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, 
 // Deletes what `target` names (nothing when empty) and empties it.
 void freeColourDepthTarget(const GlApi& gl, ColourDepthTarget& target);
 
+// A framebuffer with the RGBA8 colour renderbuffer alone (the backdrops),
+// left bound; when it is not complete both are deleted and zeroed, so the
+// next frame tries again, and the result is false.
+bool makeColourTarget(const GlApi& gl, int width, int height, int samples, unsigned& fbo, unsigned& colour);
+
 }  // namespace facsrig::render

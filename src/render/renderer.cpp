@@ -650,18 +650,9 @@ bool Renderer::ensureBackdrop(int w, int h, bool multisampled, std::string* erro
   unsigned& fbo = multisampled ? targets_.msaaBackdropFbo : targets_.backdropFbo;
   unsigned& color = multisampled ? targets_.msaaBackdropColor : targets_.backdropColor;
   if (fbo) return true;
-  gl_.GenRenderbuffers(1, &color);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, color);
-  if (multisampled) gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, w, h);
-  else gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  gl_.GenFramebuffers(1, &fbo);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " backdrop framebuffer";
-    gl_.DeleteFramebuffers(1, &fbo);  // so the next frame tries again instead of copying from it
-    gl_.DeleteRenderbuffers(1, &color);
-    fbo = color = 0;
+  const std::string failed = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " backdrop framebuffer";
+  if (!makeColourTarget(gl_, w, h, multisampled ? 4 : 0, fbo, color)) {
+    *error = failed;  // deleted, so the next frame tries again instead of copying from it
     return false;
   }
   gl_.Viewport(0, 0, w, h);
@@ -670,20 +661,11 @@ bool Renderer::ensureBackdrop(int w, int h, bool multisampled, std::string* erro
   drawBackdrop();
   if (!multisampled) return true;
   unsigned& resolvedFbo = targets_.resolvedBackdropFbo;
-  unsigned& resolved = targets_.resolvedBackdropColor;
-  gl_.GenRenderbuffers(1, &resolved);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, resolved);
-  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  gl_.GenFramebuffers(1, &resolvedFbo);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolvedFbo);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    *error = "cannot create a " + std::to_string(w) + "x" + std::to_string(h) + " backdrop framebuffer";
-    gl_.DeleteFramebuffers(1, &resolvedFbo);  // both go, so the next frame makes both again
-    gl_.DeleteRenderbuffers(1, &resolved);
-    gl_.DeleteFramebuffers(1, &fbo);
+  if (!makeColourTarget(gl_, w, h, 0, resolvedFbo, targets_.resolvedBackdropColor)) {
+    *error = failed;
+    gl_.DeleteFramebuffers(1, &fbo);  // both go, so the next frame makes both again
     gl_.DeleteRenderbuffers(1, &color);
-    resolvedFbo = resolved = fbo = color = 0;
+    fbo = color = 0;
     return false;
   }
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
@@ -901,7 +883,7 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
       // covers (8 ms a frame at 1280x720 on the project's machine).
       const std::array<int, 4> rect = msaaRect_ ? screenRect(camera, w, h) : std::array<int, 4>{0, 0, w, h};
       const auto [x0, y0, x1, y1] = rect;
-      drawScene(camera, w, h, targets_.msaa.fbo, targets_.msaaBackdropFbo, msaaRect_ ? &rect : nullptr);
+      drawScene(camera, w, h, targets_.msaa.fbo, targets_.msaaBackdropFbo, &rect);
       gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, targets_.resolvedBackdropFbo);
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
       gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
