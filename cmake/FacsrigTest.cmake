@@ -13,6 +13,11 @@ function(facsrig_test name)
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  # The test files themselves at -Og: the code under test keeps its build
+  # type's optimisation, and a test file compiles in about 0.65 of the time
+  # it takes at -O2 (gtest's macros expand to much code that -O2 works on).
+  # The suite is built twice, so this is minutes of every test run.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:RelWithDebInfo,Release,MinSizeRel>:-Og>)
   target_compile_definitions(${name} PRIVATE FACSRIG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FACSRIG_SOURCE_ASSETS="${FACSRIG_SOURCE_ASSETS}"
                                              FACSRIG_BINARY="$<TARGET_FILE:facsrig>")

@@ -162,8 +162,9 @@ TEST(SpeechPlugin, ANewSayReplacesTheOneWaitingAndEveryRequestIsAnswered) {
   auto replies = repliesTo(client, {1, 2});
   ASSERT_EQ(replies.size(), 2u);
   // The first is answered either way: spoken and then replaced, or refused unspoken.
-  if (!replies[1].value("ok", false))
+  if (!replies[1].value("ok", false)) {
     EXPECT_NE(replies[1].value("error", "").find("replaced by a newer say"), std::string::npos) << replies[1].dump();
+  }
   ASSERT_EQ(replies[2].value("ok", false), true) << replies[2].dump();
   EXPECT_LT(replies[2]["duration"].get<double>(), 5.0);
   EXPECT_TRUE(r.waitFor([](const FaceState& f) { return mouth(f) > 1.0; }));
@@ -175,8 +176,9 @@ TEST(SpeechPlugin, ANewSayReplacesTheOneWaitingAndEveryRequestIsAnswered) {
   replies = repliesTo(client, {3, 4});
   ASSERT_EQ(replies.size(), 2u);
   EXPECT_EQ(replies[4]["stopped"], true) << replies[4].dump();
-  if (!replies[3].value("ok", false))
+  if (!replies[3].value("ok", false)) {
     EXPECT_NE(replies[3].value("error", "").find("stopped before it was spoken"), std::string::npos) << replies[3].dump();
+  }
   EXPECT_TRUE(r.waitFor([](const FaceState& f) { return mouth(f) < 1e-3; }));
 }
 
