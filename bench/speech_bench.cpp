@@ -4,6 +4,7 @@
 // the coarticulated mouth, and how long one "say" holds the tick loop up:
 // synthesis on the simulation thread (as before) against the plug-in's worker.
 // Run: build/bench/speech_bench
+#include <CLI/CLI.hpp>
 #include <benchmark/benchmark.h>
 
 #include <atomic>

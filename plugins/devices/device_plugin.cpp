@@ -1,5 +1,6 @@
 #include "plugins/devices/device_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 
 #include "input/device_hub.hpp"

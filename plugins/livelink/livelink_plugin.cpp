@@ -1,5 +1,6 @@
 #include "plugins/livelink/livelink_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 
 #include "plugins/streams/arkit_input.hpp"

@@ -1,6 +1,7 @@
 // Live Link Face: packets built byte by byte from the published layout, a
 // recorded stream (data/smile_recording.hex, made by data/make_recording.py
 // with Python's struct) played into a real rig on loopback, hostile packets.
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include <bit>

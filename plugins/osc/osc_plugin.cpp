@@ -1,5 +1,6 @@
 #include "plugins/osc/osc_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 

@@ -3,6 +3,7 @@
 // hook and nothing else.
 #include "plugins/panel/panel_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 
 #include "plugins/panel/panel_front_end.hpp"

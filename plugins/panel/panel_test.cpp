@@ -1,6 +1,7 @@
 // The panel driven with synthetic SDL mouse and keyboard events on a real
 // window (SDL's offscreen driver, llvmpipe) over a real RigRuntime: what the
 // clicks do is checked in the engine, through the same `get` a UDP script uses.
+#include <CLI/CLI.hpp>
 #include <SDL.h>
 #include <gtest/gtest.h>
 

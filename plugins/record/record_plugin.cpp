@@ -1,6 +1,7 @@
 // `--record FILE`: the recorder as a plug-in. Every change of AU targets,
 // from any source, goes to FILE as a timeline (src/session/recorder.hpp),
 // each row naming its source.
+#include <CLI/CLI.hpp>
 #include <signal.h>
 #include <unistd.h>
 

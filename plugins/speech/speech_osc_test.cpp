@@ -1,6 +1,7 @@
 // "say" over OSC: liblo's oscsend talks to the osc plug-in, which runs the
 // speech plug-in's "say" through the API's command layer as its named OSC
 // source (no second implementation). A real RigRuntime on loopback.
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include <mutex>

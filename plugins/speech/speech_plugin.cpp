@@ -1,5 +1,6 @@
 #include "plugins/speech/speech_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <map>

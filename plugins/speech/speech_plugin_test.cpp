@@ -4,6 +4,7 @@
 // with a reason and leave the face alone. Audio uses SDL's dummy driver.
 #include "plugins/speech/speech_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include <chrono>

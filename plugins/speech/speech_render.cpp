@@ -1,5 +1,6 @@
 #include "plugins/speech/speech_render.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <csignal>
 #include <filesystem>

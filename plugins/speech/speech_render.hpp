@@ -5,11 +5,11 @@
 // --aus gives the expression spoken with (a smile stays a smile).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 #include "core/au_controller.hpp"
+#include "runtime/cli_fwd.hpp"
 
 namespace facsrig::render {
 class OffscreenRenderer;

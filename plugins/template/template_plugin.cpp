@@ -8,6 +8,7 @@
 // plugins/plugin_table.cpp and one add_subdirectory to plugins/CMakeLists.txt.
 #include "plugins/template/template_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <memory>
 
 #include "core/au_catalog.hpp"

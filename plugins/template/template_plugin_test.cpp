@@ -2,6 +2,7 @@
 // its input sets targets as the named source, its output sees published frames.
 #include "plugins/template/template_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include "core/au_catalog.hpp"

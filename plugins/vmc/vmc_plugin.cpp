@@ -1,5 +1,6 @@
 #include "plugins/vmc/vmc_plugin.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cctype>
 
 #include "plugins/streams/head_pose.hpp"

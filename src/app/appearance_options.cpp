@@ -1,5 +1,6 @@
 #include "app/appearance_options.hpp"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 

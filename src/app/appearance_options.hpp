@@ -3,7 +3,6 @@
 // src/render/appearance and src/model/identity; this is the glue.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,6 +10,7 @@
 #include "core/api.hpp"
 #include "render/appearance.hpp"
 #include "model/model.hpp"
+#include "runtime/cli_fwd.hpp"
 
 namespace facsrig::app {
 

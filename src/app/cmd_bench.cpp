@@ -6,6 +6,7 @@
 // (--no-blend-ahead: each frame blends its own, as the live window does).
 // One line per configuration; with --stages, a second, profiled pass per
 // configuration prints where a frame's time goes.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>

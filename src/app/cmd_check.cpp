@@ -2,6 +2,7 @@
 // mappings, rig profiles, timelines, OpenFace CSVs, device replays and glTF
 // models - with the loaders (and so the messages) the commands use, without
 // starting anything. The way to try a mapping before plugging the device in.
+#include <CLI/CLI.hpp>
 #include <cctype>
 #include <cerrno>
 #include <cstring>

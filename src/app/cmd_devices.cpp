@@ -1,4 +1,5 @@
 // `facsrig devices`: what is plugged in and which mapping each device gets.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <memory>

@@ -1,6 +1,7 @@
 // `facsrig heatmap FILE [FILE2] --out map.png`: AU activation maps of
 // timelines or OpenFace CSVs (one row per AU, time along x, brighter =
 // stronger), side by side, with the 2-D correlation coefficient of two inputs.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,5 @@
 // `facsrig hid-learn VID:PID`: find out which bits a control moves.
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <chrono>
 #include <fstream>

@@ -1,6 +1,7 @@
 // `facsrig inspect MODEL`: what a glTF character contains (meshes, morph
 // targets, nodes, materials, wrinkle maps) and which AUs a profile can drive
 // on it - the first thing to run on a new character.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
 #include <map>

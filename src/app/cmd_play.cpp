@@ -1,5 +1,6 @@
 // `facsrig play FILE` / `facsrig play --openface FILE.csv`: the live rig
 // (UDP API, every plug-in, the window) plus a timeline source.
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <functional>
 #include <cstdio>

@@ -1,6 +1,7 @@
 // `facsrig render`: headless stills and frame sequences of an expression.
 // A still shows the AUs exactly at their targets (no approach dynamics, idle
 // off unless --idle): the same command always writes the same PNG bytes.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
 #include <iostream>

@@ -1,5 +1,6 @@
 // `facsrig` with no subcommand: the engine, the UDP API and every plug-in
 // until interrupted, with the window where there is a display.
+#include <CLI/CLI.hpp>
 #include <memory>
 
 #include "app/commands.hpp"

@@ -3,8 +3,9 @@
 // main.cpp only dispatches, so a new subcommand is a new file and one line.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
+
+#include "runtime/cli_fwd.hpp"
 
 namespace facsrig::app {
 

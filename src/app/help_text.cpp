@@ -1,5 +1,6 @@
 #include "app/help_text.hpp"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <map>
 

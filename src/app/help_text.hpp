@@ -1,7 +1,9 @@
 // The end of each command's --help: an example or two and its docs page.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include <string>
+
+#include "runtime/cli_fwd.hpp"
 
 namespace facsrig::app {
 

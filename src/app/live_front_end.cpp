@@ -1,5 +1,6 @@
 #include "app/live_front_end.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>

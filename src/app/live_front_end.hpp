@@ -3,13 +3,13 @@
 // thread. Without a display, or with --headless, there is no front end.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <optional>
 #include <string>
 
 #include "app/appearance_options.hpp"
 #include "model/model.hpp"
+#include "runtime/cli_fwd.hpp"
 #include "runtime/rig_session.hpp"
 
 namespace facsrig::app {

@@ -2,7 +2,6 @@
 // profile named on the command line and checking them against each other.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <variant>

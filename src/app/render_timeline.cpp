@@ -1,5 +1,6 @@
 #include "app/render_timeline.hpp"
 
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <filesystem>
 #include <iostream>

@@ -4,10 +4,10 @@
 // the OSMesa renderer.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 
 #include "core/au_controller.hpp"
+#include "runtime/cli_fwd.hpp"
 
 namespace facsrig::render {
 class OffscreenRenderer;

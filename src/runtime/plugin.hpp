@@ -13,10 +13,11 @@
 // Hooks and observers run on the simulation thread and must not block it.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "runtime/cli_fwd.hpp"
 
 namespace facsrig::runtime {
 

@@ -1,5 +1,6 @@
 #include "runtime/rig_session.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
 #include <chrono>

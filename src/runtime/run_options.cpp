@@ -1,5 +1,6 @@
 #include "runtime/run_options.hpp"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <random>

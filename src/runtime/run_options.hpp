@@ -1,12 +1,12 @@
 // Options shared by the live rig and subcommands that drive the engine.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "core/rig_profile.hpp"
+#include "runtime/cli_fwd.hpp"
 
 namespace facsrig::runtime {
 

@@ -4,6 +4,7 @@
 // synthetic SDL mouse events on the panel. Checks what the clicks do to the
 // engine, to the model the window holds and to the rendered pixels; and that
 // a device's live control values reach the panel.
+#include <CLI/CLI.hpp>
 #include <SDL.h>
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // --record-devices: a take recorded from the devices is a --device-replay
 // file that plays back the same events at the same simulation ticks.
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include <chrono>

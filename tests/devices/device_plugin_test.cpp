@@ -1,6 +1,7 @@
 // The device plug-in inside a real RigRuntime: options, attach, the tick
 // hook on the simulation thread, source names, and the status lines for the
 // window overlay.
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include <chrono>
