@@ -6,6 +6,7 @@
 // Run: build/bench/speech_bench
 #include <CLI/CLI.hpp>
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <chrono>

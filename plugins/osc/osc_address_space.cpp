@@ -1,5 +1,6 @@
 #include "plugins/osc/osc_address_space.hpp"
 
+#include <nlohmann/json.hpp>
 #include <string_view>
 
 namespace facsrig::plugins::osc {

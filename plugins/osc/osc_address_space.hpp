@@ -13,7 +13,7 @@
 //   /facsrig/say/stop                 {"cmd":"say","stop":true}
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 

@@ -1,6 +1,7 @@
 // OSC in and out against independent clients: liblo's oscsend and oscdump,
 // and python3-liblo; a real RigRuntime on loopback sockets.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <mutex>
 

@@ -3,6 +3,7 @@
 // linked (one slider for both sides) until split, and the current value (after
 // dynamics) drawn as a marker on the target's slider.
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>

@@ -2,6 +2,7 @@
 // change (speed, or a timed onset/apex/offset envelope), idle motion, freeze
 // and reset - each one API command sent as the panel.
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <string>
 

@@ -1,6 +1,7 @@
 #include "plugins/panel/panel_link.hpp"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 #include "session/recorder.hpp"
 #include "runtime/rig_runtime.hpp"

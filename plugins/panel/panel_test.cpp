@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <SDL.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <fstream>

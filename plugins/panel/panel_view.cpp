@@ -1,6 +1,7 @@
 #include "plugins/panel/panel_view.hpp"
 
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <ctime>

@@ -2,6 +2,7 @@
 // timeline, open a timeline or OpenFace CSV and play/pause/scrub it, save the
 // face as a preset (an API command file) or as a row of a pose timeline.
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>

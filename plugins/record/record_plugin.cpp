@@ -2,6 +2,7 @@
 // from any source, goes to FILE as a timeline (src/session/recorder.hpp),
 // each row naming its source.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <unistd.h>
 

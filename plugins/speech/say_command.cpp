@@ -1,5 +1,7 @@
 #include "plugins/speech/say_command.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "core/api.hpp"
 
 namespace facsrig::plugins::speech {

@@ -4,7 +4,7 @@
 //   {"cmd":"say","stop":true}
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <variant>
 

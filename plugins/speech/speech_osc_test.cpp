@@ -3,6 +3,7 @@
 // source (no second implementation). A real RigRuntime on loopback.
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <mutex>
 

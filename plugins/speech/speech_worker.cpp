@@ -1,5 +1,6 @@
 #include "plugins/speech/speech_worker.hpp"
 
+#include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <unistd.h>
 

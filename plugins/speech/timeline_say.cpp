@@ -1,5 +1,7 @@
 #include "plugins/speech/timeline_say.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "core/log.hpp"
 
 namespace facsrig::plugins::speech {

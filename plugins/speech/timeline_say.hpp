@@ -5,7 +5,7 @@
 // utterance starts on its row's tick without waiting for synthesis.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "runtime/rig_runtime.hpp"

@@ -3,6 +3,7 @@
 #include "plugins/speech/viseme_table.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace facsrig::plugins::speech {
 using namespace facsrig::core;

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>  // declared only: most files that include the API never touch a value (~2 s a file)
 #include <optional>
 #include <stdexcept>
 #include <string>

@@ -2,7 +2,7 @@
 // (JSON and CSV) give it: one parser, one set of rules and messages.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

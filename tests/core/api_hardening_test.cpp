@@ -1,5 +1,6 @@
 // Issue 15: hostile datagrams the API must refuse cleanly (each case failed before).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <string>
 #include <vector>

@@ -2,6 +2,7 @@
 #include "support/openfacs_messages.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 using namespace facsrig;
 using namespace facsrig::core;

@@ -3,6 +3,7 @@
 // stay within 0-5, a reply is valid JSON of at most kMaxReply bytes.
 #include <cstdint>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string_view>
 
 #include "core/api.hpp"

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "input/report_learner.hpp"
 #include "test_mappings.hpp"
