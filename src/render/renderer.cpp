@@ -819,10 +819,53 @@ std::array<int, 4> Renderer::withFilterReach(const std::array<int, 4>& rect, int
 // drawImage culls too, then starts the ahead job (which must come after the
 // cull and before the draw calls), so both go through drawFrame.
 bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
+  if (renderScale_ < 1.0f && w > 0 && h > 0) {
+    const std::array<int, 2> scaled{std::max(1, int(std::lround(float(w) * renderScale_))),
+                                    std::max(1, int(std::lround(float(h) * renderScale_)))};
+    if (scaled[0] < w || scaled[1] < h) return drawScaled(camera, w, h, scaled, target, aa, error);
+  }
   // The window's own framebuffer decides, though the frame is drawn in
   // windowFrame's when it can be: the safe side.
   if (w > 0 && h > 0) cullBackFaces(camera, w, h, singleSampled(aa, target));
   return drawFrame(camera, w, h, target, aa, error);
+}
+
+void Renderer::finish() { gl_.Finish(); }
+
+void Renderer::setRenderScale(float scale) {
+  renderScale_ = scale >= 1.0f || !(scale == scale) ? 1.0f : std::max(scale, kMinRenderScale);
+}
+
+// The camera frames by aspect and region, not by pixels, so the smaller
+// frame shows what the full one would. The copy up is a drawn quad on
+// llvmpipe either way (the window's format differs), so scaling it with
+// bilinear filtering costs what the plain copy did.
+bool Renderer::drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled, unsigned target,
+                          Antialiasing aa, std::string* error) {
+  const auto [sw, sh] = scaled;
+  std::string err;
+  if (!ensureTargets(sw, sh, aa, &err)) {
+    if (error) *error = err;
+    return false;
+  }
+  const unsigned frame = windowFrame(sw, sh);
+  if (!frame) {
+    if (error) *error = "cannot create a " + std::to_string(sw) + "x" + std::to_string(sh) + " framebuffer for the scaled frame";
+    return false;
+  }
+  cullBackFaces(camera, sw, sh, singleSampled(aa, frame));
+  if (!drawFrame(camera, sw, sh, frame, aa, error)) return false;
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, frame);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  gl_.BlitFramebuffer(0, 0, sw, sh, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+  gl_.Viewport(0, 0, w, h);
+  if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
+    if (error) *error = "OpenGL error " + std::to_string(e) + " while scaling the frame up to " + std::to_string(w) + "x" +
+                        std::to_string(h);
+    return false;
+  }
+  return true;
 }
 
 // The window's framebuffer has another pixel format than the renderer's

@@ -94,6 +94,16 @@ class Renderer {
   // Draws the frame into framebuffer `target` (0: the window's) of w x h
   // pixels. False with a message when a framebuffer cannot be made.
   bool draw(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
+  // draw() shades this fraction of the target's pixels across and down and
+  // scales the frame up into it (the live window's --render-scale): on
+  // llvmpipe a frame's cost follows its pixels. 1, the default, draws every
+  // pixel; values are clamped to [kMinRenderScale, 1]. drawImage ignores it.
+  void setRenderScale(float scale);
+  float renderScale() const { return renderScale_; }
+  static constexpr float kMinRenderScale = 0.25f;
+  // Waits until every draw so far is done (glFinish): the live window's
+  // dynamic resolution times a frame's work so, without its vsync wait.
+  void finish();
 
   // Composites an RGBA image (top row first, straight alpha) at pixel (x, y)
   // from the top-left of `target`.
@@ -238,6 +248,10 @@ class Renderer {
   // Which node shows a cullable primitive (there is one: createPrimitive).
   std::size_t nodeOf(const GpuPrimitive& p) const;
   bool drawFrame(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
+  // draw() at renderScale_: the frame at `scaled` pixels in windowFrame's
+  // framebuffer, then scaled up into the w x h target.
+  bool drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled, unsigned target, Antialiasing aa,
+                  std::string* error);
   bool ensureBackdrop(int w, int h, bool multisampled, std::string* error);
   // FXAA over `rect` of an image in memory, split with the helper (drawImage, filterInPlace).
   void filterImage(image::Image& image, image::PixelRect rect);
@@ -303,6 +317,7 @@ class Renderer {
   bool skinFlush_ = true;
   bool msaaRect_ = true;
   bool gpuFxaa_ = false;
+  float renderScale_ = 1.0f;
   image::Image region_;  // filterInPlace's part of the frame
   std::vector<Culled> culledNow_;  // per primitive, cullBackFaces' output before its upload
   int packInvert_ = -1;  // GL_MESA_pack_invert: -1 untried, 0 absent, 1 works

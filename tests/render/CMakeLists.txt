@@ -20,6 +20,7 @@ facsrig_test(render_tests BINARY
   camera_orbit_test.cpp
   msaa_rect_test.cpp
   frame_targets_test.cpp
+  render_scale_test.cpp
   LIBS facsrig_render_offscreen facsrig_model nlohmann_json::nlohmann_json
   ENV ASAN_OPTIONS=detect_leaks=0
 )
