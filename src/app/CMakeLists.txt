@@ -8,6 +8,7 @@ add_library(facsrig_app STATIC
   cmd_inspect.cpp
   cmd_bench.cpp
   window_overlay.cpp
+  render_scale_governor.cpp
   live_window.cpp
   live_front_end.cpp
   cmd_play.cpp

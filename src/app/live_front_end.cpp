@@ -11,17 +11,37 @@
 #include "app/live_window.hpp"
 #include "core/log.hpp"
 #include "render/pose_binding.hpp"
+#include "render/renderer.hpp"
 #include "app/profile_coverage.hpp"
 #include "app/render_setup.hpp"
 #include "render/sdl_window.hpp"
 
 namespace facsrig::app {
 
+namespace {
+
+// --render-scale: "auto" or a number in [0.25, 1]; empty when it is one.
+std::string renderScaleError(const std::string& v) {
+  if (v == "auto") return {};
+  char* end = nullptr;
+  const float s = std::strtof(v.c_str(), &end);
+  if (!v.empty() && *end == 0 && s >= render::Renderer::kMinRenderScale && s <= 1.0f) return {};
+  return "must be auto or a number from 0.25 to 1 (0.75)";
+}
+
+}  // namespace
+
 void LiveFrontEnd::addOptions(CLI::App& app) {
   app.add_flag("--headless", headless_, "No window even when a display is available");
   app.add_option("--model", model_, "The window's glTF character (default: the bundled head)");
   app.add_option("--aa", aa_, "Window antialiasing: none, fxaa or msaa")
       ->check(CLI::IsMember({"none", "fxaa", "msaa"}))
+      ->capture_default_str();
+  app.add_option("--render-scale", renderScale_,
+                 "Draw the window's face at this share of its pixels across and down and scale it up: 0.25-1 "
+                 "(0.75 shades 56 % of the pixels), or auto (0.5-1, lowered and raised to keep 60 fps). Frame "
+                 "rate for sharpness on a slow machine; stills, sequences and the bench draw every pixel")
+      ->check([](const std::string& v) { return renderScaleError(v); })
       ->capture_default_str();
   app.add_flag("--overlay", overlay_, "Start with the overlay (H) shown");
   app.add_option("--window-size", size_, "The window's first size, WxH points (default 960x960)")
@@ -76,6 +96,8 @@ runtime::RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::funct
     WindowSettings ws;
     ws.model = &*character_;
     ws.antialiasing = aa_;
+    ws.autoRenderScale = renderScale_ == "auto";
+    if (!ws.autoRenderScale) ws.renderScale = std::strtof(renderScale_.c_str(), nullptr);
     ws.duration = duration;
     ws.screenshot = screenshot_;
     ws.overlay = overlay_;

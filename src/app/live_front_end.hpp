@@ -31,6 +31,7 @@ class LiveFrontEnd {
   bool headless_ = false;
   std::string model_;  // empty: the bundled head
   std::string aa_ = "fxaa";
+  std::string renderScale_ = "1";  // or "auto"
   std::string screenshot_;
   bool overlay_ = false;
   std::string size_ = "960x960";

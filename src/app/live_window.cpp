@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 
 #include "render/camera_orbit.hpp"
 #include "core/log.hpp"
@@ -11,6 +12,7 @@
 #include "render/renderer.hpp"
 #include "runtime/rig_runtime.hpp"
 #include "render/sdl_window.hpp"
+#include "app/render_scale_governor.hpp"
 #include "app/window_overlay.hpp"
 
 namespace facsrig::app {
@@ -121,6 +123,7 @@ class LiveWindow {
       return false;
     }
     renderer_ = std::move(std::get<std::unique_ptr<render::Renderer>>(created));
+    setRenderScale(s_.autoRenderScale ? -1.0f : s_.renderScale);
     core::logInfo("window: " + window_->version() + "; H shows the overlay, F11 fullscreen, Esc quits");
     bounds_ = s_.model->framingBounds();  // the first identity's: the camera stays put when it changes
     pose_ = render::restPose(*s_.model);
@@ -175,6 +178,7 @@ class LiveWindow {
 
   // One frame; `drawn` is false when the window has no area (minimised).
   bool drawFrame(bool last, bool& drawn, std::string* error) {
+    const Clock::time_point begun = Clock::now();
     const core::FaceState state = rig_.latest();
     rig_.profile().evaluate(state, rigPose_);
     binding_.apply(rigPose_, pose_);
@@ -186,7 +190,14 @@ class LiveWindow {
     window_->windowSize(frame.windowWidth, frame.windowHeight);
     frame.fps = fps_.fps();
     if (frame.width <= 0 || frame.height <= 0) return true;
+    frame.renderScale = renderer_->renderScale();
+    frame.autoRenderScale = governor_.has_value();
     for (auto* f : frontEnds_) f->layout(frame);
+    if (frame.renderScaleAsked != 0.0f) {
+      setRenderScale(frame.renderScaleAsked);
+      frame.renderScale = renderer_->renderScale();
+      frame.autoRenderScale = governor_.has_value();
+    }
     frame.faceLeft = std::clamp(frame.faceLeft, 0, frame.width - 1);
     const int w = frame.width, h = frame.height;
     std::string drawError;
@@ -195,16 +206,41 @@ class LiveWindow {
       return false;
     }
     if (overlay_) {
-      const image::Image o = drawOverlay(state, {fps_.fps(), rig_.status()}, h >= 1400 ? 3 : h >= 800 ? 2 : 1);
+      const image::Image o =
+          drawOverlay(state, {fps_.fps(), renderer_->renderScale(), rig_.status()}, h >= 1400 ? 3 : h >= 800 ? 2 : 1);
       renderer_->drawOverlay(o.rgba.data(), o.width, o.height, frame.faceLeft + 8, 8, w, h, 0);
     }
     for (auto* f : frontEnds_) f->draw(frame);
     if (!frame.screenshot.empty()) writeScreenshot(*renderer_, w, h, frame.screenshot);
     if (last && !s_.screenshot.empty()) writeScreenshot(*renderer_, w, h, s_.screenshot);
+    if (governor_) adjustRenderScale(begun);
     window_->swap();  // vsync paces the loop
     fps_.frame();
     drawn = true;
     return true;
+  }
+
+  // A share of the pixels (0.25-1), or negative for auto (a governor that starts at full size).
+  void setRenderScale(float asked) {
+    if (asked < 0.0f) {
+      governor_.emplace();
+      lastBegun_.reset();
+      asked = governor_->scale();
+    } else {
+      governor_.reset();
+    }
+    renderer_->setRenderScale(asked);
+  }
+
+  // --render-scale auto: the frame's work is timed to the end of its
+  // drawing (glFinish: on llvmpipe the swap would wait for it anyway), the
+  // period from the start of the frame before.
+  void adjustRenderScale(Clock::time_point begun) {
+    renderer_->finish();
+    const double work = std::chrono::duration<double>(Clock::now() - begun).count();
+    const double period = lastBegun_ ? std::chrono::duration<double>(begun - *lastBegun_).count() : work;
+    lastBegun_ = begun;
+    renderer_->setRenderScale(governor_->frame(period, work));
   }
 
   runtime::RigRuntime& rig_;
@@ -219,6 +255,8 @@ class LiveWindow {
   render::ModelPose pose_;
   bool overlay_ = false;
   FpsMeter fps_;
+  std::optional<RenderScaleGovernor> governor_;
+  std::optional<Clock::time_point> lastBegun_;
   std::vector<runtime::WindowFrontEnd*> frontEnds_;
 };
 

@@ -11,6 +11,10 @@ image::Image drawOverlay(const core::FaceState& state, const OverlayInfo& info, 
   char line[128];
   std::snprintf(line, sizeof line, "facsrig  %.1f fps  tick %llu", info.fps, static_cast<unsigned long long>(state.tick));
   header.emplace_back(line);
+  if (info.renderScale < 1.0f) {
+    std::snprintf(line, sizeof line, "  drawn at %.0f %% across and down", double(info.renderScale) * 100.0);
+    header.back() += line;
+  }
   for (const auto& [k, v] : info.status) header.push_back(k + ": " + v);
   std::string idle = "idle:";
   for (std::size_t b = 0; b < core::kIdleBehaviourCount; ++b)

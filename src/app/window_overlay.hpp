@@ -14,6 +14,7 @@ namespace facsrig::app {
 
 struct OverlayInfo {
   double fps = 0.0;
+  float renderScale = 1.0f;  // shown when below 1 (--render-scale)
   std::vector<std::pair<std::string, std::string>> status;
 };
 

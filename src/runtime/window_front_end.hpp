@@ -23,6 +23,8 @@ struct WindowFrame {
   int width = 0, height = 0;              // drawable, in pixels
   int windowWidth = 0, windowHeight = 0;  // in window points (HiDPI: fewer than pixels)
   double fps = 0.0;                       // the window's recent frame rate
+  float renderScale = 1.0f;               // the share of pixels across and down the face is drawn at
+  bool autoRenderScale = false;           // that share is picked each moment (--render-scale auto)
 
   // Set by front ends in layout():
   int faceLeft = 0;                   // pixels on the left the face must leave free
@@ -31,6 +33,7 @@ struct WindowFrame {
   float orbitPitch = 0.0f;            // degrees
   float zoom = 1.0f;                  // > 1 moves closer
   std::string screenshot;             // write this frame (face and panel) to this PNG
+  float renderScaleAsked = 0.0f;      // a new --render-scale from now: a share (0.25-1), -1 auto, 0 none
 };
 
 class WindowFrontEnd {

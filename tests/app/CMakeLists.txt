@@ -6,6 +6,7 @@ facsrig_test(app_tests BINARY
   check_test.cpp
   rough_edges_test.cpp
   record_devices_test.cpp
+  render_scale_governor_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/test_glb.cpp
   LIBS facsrig_app facsrig_plugins facsrig_devices nlohmann_json::nlohmann_json
   ENV FACSRIG_MAPPINGS=${PROJECT_SOURCE_DIR}/mappings SDL_VIDEODRIVER=dummy ASAN_OPTIONS=detect_leaks=0

@@ -182,5 +182,32 @@ TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
   EXPECT_FALSE(std::filesystem::exists(none)) << "--headless opened a window";
 }
 
+// --render-scale: the face drawn at a share of the window's pixels and
+// scaled up (the pixels: RenderScale.*), or picked each moment (auto); a
+// value out of range is refused before anything opens.
+TEST(WindowCli, DrawsTheFaceAtAShareOfItsPixelsWhenAsked) {
+  const std::string args = "--model " + arkitModel() + " --profile arkit --listen 127.0.0.1:0 --seed 2 --duration 0.5 --window-size 320x240 ";
+  std::string shots[3];
+  const char* scales[3] = {"1", "0.5", "auto"};
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE(scales[i]);
+    shots[i] = tempDir() + "/scale-" + std::to_string(i) + ".png";
+    CliResult r = facsrig(args + "--render-scale " + scales[i] + " --screenshot " + shots[i], "SDL_VIDEODRIVER=offscreen");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::string error;
+    const auto image = image::readPng(shots[i], &error);
+    ASSERT_TRUE(image) << error;
+    EXPECT_EQ(image->width, 320);  // the window's size, whatever the face was drawn at
+    EXPECT_EQ(image->height, 240);
+  }
+  EXPECT_NE(slurp(shots[0]), slurp(shots[1]));
+  for (const char* bad : {"0.1", "1.5", "half", "0.5x", ""}) {
+    SCOPED_TRACE(bad);
+    CliResult r = facsrig(args + "--render-scale '" + bad + "'", "SDL_VIDEODRIVER=offscreen");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("--render-scale: must be auto or a number from 0.25 to 1"), std::string::npos) << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace facsrig::test
