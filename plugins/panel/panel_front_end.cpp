@@ -102,6 +102,7 @@ void PanelFrontEnd::layout(runtime::WindowFrame& frame) {
   if (!context_ || !shown_ || frame.windowWidth <= 0) return;
   frame.faceLeft = int(std::lround(width_ * float(frame.width) / float(frame.windowWidth)));
   if (auto shot = view_.takeScreenshot(); !shot.empty()) frame.screenshot = shot;
+  if (const float s = view_.takeRenderScale(); s != 0.0f) frame.renderScaleAsked = s;
 }
 
 // A crisp font at any pixel ratio: rasterised at the drawable's scale and

@@ -75,7 +75,10 @@ class PanelTest : public ::testing::Test {
     WindowFrame f;
     window_->drawableSize(f.width, f.height);
     window_->windowSize(f.windowWidth, f.windowHeight);
+    f.renderScale = shownScale_;
+    f.autoRenderScale = shownAuto_;
     panel_->layout(f);
+    if (f.renderScaleAsked != 0.0f) renderScaleAsks_.push_back(f.renderScaleAsked);
     window_->gl().ClearColor(0.2f, 0.2f, 0.2f, 1.0f);
     window_->gl().Clear(GL_COLOR_BUFFER_BIT);
     panel_->draw(f);
@@ -124,6 +127,9 @@ class PanelTest : public ::testing::Test {
   double target(const char* name) { return rig_.latest().target[*channelByName(name)]; }
 
   fs::path dir_;
+  float shownScale_ = 1.0f;  // what the window would report (WindowFrame::renderScale)
+  bool shownAuto_ = false;
+  std::vector<float> renderScaleAsks_;  // every WindowFrame::renderScaleAsked the panel set
   CLI::App app_;
   RigRuntime rig_{test::quietRuntimeOptions(), RigProfile::permissive()};
   std::unique_ptr<Plugin> plugin_;
@@ -211,6 +217,27 @@ TEST_F(PanelTest, RecordAndStopWritesATimelineThatReplaysToTheSameTargets) {
   }
   const FaceState s = replay.snapshot();
   for (const Channel& c : channels()) EXPECT_NEAR(s.target[c.id], final[c.id], 1e-3) << c.name;
+}
+
+// The camera section's detail buttons ask the window for a render scale,
+// once per click (the window's side: WindowCli.DrawsTheFaceAtAShareOfItsPixelsWhenAsked
+// and RenderScale.*); the one in use asks nothing again.
+TEST_F(PanelTest, TheDetailButtonsAskTheWindowForARenderScaleOnce) {
+  click("section:Action Units");  // the camera section moves up into view
+  click("section:Expression");
+  click("detail:50 %");
+  frames(3);
+  EXPECT_EQ(renderScaleAsks_, std::vector<float>{0.5f});
+  shownScale_ = 0.5f;
+  click("detail:auto");
+  frames(3);
+  EXPECT_EQ(renderScaleAsks_, (std::vector<float>{0.5f, -1.0f}));
+  shownAuto_ = true;
+  shownScale_ = 0.65f;
+  click("detail:75 %");
+  click("detail:full");
+  frames(3);
+  EXPECT_EQ(renderScaleAsks_, (std::vector<float>{0.5f, -1.0f, 0.75f, 1.0f}));
 }
 
 TEST_F(PanelTest, F1HidesThePanelAndGivesTheFaceTheWindow) {

@@ -28,6 +28,8 @@ PanelView::PanelView(PanelLink& link, PanelSettings settings) : link_(link), set
 
 std::string PanelView::takeScreenshot() { return std::exchange(screenshot_, std::string()); }
 
+float PanelView::takeRenderScale() { return std::exchange(renderScale_, 0.0f); }
+
 // DIR/stem-YYYYMMDD-HHMMSS.ext, with -2, -3 ... when taken: the recorder and
 // the screenshots never overwrite a file.
 std::string PanelView::newPathIn(const std::string& directory, const std::string& stem, const std::string& ext) {
@@ -51,7 +53,12 @@ float PanelView::draw(const runtime::WindowFrame& frame, float width) {
   ImGui::SetNextWindowSizeConstraints(ImVec2(260, 0), ImVec2(frame.windowWidth * 0.7f, 1e6f));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar;
   ImGui::Begin("facsrig panel", nullptr, flags);
-  ImGui::Text("facsrig panel  %.0f fps  tick %llu", frame.fps, static_cast<unsigned long long>(face.tick));
+  if (frame.autoRenderScale || frame.renderScale < 1.0f)
+    ImGui::Text("facsrig panel  %.0f fps  tick %llu  detail %.0f %%%s", frame.fps,
+                static_cast<unsigned long long>(face.tick), double(frame.renderScale) * 100.0,
+                frame.autoRenderScale ? " auto" : "");
+  else
+    ImGui::Text("facsrig panel  %.0f fps  tick %llu", frame.fps, static_cast<unsigned long long>(face.tick));
   ImGui::TextDisabled("F1 hides; drag on the face to orbit, wheel to zoom");
   const PanelLink::Status st = link_.status();
   if (!st.lastError.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", st.lastError.c_str());
@@ -64,7 +71,7 @@ float PanelView::draw(const runtime::WindowFrame& frame, float width) {
   const ImGuiTreeNodeFlags open = ImGuiTreeNodeFlags_DefaultOpen;
   if (section("Action Units", open)) drawAuSliders(face);
   if (section("Expression", open)) drawExpressions(face);
-  if (section("Camera and capture", open)) drawCamera();
+  if (section("Camera and capture", open)) drawCamera(frame);
   if (section("Record and play", open)) drawSession(face);
   if (section("Head", 0)) drawHead();
   if (section("Devices", open)) drawDevices();

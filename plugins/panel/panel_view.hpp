@@ -70,6 +70,8 @@ class PanelView {
   const FileBrowser& browser() const { return browser_; }
   // A screenshot asked for this frame (empty: none); taken once.
   std::string takeScreenshot();
+  // A render scale picked this frame (0: none; -1: auto); taken once.
+  float takeRenderScale();
 
  private:
   void drawAuSliders(const core::FaceState& face);
@@ -77,7 +79,7 @@ class PanelView {
   bool drawChannelSlider(const std::string& id, const std::string& label, const std::vector<core::ChannelId>& channels,
                          const core::FaceState& face);
   void drawExpressions(const core::FaceState& face);
-  void drawCamera();
+  void drawCamera(const runtime::WindowFrame& frame);
   void drawSession(const core::FaceState& face);
   void drawPlayback();
   void drawDevices();
@@ -99,6 +101,7 @@ class PanelView {
   std::string search_;
   std::map<int, bool> split_;  // lateral AUs shown as L and R
   std::string screenshot_;
+  float renderScale_ = 0.0f;
   std::string recordPath_, openPath_, savePath_;
   double rowTime_ = 0.0;       // the time of the next saved timeline row
   std::optional<session::Performance> performance_;

@@ -27,7 +27,7 @@ bool pathField(const char* label, const char* hint, std::string& value) {
 
 }  // namespace
 
-void PanelView::drawCamera() {
+void PanelView::drawCamera(const runtime::WindowFrame& frame) {
   static constexpr const char* kViews[] = {"front", "three-quarter", "profile"};
   for (const char* v : kViews) {
     if (v != kViews[0]) ImGui::SameLine();
@@ -40,6 +40,23 @@ void PanelView::drawCamera() {
   ImGui::SliderFloat("orbit", &camera_.yaw, -180.0f, 180.0f, "%.0f deg");
   ImGui::SliderFloat("tilt", &camera_.pitch, -80.0f, 80.0f, "%.0f deg");
   ImGui::SliderFloat("zoom", &camera_.zoom, 0.5f, 4.0f, "%.2fx");
+  // The window's --render-scale: fewer pixels drawn for frame rate on a slow machine.
+  struct Detail {
+    const char* label;
+    float scale;  // -1: auto
+  };
+  static constexpr Detail kDetails[] = {{"full", 1.0f}, {"75 %", 0.75f}, {"50 %", 0.5f}, {"auto", -1.0f}};
+  ImGui::TextUnformatted("detail");
+  for (const Detail& d : kDetails) {
+    ImGui::SameLine();
+    const bool on = d.scale < 0 ? frame.autoRenderScale : !frame.autoRenderScale && frame.renderScale == d.scale;
+    if (ImGui::RadioButton(d.label, on) && !on) renderScale_ = d.scale;  // auto again would restart it
+    widgets_.noteLastItem(std::string("detail:") + d.label);
+  }
+  if (frame.autoRenderScale) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(%.0f %%)", double(frame.renderScale) * 100.0);
+  }
   if (ImGui::Button("screenshot")) screenshot_ = newPath("facsrig", "png");
   widgets_.noteLastItem("screenshot");
   if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
