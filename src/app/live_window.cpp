@@ -220,10 +220,12 @@ class LiveWindow {
     return true;
   }
 
-  // A share of the pixels (0.25-1), or negative for auto (a governor that starts at full size).
+  // A share of the pixels (0.25-1), or negative for auto (a governor that
+  // starts at full size and aims at 60 fps, or at a slower display's rate).
   void setRenderScale(float asked) {
     if (asked < 0.0f) {
-      governor_.emplace();
+      const int hz = window_->refreshRate();
+      governor_.emplace(hz > 0 && hz < 60 ? double(hz) : 60.0);
       lastBegun_.reset();
       asked = governor_->scale();
     } else {
@@ -240,7 +242,10 @@ class LiveWindow {
     const double work = std::chrono::duration<double>(Clock::now() - begun).count();
     const double period = lastBegun_ ? std::chrono::duration<double>(begun - *lastBegun_).count() : work;
     lastBegun_ = begun;
-    renderer_->setRenderScale(governor_->frame(period, work));
+    // Only a change is passed on: a renderer that fell back to every pixel
+    // (no framebuffer for the smaller frame) is not asked again each frame.
+    const float before = governor_->scale();
+    if (const float s = governor_->frame(period, work); s != before) renderer_->setRenderScale(s);
   }
 
   runtime::RigRuntime& rig_;

@@ -45,27 +45,43 @@ float RenderScaleGovernor::frame(double periodSeconds, double workSeconds) {
   return scale();
 }
 
-// Down on the period, which is what the viewer sees; up on the work, since
-// under vsync a frame with time to spare still takes a whole period. A
-// frame's cost is taken as growing with its pixels (the square of the
-// scale): that overstates what a step saves (vertices and binning stay), so
-// a step down may take a few decisions, and a step up is taken only with a
-// fifth of the budget spare for the swap. The level that ran over stays out
-// of reach for a while, so the scale does not swing between two levels.
+// Down when the period, what the viewer sees, is over the budget and the
+// work, what the scale changes, is a large part of it: under a display
+// slower than the target (vsync at 50 Hz) the period is long while the work
+// is short, and drawing fewer pixels would not help. The level down is the
+// nearest to the one whose work would fit beside the rest of the period
+// (swap, waits), taking a frame's work as growing with its pixels (the
+// square of the scale); that overstates what a step saves (vertices and
+// binning stay), so coming down may take a few decisions. Up one step on the work alone,
+// since under vsync spare time does not show in the period, when it would
+// leave a fifth of the budget. The level that ran over stays out of reach
+// for a hold, doubled each time a step back up runs over again, so a swap
+// too costly for the margin does not swing the picture between two sharpnesses.
 void RenderScaleGovernor::decide(double period, double work) {
   if (hold_ > 0 && --hold_ == 0) ceiling_ = 1 << 20;
-  if (period > budget_ * 1.05) {
+  if (sinceChange_ < kMaxHoldDecisions * 4) ++sinceChange_;
+  if (period > budget_ * 1.05 && work > budget_ * 0.6) {
     if (level_ <= min_) return;
-    const double fit = double(level_) * std::sqrt(0.9 * budget_ / period);
+    const double room = (0.95 * budget_ - (period - work)) / work;
+    const double fit = room > 0.0 ? double(level_) * std::sqrt(room) : 0.0;
+    // A probe that failed soon after it was made: hold longer.
+    const bool probeFailed = lastStepUp_ && sinceChange_ <= kHoldDecisions;
+    holdLength_ = probeFailed ? std::min(holdLength_ * 2, kMaxHoldDecisions) : kHoldDecisions;
+    lastStepUp_ = false;
+    sinceChange_ = 0;
     ceiling_ = level_;
-    hold_ = kHoldDecisions;
-    level_ = std::clamp(int(std::floor(fit + 1e-6)), min_, level_ - 1);
+    hold_ = holdLength_;
+    level_ = std::clamp(int(std::lround(fit)), min_, level_ - 1);
     return;
   }
   const int up = level_ + 1;
   if (up > max_ || up >= ceiling_) return;
   const double grow = double(up) * double(up) / (double(level_) * double(level_));
-  if (work * grow < 0.8 * budget_) level_ = up;
+  if (work * grow < 0.8 * budget_) {
+    level_ = up;
+    lastStepUp_ = true;
+    sinceChange_ = 0;
+  }
 }
 
 }  // namespace facsrig::app

@@ -13,10 +13,12 @@ class RenderScaleGovernor {
  public:
   static constexpr float kStep = 0.05f;     // scales move on this grid: each size is a new set of targets
   static constexpr int kWindow = 20;        // frames per decision, judged by their median
-  static constexpr int kHoldDecisions = 15; // after a step down, the scale left stays out of reach this long
+  static constexpr int kHoldDecisions = 15; // after a step down, the level left stays out of reach this long,
+  static constexpr int kMaxHoldDecisions = 240;  // doubled up to this when a step back up runs over again
 
   explicit RenderScaleGovernor(double targetFps = 60.0, float minScale = 0.5f, float maxScale = 1.0f);
 
+  // `targetFps` is what the frames should keep to: 60, or a slower display's refresh rate.
   // One frame: `periodSeconds` from the last frame's start to this one's
   // (what the viewer sees, swap and any vsync wait included) and
   // `workSeconds` from its start until drawing finished, before the swap
@@ -33,6 +35,9 @@ class RenderScaleGovernor {
   int count_ = 0;
   int ceiling_ = 1 << 20;     // the level that last ran over budget (none yet)
   int hold_ = 0;              // decisions left before the ceiling is lifted
+  int holdLength_ = kHoldDecisions;
+  bool lastStepUp_ = false;   // the last change was a step up (a probe)
+  int sinceChange_ = 0;       // decisions since the last change
 };
 
 }  // namespace facsrig::app

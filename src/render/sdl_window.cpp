@@ -4,6 +4,7 @@
 
 #include <SDL.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace facsrig::render {
@@ -60,6 +61,11 @@ SdlWindow::~SdlWindow() {
 }
 
 void SdlWindow::drawableSize(int& width, int& height) const { SDL_GL_GetDrawableSize(window_, &width, &height); }
+
+int SdlWindow::refreshRate() const {
+  SDL_DisplayMode mode{};
+  return SDL_GetWindowDisplayMode(window_, &mode) == 0 ? std::max(mode.refresh_rate, 0) : 0;
+}
 
 void SdlWindow::swap() { SDL_GL_SwapWindow(window_); }
 

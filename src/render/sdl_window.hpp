@@ -37,6 +37,8 @@ class SdlWindow : public GlContext {
   const GlApi& gl() const override { return gl_; }
 
   void drawableSize(int& width, int& height) const;
+  // The refresh rate of the display the window is on, in Hz; 0 when SDL does not know it.
+  int refreshRate() const;
   void swap();
   void toggleFullscreen();
   // `consume` sees every window, keyboard and mouse event first (a front

@@ -20,8 +20,9 @@ constexpr double kBudget = 1.0 / 60.0;
 struct CostModel {
   double fixed, pixels, swap = 0.001;
   bool vsync = false;
+  double refresh = kBudget;  // seconds per refresh under vsync
   double work(float s) const { return fixed + pixels * double(s) * double(s); }
-  double period(float s) const { return std::max(work(s) + swap, vsync ? kBudget : 0.0); }
+  double period(float s) const { return std::max(work(s) + swap, vsync ? refresh : 0.0); }
 };
 
 // Runs `frames` frames; returns how often the scale changed in the last `tail`.
@@ -63,6 +64,45 @@ TEST(RenderScaleGovernor, StepsDownUntilFramesKeepToTheRateAndSettles) {
   EXPECT_EQ(run(g, slow, 3000, 3000), 0) << "it swung";
 }
 
+// 27 ms at full size, 26 of them work: the pixel model puts the fit at
+// 0.73, so the first decision goes most of the way (0.70), not one step.
+TEST(RenderScaleGovernor, TheFirstStepDownGoesMostOfTheWayAtOnce) {
+  RenderScaleGovernor g;
+  const CostModel slow{0.006, 0.020};
+  run(g, slow, RenderScaleGovernor::kWindow);
+  EXPECT_GE(g.scale(), 0.65f);
+  EXPECT_LE(g.scale(), 0.75f);
+}
+
+// The work fits (13 of 16.7 ms) but a 6 ms swap makes the period 19 ms:
+// what the viewer sees decides.
+TEST(RenderScaleGovernor, StepsDownWhenTheSwapPushesThePeriodOver) {
+  RenderScaleGovernor g;
+  CostModel m{0.004, 0.009};
+  m.swap = 0.006;
+  run(g, m, 200);
+  EXPECT_LT(g.scale(), 1.0f);
+  EXPECT_LE(m.period(g.scale()), kBudget * 1.05);
+}
+
+// Under vsync at 50 Hz every period is 20 ms, over a 60 fps budget, but the
+// work is short: fewer pixels would not help, so the scale stays.
+TEST(RenderScaleGovernor, ADisplaySlowerThanTheTargetDoesNotLowerCheapFrames) {
+  RenderScaleGovernor g;
+  CostModel m{0.002, 0.003};
+  m.vsync = true;
+  m.refresh = 0.020;
+  EXPECT_EQ(run(g, m, 2000, 2000), 0);
+  EXPECT_EQ(g.scale(), 1.0f);
+  // Aimed at the display's own rate, frames that fit it keep full size too.
+  RenderScaleGovernor fifty(50.0);
+  CostModel heavier{0.006, 0.010};
+  heavier.vsync = true;
+  heavier.refresh = 0.020;
+  EXPECT_EQ(run(fifty, heavier, 2000, 2000), 0);
+  EXPECT_EQ(fifty.scale(), 1.0f);
+}
+
 TEST(RenderScaleGovernor, ComesBackUpWhenTheFramesGetCheaper) {
   RenderScaleGovernor g;
   run(g, {0.006, 0.020}, 2000);
@@ -92,15 +132,18 @@ TEST(RenderScaleGovernor, NeverGoesBelowItsFloor) {
   EXPECT_FLOAT_EQ(lower.scale(), 0.3f);
 }
 
-// A swap too costly for the step up's margin: the level that ran over stays
-// out of reach for a while, so over a minute the scale changes a few times, not every second.
+// A swap too costly for the step up's margin (the work at the next level
+// fits, the period does not): each probe up fails, and the hold on the
+// level that ran over doubles each time, so after the first seconds the
+// scale changes a few times a minute, not every few seconds.
 TEST(RenderScaleGovernor, DoesNotSwingBetweenTwoLevels) {
   RenderScaleGovernor g;
   CostModel m{0.004, 0.016};
-  m.swap = 0.005;
+  m.swap = 0.006;
   run(g, m, 600);
-  EXPECT_LE(run(g, m, 3600, 3600), 8);
-  EXPECT_LE(m.period(g.scale()), kBudget * 1.05 * 1.2);
+  EXPECT_LE(run(g, m, 3600, 3600), 4);
+  EXPECT_LE(run(g, m, 3600, 3600), 2);
+  EXPECT_LE(m.period(g.scale()), kBudget * 1.05);
 }
 
 TEST(RenderScaleGovernor, ABrokenClockDoesNotBreakIt) {
