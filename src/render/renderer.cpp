@@ -822,7 +822,11 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
   if (renderScale_ < 1.0f && w > 0 && h > 0) {
     const std::array<int, 2> scaled{std::max(1, int(std::lround(float(w) * renderScale_))),
                                     std::max(1, int(std::lround(float(h) * renderScale_)))};
-    if (scaled[0] < w || scaled[1] < h) return drawScaled(camera, w, h, scaled, target, aa, error);
+    if (scaled[0] < w || scaled[1] < h) {
+      std::optional<bool> drawn = drawScaled(camera, w, h, scaled, target, aa, error);
+      if (drawn) return *drawn;
+      renderScale_ = 1.0f;  // no framebuffer for the smaller frame: every pixel, as the window drew before
+    }
   }
   // The window's own framebuffer decides, though the frame is drawn in
   // windowFrame's when it can be: the safe side.
@@ -840,8 +844,8 @@ void Renderer::setRenderScale(float scale) {
 // frame shows what the full one would. The copy up is a drawn quad on
 // llvmpipe either way (the window's format differs), so scaling it with
 // bilinear filtering costs what the plain copy did.
-bool Renderer::drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled, unsigned target,
-                          Antialiasing aa, std::string* error) {
+std::optional<bool> Renderer::drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled,
+                                         unsigned target, Antialiasing aa, std::string* error) {
   const auto [sw, sh] = scaled;
   std::string err;
   if (!ensureTargets(sw, sh, aa, &err)) {
@@ -849,10 +853,7 @@ bool Renderer::drawScaled(const Camera& camera, int w, int h, std::array<int, 2>
     return false;
   }
   const unsigned frame = windowFrame(sw, sh);
-  if (!frame) {
-    if (error) *error = "cannot create a " + std::to_string(sw) + "x" + std::to_string(sh) + " framebuffer for the scaled frame";
-    return false;
-  }
+  if (!frame) return std::nullopt;
   cullBackFaces(camera, sw, sh, singleSampled(aa, frame));
   if (!drawFrame(camera, sw, sh, frame, aa, error)) return false;
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, frame);

@@ -249,9 +249,10 @@ class Renderer {
   std::size_t nodeOf(const GpuPrimitive& p) const;
   bool drawFrame(const Camera& camera, int width, int height, unsigned target, Antialiasing aa, std::string* error);
   // draw() at renderScale_: the frame at `scaled` pixels in windowFrame's
-  // framebuffer, then scaled up into the w x h target.
-  bool drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled, unsigned target, Antialiasing aa,
-                  std::string* error);
+  // framebuffer, then scaled up into the w x h target. Nullopt, having drawn
+  // nothing, when that framebuffer cannot be made.
+  std::optional<bool> drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled, unsigned target,
+                                 Antialiasing aa, std::string* error);
   bool ensureBackdrop(int w, int h, bool multisampled, std::string* error);
   // FXAA over `rect` of an image in memory, split with the helper (drawImage, filterInPlace).
   void filterImage(image::Image& image, image::PixelRect rect);
