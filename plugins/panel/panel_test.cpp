@@ -234,6 +234,9 @@ TEST_F(PanelTest, TheDetailButtonsAskTheWindowForARenderScaleOnce) {
   EXPECT_EQ(renderScaleAsks_, (std::vector<float>{0.5f, -1.0f}));
   shownAuto_ = true;
   shownScale_ = 0.65f;
+  click("detail:auto");  // in use: asks nothing (it would restart auto)
+  frames(3);
+  EXPECT_EQ(renderScaleAsks_, (std::vector<float>{0.5f, -1.0f}));
   click("detail:75 %");
   click("detail:full");
   frames(3);

@@ -186,10 +186,12 @@ TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
 // scaled up (the pixels: RenderScale.*), or picked each moment (auto); a
 // value out of range is refused before anything opens.
 TEST(WindowCli, DrawsTheFaceAtAShareOfItsPixelsWhenAsked) {
-  const std::string args = "--model " + arkitModel() + " --profile arkit --listen 127.0.0.1:0 --seed 2 --duration 0.5 --window-size 320x240 ";
-  std::string shots[3];
-  const char* scales[3] = {"1", "0.5", "auto"};
-  for (int i = 0; i < 3; ++i) {
+  // Without idle motion the face holds still, so two runs give the same frame.
+  const std::string args =
+      "--model " + arkitModel() + " --profile arkit --listen 127.0.0.1:0 --no-idle --duration 0.5 --window-size 320x240 ";
+  std::string shots[4];
+  const char* scales[4] = {"1", "1", "0.5", "auto"};
+  for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE(scales[i]);
     shots[i] = tempDir() + "/scale-" + std::to_string(i) + ".png";
     CliResult r = facsrig(args + "--render-scale " + scales[i] + " --screenshot " + shots[i], "SDL_VIDEODRIVER=offscreen");
@@ -200,7 +202,8 @@ TEST(WindowCli, DrawsTheFaceAtAShareOfItsPixelsWhenAsked) {
     EXPECT_EQ(image->width, 320);  // the window's size, whatever the face was drawn at
     EXPECT_EQ(image->height, 240);
   }
-  EXPECT_NE(slurp(shots[0]), slurp(shots[1]));
+  EXPECT_EQ(slurp(shots[0]), slurp(shots[1]));
+  EXPECT_NE(slurp(shots[0]), slurp(shots[2]));
   for (const char* bad : {"0.1", "1.5", "half", "0.5x", ""}) {
     SCOPED_TRACE(bad);
     CliResult r = facsrig(args + "--render-scale '" + bad + "'", "SDL_VIDEODRIVER=offscreen");
