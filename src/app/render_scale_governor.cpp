@@ -12,10 +12,6 @@ double median(std::array<double, RenderScaleGovernor::kWindow> v) {
   return v[v.size() / 2];
 }
 
-}  // namespace
-
-namespace {
-
 constexpr int kFullLevel = 20;  // 1 / kStep
 static_assert(RenderScaleGovernor::kStep * kFullLevel == 1.0f);
 
@@ -52,9 +48,9 @@ float RenderScaleGovernor::frame(double periodSeconds, double workSeconds) {
 // nearest to the one whose work would fit beside the rest of the period
 // (swap, waits), taking a frame's work as growing with its pixels (the
 // square of the scale); that overstates what a step saves (vertices and
-// binning stay), so coming down may take a few decisions. Up one step on the work alone,
-// since under vsync spare time does not show in the period, when it would
-// leave a fifth of the budget. The level that ran over stays out of reach
+// binning stay), so coming down may take a few decisions. Up one step on
+// the work alone, since under vsync spare time does not show in the
+// period, when it would leave a fifth of the budget. The level that ran over stays out of reach
 // for a hold, doubled each time a step back up runs over again, so a swap
 // too costly for the margin does not swing the picture between two sharpnesses.
 void RenderScaleGovernor::decide(double period, double work) {
