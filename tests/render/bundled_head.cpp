@@ -34,6 +34,13 @@ std::unique_ptr<render::OffscreenRenderer> offscreenRenderer(const model::Model&
   return std::move(std::get<std::unique_ptr<render::OffscreenRenderer>>(made));
 }
 
+render::ModelPose posedHead(const model::Model& head, int stride) {
+  render::ModelPose posed = render::restPose(head);
+  for (std::size_t t = 0; t < posed.weights[0].size(); ++t)
+    posed.weights[0][t] = float((t * std::size_t(stride)) % 10) * 0.1f;
+  return posed;
+}
+
 image::Image drawnByRenderer(render::OffscreenRenderer& r, const render::Camera& camera, int w, int h,
                              render::Antialiasing aa) {
   const TestFramebuffer target(r.glApi(), w, h);

@@ -22,6 +22,10 @@ std::string bundledHeadPath();
 std::unique_ptr<render::OffscreenRenderer> offscreenRenderer(const model::Model& m, int width, int height,
                                                              render::CameraView view, render::Antialiasing aa);
 
+// `head` at rest with its first mesh's targets at spread weights, (t *
+// stride) % 10 tenths for target t: a pose that moves every part, the same each run.
+render::ModelPose posedHead(const model::Model& head, int stride);
+
 // The renderer's current pose drawn by Renderer::draw (as the window draws,
 // FXAA by the GL pass) with `camera` into a width x height framebuffer of
 // its own, read back top row first. The renderer's context must be current

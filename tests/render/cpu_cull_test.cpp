@@ -29,7 +29,7 @@ std::unique_ptr<render::OffscreenRenderer> make(const model::Model& m, render::C
 // with the head turned and tilted (node 0 rotated).
 std::vector<render::ModelPose> poses(const model::Model& m) {
   std::vector<render::ModelPose> p(3, render::restPose(m));
-  for (std::size_t t = 0; t < p[1].weights[0].size(); ++t) p[1].weights[0][t] = float((t * 7) % 10) * 0.1f;
+  p[1] = posedHead(m, 7);
   p[2] = p[1];
   p[2].rotation.resize(m.nodes.size(), glm::quat(1, 0, 0, 0));
   p[2].rotation[0] = glm::angleAxis(0.7f, glm::vec3(0, 1, 0)) * glm::angleAxis(0.3f, glm::vec3(1, 0, 0));

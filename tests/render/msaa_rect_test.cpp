@@ -16,16 +16,10 @@
 namespace facsrig::test {
 namespace {
 
-render::ModelPose posedHead(const model::Model& head) {
-  render::ModelPose posed = render::restPose(head);
-  for (std::size_t t = 0; t < posed.weights[0].size(); ++t) posed.weights[0][t] = float((t * 7) % 10) * 0.1f;
-  return posed;
-}
-
 TEST(MsaaRect, OffscreenFramesAreTheSameAsOnesResolvedWhole) {
   const model::Model* head = bundledHead();
   if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
-  const render::ModelPose posed = posedHead(*head);
+  const render::ModelPose posed = posedHead(*head, 7);
   for (const auto& [w, h] : {std::pair{160, 160}, std::pair{203, 121}}) {
     auto rect = offscreenRenderer(*head, w, h, render::CameraView::Front, render::Antialiasing::Msaa4);
     auto whole = offscreenRenderer(*head, w, h, render::CameraView::Front, render::Antialiasing::Msaa4);
@@ -63,7 +57,7 @@ TEST(MsaaRect, ThroughTheWindowsPathCutByTheFrameBesideThePanelOrOutOfView) {
       {"beside the panel", render::placeInRegion(render::orbitCamera(framed, box.center(), 30.0f, 0.0f, 1.5f), 70, 110, kW)},
       {"out of view", away},
   };
-  for (const render::ModelPose& pose : {render::restPose(*head), posedHead(*head)})
+  for (const render::ModelPose& pose : {render::restPose(*head), posedHead(*head, 7)})
     for (const auto& [name, camera] : cameras) {
       SCOPED_TRACE(name);
       image::Image ignored;

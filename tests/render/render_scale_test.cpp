@@ -46,12 +46,6 @@ int largestDifference(const image::Image& a, const image::Image& b) {
   return most;
 }
 
-render::ModelPose posedHead(const model::Model& head) {
-  render::ModelPose posed = render::restPose(head);
-  for (std::size_t t = 0; t < posed.weights[0].size(); ++t) posed.weights[0][t] = float((t * 3) % 10) * 0.1f;
-  return posed;
-}
-
 TEST(RenderScale, AScaledFrameIsTheSmallerFrameScaledUp) {
   const model::Model* head = bundledHead();
   if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
@@ -68,7 +62,7 @@ TEST(RenderScale, AScaledFrameIsTheSmallerFrameScaledUp) {
       scaled->renderer().setRenderScale(c.scale);
       const render::Camera camera =
           render::frameBounds(head->framingBounds(), render::CameraView::ThreeQuarter, float(c.w) / float(c.h));
-      for (const render::ModelPose& pose : {render::restPose(*head), posedHead(*head)}) {
+      for (const render::ModelPose& pose : {render::restPose(*head), posedHead(*head, 3)}) {
         SCOPED_TRACE(testing::Message() << c.w << "x" << c.h << " at " << c.scale << ", aa " << int(aa));
         image::Image ignored;
         ASSERT_TRUE(scaled->renderPose(pose, ignored));
@@ -98,19 +92,19 @@ TEST(RenderScale, BackAtOneTheFrameIsWhatARendererThatNeverScaledDraws) {
     auto never = offscreenRenderer(*head, kW, kH, render::CameraView::Front, aa);
     const render::Camera camera = render::frameBounds(head->framingBounds(), render::CameraView::Front, float(kW) / kH);
     image::Image ignored;
-    ASSERT_TRUE(once->renderPose(posedHead(*head), ignored));
+    ASSERT_TRUE(once->renderPose(posedHead(*head, 3), ignored));
     for (float s : {0.5f, 0.8f, 1.0f}) {
       once->renderer().setRenderScale(s);
       drawnByRenderer(*once, camera, kW, kH, aa);
     }
     const image::Image back = drawnByRenderer(*once, camera, kW, kH, aa);
-    ASSERT_TRUE(never->renderPose(posedHead(*head), ignored));
+    ASSERT_TRUE(never->renderPose(posedHead(*head, 3), ignored));
     EXPECT_TRUE(back.rgba == drawnByRenderer(*never, camera, kW, kH, aa).rgba);
     // The offscreen path ignores the scale.
     once->renderer().setRenderScale(0.5f);
     image::Image a, b;
-    ASSERT_TRUE(once->renderPose(posedHead(*head), a));
-    ASSERT_TRUE(never->renderPose(posedHead(*head), b));
+    ASSERT_TRUE(once->renderPose(posedHead(*head, 3), a));
+    ASSERT_TRUE(never->renderPose(posedHead(*head, 3), b));
     EXPECT_TRUE(a.rgba == b.rgba);
   }
 }

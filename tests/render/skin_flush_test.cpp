@@ -15,8 +15,7 @@ namespace {
 TEST(SkinFlush, OnceAFrameAndTheFrameIsTheSameAsOneScene) {
   const model::Model* head = bundledHead();
   if (!head) GTEST_SKIP() << "bundled head not present: " << bundledHeadPath();
-  render::ModelPose posed = render::restPose(*head);
-  for (std::size_t t = 0; t < posed.weights[0].size(); ++t) posed.weights[0][t] = float((t * 3) % 10) * 0.1f;
+  const render::ModelPose posed = posedHead(*head, 3);
   constexpr int kSize = 160;
   for (auto aa : {render::Antialiasing::None, render::Antialiasing::Fxaa, render::Antialiasing::Msaa4}) {
     auto flushed = offscreenRenderer(*head, kSize, kSize, render::CameraView::Front, aa);
