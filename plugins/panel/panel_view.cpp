@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <algorithm>
 #include <filesystem>
@@ -53,12 +54,11 @@ float PanelView::draw(const runtime::WindowFrame& frame, float width) {
   ImGui::SetNextWindowSizeConstraints(ImVec2(260, 0), ImVec2(frame.windowWidth * 0.7f, 1e6f));
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar;
   ImGui::Begin("facsrig panel", nullptr, flags);
+  char detail[32] = "";
   if (frame.autoRenderScale || frame.renderScale < 1.0f)
-    ImGui::Text("facsrig panel  %.0f fps  tick %llu  detail %.0f %%%s", frame.fps,
-                static_cast<unsigned long long>(face.tick), double(frame.renderScale) * 100.0,
-                frame.autoRenderScale ? " auto" : "");
-  else
-    ImGui::Text("facsrig panel  %.0f fps  tick %llu", frame.fps, static_cast<unsigned long long>(face.tick));
+    std::snprintf(detail, sizeof detail, "  detail %.0f %%%s", double(frame.renderScale) * 100.0,
+                  frame.autoRenderScale ? " auto" : "");
+  ImGui::Text("facsrig panel  %.0f fps  tick %llu%s", frame.fps, static_cast<unsigned long long>(face.tick), detail);
   ImGui::TextDisabled("F1 hides; drag on the face to orbit, wheel to zoom");
   const PanelLink::Status st = link_.status();
   if (!st.lastError.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", st.lastError.c_str());

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "runtime/assets.hpp"
 #include "model/gltf_loader.hpp"
@@ -20,13 +21,13 @@ namespace facsrig::app {
 
 namespace {
 
-// --render-scale: "auto" or a number in [0.25, 1]; empty when it is one.
-std::string renderScaleError(const std::string& v) {
-  if (v == "auto") return {};
+// --render-scale: a number in [0.25, 1], or -1 for "auto"; nullopt for anything else.
+std::optional<float> parseRenderScale(const std::string& v) {
+  if (v == "auto") return -1.0f;
   char* end = nullptr;
   const float s = std::strtof(v.c_str(), &end);
-  if (!v.empty() && *end == 0 && s >= render::Renderer::kMinRenderScale && s <= 1.0f) return {};
-  return "must be auto or a number from 0.25 to 1 (0.75)";
+  if (!v.empty() && *end == 0 && s >= render::Renderer::kMinRenderScale && s <= 1.0f) return s;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -41,7 +42,9 @@ void LiveFrontEnd::addOptions(CLI::App& app) {
                  "Draw the window's face at this share of its pixels across and down and scale it up: 0.25-1 "
                  "(0.75 shades 56 % of the pixels), or auto (0.5-1, lowered and raised to keep 60 fps). Frame "
                  "rate for sharpness on a slow machine; stills, sequences and the bench draw every pixel")
-      ->check([](const std::string& v) { return renderScaleError(v); })
+      ->check([](const std::string& v) {
+        return parseRenderScale(v) ? std::string() : std::string("must be auto or a number from 0.25 to 1 (0.75)");
+      })
       ->capture_default_str();
   app.add_flag("--overlay", overlay_, "Start with the overlay (H) shown");
   app.add_option("--window-size", size_, "The window's first size, WxH points (default 960x960)")
@@ -96,8 +99,7 @@ runtime::RigSession::FrontEnd LiveFrontEnd::frontEnd(double duration, std::funct
     WindowSettings ws;
     ws.model = &*character_;
     ws.antialiasing = aa_;
-    ws.autoRenderScale = renderScale_ == "auto";
-    if (!ws.autoRenderScale) ws.renderScale = std::strtof(renderScale_.c_str(), nullptr);
+    ws.renderScale = parseRenderScale(renderScale_).value_or(1.0f);  // checked when parsed
     ws.duration = duration;
     ws.screenshot = screenshot_;
     ws.overlay = overlay_;

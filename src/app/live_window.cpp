@@ -123,7 +123,7 @@ class LiveWindow {
       return false;
     }
     renderer_ = std::move(std::get<std::unique_ptr<render::Renderer>>(created));
-    setRenderScale(s_.autoRenderScale ? -1.0f : s_.renderScale);
+    setRenderScale(s_.renderScale);
     core::logInfo("window: " + window_->version() + "; H shows the overlay, F11 fullscreen, Esc quits");
     bounds_ = s_.model->framingBounds();  // the first identity's: the camera stays put when it changes
     pose_ = render::restPose(*s_.model);
@@ -190,14 +190,11 @@ class LiveWindow {
     window_->windowSize(frame.windowWidth, frame.windowHeight);
     frame.fps = fps_.fps();
     if (frame.width <= 0 || frame.height <= 0) return true;
+    for (auto* f : frontEnds_) f->layout(frame);
+    if (frame.renderScaleAsked != 0.0f) setRenderScale(frame.renderScaleAsked);
+    // For the front ends' draw(), once what they asked is in force.
     frame.renderScale = renderer_->renderScale();
     frame.autoRenderScale = governor_.has_value();
-    for (auto* f : frontEnds_) f->layout(frame);
-    if (frame.renderScaleAsked != 0.0f) {
-      setRenderScale(frame.renderScaleAsked);
-      frame.renderScale = renderer_->renderScale();
-      frame.autoRenderScale = governor_.has_value();
-    }
     frame.faceLeft = std::clamp(frame.faceLeft, 0, frame.width - 1);
     const int w = frame.width, h = frame.height;
     std::string drawError;

@@ -19,8 +19,9 @@ namespace facsrig::app {
 struct WindowSettings {
   model::Model* model = nullptr;  // required
   std::string antialiasing = "fxaa";
-  float renderScale = 1.0f;       // share of the pixels across and down the face is drawn at (Renderer::setRenderScale)
-  bool autoRenderScale = false;   // pick it each moment to keep 60 fps (RenderScaleGovernor)
+  // Share of the pixels across and down the face is drawn at (Renderer::setRenderScale);
+  // negative: picked each moment to keep 60 fps (RenderScaleGovernor).
+  float renderScale = 1.0f;
   double duration = 0.0;          // s; 0 = until closed or interrupted
   std::string screenshot;         // PNG of the last frame, written on exit
   bool overlay = false;

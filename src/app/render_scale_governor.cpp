@@ -50,9 +50,10 @@ float RenderScaleGovernor::frame(double periodSeconds, double workSeconds) {
 // square of the scale); that overstates what a step saves (vertices and
 // binning stay), so coming down may take a few decisions. Up one step on
 // the work alone, since under vsync spare time does not show in the
-// period, when it would leave a fifth of the budget. The level that ran over stays out of reach
-// for a hold, doubled each time a step back up runs over again, so a swap
-// too costly for the margin does not swing the picture between two sharpnesses.
+// period, when it would leave a fifth of the budget. The level that ran
+// over stays out of reach for a hold, doubled each time a step back up runs
+// over again, so a swap too costly for the margin does not swing the
+// picture between two sharpnesses.
 void RenderScaleGovernor::decide(double period, double work) {
   if (hold_ > 0 && --hold_ == 0) ceiling_ = 1 << 20;
   if (sinceChange_ < kMaxHoldDecisions * 4) ++sinceChange_;

@@ -823,7 +823,7 @@ bool Renderer::draw(const Camera& camera, int w, int h, unsigned target, Antiali
     const std::array<int, 2> scaled{std::max(1, int(std::lround(float(w) * renderScale_))),
                                     std::max(1, int(std::lround(float(h) * renderScale_)))};
     if (scaled[0] < w || scaled[1] < h) {
-      std::optional<bool> drawn = drawScaled(camera, w, h, scaled, target, aa, error);
+      const std::optional<bool> drawn = drawScaled(camera, w, h, scaled, target, aa, error);
       if (drawn) return *drawn;
       renderScale_ = 1.0f;  // no framebuffer for the smaller frame: every pixel, as the window drew before
     }

@@ -23,6 +23,7 @@ struct WindowFrame {
   int width = 0, height = 0;              // drawable, in pixels
   int windowWidth = 0, windowHeight = 0;  // in window points (HiDPI: fewer than pixels)
   double fps = 0.0;                       // the window's recent frame rate
+  // Filled after layout(), with what a front end asked in force, for draw():
   float renderScale = 1.0f;               // the share of pixels across and down the face is drawn at
   bool autoRenderScale = false;           // that share is picked each moment (--render-scale auto)
 
