@@ -242,7 +242,14 @@ class LiveWindow {
     // Only a change is passed on: a renderer that fell back to every pixel
     // (no framebuffer for the smaller frame) is not asked again each frame.
     const float before = governor_->scale();
-    if (const float s = governor_->frame(period, work); s != before) renderer_->setRenderScale(s);
+    if (const float s = governor_->frame(period, work); s != before) {
+      renderer_->setRenderScale(s);
+      // Said, so that a puppeteer's log shows why the face went soft or sharp.
+      char line[64];
+      std::snprintf(line, sizeof line, "window: auto render scale %.0f %% -> %.0f %%", double(before) * 100.0,
+                    double(s) * 100.0);
+      core::logInfo(line);
+    }
   }
 
   runtime::RigRuntime& rig_;
