@@ -9,12 +9,16 @@ namespace facsrig::render {
 
 struct ColourDepthTarget {
   unsigned fbo = 0, colour = 0, depth = 0;
+  bool colourIsTexture = false;  // `colour` names a texture, not a renderbuffer
 };
 
 // Makes one of width x height (`samples` > 0: multisampled) and leaves it
 // bound; false when it is not complete. The objects are made either way:
-// freeColourDepthTarget deletes them.
-bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, ColourDepthTarget& target);
+// freeColourDepthTarget deletes them. `sampled` (single-sampled only) makes
+// the colour a texture with nearest filtering, for a frame that is drawn
+// on into another framebuffer (the window's).
+bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, ColourDepthTarget& target,
+                           bool sampled = false);
 
 // Deletes what `target` names (nothing when empty) and empties it.
 void freeColourDepthTarget(const GlApi& gl, ColourDepthTarget& target);

@@ -91,6 +91,8 @@ bool Renderer::createPrograms(std::string* error) {
   if (!fxaa_) return false;
   overlay_ = compile(shaders::kFullscreenVertex, shaders::kOverlayFragment, "overlay", error);
   if (!overlay_) return false;
+  copy_ = compile(shaders::kFullscreenVertex, shaders::kCopyFragment, "copy", error);
+  if (!copy_) return false;
   gl_.GenVertexArrays(1, &emptyVao_);
   return true;
 }
@@ -307,7 +309,7 @@ Renderer::~Renderer() {
   gl_.DeleteTextures(1, &whiteTexture_);
   if (overlayTexture_) gl_.DeleteTextures(1, &overlayTexture_);
   gl_.DeleteVertexArrays(1, &emptyVao_);
-  for (unsigned p : {background_, fxaa_, overlay_})
+  for (unsigned p : {background_, fxaa_, overlay_, copy_})
     if (p) gl_.DeleteProgram(p);
   deleteTargets();
 }
@@ -841,9 +843,8 @@ void Renderer::setRenderScale(float scale) {
 }
 
 // The camera frames by aspect and region, not by pixels, so the smaller
-// frame shows what the full one would. The copy up is a drawn quad on
-// llvmpipe either way (the window's format differs), so scaling it with
-// bilinear filtering costs what the plain copy did.
+// frame shows what the full one would. The copy up is the window's copy
+// (copyFrame) with bilinear filtering: it costs what the plain copy does.
 std::optional<bool> Renderer::drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled,
                                          unsigned target, Antialiasing aa, std::string* error) {
   const auto [sw, sh] = scaled;
@@ -856,11 +857,7 @@ std::optional<bool> Renderer::drawScaled(const Camera& camera, int w, int h, std
   if (!frame) return std::nullopt;
   cullBackFaces(camera, sw, sh, singleSampled(aa, frame));
   if (!drawFrame(camera, sw, sh, frame, aa, error)) return false;
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, frame);
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-  gl_.BlitFramebuffer(0, 0, sw, sh, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
-  gl_.Viewport(0, 0, w, h);
+  copyFrame(target, w, h, GL_LINEAR);
   if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
     if (error) *error = "OpenGL error " + std::to_string(e) + " while scaling the frame up to " + std::to_string(w) + "x" +
                         std::to_string(h);
@@ -877,13 +874,35 @@ std::optional<bool> Renderer::drawScaled(const Camera& camera, int w, int h, std
 unsigned Renderer::windowFrame(int w, int h) {
   Targets& t = targets_;
   if (t.frame.fbo || t.frameFailed) return t.frame.fbo;
-  if (!makeColourDepthTarget(gl_, w, h, 0, t.frame) || gl_.GetError() != GL_NO_ERROR) {
+  if (!makeColourDepthTarget(gl_, w, h, 0, t.frame, true) || gl_.GetError() != GL_NO_ERROR) {
     freeColourDepthTarget(gl_, t.frame);  // draw into the window itself, as before,
     t.frameFailed = true;                 // until the size changes
     // The failure is handled here: its GL errors must not fail the frame.
     for (int i = 0; i < 16 && gl_.GetError() != GL_NO_ERROR; ++i) continue;
   }
   return t.frame.fbo;
+}
+
+// A drawn copy, not a blit: into the window's BGRX framebuffer llvmpipe
+// blits with a drawn pass of its own anyway, and this plainer one runs on
+// its faster path (at 1280x720: 1.9-2.8 ms against 2.8-3.6, measured alone).
+void Renderer::copyFrame(unsigned target, int w, int h, unsigned filter) {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+  gl_.Viewport(0, 0, w, h);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Disable(GL_BLEND);
+  gl_.Disable(GL_SCISSOR_TEST);
+  gl_.UseProgram(copy_);
+  gl_.Uniform1i(uniform(copy_, "uImage"), 0);
+  gl_.Uniform2f(uniform(copy_, "uInvSize"), 1.0f / float(w), 1.0f / float(h));
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, targets_.frame.colour);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
+  gl_.BindVertexArray(emptyVao_);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl_.BindVertexArray(0);
 }
 
 bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {
@@ -899,10 +918,7 @@ bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, An
     }
     if (const unsigned frame = windowFrame(w, h)) {
       if (!drawFrame(camera, w, h, frame, aa, error)) return false;
-      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, frame);
-      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      copyFrame(0, w, h, GL_NEAREST);
       if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR) {
         if (error) *error = "OpenGL error " + std::to_string(e) + " while copying the frame to the window";
         return false;

@@ -259,6 +259,8 @@ class Renderer {
   void filterInPlace(const Camera& camera, int w, int h, unsigned target);
   // The framebuffer the window's frame is drawn in (0 when it cannot be made).
   unsigned windowFrame(int w, int h);
+  // Draws windowFrame's colour over all of framebuffer `target` (w x h) with `filter`.
+  void copyFrame(unsigned target, int w, int h, unsigned filter);
   void setLights(const Camera& camera);
   std::vector<DrawItem> drawOrder(const Camera& camera) const;
   void drawBackdrop();
@@ -299,7 +301,7 @@ class Renderer {
   std::vector<CullTask> aheadTasks_;
   std::function<void()> aheadJob_;
   double aheadMs_ = 0.0;
-  unsigned background_ = 0, fxaa_ = 0, overlay_ = 0;
+  unsigned background_ = 0, fxaa_ = 0, overlay_ = 0, copy_ = 0;
   unsigned emptyVao_ = 0, overlayTexture_ = 0, whiteTexture_ = 0;
   std::vector<unsigned> textures_;
   std::vector<GpuStream> streams_;                    // flattened over meshes

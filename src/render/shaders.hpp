@@ -10,5 +10,6 @@ extern const char* const kFullscreenVertex;
 extern const char* const kBackgroundFragment;
 extern const char* const kFxaaFragment;
 extern const char* const kOverlayFragment;
+extern const char* const kCopyFragment;
 
 }  // namespace facsrig::render::shaders
