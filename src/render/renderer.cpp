@@ -844,7 +844,8 @@ void Renderer::setRenderScale(float scale) {
 
 // The camera frames by aspect and region, not by pixels, so the smaller
 // frame shows what the full one would. The copy up is the window's copy
-// (copyFrame) with bilinear filtering: it costs what the plain copy does.
+// (copyFrame) with bilinear filtering, at the blit's sampling coordinates;
+// it costs what the plain copy does.
 std::optional<bool> Renderer::drawScaled(const Camera& camera, int w, int h, std::array<int, 2> scaled,
                                          unsigned target, Antialiasing aa, std::string* error) {
   const auto [sw, sh] = scaled;
@@ -903,6 +904,7 @@ void Renderer::copyFrame(unsigned target, int w, int h, unsigned filter) {
   gl_.BindVertexArray(emptyVao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   gl_.BindVertexArray(0);
+  gl_.BindTexture(GL_TEXTURE_2D, 0);  // no later pass into the frame can sample it by accident
 }
 
 bool Renderer::drawFrame(const Camera& camera, int w, int h, unsigned target, Antialiasing aa, std::string* error) {

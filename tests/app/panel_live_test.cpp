@@ -248,6 +248,35 @@ TEST_F(PanelLiveTest, TheWindowShowsTheOffscreenFrame) {
   }
 }
 
+// Drawn at a share of its pixels (--render-scale, the panel's detail
+// buttons), the window shows to the byte what the renderer scales up into a
+// framebuffer of its own at the same scale (RenderScale.* hold that one to
+// the smaller frame scaled up on the CPU): the window's other pixel format
+// and size change nothing in the copy.
+TEST_F(PanelLiveTest, TheWindowShowsTheScaledFrameAsAFramebufferOfItsOwnGetsIt) {
+  start({}, true);
+  rig_->stop();  // the face holds still between the two draws
+  for (float scale : {0.5f, 0.75f, 0.63f}) {
+    SCOPED_TRACE(scale);
+    renderer_->setRenderScale(scale);
+    aa_ = render::Antialiasing::Fxaa;
+    const FacePixels shown = shot();
+    image::Image own;
+    {
+      const test::TestFramebuffer target(window_->gl(), shown.width, shown.height);
+      std::string error;
+      ASSERT_TRUE(renderer_->draw(camera_, shown.width, shown.height, target.id(), aa_, &error)) << error;
+      own.width = shown.width, own.height = shown.height;
+      renderer_->readPixels(target.id(), own.width, own.height, own.rgba);
+    }
+    window_->gl().BindFramebuffer(GL_FRAMEBUFFER, 0);
+    ASSERT_EQ(own.rgba.size(), shown.rgba.size());
+    const FacePixels whole{std::move(own.rgba), own.width, own.height, 0};
+    EXPECT_EQ(whole.differing(shown, 0), 0) << "of " << shown.width << "x" << shown.height;
+  }
+  renderer_->setRenderScale(1.0f);
+}
+
 // The same with the character cut by the frame's edges (turned and close),
 // with nothing in view (the camera aimed beside it: the filter's rectangle
 // is empty), and for a frame that repeats the one before (what was culled
