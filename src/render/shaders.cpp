@@ -286,9 +286,9 @@ void main() {
 
 // The window's copy of its frame: one texture tap per pixel, at the pixel's
 // centre, with the texture's filter (nearest at full size, bilinear from a
-// render-scaled frame: the blit's sampling coordinates either way). On llvmpipe a draw
-// this plain takes a faster path than a blit into the window's other pixel
-// format.
+// render-scaled frame: the blit's sampling coordinates either way). On
+// llvmpipe a draw this plain takes a faster path than a blit into the
+// window's other pixel format.
 const char* const kCopyFragment = R"(#version 330 core
 out vec4 fragColor;
 uniform sampler2D uImage;

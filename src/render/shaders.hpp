@@ -1,5 +1,6 @@
 // GLSL 330 core sources: the surface shader (skin, eyes, cornea, mouth
-// interior, hair, generic), the background and the FXAA post filter.
+// interior, hair, generic), the background, the FXAA post filter, the
+// overlay and the window's copy of its frame.
 #pragma once
 
 namespace facsrig::render::shaders {
