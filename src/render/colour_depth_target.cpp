@@ -11,16 +11,22 @@ void storage(const GlApi& gl, int samples, GLenum format, int width, int height)
 
 }  // namespace
 
+unsigned makeFrameTexture(const GlApi& gl, int width, int height, GLenum filter) {
+  unsigned texture = 0;
+  gl.GenTextures(1, &texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return texture;
+}
+
 bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, ColourDepthTarget& t, bool sampled) {
   t.colourIsTexture = sampled && samples == 0;
   if (t.colourIsTexture) {
-    gl.GenTextures(1, &t.colour);
-    gl.BindTexture(GL_TEXTURE_2D, t.colour);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    t.colour = makeFrameTexture(gl, width, height, GL_NEAREST);
   } else {
     gl.GenRenderbuffers(1, &t.colour);
     gl.BindRenderbuffer(GL_RENDERBUFFER, t.colour);

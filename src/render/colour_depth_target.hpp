@@ -20,6 +20,10 @@ struct ColourDepthTarget {
 bool makeColourDepthTarget(const GlApi& gl, int width, int height, int samples, ColourDepthTarget& target,
                            bool sampled = false);
 
+// An RGBA8 texture of width x height, one level, clamped at its edges,
+// sampled with `filter`; left bound to GL_TEXTURE_2D of the active unit.
+unsigned makeFrameTexture(const GlApi& gl, int width, int height, GLenum filter);
+
 // Deletes what `target` names (nothing when empty) and empties it.
 void freeColourDepthTarget(const GlApi& gl, ColourDepthTarget& target);
 

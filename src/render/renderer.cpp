@@ -515,13 +515,7 @@ bool Renderer::ensureTargets(int w, int h, Antialiasing aa, std::string* error) 
     t.height = h;
   }
   if (aa == Antialiasing::Fxaa && !t.sceneFbo) {
-    gl_.GenTextures(1, &t.sceneColor);
-    gl_.BindTexture(GL_TEXTURE_2D, t.sceneColor);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    t.sceneColor = makeFrameTexture(gl_, w, h, GL_LINEAR);
     // Colour only: the scene is drawn in the target, this holds the filter's input.
     gl_.GenFramebuffers(1, &t.sceneFbo);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, t.sceneFbo);
