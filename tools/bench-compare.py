@@ -13,7 +13,9 @@ import statistics
 import subprocess
 import sys
 
-LINE = re.compile(r"^\s*(\d+x\d+)\s+aa (\w+)\s+static\s+([\d.]+) fps \(cpu\s+([\d.]+) ms\)\s+morph\s+([\d.]+) fps \(cpu\s+([\d.]+) ms")
+# "held" is optional: runs of an older facsrig bench have none.
+LINE = re.compile(r"^\s*(\d+x\d+)\s+aa (\w+)\s+static\s+([\d.]+) fps \(cpu\s+([\d.]+) ms\)"
+                  r"(?:\s+held\s+([\d.]+) fps \(cpu\s+([\d.]+) ms\))?\s+morph\s+([\d.]+) fps \(cpu\s+([\d.]+) ms")
 
 
 def run(cmd, extra):
@@ -22,8 +24,10 @@ def run(cmd, extra):
     for line in out.splitlines():
         m = LINE.match(line)
         if m:
-            size, aa, sf, sc, mf, mc = m.groups()
+            size, aa, sf, sc, hf, hc, mf, mc = m.groups()
             rows[(size, aa, "static")] = (float(sf), float(sc))
+            if hf is not None:
+                rows[(size, aa, "held")] = (float(hf), float(hc))
             rows[(size, aa, "morph")] = (float(mf), float(mc))
     return rows
 

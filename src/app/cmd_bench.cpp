@@ -1,13 +1,19 @@
 // `facsrig bench`: headless frame rate of a model, so facsrig can be compared
-// with other renderers on the same file. Every frame reads the pixels back;
-// "morph" changes every morph target's weight every frame, "static" keeps
-// them all at 0. As in a sequence rendered offline, each frame is told the
+// with other renderers on the same file. Every frame reads the pixels back.
+// Three kinds of frames: "static" keeps every morph target's weight at 0,
+// "morph" changes every weight every frame, and "held" keeps them at one
+// frame of the morph curve - the same kind of face as "morph" (wrinkles in,
+// mouth open), blended once - so morph against held is what animating costs
+// and held against static what the expression's own look costs. They run
+// in turn, in short blocks, so a drift in the machine's speed falls on all
+// three alike. As in a sequence rendered offline, each frame is told the
 // next one's pose, so its blending runs ahead on the helper thread
 // (--no-blend-ahead: each frame blends its own, as the live window does).
 // One line per configuration; with --stages, a second, profiled pass per
 // configuration prints where a frame's time goes.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -52,61 +58,111 @@ double cpuSeconds() {
   return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
-// With `timer`, every stage is timed (glFinish between them) and each frame
-// is PNG-encoded too, as `render --frames` does.
-Result run(render::OffscreenRenderer& r, bool morph, bool ahead, int frames, render::StageTimer* timer = nullptr) {
-  render::ModelPose pose = render::restPose(r.model());
-  image::Image image;
-  std::vector<std::uint8_t> png;
-  // Warm-up frames: shader variants, framebuffer creation, caches.
-  for (int f = 0; f < 5; ++f) r.renderPose(pose, image);
-  r.renderer().setStageTimer(timer);
-  double blend = 0, upload = 0, cull = 0, culled = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const double c0 = cpuSeconds();
-  const auto curve = [&](render::ModelPose& p, int f) {
-    for (std::size_t m = 0; m < p.weights.size(); ++m)
-      for (std::size_t t = 0; t < p.weights[m].size(); ++t)
-        p.weights[m][t] = 0.5f + 0.45f * float(std::sin(0.07 * f + 0.9 * double(t)));
-  };
-  render::ModelPose next = pose;
-  for (int f = 0; f < frames; ++f) {
-    if (morph) {
-      curve(pose, f);
-      curve(next, f + 1);
-    }
-    r.renderPose(pose, image, nullptr, ahead ? &next : nullptr);
-    blend += r.renderer().stats().blendMs + r.renderer().stats().aheadMs;
-    upload += r.renderer().stats().uploadMs;
-    cull += r.renderer().stats().cullMs;
-    culled += r.renderer().stats().culledTriangles;
-    if (timer) {
-      const auto e0 = std::chrono::steady_clock::now();
-      encodePng(image, png, nullptr);
-      timer->add(render::Stage::Encode, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - e0).count());
-      timer->endFrame();
-    }
-  }
-  r.renderer().setStageTimer(nullptr);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {frames / s, blend / frames, upload / frames, (cpuSeconds() - c0) * 1000.0 / frames, cull / frames, culled / frames};
+enum class Weights { Rest, Held, Animated };
+constexpr int kKinds = 3;
+// Frames a block measures; each block starts with one frame more, not
+// measured, whose blending and culling could not run ahead (the frame
+// before was of another kind).
+constexpr int kBlock = 10;
+
+// Every weight of `p` at frame `f` of the morph curve.
+void morphCurve(render::ModelPose& p, int f) {
+  for (std::size_t m = 0; m < p.weights.size(); ++m)
+    for (std::size_t t = 0; t < p.weights[m].size(); ++t)
+      p.weights[m][t] = 0.5f + 0.45f * float(std::sin(0.07 * f + 0.9 * double(t)));
 }
 
-// The per-stage table of one configuration, static and morphing side by side.
+// One kind of frame across its blocks: its poses and what it measured.
+struct Series {
+  Weights weights = Weights::Rest;
+  render::ModelPose pose, next;
+  int clock = 0;  // the morph curve's frame
+  int measured = 0;
+  double seconds = 0, cpu = 0, blend = 0, upload = 0, cull = 0, culled = 0;
+  render::StageTimer* timer = nullptr;
+
+  Result result() const {
+    const double n = std::max(measured, 1);
+    return {measured / std::max(seconds, 1e-9), blend / n, upload / n, cpu * 1000.0 / n, cull / n, culled / n};
+  }
+};
+
+void renderFrame(render::OffscreenRenderer& r, Series& s, bool ahead, image::Image& image) {
+  if (s.weights == Weights::Animated) {
+    morphCurve(s.pose, s.clock);
+    morphCurve(s.next, s.clock + 1);
+    ++s.clock;
+  }
+  r.renderPose(s.pose, image, nullptr, ahead ? &s.next : nullptr);
+}
+
+// The lead-in frame, then up to kBlock measured ones. With a stage timer,
+// each measured frame is PNG-encoded too, as `render --frames` does.
+void runBlock(render::OffscreenRenderer& r, Series& s, bool ahead, int frames, image::Image& image,
+              std::vector<std::uint8_t>& png) {
+  renderFrame(r, s, ahead, image);
+  r.renderer().setStageTimer(s.timer);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpuSeconds();
+  for (int f = 0; f < frames; ++f) {
+    renderFrame(r, s, ahead, image);
+    const render::FrameStats& st = r.renderer().stats();
+    s.blend += st.blendMs + st.aheadMs;
+    s.upload += st.uploadMs;
+    s.cull += st.cullMs;
+    s.culled += st.culledTriangles;
+    if (s.timer) {
+      const auto e0 = std::chrono::steady_clock::now();
+      encodePng(image, png, nullptr);
+      s.timer->add(render::Stage::Encode, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - e0).count());
+      s.timer->endFrame();
+    }
+  }
+  s.cpu += cpuSeconds() - c0;
+  s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.measured += frames;
+  r.renderer().setStageTimer(nullptr);
+}
+
+// `frames` measured frames of each kind, in turn, block by block; with
+// `timers` (one per kind), every stage is timed (glFinish between them).
+std::array<Result, kKinds> run(render::OffscreenRenderer& r, bool ahead, int frames,
+                               const std::array<render::StageTimer*, kKinds>& timers = {}) {
+  std::array<Series, kKinds> series;
+  image::Image image;
+  std::vector<std::uint8_t> png;
+  for (int k = 0; k < kKinds; ++k) {
+    Series& s = series[std::size_t(k)];
+    s.weights = Weights(k);
+    s.pose = render::restPose(r.model());
+    if (s.weights == Weights::Held) morphCurve(s.pose, 0);
+    s.next = s.pose;
+    s.timer = timers[std::size_t(k)];
+    // Warm-up frames: shader variants, framebuffer creation, caches.
+    for (int f = 0; f < 5; ++f) renderFrame(r, s, ahead, image);
+  }
+  for (int done = 0; done < frames; done += kBlock)
+    for (Series& s : series) runBlock(r, s, ahead, std::min(kBlock, frames - done), image, png);
+  return {series[0].result(), series[1].result(), series[2].result()};
+}
+
+// The per-stage table of one configuration, the three kinds side by side.
 void printStages(render::OffscreenRenderer& r, bool ahead, int frames) {
   const render::GlApi& gl = r.glApi();
-  render::StageTimer st(&gl), mo(&gl);
-  const Result a = run(r, false, ahead, frames, &st), b = run(r, true, ahead, frames, &mo);
-  std::printf("    %-16s %9s %9s\n", "stage (ms)", "static", "morph");
-  double ta = 0, tb = 0;
+  render::StageTimer st(&gl), he(&gl), mo(&gl);
+  const std::array<Result, kKinds> res = run(r, ahead, frames, {&st, &he, &mo});
+  std::printf("    %-16s %9s %9s %9s\n", "stage (ms)", "static", "held", "morph");
+  double ts = 0, th = 0, tm = 0;
   for (int i = 0; i < int(render::Stage::Count); ++i) {
     const auto stage = render::Stage(i);
-    ta += st.meanMs(stage);
-    tb += mo.meanMs(stage);
-    std::printf("    %-16s %9.2f %9.2f\n", std::string(render::stageName(stage)).c_str(), st.meanMs(stage), mo.meanMs(stage));
+    ts += st.meanMs(stage);
+    th += he.meanMs(stage);
+    tm += mo.meanMs(stage);
+    std::printf("    %-16s %9.2f %9.2f %9.2f\n", std::string(render::stageName(stage)).c_str(), st.meanMs(stage),
+                he.meanMs(stage), mo.meanMs(stage));
   }
-  std::printf("    %-16s %9.2f %9.2f   (profiled: %.1f / %.1f fps with glFinish per stage and PNG encoding)\n", "sum", ta,
-              tb, a.fps, b.fps);
+  std::printf("    %-16s %9.2f %9.2f %9.2f   (profiled: %.1f / %.1f / %.1f fps with glFinish per stage and PNG encoding)\n",
+              "sum", ts, th, tm, res[0].fps, res[1].fps, res[2].fps);
   std::fflush(stdout);
 }
 
@@ -173,12 +229,15 @@ int runBench(BenchSettings& s) {
       r.renderer().setCpuCulling(!s.noCpuCull);
       r.renderer().setSkinFlush(!s.noSkinFlush);
       r.renderer().setMsaaCharacterRect(!s.msaaWholeFrame);
-      const Result st = run(r, false, ahead, s.frames);
-      const Result mo = run(r, true, ahead, s.frames);
-      char line[320];
-      std::snprintf(line, sizeof line, "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu %5.1f ms; blend %.2f ms%s, upload %.2f ms, cull %.2f ms for %.0f triangles; %+.1f %% frame time)\n",
-                    w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, mo.fps, mo.cpuMs,
-                    mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, mo.cullMs, mo.culled, (st.fps / mo.fps - 1.0) * 100.0);
+      const auto [st, he, mo] = run(r, ahead, s.frames);
+      char line[400];
+      std::snprintf(line, sizeof line,
+                    "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   held %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu "
+                    "%5.1f ms; blend %.2f ms%s, upload %.2f ms, cull %.2f ms for %.0f triangles; frame time %+.1f %% over "
+                    "static, %+.1f %% over held)\n",
+                    w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, he.fps, he.cpuMs, mo.fps,
+                    mo.cpuMs, mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, mo.cullMs, mo.culled,
+                    (st.fps / mo.fps - 1.0) * 100.0, (he.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
       if (s.stages) printStages(r, ahead, s.frames);
     }

@@ -3,6 +3,7 @@
 # relocated install and the Debian package.
 # SDL and Mesa keep allocations until exit.
 facsrig_test(app_tests BINARY
+  bench_command_test.cpp
   check_test.cpp
   rough_edges_test.cpp
   record_devices_test.cpp

@@ -11,7 +11,10 @@ import re
 import statistics
 import sys
 
-LINE = re.compile(r"^\s*(\d+x\d+)\s+aa (\w+)\s+static\s+([\d.]+) fps \(cpu\s+([\d.]+) ms\)\s+morph\s+([\d.]+) fps \(cpu\s+([\d.]+) ms")
+# "held" (facsrig's held expression) is optional: three.js's lines and older runs have none,
+# and the table compares static and morph only.
+LINE = re.compile(r"^\s*(\d+x\d+)\s+aa (\w+)\s+static\s+([\d.]+) fps \(cpu\s+([\d.]+) ms\)"
+                  r"(?:\s+held\s+([\d.]+) fps \(cpu\s+([\d.]+) ms\))?\s+morph\s+([\d.]+) fps \(cpu\s+([\d.]+) ms")
 RENDERER = re.compile(r"^three\.js bench \[([\w-]+)\]: .*?morph targets; (.*?); \d+ frames each")
 
 
@@ -29,7 +32,7 @@ def read(path):
             backend = r.group(1)
         m = LINE.match(line)
         if m:
-            size, aa, sf, sc, mf, mc = m.groups()
+            size, aa, sf, sc, _, _, mf, mc = m.groups()
             rows[(backend, size, aa, "static")] = (float(sf), float(sc))
             rows[(backend, size, aa, "morph")] = (float(mf), float(mc))
     if not rows:
