@@ -35,10 +35,11 @@ int paeth(int a, int b, int c) {
   return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
 }
 
-// One row with its filter byte first; `above` is null on the first row.
-// One loop per filter: a switch per byte costs a fifth of the encoding.
-void filterRow(PngFilter f, const std::uint8_t* row, const std::uint8_t* above, std::size_t n, std::uint8_t* out) {
-  constexpr std::size_t bpp = 4;
+// One row of `bpp`-byte pixels with its filter byte first; `above` is null
+// on the first row. One loop per filter: a switch per byte costs a fifth of
+// the encoding.
+void filterRow(PngFilter f, std::size_t bpp, const std::uint8_t* row, const std::uint8_t* above, std::size_t n,
+               std::uint8_t* out) {
   *out++ = std::uint8_t(f);
   const std::size_t first = n < bpp ? n : bpp;  // the first pixel has no left neighbour
   switch (f) {
@@ -67,6 +68,21 @@ void filterRow(PngFilter f, const std::uint8_t* row, const std::uint8_t* above, 
   }
 }
 
+bool opaque(const std::vector<std::uint8_t>& rgba) {
+  std::uint8_t all = 0xff;
+  for (std::size_t i = 3; i < rgba.size(); i += 4) all &= rgba[i];
+  return all == 0xff;
+}
+
+// Row y of `rgba` without its alpha bytes.
+void rgbRow(const std::uint8_t* rgba, std::size_t width, std::uint8_t* rgb) {
+  for (std::size_t x = 0; x < width; ++x, rgba += 4, rgb += 3) {
+    rgb[0] = rgba[0];
+    rgb[1] = rgba[1];
+    rgb[2] = rgba[2];
+  }
+}
+
 }  // namespace
 
 bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* error, const PngSettings& settings) {
@@ -83,14 +99,27 @@ bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* 
   const int f = int(settings.filter);
   if (f < 0 || f > 4) return fail("PNG row filter " + std::to_string(f) + " is not 0-4");
   try {
-    const std::size_t stride = std::size_t(image.width) * 4, rows = std::size_t(image.height);
-    // Kept per thread (a sequence's encoder thread allocates it once), but
+    // A frame with no transparent pixel (every render over a backdrop) is
+    // written as RGB: a quarter fewer bytes to filter and compress.
+    const bool rgb = opaque(image.rgba);
+    const std::size_t width = std::size_t(image.width), rows = std::size_t(image.height);
+    const std::size_t bpp = rgb ? 3 : 4, stride = width * bpp;
+    // Kept per thread (a sequence's encoder thread allocates them once), but
     // not after a frame larger than 64 MiB.
-    thread_local std::vector<std::uint8_t> filtered;
+    thread_local std::vector<std::uint8_t> filtered, packed;
     filtered.resize(rows * (stride + 1));
-    for (std::size_t y = 0; y < rows; ++y)
-      filterRow(settings.filter, &image.rgba[y * stride], y ? &image.rgba[(y - 1) * stride] : nullptr, stride,
-                &filtered[y * (stride + 1)]);
+    if (rgb) packed.resize(2 * stride);  // this row and the one above
+    for (std::size_t y = 0; y < rows; ++y) {
+      const std::uint8_t* row = &image.rgba[y * width * 4];
+      const std::uint8_t* above = y ? &image.rgba[(y - 1) * width * 4] : nullptr;
+      if (rgb) {
+        std::uint8_t* here = &packed[(y % 2) * stride];
+        rgbRow(row, width, here);
+        row = here;
+        above = y ? &packed[((y + 1) % 2) * stride] : nullptr;
+      }
+      filterRow(settings.filter, bpp, row, above, stride, &filtered[y * (stride + 1)]);
+    }
     std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> c(
         libdeflate_alloc_compressor(settings.level), &libdeflate_free_compressor);
     if (!c) return fail("PNG encoder: out of memory");
@@ -99,15 +128,19 @@ bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* 
     std::size_t chunk = beginChunk(png, "IHDR");
     put32(png, std::uint32_t(image.width));
     put32(png, std::uint32_t(image.height));
-    // 8 bits a channel, RGBA, deflate, a filter byte per row, not interlaced.
-    png.insert(png.end(), {8, 6, 0, 0, 0});
+    // 8 bits a channel, RGB (colour type 2) or RGBA (6), deflate, a filter
+    // byte per row, not interlaced.
+    png.insert(png.end(), {8, std::uint8_t(rgb ? 2 : 6), 0, 0, 0});
     endChunk(png, chunk);
     // The image is compressed straight into the IDAT chunk.
     chunk = beginChunk(png, "IDAT");
     const std::size_t data = png.size(), bound = libdeflate_zlib_compress_bound(c.get(), filtered.size());
     png.resize(data + bound);
     const std::size_t size = libdeflate_zlib_compress(c.get(), filtered.data(), filtered.size(), png.data() + data, bound);
-    if (filtered.size() > (std::size_t(64) << 20)) std::vector<std::uint8_t>().swap(filtered);
+    if (filtered.size() > (std::size_t(64) << 20)) {
+      std::vector<std::uint8_t>().swap(filtered);
+      std::vector<std::uint8_t>().swap(packed);
+    }
     // One IDAT chunk holds at most 2^31 - 1 bytes (an 8192x8192 frame compresses to far less).
     if (size == 0 || size > 0x7fffffffu) return fail("PNG encoding failed: the compressed image does not fit");
     png.resize(data + size);

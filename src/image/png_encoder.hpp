@@ -3,7 +3,8 @@
 // numbers), compressed by libdeflate (Debian's libdeflate-dev). Measured on a
 // 512x512 frame of the head (png_bench, docs/rendering.md): libdeflate's level
 // 1 with Sub takes about 3.6 ms and 163 KB, where zlib's level 1 (through
-// libspng, the encoder before) took 5.7-6.2 ms and 189 KB.
+// libspng, the encoder before) took 5.7-6.2 ms and 189 KB. Opaque frames go
+// out as RGB: 140 KB, and 0.93x the time in paired runs.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +23,8 @@ struct PngSettings {
   PngFilter filter = PngFilter::Sub;
 };
 
-// Encodes `image` (8-bit RGBA) into `png`. False with *error on failure.
+// Encodes `image` (8-bit RGBA) into `png`: as RGB when every pixel is
+// opaque, as RGBA otherwise. False with *error on failure.
 bool encodePng(const Image& image, std::vector<std::uint8_t>& png, std::string* error,
                const PngSettings& settings = {});
 

@@ -91,11 +91,13 @@ std::uint32_t be32(const std::uint8_t* p) {
   return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
 }
 
+// Pixels come back as RGBA whatever the file's colour type (RGB: alpha 255).
 std::vector<std::uint8_t> readStoredPng(const std::vector<std::uint8_t>& png, int w, int h) {
   static const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   EXPECT_EQ(std::memcmp(png.data(), signature, 8), 0);
   std::vector<std::uint8_t> idat;
   std::vector<std::string> order;
+  std::size_t bpp = 0;
   for (std::size_t at = 8; at + 12 <= png.size();) {
     const std::uint32_t n = be32(&png[at]);
     const std::string type(reinterpret_cast<const char*>(&png[at + 4]), 4);
@@ -105,7 +107,10 @@ std::vector<std::uint8_t> readStoredPng(const std::vector<std::uint8_t>& png, in
       EXPECT_EQ(n, 13u);
       EXPECT_EQ(be32(&png[at + 8]), std::uint32_t(w));
       EXPECT_EQ(be32(&png[at + 12]), std::uint32_t(h));
-      EXPECT_EQ(std::vector<std::uint8_t>(&png[at + 16], &png[at + 21]), (std::vector<std::uint8_t>{8, 6, 0, 0, 0}));
+      const std::uint8_t type = png[at + 17];
+      EXPECT_TRUE(type == 2 || type == 6) << int(type);
+      bpp = type == 2 ? 3 : 4;
+      EXPECT_EQ(std::vector<std::uint8_t>(&png[at + 16], &png[at + 21]), (std::vector<std::uint8_t>{8, type, 0, 0, 0}));
     }
     if (type == "IDAT") idat.insert(idat.end(), &png[at + 8], &png[at + 8 + n]);
     order.push_back(type);
@@ -130,37 +135,73 @@ std::vector<std::uint8_t> readStoredPng(const std::vector<std::uint8_t>& png, in
   for (std::uint8_t byte : raw) a = (a + byte) % 65521, b = (b + a) % 65521;
   EXPECT_EQ(be32(&idat[at]), b << 16 | a) << "Adler-32";
   // Unfilter (PNG 9.2).
-  const std::size_t stride = std::size_t(w) * 4;
+  if (bpp == 0) return {};
+  const std::size_t stride = std::size_t(w) * bpp;
   EXPECT_EQ(raw.size(), std::size_t(h) * (stride + 1));
+  if (raw.size() != std::size_t(h) * (stride + 1)) return {};
   std::vector<std::uint8_t> px(std::size_t(h) * stride);
   for (std::size_t y = 0; y < std::size_t(h); ++y) {
     const std::uint8_t f = raw[y * (stride + 1)];
     for (std::size_t x = 0; x < stride; ++x) {
-      const int ra = x >= 4 ? px[y * stride + x - 4] : 0, rb = y ? px[(y - 1) * stride + x] : 0,
-                rc = x >= 4 && y ? px[(y - 1) * stride + x - 4] : 0;
+      const int ra = x >= bpp ? px[y * stride + x - bpp] : 0, rb = y ? px[(y - 1) * stride + x] : 0,
+                rc = x >= bpp && y ? px[(y - 1) * stride + x - bpp] : 0;
       const int p = ra + rb - rc, pa = std::abs(p - ra), pb = std::abs(p - rb), pc = std::abs(p - rc);
       const int pred = f == 0 ? 0 : f == 1 ? ra : f == 2 ? rb : f == 3 ? (ra + rb) / 2
                                : pa <= pb && pa <= pc ? ra : pb <= pc ? rb : rc;
       px[y * stride + x] = std::uint8_t(raw[y * (stride + 1) + 1 + x] + pred);
     }
   }
-  return px;
+  if (bpp == 4) return px;
+  std::vector<std::uint8_t> rgba;
+  for (std::size_t i = 0; i < px.size(); i += 3) rgba.insert(rgba.end(), {px[i], px[i + 1], px[i + 2], 0xff});
+  return rgba;
 }
 
+// The colour type in a PNG's IHDR (2 RGB, 6 RGBA).
+int colourType(const std::vector<std::uint8_t>& png) { return png.size() > 25 ? png[25] : -1; }
+
+// Random pixels, and the same with every alpha at 255 (written as RGB).
 TEST(PngEncoder, StoredPngsReadBackByAnIndependentReader) {
   std::mt19937 rng(11);
-  for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 5}, std::pair{5, 1}, std::pair{31, 17}, std::pair{300, 2}}) {
-    Image noise;
-    noise.width = w;
-    noise.height = h;
-    for (int i = 0; i < w * h * 4; ++i) noise.rgba.push_back(std::uint8_t(rng()));
-    for (PngFilter filter : {PngFilter::None, PngFilter::Sub, PngFilter::Up, PngFilter::Average, PngFilter::Paeth}) {
-      std::vector<std::uint8_t> png;
-      std::string error;
-      ASSERT_TRUE(encodePng(noise, png, &error, {0, filter})) << error;
-      EXPECT_TRUE(readStoredPng(png, w, h) == noise.rgba) << w << "x" << h << ", filter " << int(filter);
+  for (bool opaque : {false, true})
+    for (auto [w, h] : {std::pair{1, 1}, std::pair{1, 5}, std::pair{5, 1}, std::pair{31, 17}, std::pair{300, 2}}) {
+      Image noise;
+      noise.width = w;
+      noise.height = h;
+      for (int i = 0; i < w * h * 4; ++i) noise.rgba.push_back(opaque && i % 4 == 3 ? 0xff : std::uint8_t(rng()));
+      if (!opaque) noise.rgba[3] = 0x7f;  // at least one pixel not opaque
+      for (PngFilter filter : {PngFilter::None, PngFilter::Sub, PngFilter::Up, PngFilter::Average, PngFilter::Paeth}) {
+        std::vector<std::uint8_t> png;
+        std::string error;
+        ASSERT_TRUE(encodePng(noise, png, &error, {0, filter})) << error;
+        EXPECT_EQ(colourType(png), opaque ? 2 : 6) << w << "x" << h;
+        EXPECT_TRUE(readStoredPng(png, w, h) == noise.rgba) << w << "x" << h << ", filter " << int(filter);
+      }
     }
-  }
+}
+
+// Opaque frames are written without their alpha bytes: smaller, and stb
+// reads them back to the same pixels.
+TEST(PngEncoder, OpaqueFramesAreWrittenAsRgb) {
+  Image img = pattern(67, 33, 2);
+  Image opaque = img;
+  for (std::size_t i = 3; i < opaque.rgba.size(); i += 4) opaque.rgba[i] = 0xff;
+  std::vector<std::uint8_t> rgba, rgb;
+  std::string error;
+  ASSERT_TRUE(encodePng(img, rgba, &error, {0, PngFilter::None})) << error;
+  ASSERT_TRUE(encodePng(opaque, rgb, &error, {0, PngFilter::None})) << error;
+  EXPECT_EQ(colourType(rgba), 6);
+  EXPECT_EQ(colourType(rgb), 2);
+  // Stored: exactly the rows' bytes, a filter byte each, and the same framing.
+  EXPECT_EQ(rgba.size() - rgb.size(), std::size_t(67) * 33);
+  const fs::path dir = freshDir("rgb");
+  fs::create_directories(dir);
+  const std::string path = (dir / "opaque.png").string();
+  ASSERT_TRUE(writePng(opaque, path, &error)) << error;
+  auto back = readPng(path, &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_TRUE(back->rgba == opaque.rgba);
+  fs::remove_all(dir);
 }
 
 TEST(PngEncoder, RefusesSettingsOutOfRange) {
