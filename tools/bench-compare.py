@@ -48,15 +48,18 @@ def main():
                 results[name].setdefault(key, []).append(val)
         print(f"run {i + 1}/{args.runs} done", file=sys.stderr)
     base = variants[0][0]
-    keys = sorted(results[base])
+    # Every variant's rows, in the bench's order: an older binary has no "held".
+    pose_order = {"static": 0, "held": 1, "morph": 2}
+    keys = sorted(set().union(*(results[n] for n, _ in variants)), key=lambda k: (k[0], k[1], pose_order.get(k[2], 3)))
     print(f"| size | aa | pose | " + " | ".join(f"{n} fps (cpu ms)" for n, _ in variants) +
           "".join(f" | {n}/{base} fps" for n, _ in variants[1:]) + " |")
     print("|---" * (3 + len(variants) + len(variants) - 1) + "|")
     for k in keys:
         med = {n: (statistics.median(v[0] for v in results[n][k]), statistics.median(v[1] for v in results[n][k]))
                for n, _ in variants if k in results[n]}
-        cells = " | ".join(f"{med[n][0]:.1f} ({med[n][1]:.1f})" for n, _ in variants)
-        ratios = "".join(f" | {med[n][0] / med[base][0]:.2f}" for n, _ in variants[1:])
+        cells = " | ".join(f"{med[n][0]:.1f} ({med[n][1]:.1f})" if n in med else "-" for n, _ in variants)
+        ratios = "".join(f" | {med[n][0] / med[base][0]:.2f}" if n in med and base in med else " | -"
+                         for n, _ in variants[1:])
         print(f"| {k[0]} | {k[1]} | {k[2]} | {cells}{ratios} |")
 
 

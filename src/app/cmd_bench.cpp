@@ -47,7 +47,7 @@ struct BenchSettings {
 };
 
 struct Result {
-  double fps = 0, blendMs = 0, uploadMs = 0, cpuMs = 0, cullMs = 0, culled = 0;
+  double fps = 0, blendMs = 0, uploadMs = 0, cpuMs = 0, cullMs = 0, culled = 0, uploaded = 0;
 };
 
 // Process CPU time (all threads, llvmpipe's included): on a shared machine
@@ -78,12 +78,12 @@ struct Series {
   render::ModelPose pose, next;
   int clock = 0;  // the morph curve's frame
   int measured = 0;
-  double seconds = 0, cpu = 0, blend = 0, upload = 0, cull = 0, culled = 0;
+  double seconds = 0, cpu = 0, blend = 0, upload = 0, cull = 0, culled = 0, uploaded = 0;
   render::StageTimer* timer = nullptr;
 
   Result result() const {
     const double n = std::max(measured, 1);
-    return {measured / std::max(seconds, 1e-9), blend / n, upload / n, cpu * 1000.0 / n, cull / n, culled / n};
+    return {measured / std::max(seconds, 1e-9), blend / n, upload / n, cpu * 1000.0 / n, cull / n, culled / n, uploaded / n};
   }
 };
 
@@ -111,6 +111,7 @@ void runBlock(render::OffscreenRenderer& r, Series& s, bool ahead, int frames, i
     s.upload += st.uploadMs;
     s.cull += st.cullMs;
     s.culled += st.culledTriangles;
+    s.uploaded += st.uploadedVertices;
     if (s.timer) {
       const auto e0 = std::chrono::steady_clock::now();
       encodePng(image, png, nullptr);
@@ -163,6 +164,8 @@ void printStages(render::OffscreenRenderer& r, bool ahead, int frames) {
   }
   std::printf("    %-16s %9.2f %9.2f %9.2f   (profiled: %.1f / %.1f / %.1f fps with glFinish per stage and PNG encoding)\n",
               "sum", ts, th, tm, res[0].fps, res[1].fps, res[2].fps);
+  std::printf("    vertices uploaded a frame: static %.0f, held %.0f, morph %.0f\n", res[0].uploaded, res[1].uploaded,
+              res[2].uploaded);
   std::fflush(stdout);
 }
 
@@ -233,10 +236,10 @@ int runBench(BenchSettings& s) {
       char line[400];
       std::snprintf(line, sizeof line,
                     "%5dx%-5d aa %-5s static %6.1f fps (cpu %5.1f ms)   held %6.1f fps (cpu %5.1f ms)   morph %6.1f fps (cpu "
-                    "%5.1f ms; blend %.2f ms%s, upload %.2f ms, cull %.2f ms for %.0f triangles; frame time %+.1f %% over "
-                    "static, %+.1f %% over held)\n",
+                    "%5.1f ms; blend %.2f ms%s, upload %.2f ms of %.0f vertices, cull %.2f ms for %.0f triangles; frame "
+                    "time %+.1f %% over static, %+.1f %% over held)\n",
                     w, h, std::string(render::antialiasingName(aa)).c_str(), st.fps, st.cpuMs, he.fps, he.cpuMs, mo.fps,
-                    mo.cpuMs, mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, mo.cullMs, mo.culled,
+                    mo.cpuMs, mo.blendMs, ahead ? " ahead" : "", mo.uploadMs, mo.uploaded, mo.cullMs, mo.culled,
                     (st.fps / mo.fps - 1.0) * 100.0, (he.fps / mo.fps - 1.0) * 100.0);
       std::cout << line << std::flush;
       if (s.stages) printStages(r, ahead, s.frames);

@@ -20,7 +20,8 @@ void fillRect(Image& image, int x, int y, int w, int h, Rgba8 color);
 
 struct PngSettings;  // image/png_encoder.hpp
 
-// Writes an 8-bit RGBA PNG. Identical images give byte-identical files. On failure returns
+// Writes an 8-bit PNG: RGB when every pixel's alpha is 255, RGBA otherwise.
+// Identical images give byte-identical files. On failure returns
 // false and sets *error (if given) to "<path>: cannot write: <reason>". The first form
 // uses the encoder's fast defaults.
 bool writePng(const Image& image, const std::string& path, std::string* error);

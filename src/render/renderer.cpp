@@ -440,6 +440,7 @@ void Renderer::setPose(const ModelPose& pose) {
     const std::uint32_t end = g.skinner ? std::uint32_t(pos.size()) : g.blender->endMoved();
     if (moved) g.bounds = boundsOf(pos), ++g.moves;
     if (moved && end > first) {
+      stats_.uploadedVertices += int(end - first);
       const GLintptr offset = GLintptr(first) * 12;
       const GLsizeiptr size = GLsizeiptr(end - first) * 12;
       gl_.BindBuffer(GL_ARRAY_BUFFER, g.positions);

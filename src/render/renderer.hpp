@@ -37,6 +37,7 @@ std::string_view antialiasingName(Antialiasing a);
 struct FrameStats {
   double blendMs = 0.0;   // CPU morph blending (and skinning) of the last setPose
   double uploadMs = 0.0;  // buffer uploads of the last setPose
+  int uploadedVertices = 0;  // whose positions and normals it uploaded
   double cullMs = 0.0;    // dropping triangles on the CPU before the last draw (facing_cull.hpp)
   int culledTriangles = 0;  // how many it dropped
   double aheadMs = 0.0;   // blending (and culling) done ahead on the helper before this setPose (0: none blended;

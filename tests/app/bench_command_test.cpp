@@ -2,9 +2,13 @@
 // times, and the comparison tool that reads its lines.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <fstream>
 #include <regex>
 
 #include "support/run_command.hpp"
+#include "test_glb.hpp"
 
 using facsrig::test::Result;
 using facsrig::test::runFacsrig;
@@ -15,14 +19,6 @@ const std::string kSrc = FACSRIG_SOURCE_DIR;
 const std::string kArgs = "--size 96x96 --aa none --frames 12";
 
 bool has(const Result& r, const std::string& s) { return r.output.find(s) != std::string::npos; }
-
-// The value in `column` (0 static, 1 held, 2 morph) of a --stages row.
-double stageMs(const std::string& output, const std::string& stage, int column) {
-  const std::regex row("\\n\\s+" + stage + "\\s+([\\d.]+)\\s+([\\d.]+)\\s+([\\d.]+)");
-  std::smatch m;
-  if (!std::regex_search(output, m, row)) return -1.0;
-  return std::stod(m[std::size_t(column) + 1].str());
-}
 
 }  // namespace
 
@@ -37,27 +33,37 @@ TEST(Bench, TimesStaticHeldAndMorphingFrames) {
   for (std::size_t i = 1; i <= 3; ++i) EXPECT_GT(std::stod(m[i].str()), 0.0) << r.output;
 }
 
-// Held frames show an expression but blend and upload nothing after their
-// first frame; morphing ones upload every frame.
+// Held frames show an expression but upload nothing after their first
+// frame; morphing ones upload every frame.
 TEST(Bench, HeldFramesUploadNothingAndMorphingOnesDo) {
   const Result r = runFacsrig("bench --stages " + kArgs);
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_TRUE(has(r, "stage (ms)          static      held     morph")) << r.output;
-  EXPECT_EQ(stageMs(r.output, "upload", 0), 0.0) << r.output;
-  EXPECT_EQ(stageMs(r.output, "upload", 1), 0.0) << r.output;
-  EXPECT_GT(stageMs(r.output, "upload", 2), 0.0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("vertices uploaded a frame: static 0, held 0, morph (\\d+)\n")))
+      << r.output;
+  EXPECT_GT(std::stoi(m[1].str()), 1000) << r.output;  // most of the head's 28,911
 }
 
-// tools/bench-compare.py reads the bench's lines, held included.
+// tools/bench-compare.py reads the bench's lines, held included, also
+// against an older bench that has no held frames (a stand-in script).
 TEST(Bench, TheComparisonToolReadsEveryKindOfFrame) {
-  const std::string cmd = "python3 " + kSrc + "/tools/bench-compare.py --runs 1 A=" + FACSRIG_BINARY + " -- " + kArgs + " 2>&1";
+  const std::string old = facsrig::test::tempDir() + "/old-bench.sh";
+  std::ofstream(old) << "#!/bin/sh\necho ' 96x96   aa none  static  100.0 fps (cpu  10.0 ms)   morph   90.0 fps (cpu  11.0 "
+                        "ms; blend 0.50 ms)'\n";
+  ASSERT_EQ(::chmod(old.c_str(), 0755), 0);
+  const std::string cmd = "python3 " + kSrc + "/tools/bench-compare.py --runs 1 A=" + FACSRIG_BINARY + " B=" + old +
+                          " -- " + kArgs + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string out;
   char buf[4096];
   while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
   ASSERT_EQ(pclose(p), 0) << out;
-  for (const char* pose : {"static", "held", "morph"})
-    EXPECT_TRUE(std::regex_search(out, std::regex(std::string("\\| 96x96 \\| none \\| ") + pose + " \\| [\\d.]+ \\(")))
+  for (const char* pose : {"static", "morph"})
+    EXPECT_TRUE(std::regex_search(
+        out, std::regex(std::string("\\| 96x96 \\| none \\| ") + pose + " \\| [\\d.]+ \\([\\d.]+\\) \\| [\\d.]+ \\(")))
         << pose << ":\n" << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("\\| 96x96 \\| none \\| held \\| [\\d.]+ \\([\\d.]+\\) \\| - \\| - \\|")))
+      << out;
 }
