@@ -74,7 +74,7 @@ bool opaque(const std::vector<std::uint8_t>& rgba) {
   return all == 0xff;
 }
 
-// Row y of `rgba` without its alpha bytes.
+// One row of RGBA pixels as RGB: their alpha bytes left out.
 void rgbRow(const std::uint8_t* rgba, std::size_t width, std::uint8_t* rgb) {
   for (std::size_t x = 0; x < width; ++x, rgba += 4, rgb += 3) {
     rgb[0] = rgba[0];
