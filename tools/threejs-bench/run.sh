@@ -49,6 +49,9 @@ if [ -z "$model" ]; then
 fi
 
 mkdir -p "$out"
+# Only this call's runs are compared: an earlier call with more --runs left
+# files that the table would otherwise take in.
+rm -f "$out"/facsrig-*.txt "$out"/three-*.txt
 i=1
 while [ "$i" -le "$runs" ]; do
   echo "run $i of $runs, load average: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
