@@ -62,17 +62,20 @@ void appendBytes(void* context, void* data, int size) {
   out->insert(out->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
 }
 
-// The first encoder facsrig used (stb_image_write, zlib level 8, per-row filter search).
+// The first encoder facsrig used (stb_image_write, zlib level 8, per-row
+// filter search), given the frame as RGB as encodePng writes an opaque one.
 void encodeStb(benchmark::State& state) {
   const Image& img = frame();
   if (img.rgba.empty()) {
     state.SkipWithError("cannot render the bundled head");
     return;
   }
+  std::vector<std::uint8_t> rgb;
+  for (std::size_t i = 0; i < img.rgba.size(); i += 4) rgb.insert(rgb.end(), {img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]});
   std::vector<std::uint8_t> png;
   for (auto _ : state) {
     png.clear();
-    stbi_write_png_to_func(appendBytes, &png, img.width, img.height, 4, img.rgba.data(), img.width * 4);
+    stbi_write_png_to_func(appendBytes, &png, img.width, img.height, 3, rgb.data(), img.width * 3);
     benchmark::DoNotOptimize(png.data());
   }
   state.counters["bytes"] = double(png.size());
