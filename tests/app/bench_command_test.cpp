@@ -52,14 +52,10 @@ TEST(Bench, TheComparisonToolReadsEveryKindOfFrame) {
   std::ofstream(old) << "#!/bin/sh\necho ' 96x96   aa none  static  100.0 fps (cpu  10.0 ms)   morph   90.0 fps (cpu  11.0 "
                         "ms; blend 0.50 ms)'\n";
   ASSERT_EQ(::chmod(old.c_str(), 0755), 0);
-  const std::string cmd = "python3 " + kSrc + "/tools/bench-compare.py --runs 1 A=" + FACSRIG_BINARY + " B=" + old +
-                          " -- " + kArgs + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  ASSERT_EQ(pclose(p), 0) << out;
+  const Result r = facsrig::test::runCommand("python3 " + kSrc + "/tools/bench-compare.py --runs 1 A=" + FACSRIG_BINARY +
+                                             " B=" + old + " -- " + kArgs);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string& out = r.output;
   for (const char* pose : {"static", "morph"})
     EXPECT_TRUE(std::regex_search(
         out, std::regex(std::string("\\| 96x96 \\| none \\| ") + pose + " \\| [\\d.]+ \\([\\d.]+\\) \\| [\\d.]+ \\(")))

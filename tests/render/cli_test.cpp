@@ -1,35 +1,22 @@
 // `facsrig render` and `facsrig inspect` end to end: the real binary, real
 // files, exit codes and messages.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "image/image.hpp"
+#include "support/run_command.hpp"
 #include "test_glb.hpp"
 
 namespace facsrig::test {
 namespace {
 
-struct CliResult {
-  int status;
-  std::string output;  // stdout and stderr
-};
-
-CliResult facsrig(const std::string& args, const std::string& env = "") {
+Result facsrig(const std::string& args, const std::string& env = "") {
   // Built-in profiles (arkit) come from the source tree's assets.
-  const std::string cmd =
-      env + " FACSRIG_ASSETS='" + std::string(FACSRIG_SOURCE_ASSETS) + "' " + std::string(FACSRIG_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+  return runCommand(env + " FACSRIG_ASSETS='" + std::string(FACSRIG_SOURCE_ASSETS) + "' " + std::string(FACSRIG_BINARY) +
+                    " " + args);
 }
 
 std::string slurp(const std::string& path) {
@@ -56,8 +43,8 @@ std::string arkitModel() {
 TEST(RenderCli, SameCommandWritesSamePng) {
   const std::string model = arkitModel(), a = tempDir() + "/a.png", b = tempDir() + "/b.png", c = tempDir() + "/c.png";
   const std::string args = "render --model " + model + " --profile arkit --size 64x48 --aus AU12=4 --seed 3 --out ";
-  CliResult r1 = facsrig(args + a), r2 = facsrig(args + b), r3 = facsrig("render --model " + model +
-                                                                   " --profile arkit --size 64x48 --out " + c);
+  Result r1 = facsrig(args + a), r2 = facsrig(args + b), r3 = facsrig("render --model " + model +
+                                                                " --profile arkit --size 64x48 --out " + c);
   ASSERT_EQ(r1.status, 0) << r1.output;
   ASSERT_EQ(r2.status, 0) << r2.output;
   ASSERT_EQ(r3.status, 0) << r3.output;
@@ -69,49 +56,49 @@ TEST(RenderCli, SameCommandWritesSamePng) {
 
 TEST(RenderCli, SequenceWritesNumberedFrames) {
   const std::string dir = tempDir() + "/seq";
-  CliResult r = facsrig("render --model " + arkitModel() + " --profile arkit --size 32x32 --aus AU12=3 --frames 3 --fps 10 --seed 1 --out " + dir);
+  Result r = facsrig("render --model " + arkitModel() + " --profile arkit --size 32x32 --aus AU12=3 --frames 3 --fps 10 --seed 1 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"frame_000000.png", "frame_000001.png", "frame_000002.png"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   // Like --timeline: frames are never overwritten.
-  CliResult again = facsrig("render --model " + arkitModel() + " --profile arkit --size 32x32 --aus AU12=3 --frames 3 --fps 10 --seed 1 --out " + dir);
+  Result again = facsrig("render --model " + arkitModel() + " --profile arkit --size 32x32 --aus AU12=3 --frames 3 --fps 10 --seed 1 --out " + dir);
   EXPECT_EQ(again.status, 1);
   EXPECT_NE(again.output.find("already holds frame_000000.png; frames are never overwritten"), std::string::npos) << again.output;
 }
 
 TEST(RenderCli, BadInputsFailWithClearMessages) {
   const std::string out = tempDir() + "/never.png";
-  CliResult missing = facsrig("render --model /nonexistent.glb --profile arkit --out " + out);
+  Result missing = facsrig("render --model /nonexistent.glb --profile arkit --out " + out);
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.output.find("/nonexistent.glb: cannot open file: No such file or directory"), std::string::npos) << missing.output;
 
   const std::string junk = tempDir() + "/junk.glb";
   writeFile(junk, {'g', 'l', 'T', 'F', 2, 0, 0, 0, 200, 0, 0, 0});
-  CliResult truncated = facsrig("render --model " + junk + " --profile arkit --out " + out);
+  Result truncated = facsrig("render --model " + junk + " --profile arkit --out " + out);
   EXPECT_EQ(truncated.status, 1);
   EXPECT_NE(truncated.output.find("truncated GLB"), std::string::npos) << truncated.output;
 
   // The panel scene lacks ARKit's targets: the profile's own path is named.
   const std::string panel = tempDir() + "/panel.glb";
   writeFile(panel, panelGlb({}));
-  CliResult absent = facsrig("render --model " + panel + " --profile arkit --out " + out);
+  Result absent = facsrig("render --model " + panel + " --profile arkit --out " + out);
   EXPECT_EQ(absent.status, 1);
   EXPECT_NE(absent.output.find("/channels/AU12L/targets/mouthSmileLeft: morph target \"mouthSmileLeft\" not in model panel.glb"),
             std::string::npos)
       << absent.output;
 
-  CliResult badAu = facsrig("render --model " + panel + " --aus AU99=3 --out " + out);
+  Result badAu = facsrig("render --model " + panel + " --aus AU99=3 --out " + out);
   EXPECT_EQ(badAu.status, 2);
   EXPECT_NE(badAu.output.find("'AU99=3': unknown AU"), std::string::npos) << badAu.output;
-  CliResult badSize = facsrig("render --model " + panel + " --size 0x10 --out " + out);
+  Result badSize = facsrig("render --model " + panel + " --size 0x10 --out " + out);
   EXPECT_EQ(badSize.status, 2);
-  CliResult badCamera = facsrig("render --model " + panel + " --camera top --out " + out);
+  Result badCamera = facsrig("render --model " + panel + " --camera top --out " + out);
   EXPECT_EQ(badCamera.status, 2);
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(InspectCli, ListsTargetsNodesAndDrivableAus) {
-  CliResult r = facsrig("inspect " + arkitModel() + " --profile arkit");
+  Result r = facsrig("inspect " + arkitModel() + " --profile arkit");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("morph targets"), std::string::npos);
   EXPECT_NE(r.output.find("mouthSmile_L"), std::string::npos);
@@ -124,7 +111,7 @@ TEST(InspectCli, ListsTargetsNodesAndDrivableAus) {
   ASSERT_NE(notIn, std::string::npos);
   EXPECT_NE(r.output.find("AU51", notIn), std::string::npos);
 
-  CliResult bad = facsrig("inspect /nonexistent.glb");
+  Result bad = facsrig("inspect /nonexistent.glb");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.output.find("cannot open file: No such file"), std::string::npos);
 }
@@ -139,13 +126,13 @@ TEST(InspectCli, SkinnedCharacterShowsItsJointsAndRenderPosesThem) {
   const std::string text =
       R"({"format": "facsrig-profile/1", "channels": {"AU51": {"rotate": [{"node": "tip", "axis": [0, 0, 1], "degrees": 90}]}}})";
   ASSERT_TRUE(writeFile(profile, std::vector<std::uint8_t>(text.begin(), text.end())));
-  CliResult r = facsrig("inspect " + glb);
+  Result r = facsrig("inspect " + glb);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("bar  [mesh bar]  [skin bones, 2 joints]"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("tip  (joint)"), std::string::npos) << r.output;
   const std::string rest = tempDir() + "/bar-rest.png", turned = tempDir() + "/bar-turned.png";
   ASSERT_EQ(facsrig("render --model " + glb + " --profile " + profile + " --size 96x96 --aa none --out " + rest).status, 0);
-  CliResult t = facsrig("render --model " + glb + " --profile " + profile + " --aus AU51=5 --size 96x96 --aa none --out " + turned);
+  Result t = facsrig("render --model " + glb + " --profile " + profile + " --aus AU51=5 --size 96x96 --aa none --out " + turned);
   ASSERT_EQ(t.status, 0) << t.output;
   const std::string a = slurp(rest), c = slurp(turned);
   ASSERT_FALSE(a.empty());
@@ -157,7 +144,7 @@ TEST(InspectCli, SkinnedCharacterShowsItsJointsAndRenderPosesThem) {
 TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
   const std::string shot = tempDir() + "/window.png", none = tempDir() + "/headless.png";
   const std::string args = "--model " + arkitModel() + " --profile arkit --listen 127.0.0.1:0 --seed 2 --duration 0.5 --overlay --screenshot ";
-  CliResult r = facsrig(args + shot, "SDL_VIDEODRIVER=offscreen");
+  Result r = facsrig(args + shot, "SDL_VIDEODRIVER=offscreen");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("window: "), std::string::npos) << r.output;
   const std::string png = slurp(shot);
@@ -177,7 +164,7 @@ TEST(WindowCli, ShowsTheCharacterAndStopsCleanly) {
   EXPECT_GT(corner[0], 60);
   EXPECT_LT(std::abs(corner[0] - corner[1]) + std::abs(corner[1] - corner[2]), 20) << "the backdrop is a neutral grey";
   EXPECT_NE(middle, corner);
-  CliResult headless = facsrig("--headless " + args + none, "SDL_VIDEODRIVER=offscreen");
+  Result headless = facsrig("--headless " + args + none, "SDL_VIDEODRIVER=offscreen");
   ASSERT_EQ(headless.status, 0) << headless.output;
   EXPECT_FALSE(std::filesystem::exists(none)) << "--headless opened a window";
 }
@@ -194,7 +181,7 @@ TEST(WindowCli, DrawsTheFaceAtAShareOfItsPixelsWhenAsked) {
   for (int i = 0; i < 4; ++i) {
     SCOPED_TRACE(scales[i]);
     shots[i] = tempDir() + "/scale-" + std::to_string(i) + ".png";
-    CliResult r = facsrig(args + "--render-scale " + scales[i] + " --screenshot " + shots[i], "SDL_VIDEODRIVER=offscreen");
+    Result r = facsrig(args + "--render-scale " + scales[i] + " --screenshot " + shots[i], "SDL_VIDEODRIVER=offscreen");
     ASSERT_EQ(r.status, 0) << r.output;
     std::string error;
     const auto image = image::readPng(shots[i], &error);
@@ -206,7 +193,7 @@ TEST(WindowCli, DrawsTheFaceAtAShareOfItsPixelsWhenAsked) {
   EXPECT_NE(slurp(shots[0]), slurp(shots[2]));
   for (const char* bad : {"0.1", "1.5", "half", "0.5x", ""}) {
     SCOPED_TRACE(bad);
-    CliResult r = facsrig(args + "--render-scale '" + bad + "'", "SDL_VIDEODRIVER=offscreen");
+    Result r = facsrig(args + "--render-scale '" + bad + "'", "SDL_VIDEODRIVER=offscreen");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find("--render-scale: must be auto or a number from 0.25 to 1"), std::string::npos) << r.output;
   }
