@@ -15,8 +15,7 @@ namespace {
 
 Result facsrig(const std::string& args, const std::string& env = "") {
   // Built-in profiles (arkit) come from the source tree's assets.
-  return runCommand(env + " FACSRIG_ASSETS='" + std::string(FACSRIG_SOURCE_ASSETS) + "' " + std::string(FACSRIG_BINARY) +
-                    " " + args);
+  return runFacsrig(args, env + " FACSRIG_ASSETS='" + std::string(FACSRIG_SOURCE_ASSETS) + "' ");
 }
 
 std::string slurp(const std::string& path) {
